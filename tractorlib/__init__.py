@@ -1,0 +1,22 @@
+"""tractorlib: a companion library to Chapter 14, "Chassis Mechanics", of Goering, Stone,
+Smith & Turnquist (2003), *Off-Road Vehicle Engineering Principles* (ASAE).
+
+One module per analysis of the chapter; SI units inside (see :mod:`tractorlib.units`).
+
+>>> import tractorlib as tl
+>>> t = tl.load_tractor()
+>>> t.name
+'Homework tractor (Goering et al. 2003, ch. 14)'
+"""
+from . import errors, measurement, traction, units
+from .errors import (DataFileError, EngineTorqueLimitError, InputError, PhysicalLimitError,
+                     StabilityLimitError, TractionLimitError)
+from .tractor import (Axle, Drivetrain, EngineCurve, Hitch, Tire, Tractor, load_tires,
+                      load_tractor)
+
+__version__ = "0.1.0"
+
+__all__ = ["units", "errors", "traction", "measurement", "load_tractor", "load_tires",
+           "Tractor", "Tire", "Axle", "Hitch", "EngineCurve", "Drivetrain",
+           "InputError", "DataFileError", "PhysicalLimitError", "StabilityLimitError",
+           "TractionLimitError", "EngineTorqueLimitError"]

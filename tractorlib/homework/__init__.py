@@ -1,0 +1,138 @@
+"""The chapter's homework problems 14.1--14.11, each solved by the library, beside the
+book's printed answer.
+
+Each problem module registers solver functions with :func:`problem`. A solver takes the
+homework :class:`~tractorlib.tractor.Tractor` and returns a list of :class:`Answer`.
+:func:`solve_all` runs them all; ``python -m tractorlib homework`` prints the table.
+
+Tolerance rule: a numeric answer matches when ``|computed - printed|`` is at most half a
+unit in the last printed digit (the printed rounding). The few printed values that
+disagree with the book's own data carry an explicit relative tolerance and a note that
+says why (see ``../shared/chapter14/TIRE_DEFLECTION.md``).
+
+>>> from tractorlib.homework import solve_all
+>>> ans = {a.id: a for a in solve_all()}
+>>> ans["14.1a.l"].printed, round(ans["14.1a.l"].computed, 2), ans["14.1a.l"].within
+('1196.5', 1196.5, True)
+"""
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass
+from decimal import Decimal
+from typing import Callable, Optional
+
+__all__ = ["Answer", "problem", "solve_all", "answers_by_id", "PROBLEM_MODULES"]
+
+#: problem modules, imported on first use (each registers its solvers)
+PROBLEM_MODULES = ["measurement_problems", "statics_problems", "stability_problems",
+                   "ride_problems", "handling_problems"]
+
+_REGISTRY: list[tuple[str, Callable]] = []
+
+
+@dataclass(frozen=True)
+class Answer:
+    """One homework answer: book versus computed, in the book's units.
+
+    Parameters
+    ----------
+    id : str -- like ``"14.6a.Rf"``
+    printed : str or bool -- the book's value as printed (a string keeps its digits)
+    computed : float, bool or str -- the library's value in the same unit
+    unit : str -- the book's unit (``"kN"``, ``"mm"``, ``""``)
+    rel_tol : float, optional -- explicit relative tolerance where the book disagrees
+        with its own data; ``note`` must then say why
+    note : str
+    """
+
+    id: str
+    printed: object
+    computed: object
+    unit: str = ""
+    rel_tol: Optional[float] = None
+    note: str = ""
+
+    @property
+    def is_numeric(self):
+        return isinstance(self.printed, str)
+
+    @property
+    def printed_value(self):
+        return float(self.printed) if self.is_numeric else self.printed
+
+    @property
+    def abs_tol(self):
+        """Half a unit in the last printed digit."""
+        if not self.is_numeric:
+            return 0.0
+        exp = Decimal(self.printed).as_tuple().exponent
+        return 0.5 * 10.0 ** exp
+
+    @property
+    def rel_diff(self):
+        if not self.is_numeric:
+            return 0.0 if self.within else 1.0
+        p = self.printed_value
+        return (float(self.computed) - p) / abs(p) if p else float(self.computed)
+
+    @property
+    def within(self):
+        if not self.is_numeric:
+            return self.computed == self.printed
+        err = abs(float(self.computed) - self.printed_value)
+        if self.rel_tol is not None:
+            return err <= self.rel_tol * abs(self.printed_value)
+        return err <= self.abs_tol * (1 + 1e-9)
+
+    def as_dict(self):
+        return {"id": self.id, "printed": self.printed_value,
+                "computed": float(self.computed) if self.is_numeric else self.computed,
+                "unit": self.unit, "rel_diff": self.rel_diff, "within": self.within,
+                "tolerance": (f"rel {self.rel_tol:g}" if self.rel_tol is not None
+                              else f"abs {self.abs_tol:g}" if self.is_numeric else "exact"),
+                "note": self.note}
+
+
+def problem(number):
+    """Decorator: register a solver for problem ``number`` (e.g. ``"14.6"``)."""
+    def deco(fn):
+        _REGISTRY.append((number, fn))
+        return fn
+    return deco
+
+
+def _load_modules():
+    for name in PROBLEM_MODULES:
+        try:
+            importlib.import_module(f"{__name__}.{name}")
+        except ModuleNotFoundError as err:
+            if err.name != f"{__name__}.{name}":
+                raise
+
+
+def _key(number):
+    return tuple(int(p) for p in number.split("."))
+
+
+def solve_all(tractor=None, deflection=None):
+    """Solve every registered problem; returns Answers in problem order.
+
+    Parameters
+    ----------
+    tractor : Tractor, optional -- default the homework tractor
+    deflection : {None, "handbook"} -- load the tractor with the handbook deflection law
+    """
+    from ..tractor import load_tractor
+    _load_modules()
+    if tractor is None:
+        tractor = load_tractor(deflection=deflection)
+    out = []
+    for number, fn in sorted(_REGISTRY, key=lambda item: _key(item[0])):
+        out.extend(fn(tractor))
+    return out
+
+
+def answers_by_id(tractor=None, deflection=None):
+    """Dict id -> Answer."""
+    return {a.id: a for a in solve_all(tractor, deflection)}
