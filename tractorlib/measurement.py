@@ -195,7 +195,9 @@ def remove_part(whole, part):
     i = (whole.inertia - part.inertia
          - part.mass * ((part.x - whole.x) ** 2 + (part.z - whole.z) ** 2)
          - mr * ((x - whole.x) ** 2 + (z - whole.z) ** 2))
-    if i < 0:
+    scale = whole.inertia + whole.mass * (whole.x ** 2 + whole.z ** 2) \
+        + part.mass * (part.x ** 2 + part.z ** 2)
+    if i < -1e-9 * scale:
         raise InputError("whole.inertia", whole.inertia,
                          "large enough that the remainder's inertia is >= 0", "kg m^2")
-    return Part(mr, x, z, i)
+    return Part(mr, x, z, max(i, 0.0))  # clamp round-off only

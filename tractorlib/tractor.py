@@ -491,7 +491,8 @@ class _Reader:
                                     f"a {kind.replace('_', ' ')} with a unit suffix: one of {allowed}")
             if required:
                 allowed = ", ".join(f"{name}_{u}" if u else name for u in units)
-                raise DataFileError(self.path, full(name), f"a value as one of {allowed}")
+                raise DataFileError(self.path, full(name),
+                                    f"a {kind.replace('_', ' ')} value as one of {allowed}")
             return None
         if len(hits) > 1:
             raise DataFileError(self.path, full(hits[0][0]), "one unit only",
