@@ -50,6 +50,7 @@ CASES = [
     ("tractor CG behind rear axle", lambda: T.replace(cg_ahead=-0.1), "cg_ahead"),
     ("tractor CG ahead of front axle", lambda: T.replace(cg_ahead=3.0), "cg_ahead"),
     ("tractor negative pitch inertia", lambda: T.replace(pitch_inertia=-1.0), "pitch_inertia"),
+    ("tractor pitch inertia below its wheels' share", lambda: T.replace(pitch_inertia=100.0), "pitch_inertia"),
     ("tractor wheels heavier than tractor", lambda: T.replace(rear_wheel_mass=2e4), "rear_wheel_mass"),
     ("hitch below the ground", lambda: T.with_hitch(Hitch(0.907, 0.95)), "hitch.below"),
     ("hitch beyond the tractor's reach", lambda: T.with_hitch(Hitch(3.0, 0.337)), "hitch.behind"),

@@ -9,6 +9,7 @@ One module per analysis of the chapter; SI units inside (see :mod:`tractorlib.un
 'Homework tractor (Goering et al. 2003, ch. 14)'
 """
 from . import errors, measurement, traction, units
+from . import stability  # sections 14.6 and 14.9
 from .errors import (DataFileError, EngineTorqueLimitError, InputError, PhysicalLimitError,
                      StabilityLimitError, TractionLimitError)
 from .tractor import (Axle, Drivetrain, EngineCurve, Hitch, Tire, Tractor, load_tires,
@@ -20,3 +21,4 @@ __all__ = ["units", "errors", "traction", "measurement", "load_tractor", "load_t
            "Tractor", "Tire", "Axle", "Hitch", "EngineCurve", "Drivetrain",
            "InputError", "DataFileError", "PhysicalLimitError", "StabilityLimitError",
            "TractionLimitError", "EngineTorqueLimitError"]
+__all__ += ["stability"]

@@ -346,8 +346,12 @@ class Tractor:
         if self.hitch.behind >= self.wheelbase:
             raise InputError("hitch.behind", self.hitch.behind,
                              f"< wheelbase = {self.wheelbase:g} m (within the tractor's reach)", "m")
-        if self.chassis.inertia < 0:  # remove_part raises; kept for clarity
-            raise InputError("pitch_inertia", self.pitch_inertia, "large enough for a chassis inertia >= 0")
+        try:
+            self.chassis
+        except InputError:
+            raise InputError("pitch_inertia", self.pitch_inertia,
+                             "large enough that the chassis inertia (I_yyt less the rear wheels' "
+                             "own and parallel-axis terms, problem 14.3) is >= 0", "kg m^2") from None
 
     # -- derived quantities (properties, never stored) --
     @property
