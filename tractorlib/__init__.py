@@ -10,6 +10,9 @@ One module per analysis of the chapter; SI units inside (see :mod:`tractorlib.un
 """
 from . import errors, measurement, traction, units
 from . import stability  # sections 14.6 and 14.9
+from . import statics  # sections 14.4 and 14.5
+from .statics import (axle_reactions, max_drawbar_pull, operating_point, solve_forces,
+                      stability_limited_pull)
 from .errors import (DataFileError, EngineTorqueLimitError, InputError, PhysicalLimitError,
                      StabilityLimitError, TractionLimitError)
 from .tractor import (Axle, Drivetrain, EngineCurve, Hitch, Tire, Tractor, load_tires,
@@ -22,3 +25,5 @@ __all__ = ["units", "errors", "traction", "measurement", "load_tractor", "load_t
            "InputError", "DataFileError", "PhysicalLimitError", "StabilityLimitError",
            "TractionLimitError", "EngineTorqueLimitError"]
 __all__ += ["stability"]
+__all__ += ["statics", "axle_reactions", "stability_limited_pull", "solve_forces",
+            "operating_point", "max_drawbar_pull"]

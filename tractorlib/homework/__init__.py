@@ -55,7 +55,15 @@ class Answer:
 
     @property
     def is_numeric(self):
-        return isinstance(self.printed, str)
+        """A printed string that parses as a number ("353") is numeric; any other printed
+        value (a bool, or text such as "understeer") is compared by equality."""
+        if not isinstance(self.printed, str):
+            return False
+        try:
+            float(self.printed)
+        except ValueError:
+            return False
+        return True
 
     @property
     def printed_value(self):
