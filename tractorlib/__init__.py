@@ -11,6 +11,7 @@ One module per analysis of the chapter; SI units inside (see :mod:`tractorlib.un
 from . import errors, measurement, traction, units
 from . import stability  # sections 14.6 and 14.9
 from . import statics  # sections 14.4 and 14.5
+from . import handling, ride  # sections 14.7 and 14.8
 from .statics import (axle_reactions, max_drawbar_pull, operating_point, solve_forces,
                       stability_limited_pull)
 from .errors import (DataFileError, EngineTorqueLimitError, InputError, PhysicalLimitError,
@@ -25,5 +26,6 @@ __all__ = ["units", "errors", "traction", "measurement", "load_tractor", "load_t
            "InputError", "DataFileError", "PhysicalLimitError", "StabilityLimitError",
            "TractionLimitError", "EngineTorqueLimitError"]
 __all__ += ["stability"]
+__all__ += ["ride", "handling"]
 __all__ += ["statics", "axle_reactions", "stability_limited_pull", "solve_forces",
             "operating_point", "max_drawbar_pull"]
