@@ -486,7 +486,8 @@ class _System:
     # -- Newton on (R_f, s_r), all points at once --
     def newton(self, R_f, s_r, iters=40):
         tolR = 1e-13 * self.W
-        for _ in range(iters):
+        n_conv, stalled = -1, 0
+        for it in range(iters):
             e = self.evaluate(R_f, s_r)
             det = e["g_x"] * e["h_y"] - e["g_y"] * e["h_x"]
             with np.errstate(divide="ignore", invalid="ignore"):
@@ -498,7 +499,15 @@ class _System:
             s_new = np.clip(s_r - ds, self.s_lo, self.s_hi)
             step = np.abs(s_new - s_r)
             s_r = s_new
-            if np.all(np.abs(dR) <= tolR) and np.all(step <= 1e-13):
+            conv = (np.abs(dR) <= tolR) & (step <= 1e-13)
+            if np.all(conv):
+                break
+            # points that have not converged once the rest have (quadratically) are left
+            # to the bracketed fallback, which decides whether a solution exists at all
+            count = int(np.count_nonzero(conv))
+            stalled = stalled + 1 if count == n_conv else 0
+            n_conv = count
+            if it >= 10 and stalled >= 3:
                 break
         return R_f, s_r, self.evaluate(R_f, s_r)
 
@@ -522,43 +531,68 @@ class _System:
     def robust(self, idx, R0):
         """Bracketed solution on the physical (lower) branch for the points ``idx``.
 
-        1. golden-section search for the slip of peak net thrust on [s_lo, s_hi] (the
-           moment balance solved at every trial slip); no root if the peak is below
-           the demand ("traction"), none needed if the thrust at s_lo already exceeds it
-           ("braking");
+        1. locate the slip of peak net thrust on [s_lo, s_hi] (the moment balance solved
+           at every trial slip) as the root of d(thrust)/d(slip), by the Illinois variant
+           of regula falsi (superlinear, always bracketed); a point whose thrust already
+           meets the demand at a trial slip is settled there (the root lies below it).
+           No root if the peak is below the demand ("traction"), none needed if the
+           thrust at s_lo already exceeds it ("braking");
         2. Newton from the left on [s_lo, s_peak] (net thrust is concave in slip there),
            kept inside the bracket by bisection.
         Returns R_f, s_r and a status per point.
         """
         n = idx.size
         lo = np.full(n, self.s_lo)
+        hi = np.full(n, self.s_hi)
         R_lo, e_lo = self._balance(lo, idx, R0.copy())
         h_lo = e_lo["h"]
-        gr = (math.sqrt(5) - 1) / 2
-        a, b = lo.copy(), np.full(n, self.s_hi)
-        c = b - gr * (b - a)
-        d = a + gr * (b - a)
-        Rc, ec = self._balance(c, idx, R_lo.copy())
-        Rd, ed = self._balance(d, idx, Rc.copy())
-        hc, hd = ec["h"], ed["h"]
-        for _ in range(40):
-            left = hc >= hd                 # the peak lies in [a, d]
-            # left:  b <- d, d <- c, new c;   right: a <- c, c <- d, new d
-            b = np.where(left, d, b)
-            a = np.where(left, a, c)
-            keep_s, keep_h, keep_R = np.where(left, c, d), np.where(left, hc, hd), np.where(left, Rc, Rd)
-            new = np.where(left, b - gr * (b - a), a + gr * (b - a))
-            Rn, en = self._balance(new, idx, keep_R)
-            c, hc, Rc = (np.where(left, new, keep_s), np.where(left, en["h"], keep_h),
-                         np.where(left, Rn, keep_R))
-            d, hd, Rd = (np.where(left, keep_s, new), np.where(left, keep_h, en["h"]),
-                         np.where(left, keep_R, Rn))
-            if np.all(b - a <= 1e-7):
+        R_hi, e_hi = self._balance(hi, idx, R_lo.copy())
+        fa, fb = self._slope(e_lo), self._slope(e_hi)
+        a, b = lo.copy(), hi.copy()
+        # where the thrust is monotone on the whole range, the peak is at an end
+        s_pk = np.where(fa <= 0, lo, hi)
+        h_pk = np.where(fa <= 0, h_lo, e_hi["h"])
+        R_pk = np.where(fa <= 0, R_lo, R_hi)
+        feasible = (h_lo < 0) & (e_hi["h"] >= 0)      # demand met below s_hi: bracket known
+        s_top = np.where(feasible, hi, s_pk)           # upper end of the Newton bracket
+        active = (fa > 0) & (fb < 0) & (h_lo < 0) & ~feasible
+        side = np.zeros(n, dtype=int)                  # Illinois: which end was kept last
+        R = 0.5 * (R_lo + R_hi)
+        s_prev = np.full(n, np.inf)
+        for it in range(80):
+            if not active.any():
                 break
-        s_pk = 0.5 * (a + b)
-        R_pk, e_pk = self._balance(s_pk, idx, Rc)
-        h_pk = e_pk["h"]
-        status = np.where(h_lo > 0, "braking", np.where(h_pk < 0, "traction", "ok")).astype("<U10")
+            with np.errstate(divide="ignore", invalid="ignore"):
+                s = (a * fb - b * fa) / (fb - fa)
+            # three bisections first: the slope is nearly flat near full slip, where a
+            # secant step alone would crawl
+            ok_step = np.isfinite(s) & (s > a) & (s < b) & (it >= 3)
+            s = np.where(ok_step, s, 0.5 * (a + b))
+            s = np.where(active, s, s_pk)
+            R, e = self._balance(s, idx, np.where(active, R, R_pk))
+            fs, hs = self._slope(e), e["h"]
+            met = active & (hs >= 0)                   # demand met: settle here
+            s_top = np.where(met, s, s_top)
+            feasible |= met
+            act = active & ~met
+            right = act & (fs > 0)                     # peak lies right of s
+            left = act & (fs <= 0)
+            fb = np.where(right & (side == 1), 0.5 * fb, fb)
+            fa = np.where(left & (side == -1), 0.5 * fa, fa)
+            a, fa = np.where(right, s, a), np.where(right, fs, fa)
+            b, fb = np.where(left, s, b), np.where(left, fs, fb)
+            side = np.where(right, 1, np.where(left, -1, side))
+            s_pk = np.where(act, s, s_pk)
+            h_pk = np.where(act, hs, h_pk)
+            R_pk = np.where(act, R, R_pk)
+            # the peak slip only classifies the point and bounds the root: 1e-8 is ample
+            done = act & ((b - a <= 1e-8) | (np.abs(s - s_prev) <= 1e-8))
+            s_prev = s
+            active = act & ~done
+        s_top = np.where(feasible, s_top, s_pk)
+        status = np.where(h_lo > 0, "braking",
+                          np.where(feasible | (h_pk >= 0), "ok", "traction")).astype("<U10")
+        s_pk = s_top
         # Newton from the left inside [a, b] = [s_lo, s_peak]
         a, b = lo.copy(), s_pk.copy()
         s, R, e = lo.copy(), R_lo.copy(), e_lo
