@@ -1,0 +1,702 @@
+"""Side-view tractor sketches, free-body arrows, mode shapes and animations.
+
+Everything here draws from a :class:`~tractorlib.tractor.Tractor`'s geometry: the wheels are
+circles of the rolling radii ``r_f`` and ``r_r`` at the wheelbase ``L``; the CG sits ``l`` ahead
+of and ``h`` above the rear-axle centre; the hitch ``behind``/``below`` the rear-axle centre
+(sec. 14.3 conventions, EQUATIONS.md sec. 0). The chassis outline (cab, hood, grille) is only a
+suggestive shape scaled by the wheel radii and the wheelbase.
+
+Plot coordinates are metres: ``x`` forward along the horizontal, ``y`` upward, with the origin at
+the ground point under the rear-axle centre. The tractor faces right, so a positive pitch
+(nose-up, counter-clockwise, the chapter's sign) is a counter-clockwise rotation on the page.
+A positive ``bounce`` is a *downward* CG displacement (the chapter's ``Z`` is positive down).
+A positive ``slope`` (the chapter's beta) tilts the ground so that the tractor faces uphill.
+
+Functions
+---------
+draw_tractor       draw a sketch on an Axes; returns a :class:`TractorSketch` you can move
+draw_forces        labelled free-body arrows (W, R_f, R_r, F_r, TF_f, TF_r, P at alpha)
+free_body_diagram  a figure: sketch plus arrows
+draw_mode_shape    one bounce--pitch mode drawn as a displaced sketch over a dashed reference
+mode_shapes_figure small multiples of the modes
+double_exposure    dashed undisturbed outline plus a displaced one (the book's still)
+animate_modes      FuncAnimation of the bounce--pitch modes
+animate_overturn   FuncAnimation of a rearward overturn from a theta(t) history
+plan_view_tipping  plan view of the support triangle and tipping axis (sec. 14.9)
+
+Figures returned by the functions that build their own figure are closed in pyplot, so a
+notebook shows each exactly once when it is the value of the cell's last line; show an
+animation with ``HTML(anim.to_jshtml())``.
+
+Examples
+--------
+>>> import matplotlib
+>>> matplotlib.use("Agg")
+>>> from tractorlib import load_tractor
+>>> from tractorlib.drawing import double_exposure
+>>> fig = double_exposure(load_tractor(), pitch=0.2)
+>>> len(fig.axes)
+1
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import matplotlib.pyplot as plt
+from matplotlib.animation import FuncAnimation
+from matplotlib.lines import Line2D
+from matplotlib.patches import Circle, Polygon
+
+from . import _validate as v
+from .errors import InputError
+
+__all__ = ["TractorSketch", "sketch_points", "draw_tractor", "draw_forces", "free_body_diagram",
+           "draw_mode_shape", "mode_shapes_figure", "double_exposure",
+           "animate_modes", "animate_overturn", "plan_view_tipping", "FORCE_NAMES"]
+
+#: Force names :func:`draw_forces` knows, in drawing order.
+FORCE_NAMES = ("W", "R_f", "R_r", "F_r", "F_f", "TF_f", "TF_r", "P")
+
+_FORCE_COLORS = {"W": "k", "R_f": "C2", "R_r": "C2", "F_r": "C3", "F_f": "C3",
+                 "TF_f": "C4", "TF_r": "C4", "P": "C1"}
+
+
+def _rot(angle):
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, -s], [s, c]])
+
+
+def _body_outline(tractor):
+    """Chassis outline in the body frame (origin at the rear-axle centre), m."""
+    r, rf, L = tractor.r_r, tractor.r_f, tractor.wheelbase
+    yf = rf - r                         # front-axle centre relative to the rear one
+    return np.array([
+        (-0.45 * r, -0.12 * r),
+        (-0.45 * r, 0.55 * r),
+        (-0.35 * r, 1.25 * r),          # cab roof, rear
+        (0.45 * r, 1.25 * r),           # cab roof, front
+        (0.55 * r, 0.50 * r),           # windscreen foot
+        (L + 0.45 * rf, yf + 0.80 * rf),  # hood, front top
+        (L + 0.65 * rf, yf + 0.10 * rf),  # grille foot
+        (L - 0.2 * rf, yf - 0.05 * rf),
+        (0.5 * r, -0.12 * r),
+    ])
+
+
+def sketch_points(tractor):
+    """Body-frame reference points of the sketch (origin at the rear-axle centre), m.
+
+    Returns
+    -------
+    dict
+        ``rear_axle``, ``front_axle``, ``cg``, ``hitch`` (2-vectors) and ``outline``
+        (N x 2 array), all at theta = 0 on level ground.
+
+    >>> from tractorlib import load_tractor
+    >>> p = sketch_points(load_tractor())
+    >>> [round(float(c), 4) for c in p["cg"]]
+    [1.1965, 0.1913]
+    """
+    return {
+        "rear_axle": np.array([0.0, 0.0]),
+        "front_axle": np.array([tractor.wheelbase, tractor.r_f - tractor.r_r]),
+        "cg": np.array([tractor.cg_ahead, tractor.cg_height]),
+        "hitch": np.array([-tractor.hitch.behind, -tractor.hitch.below]),
+        "outline": _body_outline(tractor),
+    }
+
+
+class TractorSketch:
+    """The artists of one drawn tractor, movable without redrawing.
+
+    Made by :func:`draw_tractor`. Call :meth:`update` with a new pitch and bounce (and,
+    optionally, slope) to move every artist with ``set_xy``/``set_data``; this is what the
+    animations and the widgets do each frame.
+
+    Attributes
+    ----------
+    body : matplotlib.patches.Polygon -- the chassis outline
+    rear_wheel, front_wheel : matplotlib.patches.Circle
+    cg : Line2D -- the CG marker; ``hitch`` : Line2D -- drawbar link and hitch point
+    ground : Line2D -- the ground line
+    artists : list -- every artist above (for FuncAnimation blitting)
+    """
+
+    def __init__(self, ax, tractor, pitch, bounce, slope, pivot, color, linestyle, alpha,
+                 show_cg, show_hitch, show_ground):
+        if pivot not in ("rear_axle", "cg"):
+            raise InputError("pivot", repr(pivot), "'rear_axle' or 'cg'")
+        self.ax, self.tractor, self.pivot = ax, tractor, pivot
+        self._pts = sketch_points(tractor)
+        kw = dict(ec=color, ls=linestyle, alpha=alpha, lw=1.6)
+        self.body = Polygon(self._pts["outline"], closed=True, fc=color if linestyle == "-" else "none",
+                            **kw)
+        if linestyle == "-":
+            self.body.set_facecolor((*_rgb(color), 0.25 * alpha))
+        self.rear_wheel = Circle((0, 0), tractor.r_r, fc="none", **kw)
+        self.front_wheel = Circle((0, 0), tractor.r_f, fc="none", **kw)
+        for p in (self.body, self.rear_wheel, self.front_wheel):
+            ax.add_patch(p)
+        self.hubs, = ax.plot([], [], "o", color=color, ms=3, alpha=alpha)
+        self.hitch, = ax.plot([], [], color=color, lw=2.5, ls=linestyle, alpha=alpha,
+                              marker="o", markevery=[1], ms=5, visible=show_hitch)
+        self.cg, = ax.plot([], [], "o", mfc="w", mec="k", ms=11, mew=1.5, alpha=alpha,
+                           visible=show_cg, zorder=5)
+        self.cg_cross, = ax.plot([], [], "+", color="k", ms=11, mew=1.5, alpha=alpha,
+                                 visible=show_cg, zorder=6)
+        self.ground, = ax.plot([], [], "-", color="0.3", lw=1.2, visible=show_ground)
+        self.artists = [self.body, self.rear_wheel, self.front_wheel, self.hubs, self.hitch,
+                        self.cg, self.cg_cross, self.ground]
+        self.update(pitch, bounce, slope)
+
+    def transform(self, body_xy, pitch=None, bounce=None, slope=None):
+        """Plot coordinates of body-frame points (N x 2) at the given (or current) state."""
+        pitch = self.pitch if pitch is None else pitch
+        bounce = self.bounce if bounce is None else bounce
+        slope = self.slope if slope is None else slope
+        t = self.tractor
+        pts = np.atleast_2d(np.asarray(body_xy, dtype=float))
+        if self.pivot == "rear_axle":
+            centre = np.zeros(2)
+        else:
+            centre = self._pts["cg"]
+        moved = (pts - centre) @ _rot(pitch).T + centre
+        moved = moved + np.array([0.0, t.r_r - bounce])   # to ground frame, then bounce down
+        return moved @ _rot(slope).T
+
+    def update(self, pitch=0.0, bounce=0.0, slope=None):
+        """Move the sketch to ``pitch`` (rad, nose-up +), ``bounce`` (m, down +), ``slope``.
+
+        Returns the list of changed artists.
+        """
+        self.pitch, self.bounce = float(pitch), float(bounce)
+        if slope is not None or not hasattr(self, "slope"):
+            self.slope = float(slope or 0.0)
+        p = self._pts
+        self.body.set_xy(self.transform(p["outline"]))
+        ra, fa, cg, hi = self.transform(np.vstack([p["rear_axle"], p["front_axle"], p["cg"],
+                                                   p["hitch"]]))
+        self.rear_wheel.set_center(tuple(ra))
+        self.front_wheel.set_center(tuple(fa))
+        self.hubs.set_data([ra[0], fa[0]], [ra[1], fa[1]])
+        self.hitch.set_data([ra[0], hi[0]], [ra[1], hi[1]])
+        self.cg.set_data([cg[0]], [cg[1]])
+        self.cg_cross.set_data([cg[0]], [cg[1]])
+        g = np.array([[-1.5, 0.0], [self.tractor.wheelbase + 1.5, 0.0]]) @ _rot(self.slope).T
+        self.ground.set_data(g[:, 0], g[:, 1])
+        self.points = {"rear_axle": ra, "front_axle": fa, "cg": cg, "hitch": hi}
+        return self.artists
+
+
+def _rgb(color):
+    from matplotlib.colors import to_rgb
+    return to_rgb(color)
+
+
+def _setup_axes(ax, tractor, margin=0.6):
+    L = tractor.wheelbase
+    ax.set_aspect("equal")
+    ax.set_xlim(-tractor.hitch.behind - margin - 0.8, L + tractor.r_f + margin + 0.3)
+    ax.set_ylim(-0.4, 2.4 * tractor.r_r + 0.6)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+
+
+def draw_tractor(ax, tractor, pitch=0.0, bounce=0.0, slope=0.0, pivot="rear_axle",
+                 color="C0", linestyle="-", alpha=1.0, show_cg=True, show_hitch=True,
+                 show_ground=True):
+    """Draw a side-view sketch of ``tractor`` on ``ax`` and return a :class:`TractorSketch`.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    tractor : Tractor
+    pitch : float, rad -- rotation from the static attitude, nose-up positive (theta)
+    bounce : float, m -- downward displacement (Z, positive down)
+    slope : float, rad -- ground slope beta, positive facing uphill
+    pivot : {"rear_axle", "cg"} -- the point the pitch turns about: the rear-axle centre
+        (rearward overturn, sec. 14.6; the rear wheel stays put) or the tractor CG
+        (bounce--pitch vibration, sec. 14.7; the whole tractor moves rigidly)
+    color, linestyle, alpha : style; a non-solid line style draws an unfilled outline
+    show_cg, show_hitch, show_ground : bool
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor
+    >>> fig, ax = plt.subplots()
+    >>> sk = draw_tractor(ax, load_tractor(), pitch=0.1)
+    >>> round(float(sk.points["rear_axle"][1]), 4)     # rear axle stays at r_r
+    0.8914
+    >>> _ = sk.update(pitch=0.0)
+    >>> plt.close(fig)
+    """
+    v.finite("pitch", pitch, "rad")
+    v.finite("bounce", bounce, "m")
+    v.in_range("slope", slope, -math.pi / 2, math.pi / 2, "rad", lo_open=True, hi_open=True)
+    sk = TractorSketch(ax, tractor, pitch, bounce, slope, pivot, color, linestyle, alpha,
+                       show_cg, show_hitch, show_ground)
+    if not ax.get_xlabel():
+        _setup_axes(ax, tractor)
+    return sk
+
+
+def _get_force(forces, name):
+    if isinstance(forces, dict):
+        return forces.get(name)
+    return getattr(forces, name, None)
+
+
+def draw_forces(ax, tractor, forces, drawbar_angle=0.0, slope=0.0, scale=None, sketch=None,
+                fontsize=9, math_labels=True, values=True):
+    """Draw labelled free-body arrows at their points of action (Figs 14.3-14.5).
+
+    Parameters
+    ----------
+    ax : Axes
+    tractor : Tractor
+    forces : dict or result object
+        Magnitudes in N under any of the names in :data:`FORCE_NAMES` (``W``, ``R_f``,
+        ``R_r``, ``F_r``, ``F_f``, ``TF_f``, ``TF_r``, ``P``), as dict keys or attributes;
+        missing or zero forces are not drawn. ``W`` defaults to ``tractor.weight``.
+    drawbar_angle : float, rad -- alpha, the drawbar force's inclination below the ground
+    slope : float, rad -- beta (as in :func:`draw_tractor`)
+    scale : float, m/N, optional -- arrow length per newton; default makes the largest
+        arrow 40 % of the wheelbase
+    sketch : TractorSketch, optional -- where the points of action are (default: the
+        tractor at rest on the slope)
+    fontsize : float -- label size
+    math_labels : bool -- typeset the names with mathtext (``R_f`` as R with subscript f);
+        False writes them plainly, which is faster to redraw (the apps use it)
+    values : bool -- append the magnitude in kN to each label
+
+    Directions follow EQUATIONS.md sec. 0: W vertically down at the CG; R normal to the
+    ground, away from it, at each contact; F forward and TF rearward along the ground at the
+    contacts; P rearward and toward the ground at alpha, at the hitch.
+
+    Returns
+    -------
+    dict
+        name -> (arrow annotation, label text) for each drawn force.
+
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor
+    >>> fig, ax = plt.subplots()
+    >>> arrows = draw_forces(ax, load_tractor(), {"R_f": 40e3, "R_r": 60e3, "P": 20e3})
+    >>> sorted(arrows)
+    ['P', 'R_f', 'R_r', 'W']
+    >>> plt.close(fig)
+    """
+    t = tractor
+    v.finite("drawbar_angle", drawbar_angle, "rad")
+    mags = {}
+    for name in FORCE_NAMES:
+        val = _get_force(forces, name)
+        if name == "W" and val is None:
+            val = t.weight
+        if val is None:
+            continue
+        val = float(np.asarray(val))
+        if not math.isfinite(val):
+            raise InputError(name, val, "a finite force", "N")
+        if val != 0.0:
+            mags[name] = val
+    if not mags:
+        return {}
+    if scale is None:
+        scale = 0.4 * t.wheelbase / max(abs(x) for x in mags.values())
+    R = _rot(slope)
+    along, normal = R @ np.array([1.0, 0.0]), R @ np.array([0.0, 1.0])
+    if sketch is not None:
+        cg, hitch = sketch.points["cg"], sketch.points["hitch"]
+    else:
+        cg = R @ np.array([t.cg_ahead, t.r_r + t.cg_height])
+        hitch = R @ np.array([-t.hitch.behind, t.r_r - t.hitch.below])
+    rear_c = R @ np.zeros(2)
+    front_c = R @ np.array([t.wheelbase, 0.0])
+    lift = 0.06 * normal
+    pull_dir = -math.cos(drawbar_angle) * along - math.sin(drawbar_angle) * normal
+    spec = {  # name: (tail point, unit direction)
+        "W": (cg, np.array([0.0, -1.0])),
+        "R_f": (front_c, normal),
+        "R_r": (rear_c, normal),
+        "F_r": (rear_c - lift, along),
+        "F_f": (front_c - lift, along),
+        "TF_f": (front_c + lift, -along),
+        "TF_r": (rear_c + lift, -along),
+        "P": (hitch, pull_dir),
+    }
+    out = {}
+    for name, mag in mags.items():
+        tail, d = spec[name]
+        head = tail + d * mag * scale
+        col = _FORCE_COLORS[name]
+        arr = ax.annotate("", xy=tuple(head), xytext=tuple(tail),
+                          arrowprops=dict(arrowstyle="-|>", lw=2.0, color=col, shrinkA=0, shrinkB=0),
+                          zorder=7)
+        if math_labels:
+            label = "$" + name.replace("_", "_{") + ("}" if "_" in name else "") + "$"
+        else:
+            label = name
+        ha, va = ("left" if d[0] >= -0.1 else "right"), "bottom"
+        where = head + 0.08 * d + np.array([0.03, 0.03])
+        if name == "W":                       # beside the middle of the arrow, clear of F_r
+            where, va = 0.5 * (head + tail) + np.array([0.06, 0.0]), "center"
+        elif name in ("F_r", "F_f"):          # below the ground line
+            where, va = head + np.array([0.0, -0.06]), "top"
+        if values:
+            label = f"{label} {abs(mag) / 1e3:.1f} kN"
+        txt = ax.text(*where, label, color=col, fontsize=fontsize,
+                      ha=ha, va=va, zorder=8)
+        out[name] = (arr, txt)
+    return out
+
+
+def _new_fig(ax, figsize=(7, 3.6)):
+    if ax is not None:
+        return ax.figure, ax
+    fig, ax = plt.subplots(figsize=figsize, layout="constrained")
+    plt.close(fig)
+    return fig, ax
+
+
+def free_body_diagram(tractor, forces, drawbar_angle=0.0, slope=0.0, ax=None, title=None):
+    """Figure: the tractor sketch with its free-body arrows (Figs 14.4-14.5).
+
+    Parameters as in :func:`draw_forces`; ``ax`` draws into an existing Axes.
+
+    >>> from tractorlib import load_tractor
+    >>> fig = free_body_diagram(load_tractor(), {"R_f": 35e3, "R_r": 70e3, "F_r": 25e3,
+    ...                                          "TF_r": 3e3, "TF_f": 2e3, "P": 20e3})
+    >>> len(fig.axes[0].texts)      # 7 arrows (annotations) and their 7 labels
+    14
+    """
+    fig, ax = _new_fig(ax)
+    sk = draw_tractor(ax, tractor, slope=slope, alpha=0.6)
+    draw_forces(ax, tractor, forces, drawbar_angle=drawbar_angle, slope=slope, sketch=sk)
+    ax.set_ylim(-0.4 - 0.5 * tractor.wheelbase * abs(math.sin(slope)),
+                2.4 * tractor.r_r + 0.9 + 0.5 * tractor.wheelbase * abs(math.sin(slope)))
+    ax.set_title(title or "free body: forces on the tractor")
+    return fig
+
+
+def _mode_tuple(mode):
+    """(frequency Hz or None, Z, Theta) from a tuple, dict or object."""
+    if isinstance(mode, dict):
+        get = mode.get
+    elif isinstance(mode, (tuple, list)):
+        if len(mode) == 2:
+            return None, float(mode[0]), float(mode[1])
+        return float(mode[0]), float(mode[1]), float(mode[2])
+    else:
+        def get(k):
+            return getattr(mode, k, None)
+    f = get("frequency")
+    Z = get("Z") if get("Z") is not None else get("bounce")
+    Th = get("Theta") if get("Theta") is not None else get("pitch")
+    if Z is None or Th is None:
+        raise InputError("mode", repr(mode), "(frequency, Z, Theta), or fields Z and Theta")
+    return (None if f is None else float(f)), float(Z), float(Th)
+
+
+def _mode_scale(tractor, Z, Theta, amplitude):
+    """Factor making the larger axle displacement equal ``amplitude`` (m)."""
+    l, a2 = tractor.cg_ahead, tractor.front_arm
+    big = max(abs(Z + l * Theta), abs(Z - a2 * Theta))
+    if big == 0:
+        raise InputError("mode", (Z, Theta), "a non-zero bounce Z or pitch Theta")
+    return amplitude / big
+
+
+def draw_mode_shape(ax, tractor, bounce, pitch, amplitude=0.15, label=None):
+    """Draw one bounce--pitch mode (sec. 14.7, eq. 14.45) as a displaced sketch.
+
+    Parameters
+    ----------
+    ax : Axes
+    tractor : Tractor
+    bounce, pitch : float -- the mode's Z (m, down +) and Theta (rad) in any common scale;
+        only their ratio matters
+    amplitude : float, m -- the larger of the two axle-centre displacements in the drawing
+        (a visual exaggeration)
+    label : str, optional -- axes title
+
+    A point ``x`` ahead of the CG moves ``Z - x Theta``, so the mode turns about the node
+    ``x = Z/Theta`` ahead of the CG; it is marked when it lies within two wheelbases.
+
+    Returns
+    -------
+    (reference sketch, displaced sketch)
+
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor
+    >>> fig, ax = plt.subplots()
+    >>> ref, disp = draw_mode_shape(ax, load_tractor(), 0.01, 0.02)
+    >>> plt.close(fig)
+    """
+    v.positive("amplitude", amplitude, "m")
+    k = _mode_scale(tractor, bounce, pitch, amplitude)
+    ref = draw_tractor(ax, tractor, pivot="cg", color="0.5", linestyle="--", show_cg=False,
+                       show_hitch=False)
+    disp = draw_tractor(ax, tractor, pitch=k * pitch, bounce=k * bounce, pivot="cg")
+    if pitch != 0 and abs(bounce / pitch) < 2 * tractor.wheelbase:
+        xn = tractor.cg_ahead + bounce / pitch
+        yn = tractor.r_r + tractor.cg_height
+        ax.plot([xn], [yn], "v", color="C3", ms=8, zorder=9)
+        ax.annotate("node", (xn, yn), (0, 8), textcoords="offset points", color="C3",
+                    ha="center", fontsize=8)
+    if label:
+        ax.set_title(label, fontsize=10)
+    return ref, disp
+
+
+def _mode_label(i, f, Z, Th, tractor):
+    parts = [f"mode {i + 1}"]
+    if f is not None:
+        parts.append(f"{f:.2f} Hz")
+    if Th != 0:
+        parts.append(f"node {Z / Th:+.2f} m from CG")
+    else:
+        parts.append("pure bounce")
+    return ", ".join(parts)
+
+
+def mode_shapes_figure(tractor, modes, amplitude=0.15):
+    """Small multiples: each bounce--pitch mode as a displaced sketch over a dashed reference.
+
+    Parameters
+    ----------
+    tractor : Tractor
+    modes : sequence -- per mode ``(frequency_Hz, Z, Theta)`` or ``(Z, Theta)`` or an object
+        / dict with ``Z`` and ``Theta`` (and optionally ``frequency``)
+    amplitude : float, m -- drawn axle displacement (exaggerated)
+
+    >>> from tractorlib import load_tractor
+    >>> fig = mode_shapes_figure(load_tractor(), [(1.68, 1.0, -0.2), (2.45, 1.0, 3.0)])
+    >>> len(fig.axes)
+    2
+    """
+    ms = [_mode_tuple(m) for m in modes]
+    if not ms:
+        raise InputError("modes", modes, "at least one mode")
+    fig, axes = plt.subplots(len(ms), 1, figsize=(7, 3.2 * len(ms)), layout="constrained",
+                             squeeze=False)
+    plt.close(fig)
+    for i, (f, Z, Th) in enumerate(ms):
+        draw_mode_shape(axes[i, 0], tractor, Z, Th, amplitude, _mode_label(i, f, Z, Th, tractor))
+    return fig
+
+
+def double_exposure(tractor, pitch=0.0, bounce=0.0, slope=0.0, pivot="rear_axle", ax=None,
+                    title=None):
+    """The book's "double exposure": dashed undisturbed outline plus the displaced tractor.
+
+    Parameters as in :func:`draw_tractor`; ``pivot="rear_axle"`` shows a rearward-overturn
+    rotation (sec. 14.6), ``pivot="cg"`` a bounce--pitch displacement (sec. 14.7).
+
+    >>> from tractorlib import load_tractor
+    >>> fig = double_exposure(load_tractor(), pitch=0.05, bounce=0.03, pivot="cg")
+    >>> fig.axes[0].get_title()
+    'pitch 2.9 deg, bounce 30 mm'
+    """
+    fig, ax = _new_fig(ax)
+    draw_tractor(ax, tractor, slope=slope, pivot=pivot, color="0.5", linestyle="--",
+                 show_cg=True, show_hitch=True, alpha=0.8)
+    draw_tractor(ax, tractor, pitch=pitch, bounce=bounce, slope=slope, pivot=pivot)
+    ax.set_ylim(-0.4, 2.4 * tractor.r_r + 0.6 + tractor.wheelbase * abs(math.sin(pitch + slope)))
+    ax.set_title(title or f"pitch {math.degrees(pitch):.1f} deg, bounce {bounce * 1e3:.0f} mm")
+    return fig
+
+
+def animate_modes(tractor, modes, amplitude=0.15, frames=40, interval=50):
+    """Animation of the bounce--pitch modes, one panel per mode (sec. 14.7).
+
+    Each panel shows the dashed static outline and the tractor swinging through one cycle
+    of its mode (all modes are shown at the same visual rate; the titles give the true
+    frequencies). Parameters as in :func:`mode_shapes_figure`; ``frames`` per cycle,
+    ``interval`` in ms.
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation -- show it with ``HTML(anim.to_jshtml())``
+
+    >>> from tractorlib import load_tractor
+    >>> anim = animate_modes(load_tractor(), [(1.0, -0.2), (1.0, 3.0)], frames=4)
+    >>> len(anim.to_jshtml()) > 1000
+    True
+    """
+    ms = [_mode_tuple(m) for m in modes]
+    if not ms:
+        raise InputError("modes", modes, "at least one mode")
+    v.integer_at_least("frames", frames, 2)
+    fig, axes = plt.subplots(len(ms), 1, figsize=(6, 2.9 * len(ms)), layout="constrained",
+                             squeeze=False)
+    moving = []
+    for i, (f, Z, Th) in enumerate(ms):
+        ax = axes[i, 0]
+        k = _mode_scale(tractor, Z, Th, amplitude)
+        draw_tractor(ax, tractor, pivot="cg", color="0.5", linestyle="--", show_cg=False,
+                     show_hitch=False)
+        sk = draw_tractor(ax, tractor, pivot="cg")
+        ax.set_title(_mode_label(i, f, Z, Th, tractor), fontsize=10)
+        moving.append((sk, k * Z, k * Th))
+
+    def update(i):
+        s = math.sin(2 * math.pi * i / frames)
+        changed = []
+        for sk, Z, Th in moving:
+            changed += sk.update(pitch=s * Th, bounce=s * Z)
+        return changed
+
+    anim = FuncAnimation(fig, update, frames=frames, interval=interval, blit=False)
+    plt.close(fig)
+    return anim
+
+
+def animate_overturn(tractor, times, theta, slope=0.0, frames=60, interval=50, chassis=True):
+    """Animation of a rearward overturn from a pitch history theta(t) (sec. 14.6, eq. 14.27).
+
+    Parameters
+    ----------
+    tractor : Tractor
+    times : array, s -- increasing sample times
+    theta : array, rad -- chassis pitch about the rear axle at those times (nose-up +)
+    slope : float, rad -- ground slope beta
+    frames : int -- frames in the animation (the history is resampled evenly in time)
+    interval : int, ms between frames
+    chassis : bool -- if True the balance line uses the chassis CG (the body that rotates,
+        sec. 14.6); otherwise the tractor CG
+
+    The left panel shows the tractor turning about the rear axle with a dotted vertical
+    through the axle: once the CG crosses it the tractor has passed static instability
+    (theta_1c + beta + theta = 90 deg). The right panel plots theta(t) with a moving marker.
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation
+
+    >>> import numpy as np
+    >>> from tractorlib import load_tractor
+    >>> t = np.linspace(0, 1, 11)
+    >>> anim = animate_overturn(load_tractor(), t, 0.8 * t ** 2, frames=5)
+    >>> len(anim.to_jshtml()) > 1000
+    True
+    """
+    tt = np.asarray(v.finite("times", times, "s"), dtype=float)
+    th = np.asarray(v.finite("theta", theta, "rad"), dtype=float)
+    if tt.ndim != 1 or tt.shape != th.shape or tt.size < 2:
+        raise InputError("times/theta", f"shapes {tt.shape}, {th.shape}",
+                         "two 1-D arrays of the same length >= 2")
+    if np.any(np.diff(tt) <= 0):
+        raise InputError("times", "not increasing", "strictly increasing", "s")
+    v.integer_at_least("frames", frames, 2)
+    ft = np.linspace(tt[0], tt[-1], frames)
+    fth = np.interp(ft, tt, th)
+    if chassis and tractor.rear_wheels is not None:
+        c = tractor.chassis
+        theta1 = math.atan2(c.z, c.x)
+    else:
+        theta1 = tractor.theta1t
+    balance = math.degrees(math.pi / 2 - theta1 - slope)
+
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(9, 3.8), layout="constrained",
+                                  gridspec_kw=dict(width_ratios=[1.6, 1]))
+    draw_tractor(ax, tractor, slope=slope, color="0.5", linestyle="--", alpha=0.8)
+    sk = draw_tractor(ax, tractor, slope=slope)
+    axle = sk.points["rear_axle"]
+    ax.axvline(axle[0], color="C3", ls=":", lw=1)
+    L = tractor.wheelbase
+    ax.set_xlim(-2.2, L + 1.2)
+    ax.set_ylim(-0.3, max(2.4 * tractor.r_r + 0.6, tractor.r_r + L + 1.0))
+    ax.set_title("rearward overturn about the rear axle", fontsize=10)
+    label = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", fontsize=9)
+    ax2.plot(tt, np.degrees(th), "C0-")
+    ax2.axhline(balance, color="C3", ls=":", lw=1)
+    ax2.text(tt[0], balance, " balance (CG over axle)", color="C3", va="bottom", fontsize=8)
+    dot, = ax2.plot([], [], "o", color="C1")
+    ax2.set_xlabel("time (s)")
+    ax2.set_ylabel("pitch theta (deg)")
+
+    def update(i):
+        sk.update(pitch=fth[i])
+        dot.set_data([ft[i]], [math.degrees(fth[i])])
+        label.set_text(f"t = {ft[i]:.2f} s, theta = {math.degrees(fth[i]):.1f} deg")
+        return sk.artists + [dot, label]
+
+    update(0)
+    anim = FuncAnimation(fig, update, frames=frames, interval=interval, blit=False)
+    plt.close(fig)
+    return anim
+
+
+def plan_view_tipping(tractor, cg=None, cg_with_loader=None, front_tread=None, rear_tread=None,
+                      ax=None):
+    """Plan view of the support polygon and the tipping axis of a tricycle tractor (14.9).
+
+    Axes as in sec. 14.9 (EQUATIONS.md sec. 1.5): origin on the ground under the left rear
+    wheel, x forward (to the right on the page), y to the right of the tractor (down the
+    page). The left rear and left front contacts define the tipping axis for a turn to the
+    right; the arm A (eq. 14.56) is drawn from the CG to the axis.
+
+    Parameters
+    ----------
+    tractor : Tractor
+    cg : (x_cg, y_cg), m, optional -- default (l, rear_tread/2)
+    cg_with_loader : (x_cg, y_cg), m, optional -- a second CG (e.g. with a raised loader)
+    front_tread, rear_tread : float, m -- default the tractor's (a tricycle has a narrow
+        front tread); a front tread of 0 means one front wheel
+
+    Returns
+    -------
+    Figure
+
+    >>> from tractorlib import load_tractor
+    >>> fig = plan_view_tipping(load_tractor())
+    >>> round(fig.arm_A, 3)          # m, horizontal arm of W about the tipping axis
+    0.64
+    """
+    t = tractor
+    T_r = rear_tread if rear_tread is not None else t.rear_tread
+    T_f = front_tread if front_tread is not None else t.front_tread
+    if T_r is None or T_f is None:
+        raise InputError("rear_tread/front_tread", (T_r, T_f), "known treads (m)")
+    v.positive("rear_tread", T_r, "m")
+    v.in_range("front_tread", T_f, 0.0, T_r, "m")
+    L = t.wheelbase
+    y1 = (T_r - T_f) / 2
+    fig, ax = _new_fig(ax, figsize=(6, 3.6))
+    rear = np.array([[0, 0], [0, T_r]])
+    front = np.array([[L, y1], [L, y1 + T_f]])
+    ax.fill([0, L, L, 0], [0, y1, y1 + T_f, T_r], color="C0", alpha=0.12,
+            label="support polygon")
+    for (x, y) in np.vstack([rear, front]):
+        ax.add_patch(Polygon([(x - 0.35, y - 0.12), (x + 0.35, y - 0.12),
+                              (x + 0.35, y + 0.12), (x - 0.35, y + 0.12)], fc="0.3"))
+    ax.plot([-0.3, L + 0.3], [-0.3 * y1 / L, (L + 0.3) * y1 / L], "C3-", lw=1.5,
+            label="tipping axis")
+    B = math.hypot(L, y1)
+    lvec = np.array([L / B, y1 / B])
+    cgs = [("CG", cg if cg is not None else (t.cg_ahead, T_r / 2), "k")]
+    if cg_with_loader is not None:
+        cgs.append(("CG with loader", cg_with_loader, "C1"))
+    arms = []
+    for k, (name, (x, y), col) in enumerate(cgs):
+        p = np.array([x, y], dtype=float)
+        D = (p @ lvec) * lvec
+        A = float(np.linalg.norm(p - D))
+        arms.append(A)
+        ax.plot([x], [y], "o", mfc="w", mec=col, ms=10, mew=1.5)
+        ax.plot([x], [y], "+", color=col, ms=10, mew=1.5)
+        ax.plot([x, D[0]], [y, D[1]], "--", color=col, lw=1)
+        ax.annotate(f"{name}: A = {A:.3f} m", (x, y), (10, 10 + 14 * k), textcoords="offset points",
+                    color=col, fontsize=9, va="top")
+    ax.set_aspect("equal")
+    ax.set_xlim(-0.8, L + 0.8)
+    ax.set_ylim(T_r + 0.5, -0.5)     # y (to the right of the tractor) points down the page
+    ax.set_xlabel("x forward (m)")
+    ax.set_ylabel("y to the right (m)")
+    ax.legend(loc="lower right", fontsize=8)
+    ax.set_title("plan view: tipping axis for a right turn", fontsize=10)
+    fig.arm_A = arms[0]
+    return fig
