@@ -20,7 +20,7 @@ lab: $(STAMP)
 	$(BIN)/jupyter lab --notebook-dir=notebooks
 
 ## make test: the whole test suite (library, doctests, homework, notebooks)
-test: $(STAMP)
+test: $(STAMP) browser-deps
 	$(BIN)/python -m pytest
 
 ## make homework: every homework answer, book vs computed
@@ -33,3 +33,25 @@ bench: $(STAMP)
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis book/_build tests/artifacts
+
+## make notebooks: rebuild notebooks/*.ipynb from notebooks/_src/ and execute them in place
+## (jupyter nbconvert --execute --inplace), printing each notebook's run time
+.PHONY: notebooks
+notebooks: $(STAMP)
+	$(BIN)/python notebooks/_src/build.py
+	$(BIN)/python notebooks/_src/time_notebooks.py
+
+## make browser-deps: headless Chromium (Debian package) for the browser tests; never a download
+.PHONY: browser-deps
+browser-deps:
+	test -x /usr/bin/chromium || (apt-get update && apt-get install -y chromium)
+
+## make book: the static, offline HTML book in book/_build/html (see book/README.md). MathJax
+## is installed from the npm registry into book/_build/mathjax (the build's only download);
+## the notebooks are executed (cached); every page is re-read (-E) and any warning fails it.
+.PHONY: book
+book: $(STAMP)
+	@rm -f book/_build/.book-built
+	$(BIN)/python book/fetch_mathjax.py
+	$(BIN)/python -m sphinx -b html -W --keep-going -E -d book/_build/doctrees book book/_build/html
+	@touch book/_build/.book-built

@@ -271,14 +271,19 @@ def draw_forces(ax, tractor, forces, drawbar_angle=0.0, slope=0.0, scale=None, s
         False writes them plainly, which is faster to redraw (the apps use it)
     values : bool -- append the magnitude in kN to each label
 
-    Directions follow EQUATIONS.md sec. 0: W vertically down at the CG; R normal to the
-    ground, away from it, at each contact; F forward and TF rearward along the ground at the
-    contacts; P rearward and toward the ground at alpha, at the hitch.
-
     Returns
     -------
     dict
         name -> (arrow annotation, label text) for each drawn force.
+
+    Notes
+    -----
+    Directions follow EQUATIONS.md sec. 0: W vertically down at the CG; R normal to the
+    ground, away from it, at each contact; F forward and TF rearward along the ground at the
+    contacts; P rearward and toward the ground at alpha, at the hitch.
+
+    Examples
+    --------
 
     >>> import matplotlib.pyplot as plt
     >>> from tractorlib import load_tractor

@@ -77,7 +77,7 @@ from :func:`tractorlib.statics.operating_point` by about 0.3 % on level ground (
 a 10 deg slope); slip, speeds and engine speed agree to 1e-4 or better.
 
 Constraint modes (``PlanarModel.mode``)
---------------------------------------
+---------------------------------------
 ``"free"``
     all four coordinates free (the general case).
 ``"ride"``

@@ -1,0 +1,78 @@
+# %% [markdown]
+# # 14.12 Summary: which analysis answers which design question
+#
+# **What this section answers.** The chapter used one tractor and a handful of rigid-body
+# models to answer quite different questions about traction, stability, ride and handling. This
+# page maps each design question to the analysis that answers it, the library function that
+# computes it, and the notebook that explains it. It also shows how the answers pull against each
+# other (the chapter's closing point: the ground clearance that helps on rough fields raises the
+# CG and costs stability).
+#
+# | design question | analysis (equations) | library | notebook |
+# |---|---|---|---|
+# | How is the weight shared between the axles when pulling? | static force balance (14.15-14.19) | `statics.axle_reactions` | 14.4 |
+# | What slip, speed and efficiency at a given pull, 2WD or 4WD? | simultaneous traction solution (14.20, 14.23-14.25) | `statics.operating_point` | 14.4, 14.5 |
+# | How hard can it pull, and what limits it? | stability / traction / power limits (14.21-14.25) | `statics.max_drawbar_pull` | 14.5 |
+# | Where should the hitch be? | stability-limited pull vs hitch height (14.21) | `statics.stability_limited_pull` | 14.5 |
+# | Will it flip over backwards? | chassis pivoting on the rear axle (14.26-14.29) | `stability.critical_pitch_rate`, `simulate_rearward_pitch` | 14.6 |
+# | How does it move in time (start-up, front lift, overturn, bumps)? | planar equations of motion (14.1-14.14) | `dynamics.PlanarModel` and scenarios | 14.3 |
+# | Will it shake at some speed? | bounce-pitch vibration (14.30-14.45) | `ride.natural_frequencies`, `road_lope_speeds` | 14.7 |
+# | Does it understeer, and is it stable at speed? | bicycle model (14.46-14.52) | `handling.understeer_coefficient`, `eigenvalues` | 14.8 |
+# | How fast can it turn without tipping sideways? | moments about the tipping axis (14.53-14.56) | `stability.overturn_speed` | 14.9 |
+# | Where is the CG? | weighing level and raised (14.57-14.60) | `measurement.cg_from_level_weighing`, `cg_height_from_raised_weighing` | 14.10 |
+# | What are the inertias? | pendulum, composite bodies (14.61-14.62) | `measurement.pendulum_inertia`, `remove_part` | 14.11 |
+
+# %%
+import tractorlib as tl
+from tractorlib import statics, stability, ride, handling
+from tractorlib.units import kN, mm, deg
+
+t = tl.load_tractor()
+
+# %% [markdown]
+# ## One tractor, all the answers
+#
+# The headline numbers for the homework tractor. Each comes from one library call:
+
+# %%
+# NBVAL_CHECK_OUTPUT
+def headline(tr):
+    ps = statics.stability_limited_pull(tr, slope=10 * deg, drawbar_angle=15 * deg).pull
+    rate = stability.critical_pitch_rate(tr, 0.0)
+    f = ride.natural_frequencies(tr).frequency
+    return (f"front lifts at {ps / kN:5.1f} kN on 10 deg | critical pitch rate {rate:.2f} rad/s | "
+            f"ride {f[0]:.2f}/{f[1]:.2f} Hz | K_us {handling.understeer_coefficient(tr):+.4f} rad | "
+            f"tips at {stability.overturn_speed(tr, 7.0):.2f} m/s on R = 7 m")
+print(headline(t))
+
+# %% [markdown]
+# ## The trade-off the chapter ends with
+#
+# Raise the whole tractor by 100 mm: the CG goes up with it (bigger tyres would give the same
+# clearance). The stability-limited pull on a slope, the rearward margin and the turn speed all
+# fall. The understeer coefficient does not change (height does not appear in the bicycle model),
+# and the ride frequencies barely move (height enters only the small static-load terms of $K_8$).
+# On *level* ground the stability-limited pull would not change either: with $\beta = 0$ the
+# weight's arm $L_2$ about point C is horizontal, so the CG height drops out of eq. 14.21.
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(headline(t.replace(cg_height=t.cg_height + 100 * mm)))
+
+# %% [markdown]
+# ## Exercises
+#
+# 1. Which of the analyses would change if the tractor had a suspended front axle?
+# 2. A designer wants both a high stability-limited pull and good traction. Which parameters help
+#    one without hurting the other?
+#
+# <details><summary>Solutions</summary>
+#
+# 1. The ride model (14.7) gains suspension springs in series with the tyres; the static analyses
+#    (14.4-14.6, 14.9) change only through the small static deflections.
+# 2. Front ballast: it adds to $W_t L_2$ (a higher stability limit) and, in 4WD, to the front
+#    axle's traction, while taking little from the rear. The hitch height is a real trade-off: a
+#    lower hitch raises the stability limit but moves less load onto the rear tyres, so a 2WD
+#    tractor loses some traction (compare the gear tables of 14.5).
+#
+# </details>

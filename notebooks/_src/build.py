@@ -1,0 +1,84 @@
+"""Build the notebooks in ``notebooks/`` from their sources in ``notebooks/_src/``.
+
+The sources are plain Python files in the "percent" format (the format jupytext reads, but
+jupytext is not needed): a line ``# %%`` starts a code cell, ``# %% [markdown]`` a markdown
+cell whose lines are written as comments (``# `` is stripped). Cell tags go after the
+marker as JSON: ``# %% tags=["widget", "nbval-ignore-output"]``.
+
+Usage::
+
+    .venv/bin/python notebooks/_src/build.py            # every source
+    .venv/bin/python notebooks/_src/build.py 14-04      # names starting with 14-04
+
+The written notebooks have no outputs; ``make notebooks`` then executes them in place.
+The sources are the truth: edit them, not the .ipynb (a rebuild overwrites the .ipynb).
+"""
+import json
+import re
+import sys
+from pathlib import Path
+
+import nbformat
+
+SRC = Path(__file__).resolve().parent
+OUT = SRC.parent
+HEADER = re.compile(r"^# %%(?P<md>\s*\[markdown\])?(?:\s+tags=(?P<tags>\[.*\]))?\s*$")
+
+
+def parse(text):
+    """Split percent-format text into a list of (kind, source, tags)."""
+    cells, kind, tags, lines = [], None, [], []
+
+    def flush():
+        if kind is not None:
+            body = "\n".join(lines).strip("\n")
+            if body:
+                cells.append((kind, body, tags))
+
+    for line in text.splitlines():
+        m = HEADER.match(line)
+        if m:
+            flush()
+            kind = "markdown" if m.group("md") else "code"
+            tags = json.loads(m.group("tags")) if m.group("tags") else []
+            lines = []
+            continue
+        if kind is None:  # text before the first marker (module docstring etc.) is dropped
+            continue
+        if kind == "markdown":
+            line = line[2:] if line.startswith("# ") else line[1:] if line.startswith("#") else line
+        lines.append(line)
+    flush()
+    return cells
+
+
+def build(path):
+    nb = nbformat.v4.new_notebook()
+    nb.metadata = {"kernelspec": {"display_name": "Python 3", "language": "python",
+                                  "name": "python3"},
+                   "language_info": {"name": "python"}}
+    for kind, body, tags in parse(path.read_text()):
+        cell = (nbformat.v4.new_markdown_cell(body) if kind == "markdown"
+                else nbformat.v4.new_code_cell(body))
+        if tags:
+            cell.metadata["tags"] = list(tags)
+        nb.cells.append(cell)
+    for i, cell in enumerate(nb.cells):  # stable ids keep diffs small
+        cell["id"] = f"{path.stem[:40]}-{i:03d}"
+    nbformat.validate(nb)
+    out = OUT / (path.stem + ".ipynb")
+    nbformat.write(nb, out)
+    return out
+
+
+def sources(prefixes=()):
+    for p in sorted(SRC.glob("*.py")):
+        if p.name.startswith("_") or p.name in ("build.py", "time_notebooks.py"):
+            continue
+        if not prefixes or any(p.stem.startswith(x) for x in prefixes):
+            yield p
+
+
+if __name__ == "__main__":
+    for src in sources(sys.argv[1:]):
+        print("built", build(src).relative_to(OUT.parent))
