@@ -18,7 +18,7 @@ def homework(args):
     else:
         rows = [("id", "book", "computed", "unit", "rel diff", "ok")]
         for a in answers:
-            rows.append((a.id, _fmt(a.printed_value), _fmt(a.computed), a.unit,
+            rows.append((a.id, _fmt(a.printed), _fmt(a.computed), a.unit,
                          f"{a.rel_diff:+.2e}" if a.is_numeric else "", "yes" if a.within else "NO"))
         widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
         for r in rows:
