@@ -676,9 +676,9 @@ def _front_ratio(tractor):
     return dt.front_to_rear_ratio
 
 
-def _solve(tractor, drawbar_pull, slope, drawbar_angle, cone_index, cone_index_front,
-           rear_resistance_ratio, front_resistance_ratio):
-    pull = np.asarray(v.nonnegative("drawbar_pull", drawbar_pull, "N"), dtype=float)
+def _system(tractor, pull, slope, drawbar_angle, cone_index, cone_index_front,
+            rear_resistance_ratio, front_resistance_ratio):
+    """Validate the inputs and set up the reduced system of eq. 14.20."""
     beta, alpha = _angles(slope, drawbar_angle)
     ci_r = np.asarray(v.positive("cone_index", cone_index, "Pa"), dtype=float)
     ci_f = ci_r if cone_index_front is None else np.asarray(
@@ -689,7 +689,14 @@ def _solve(tractor, drawbar_pull, slope, drawbar_angle, cone_index, cone_index_f
     if four and not tractor.rear.driven:
         raise InputError("rear.driven", False, "True (front-only drive is not modelled)")
     ratio = _front_ratio(tractor) if four else 0.0
-    sysm = _System(tractor, pull, beta, alpha, ci_r, ci_f, rho_r, rho_f, four, ratio)
+    return _System(tractor, pull, beta, alpha, ci_r, ci_f, rho_r, rho_f, four, ratio)
+
+
+def _solve(tractor, drawbar_pull, slope, drawbar_angle, cone_index, cone_index_front,
+           rear_resistance_ratio, front_resistance_ratio):
+    pull = np.asarray(v.nonnegative("drawbar_pull", drawbar_pull, "N"), dtype=float)
+    sysm = _system(tractor, pull, slope, drawbar_angle, cone_index, cone_index_front,
+                   rear_resistance_ratio, front_resistance_ratio)
     shape = sysm.shape
     # initial guess: the closed form with rho ~ 0.05 on both axles and a small slip
     W = sysm.W
@@ -722,7 +729,7 @@ def _solve(tractor, drawbar_pull, slope, drawbar_angle, cone_index, cone_index_f
         mu_g_f = np.where(R_fp > 0, e["F_f"] / R_fp, 0.0)
         mu_g_r = e["F_r"] / R_r
         rho_f_used = np.where(R_fp > 0, e["TF_f"] / R_fp,
-                              sysm.front.co.rho0 if rho_f is None else rho_f)
+                              sysm.front.co.rho0 if sysm.rho_f is None else sysm.rho_f)
         rho_r_used = e["TF_r"] / R_r
         # residuals of the three balances, relative to the weight (moment: weight x wheelbase)
         res_v = np.abs(sysm.N - R_fp - R_r) / W
@@ -1146,15 +1153,8 @@ def max_drawbar_pull(tractor, gear, slope=0.0, drawbar_angle=0.0, cone_index=175
                       ("front_resistance_ratio", front_resistance_ratio)):
         if val is not None and np.ndim(val) != 0:
             raise InputError(name, val, "a scalar (max_drawbar_pull is not vectorised)")
-    beta, alpha = _angles(slope, drawbar_angle)
-    ci_r = np.asarray(v.positive("cone_index", cone_index, "Pa"), dtype=float)
-    ci_f = ci_r if cone_index_front is None else np.asarray(
-        v.positive("cone_index_front", cone_index_front, "Pa"), dtype=float)
-    rho_r = None if rear_resistance_ratio is None else _ratio("rear_resistance_ratio", rear_resistance_ratio)
-    rho_f = None if front_resistance_ratio is None else _ratio("front_resistance_ratio", front_resistance_ratio)
-    four = bool(tractor.front.driven)
-    ratio = _front_ratio(tractor) if four else 0.0
-    sysm = _System(tractor, 0.0, beta, alpha, ci_r, ci_f, rho_r, rho_f, four, ratio)
+    sysm = _system(tractor, 0.0, slope, drawbar_angle, cone_index, cone_index_front,
+                   rear_resistance_ratio, front_resistance_ratio)
     s_lo, s_hi = sysm.s_lo, sysm.s_hi
 
     # traction limit: the peak of pull(s), by repeated grids around the best point
@@ -1191,7 +1191,8 @@ def max_drawbar_pull(tractor, gear, slope=0.0, drawbar_angle=0.0, cone_index=175
     def torque_excess(x):
         _, _, e = _pull_at_slip(sysm, x)
         Te = (e["F_r"] * tractor.r_r / G_r
-              + (e["F_f"] * tractor.r_f / (G_r * ratio) if four else 0.0)) / dt.efficiency
+              + (e["F_f"] * tractor.r_f / (G_r * _front_ratio(tractor)) if sysm.four_wd else 0.0)
+              ) / dt.efficiency
         return Te - Tmax
 
     if torque_excess(np.array([s0]))[0] >= 0:
