@@ -146,7 +146,7 @@ def test_bump_response_frequencies_match_14_44(tractor, tire_model):
 def test_terrain_keeps_cg_speed_constant(tractor):
     run = dynamics.terrain(tractor, 3.0, dynamics.RoughProfile(rms=0.02, seed=3), duration=8.0)
     m = run.model
-    x, th = run.states[0], run.states[2]
+    th = run.states[2]
     xd, thd = run.states[4], run.states[6]
     _, dZc = m._offset((m.a_c, m.b_c), np.cos(th), np.sin(th))
     cg_speed = (m.m_c * (xd + dZc * thd) + m.m_w * xd) / m.m_t

@@ -4,16 +4,13 @@ Covers the data model, the data-file loader, the traction relations and the meas
 formulas. (The solvers' own bad-input tests live beside their modules' tests.)
 """
 import dataclasses
-import math
 import shutil
-from pathlib import Path
 
 import pytest
 
 from tractorlib import measurement, traction
 from tractorlib.errors import DataFileError, InputError
-from tractorlib.tractor import (DATA_DIR, Axle, Drivetrain, EngineCurve, Hitch, load_tires,
-                                load_tractor)
+from tractorlib.tractor import DATA_DIR, Axle, EngineCurve, Hitch, load_tractor
 
 T = load_tractor()
 FRONT = T.front.tire

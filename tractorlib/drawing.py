@@ -45,7 +45,6 @@ import math
 import numpy as np
 import matplotlib.pyplot as plt
 from matplotlib.animation import FuncAnimation
-from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Polygon
 
 from . import _validate as v

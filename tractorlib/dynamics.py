@@ -530,7 +530,7 @@ class PlanarModel:
         """The 4 x 4 mass matrix of the coordinates (x_w, z_w, theta, phi_w) at pitch theta."""
         cth, sth = math.cos(theta), math.sin(theta)
         dXc, dZc = self._offset((self.a_c, self.b_c), cth, sth)
-        mc, Iw, If, r = self.m_c, self.I_w, self.I_f, self.rho
+        mc = self.m_c
         return np.array([[self.m_t, 0.0, mc * dZc, 0.0],
                          [0.0, self.m_t, -mc * dXc, 0.0],
                          [mc * dZc, -mc * dXc, self._J, self._K],

@@ -21,8 +21,6 @@ Problem 14.1 with the homework tractor's weighings:
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from . import _validate as v
 from .errors import InputError
 

@@ -469,7 +469,6 @@ class _DrawbarPainter:
         self.info = _Readout()
 
     def draw(self, r):
-        ax = self.ax
         if "pulls" in r:
             self.lf.set_data(r["pulls"] / kN, r["R_f_sweep"] / kN)
             self.lr.set_data(r["pulls"] / kN, r["R_r_sweep"] / kN)

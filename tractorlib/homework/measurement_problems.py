@@ -1,7 +1,6 @@
 """Problems 14.1-14.3: CG by weighing, pitch inertia by pendulum, chassis properties."""
 import math
 
-from .. import measurement
 from ..units import kN, mm
 from . import Answer, problem
 
