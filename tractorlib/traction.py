@@ -16,7 +16,7 @@ chapter prints: 0.88, 0.1, 9.5, 0.0325; 0.9, 0.0325, 0.5) and :data:`BIAS`
 
 The tyre load--deflection relation (Problem 13.3 of Chapter 13, not in our source) is a
 replaceable object, :class:`PowerLawDeflection`: :math:`\\delta = \\delta_{ref}(W/W_{ref})^k`.
-See ``data/README.md`` and ``../shared/chapter14/TIRE_DEFLECTION.md`` for its provenance.
+See ``data/README.md`` and ``data/TIRE_DEFLECTION.md`` for its provenance.
 
 Examples
 --------

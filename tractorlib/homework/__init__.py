@@ -8,7 +8,7 @@ homework :class:`~tractorlib.tractor.Tractor` and returns a list of :class:`Answ
 Tolerance rule: a numeric answer matches when ``|computed - printed|`` is at most half a
 unit in the last printed digit (the printed rounding). The few printed values that
 disagree with the book's own data carry an explicit relative tolerance and a note that
-says why (see ``../shared/chapter14/TIRE_DEFLECTION.md``).
+says why (see ``data/TIRE_DEFLECTION.md``).
 
 >>> from tractorlib.homework import solve_all
 >>> ans = {a.id: a for a in solve_all()}
