@@ -16,8 +16,10 @@ $(STAMP): pyproject.toml
 venv: $(STAMP)
 
 ## make lab: start JupyterLab on the notebooks
+# (as root, e.g. in a container, JupyterLab refuses to start without --allow-root)
+ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 lab: $(STAMP)
-	$(BIN)/jupyter lab --notebook-dir=notebooks
+	$(BIN)/jupyter lab --notebook-dir=notebooks $(ROOT_FLAG)
 
 ## make test: the whole test suite (library, doctests, homework, notebooks)
 test: $(STAMP) browser-deps
