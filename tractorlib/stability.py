@@ -337,6 +337,15 @@ class RearwardPitchResult:
         return lines
 
 
+def _event_outcome(sol):
+    """Outcome of one solve_ivp phase whose first two events are (over, back)."""
+    if sol.t_events[0].size:
+        return "overturns", float(sol.t_events[0][0])
+    if sol.t_events[1].size:
+        return "recovers", float(sol.t_events[1][0])
+    return "undetermined", None
+
+
 def simulate_rearward_pitch(tractor, theta0, theta_dot0, slope=0.0, axle_torque=0.0,
                             declutch_angle=None, t_max=30.0, points=200, rtol=1e-9, atol=1e-12):
     """Integrate the chassis pitch about a fixed rear axle (eqs 14.26 and 14.27).
@@ -420,23 +429,18 @@ def simulate_rearward_pitch(tractor, theta0, theta_dot0, slope=0.0, axle_torque=
         sol = solve_ivp(rhs(tr), (t0, t_end), state, method="DOP853", events=events,
                         dense_output=True, rtol=rtol, atol=atol)
         phases.append(sol)
-        if sol.t_events[0].size:
-            outcome, event_time = "overturns", float(sol.t_events[0][0])
-        elif sol.t_events[1].size:
-            outcome, event_time = "recovers", float(sol.t_events[1][0])
-        elif dc is not None and sol.t_events[2].size:
-            declutch_time = t0 = float(sol.t_events[2][0])
-            state = [dc, float(sol.y_events[2][0][1])]
-        else:
-            t0 = None
+        outcome, event_time = _event_outcome(sol)
+        if outcome == "undetermined":
+            if dc is not None and sol.t_events[2].size:
+                declutch_time = t0 = float(sol.t_events[2][0])
+                state = [dc, float(sol.y_events[2][0][1])]
+            else:
+                t0 = None
     if outcome == "undetermined" and t0 is not None and (tr == 0.0 or declutch_time is not None):
         sol = solve_ivp(rhs(0.0), (t0, t_end), state, method="DOP853", events=[over, back],
                         dense_output=True, rtol=rtol, atol=atol)
         phases.append(sol)
-        if sol.t_events[0].size:
-            outcome, event_time = "overturns", float(sol.t_events[0][0])
-        elif sol.t_events[1].size:
-            outcome, event_time = "recovers", float(sol.t_events[1][0])
+        outcome, event_time = _event_outcome(sol)
 
     ts, ys = [], []
     for k, sol in enumerate(phases):
