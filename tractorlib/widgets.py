@@ -291,14 +291,7 @@ def _static_fig(figsize=(9, 3.6), ncols=2):
     return fig, axes
 
 
-def _outcome_text(status, table):
-    return table.get(status, status)
-
-
 # ======================================================== 1. drawbar (14.4-14.5)
-_DRAWBAR_SWEEP = np.linspace(0.0, 160e3, 17)
-
-
 def compute_drawbar(drawbar_pull=20e3, hitch_height=None, slope=0.0, gear=3,
                     drawbar_angle=DEFAULT_DRAWBAR_ANGLE, cone_index=1750e3, tractor=None,
                     sweep=True):
@@ -458,7 +451,7 @@ class _DrawbarPainter:
         self.pr, = ax.plot([], [], "C0o")
         self.span = ax.axvspan(160, 170, color="C3", alpha=0.12)
         self.lim = ax.text(0.98, 0.97, "", transform=ax.transAxes, ha="right", va="top", fontsize=9)
-        ax.set_xlim(0, _DRAWBAR_SWEEP[-1] / kN)
+        ax.set_xlim(0, _DRAWBAR_FINE[-1] / kN)
         ax.set_ylim(0, 130)
         ax.set_xlabel("drawbar pull P cos(alpha) (kN)")
         ax.set_ylabel("axle reaction (kN)")
@@ -477,9 +470,9 @@ class _DrawbarPainter:
         self.pf.set_data([x], [r["R_f"] / kN])
         self.pr.set_data([x], [r["R_r"] / kN])
         mp = r.get("max_pull", math.inf)
-        xm = min(mp, _DRAWBAR_SWEEP[-1]) / kN
+        xm = min(mp, _DRAWBAR_FINE[-1]) / kN
         self.span.set_x(xm)
-        self.span.set_width(_DRAWBAR_SWEEP[-1] / kN - xm + 1)
+        self.span.set_width(_DRAWBAR_FINE[-1] / kN - xm + 1)
         self.lim.set_text(f"max pull {mp / kN:.1f} kN\nlimited by {r.get('limited_by', '?')}"
                           if math.isfinite(mp) else "no limit in range")
         ax2 = self.ax2
