@@ -5,6 +5,7 @@ it measures the code, not a busy machine. Target: <= 1000 ms each.
 
 Run: ``.venv/bin/python benchmarks/dynamics.py``
 """
+
 import json
 import math
 import platform
@@ -32,27 +33,40 @@ def main():
     t4 = t.four_wheel_drive()
     a15 = math.radians(15)
     cases = {
-        "constant_pull_2wd": lambda: dynamics.constant_pull(t, 30e3, 7, drawbar_angle=a15,
-                                                            duration=DURATION),
-        "constant_pull_4wd": lambda: dynamics.constant_pull(t4, 30e3, 7, drawbar_angle=a15,
-                                                            duration=DURATION),
+        "constant_pull_2wd": lambda: dynamics.constant_pull(
+            t, 30e3, 7, drawbar_angle=a15, duration=DURATION
+        ),
+        "constant_pull_4wd": lambda: dynamics.constant_pull(
+            t4, 30e3, 7, drawbar_angle=a15, duration=DURATION
+        ),
         "front_lift_overturn": lambda: dynamics.front_lift(t, 95e3, 3, duration=DURATION),
-        "front_lift_declutch": lambda: dynamics.front_lift(t, 95e3, 3, duration=DURATION,
-                                                           declutch_angle=math.radians(10)),
-        "post_chained_engaged": lambda: dynamics.post_chained(t, engine_speed=1800 * rpm,
-                                                              duration=DURATION),
-        "post_chained_declutched_1.6": lambda: dynamics.post_chained(t, initial_pitch_rate=1.6,
-                                                                     duration=DURATION),
-        "terrain_bump": lambda: dynamics.terrain(t, 2.0, dynamics.Bump(2.0, 0.3, 0.05),
-                                                 duration=DURATION),
-        "terrain_rough": lambda: dynamics.terrain(t, 3.0, dynamics.RoughProfile(rms=0.02),
-                                                  duration=DURATION),
-        "free_vibration_dop853": lambda: dynamics.free_vibration(t, bounce=0.005,
-                                                                 duration=DURATION),
+        "front_lift_declutch": lambda: dynamics.front_lift(
+            t, 95e3, 3, duration=DURATION, declutch_angle=math.radians(10)
+        ),
+        "post_chained_engaged": lambda: dynamics.post_chained(
+            t, engine_speed=1800 * rpm, duration=DURATION
+        ),
+        "post_chained_declutched_1.6": lambda: dynamics.post_chained(
+            t, initial_pitch_rate=1.6, duration=DURATION
+        ),
+        "terrain_bump": lambda: dynamics.terrain(
+            t, 2.0, dynamics.Bump(2.0, 0.3, 0.05), duration=DURATION
+        ),
+        "terrain_rough": lambda: dynamics.terrain(
+            t, 3.0, dynamics.RoughProfile(rms=0.02), duration=DURATION
+        ),
+        "free_vibration_dop853": lambda: dynamics.free_vibration(
+            t, bounce=0.005, duration=DURATION
+        ),
     }
-    out = {"benchmark": "dynamics", "unit": "ms", "simulated_seconds": DURATION,
-           "repeat": REPEAT, "python": platform.python_version(),
-           "timings_ms": {name: _best(fn) for name, fn in cases.items()}}
+    out = {
+        "benchmark": "dynamics",
+        "unit": "ms",
+        "simulated_seconds": DURATION,
+        "repeat": REPEAT,
+        "python": platform.python_version(),
+        "timings_ms": {name: _best(fn) for name, fn in cases.items()},
+    }
     out["max_ms"] = max(out["timings_ms"].values())
     out["target_ms"] = 1000.0
     print(json.dumps(out))

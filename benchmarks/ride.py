@@ -9,6 +9,7 @@
 
 Run: ``.venv/bin/python benchmarks/ride.py``
 """
+
 import json
 import statistics
 import time
@@ -19,7 +20,7 @@ from tractorlib import load_tractor, ride
 
 
 def median_ms(fn, runs):
-    fn()                                  # warm-up
+    fn()  # warm-up
     out = []
     for _ in range(runs):
         t0 = time.perf_counter()
@@ -39,18 +40,24 @@ def main():
     ph = rng.uniform(0, 2 * np.pi, 40)
     amp = 0.01 * np.sqrt(2 / 40) * np.ones(40)
 
-    xs = np.arange(-5.0, 250.0, 0.02)                   # sampled once, like a measured profile
+    xs = np.arange(-5.0, 250.0, 0.02)  # sampled once, like a measured profile
     zs = np.sum(amp * np.sin(2 * np.pi * xs[:, None] / lam + ph), axis=-1)
     profile = (xs, zs)
 
     nf = median_ms(lambda: ride.natural_frequencies(mdl, kf, kr), 15)
     resp = median_ms(lambda: ride.ride_response(mdl, 4.0, profile, 60.0, 200.0), 9)
     par = median_ms(lambda: ride.ride_response(mdl, 4.0, profile, 60.0, 200.0, parametric=True), 3)
-    print(json.dumps({"natural_frequencies_10000_ms": round(nf, 3),
-                      "natural_frequencies_target_ms": 50,
-                      "ride_response_60s_200hz_ms": round(resp, 3),
-                      "ride_response_target_ms": 200,
-                      "ride_response_parametric_60s_200hz_ms": round(par, 1)}))
+    print(
+        json.dumps(
+            {
+                "natural_frequencies_10000_ms": round(nf, 3),
+                "natural_frequencies_target_ms": 50,
+                "ride_response_60s_200hz_ms": round(resp, 3),
+                "ride_response_target_ms": 200,
+                "ride_response_parametric_60s_200hz_ms": round(par, 1),
+            }
+        )
+    )
 
 
 if __name__ == "__main__":

@@ -11,6 +11,7 @@ Prints ONE JSON object: app name -> median time in ms. Target: <= 50 ms each.
 
 Usage: ``python benchmarks/widgets.py``
 """
+
 import json
 import statistics
 
@@ -18,8 +19,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import numpy as np  # noqa: E402
 import ipywidgets  # noqa: E402
+import numpy as np  # noqa: E402
 
 from tractorlib import widgets  # noqa: E402
 

@@ -13,6 +13,7 @@
 
 The functions are plain (no Sphinx state) so that ``tests/test_book.py`` can test them.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -39,8 +40,7 @@ def library_hash(root: Path = ROOT) -> str:
 
 
 def _markdown_cell(text: str, ident: str) -> dict:
-    return {"cell_type": "markdown", "id": ident, "metadata": {"tags": [NOTE_TAG]},
-            "source": text}
+    return {"cell_type": "markdown", "id": ident, "metadata": {"tags": [NOTE_TAG]}, "source": text}
 
 
 def page_note(notebook: str, has_widgets: bool) -> str:
@@ -104,7 +104,7 @@ def preprocess_notebook(nb: dict, notebook: str, source_hash: str = "") -> tuple
             has_widgets = True
             if "remove-cell" not in tags:
                 cell.setdefault("metadata", {})["tags"] = tags + ["remove-cell"]
-            following = [c for c in cells[i + 1:] if c.get("cell_type") == "code"]
+            following = [c for c in cells[i + 1 :] if c.get("cell_type") == "code"]
             if not following or TWIN_TAG not in _tags(following[0]):
                 problems.append(
                     f"cell {i} is tagged {WIDGET_TAG!r} but the next code cell is not tagged "
@@ -116,12 +116,16 @@ def preprocess_notebook(nb: dict, notebook: str, source_hash: str = "") -> tuple
     first = 1 if out and out[0].get("cell_type") == "markdown" else 0
     inserted = [_markdown_cell(page_note(notebook, has_widgets), "book-page-note")]
     if source_hash:
-        inserted.append({
-            "cell_type": "code", "id": "book-source-hash", "execution_count": None,
-            "outputs": [],
-            "metadata": {"tags": ["remove-cell", NOTE_TAG]},
-            "source": f"# tractorlib sources: {source_hash} (book execution-cache key)",
-        })
+        inserted.append(
+            {
+                "cell_type": "code",
+                "id": "book-source-hash",
+                "execution_count": None,
+                "outputs": [],
+                "metadata": {"tags": ["remove-cell", NOTE_TAG]},
+                "source": f"# tractorlib sources: {source_hash} (book execution-cache key)",
+            }
+        )
     out[first:first] = inserted
     if (nb.get("nbformat", 4), nb.get("nbformat_minor", 5)) < (4, 5):  # no cell ids before 4.5
         for cell in out:
@@ -164,8 +168,9 @@ def strip_external_links(html: str) -> tuple[str, list[str]]:
     cleaned = EXTERNAL_LINK.sub("", html)
     leftovers = [m.group(0) for m in EXTERNAL_LOAD.finditer(cleaned)]
     # plain <a href="https://..."> links are fine (nothing is fetched until clicked)
-    leftovers = [text for text in leftovers
-                 if not re.search(r"<a\b[^>]*" + re.escape(text), cleaned)]
+    leftovers = [
+        text for text in leftovers if not re.search(r"<a\b[^>]*" + re.escape(text), cleaned)
+    ]
     return cleaned, leftovers
 
 
@@ -195,22 +200,27 @@ def escape_absolute_values(lines: list[str]) -> list[str]:
             out.append(line)
             continue
         parts = _BACKTICKS.split(line)
-        out.append("".join(part if part.startswith("`") else
-                           _BARS.sub(r"\\|\1\\|", part) for part in parts))
+        out.append(
+            "".join(
+                part if part.startswith("`") else _BARS.sub(r"\\|\1\\|", part) for part in parts
+            )
+        )
     return out
 
 
 # -- Sphinx glue ------------------------------------------------------------------------------
+
 
 def _source_read(app, docname: str, source: list[str]) -> None:
     from sphinx.util import logging
 
     path = Path(app.env.doc2path(docname))
     if path.suffix == ".ipynb":
-        nb, problems = preprocess_notebook(json.loads(source[0]), path.name, app.env.tractorlib_hash)
+        nb, problems = preprocess_notebook(
+            json.loads(source[0]), path.name, app.env.tractorlib_hash
+        )
         for problem in problems:
-            logging.getLogger(__name__).warning("%s: %s", docname, problem,
-                                                location=docname)
+            logging.getLogger(__name__).warning("%s: %s", docname, problem, location=docname)
         source[0] = json.dumps(nb)
     elif docname == "api":
         source[0] += api_sections(library_modules())
@@ -229,7 +239,9 @@ def _doctree_read(app, doctree) -> None:
         for item in leftovers:
             logging.getLogger(__name__).warning(
                 "HTML output loads an outside resource (%s...): the offline book cannot show it",
-                item, location=node)
+                item,
+                location=node,
+            )
         if cleaned != text:
             node.replace_self(nodes.raw(cleaned, cleaned, format=node["format"]))
 
@@ -265,8 +277,9 @@ def _env_get_outdated(app, env, added, changed, removed):
     env.tractorlib_hash = current
     if previous == current:
         return []
-    return [doc for doc in env.found_docs
-            if doc == "api" or str(env.doc2path(doc)).endswith(".ipynb")]
+    return [
+        doc for doc in env.found_docs if doc == "api" or str(env.doc2path(doc)).endswith(".ipynb")
+    ]
 
 
 #: Executed notebooks kept in the jupyter-cache (each library change adds one per notebook).

@@ -7,6 +7,7 @@ The book must build and be read without network access (see ``book/README.md``):
 * widget cells (tag ``widget``) are removed, their static twins (tag ``static-twin``) shown;
 * every notebook is executed at build time (cached), so figures come from the current library.
 """
+
 from __future__ import annotations
 
 import shutil
@@ -133,4 +134,3 @@ html_context = {"default_mode": "light"}
 html_show_sourcelink = False
 html_last_updated_fmt = None
 html_copy_source = True  # the download button offers the .ipynb / .md source
-

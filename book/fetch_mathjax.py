@@ -14,6 +14,7 @@ Usage::
 It prints the path of the ``es5`` folder.  A PyPI wheel would do as well; npm is used because
 the ``mathjax`` package there is the upstream release.
 """
+
 from __future__ import annotations
 
 import json
@@ -53,8 +54,16 @@ def fetch(cache: Path = DEFAULT_CACHE) -> Path:
             )
         cache.mkdir(parents=True, exist_ok=True)
         subprocess.run(
-            [npm, "install", "--no-audit", "--no-fund", "--no-save", "--prefix", str(cache),
-             MATHJAX_SPEC],
+            [
+                npm,
+                "install",
+                "--no-audit",
+                "--no-fund",
+                "--no-save",
+                "--prefix",
+                str(cache),
+                MATHJAX_SPEC,
+            ],
             check=True,
         )
         if installed_version(cache) is None:

@@ -4,6 +4,7 @@ Kept apart from the test module so a person can also run a page check by hand::
 
     .venv/bin/python -c "from tests.book_helpers import *; print(inspect_page(...))"
 """
+
 from __future__ import annotations
 
 import re
@@ -21,15 +22,27 @@ ARTIFACTS = ROOT / "tests" / "artifacts"
 STAMP = BOOK / "_build" / ".book-built"
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = [
-    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-    "--disable-background-networking", "--disable-component-update", "--disable-sync",
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
 ]
+
 
 def book_sources() -> list[Path]:
     """Every file the built book depends on."""
     patterns = [
-        (BOOK, "*.md"), (BOOK, "*.py"), (BOOK, "*.bib"), (BOOK / "_static", "*"),
-        (ROOT / "notebooks", "*.ipynb"), (ROOT / "tractorlib", "**/*.py"), (ROOT / "data", "*"),
+        (BOOK, "*.md"),
+        (BOOK, "*.py"),
+        (BOOK, "*.bib"),
+        (BOOK / "_static", "*"),
+        (ROOT / "notebooks", "*.ipynb"),
+        (ROOT / "tractorlib", "**/*.py"),
+        (ROOT / "data", "*"),
     ]
     files = []
     for folder, pattern in patterns:
@@ -54,9 +67,18 @@ def build_book() -> subprocess.CompletedProcess:
 # -- static checks of the built HTML ------------------------------------------------------------
 
 #: (tag, attribute) pairs that make the browser fetch something when the page loads.
-LOADED = {("script", "src"), ("img", "src"), ("link", "href"), ("iframe", "src"),
-          ("source", "src"), ("video", "src"), ("audio", "src"), ("embed", "src"),
-          ("object", "data"), ("input", "src")}
+LOADED = {
+    ("script", "src"),
+    ("img", "src"),
+    ("link", "href"),
+    ("iframe", "src"),
+    ("source", "src"),
+    ("video", "src"),
+    ("audio", "src"),
+    ("embed", "src"),
+    ("object", "data"),
+    ("input", "src"),
+}
 
 
 class _Refs(HTMLParser):
@@ -109,7 +131,9 @@ def check_links(html_dir: Path = HTML) -> LinkReport:
                 continue
             if is_external(value):
                 if (tag, attr) in LOADED and not _is_plain_link(page, value):
-                    report.external_loads.append(f"{page.relative_to(html_dir)}: <{tag} {attr}={value}>")
+                    report.external_loads.append(
+                        f"{page.relative_to(html_dir)}: <{tag} {attr}={value}>"
+                    )
                 continue
             report.checked += 1
             target, fragment = urldefrag(value)
@@ -140,19 +164,29 @@ def _is_plain_link(page: Path, value: str) -> bool:
         if value in tag:
             rel = re.search(r'rel="([^"]*)"', tag)
             return bool(rel) and not set(rel.group(1).split()) & {
-                "stylesheet", "preload", "prefetch", "icon", "modulepreload", "manifest",
-                "shortcut", "apple-touch-icon", "dns-prefetch", "preconnect"}
+                "stylesheet",
+                "preload",
+                "prefetch",
+                "icon",
+                "modulepreload",
+                "manifest",
+                "shortcut",
+                "apple-touch-icon",
+                "dns-prefetch",
+                "preconnect",
+            }
     return False
 
 
 # -- browser -------------------------------------------------------------------------------------
 
+
 @dataclass
 class PageReport:
     url: str
-    blocked: list[str] = field(default_factory=list)      # requests that would leave the book
+    blocked: list[str] = field(default_factory=list)  # requests that would leave the book
     console_errors: list[str] = field(default_factory=list)
-    failed: list[str] = field(default_factory=list)       # local requests that failed
+    failed: list[str] = field(default_factory=list)  # local requests that failed
     dom: dict = field(default_factory=dict)
 
 
@@ -234,20 +268,23 @@ async (id) => {
 
 def open_browser(playwright):
     """Launch the Debian Chromium headless (never a downloaded browser)."""
-    return playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS,
-                                      headless=True)
+    return playwright.chromium.launch(
+        executable_path=str(CHROMIUM), args=CHROMIUM_ARGS, headless=True
+    )
 
 
-def inspect_page(browser, path: Path, html_dir: Path = HTML, screenshot: Path | None = None,
-                 viewport=(1280, 900)) -> PageReport:
+def inspect_page(
+    browser, path: Path, html_dir: Path = HTML, screenshot: Path | None = None, viewport=(1280, 900)
+) -> PageReport:
     """Open *path* (a built page) with the network cut and return what was seen.
 
     Every request that is not a ``file://`` URL inside *html_dir* is aborted and recorded.
     """
     root = html_dir.resolve().as_uri()
     report = PageReport(url=path.resolve().as_uri())
-    context = browser.new_context(viewport={"width": viewport[0], "height": viewport[1]},
-                                  service_workers="block")
+    context = browser.new_context(
+        viewport={"width": viewport[0], "height": viewport[1]}, service_workers="block"
+    )
 
     def route(r):
         url = r.request.url
@@ -259,22 +296,30 @@ def inspect_page(browser, path: Path, html_dir: Path = HTML, screenshot: Path | 
 
     context.route("**/*", route)
     page = context.new_page()
-    page.on("console", lambda m: report.console_errors.append(m.text) if m.type == "error" else None)
+    page.on(
+        "console", lambda m: report.console_errors.append(m.text) if m.type == "error" else None
+    )
     page.on("pageerror", lambda e: report.console_errors.append(f"pageerror: {e}"))
-    page.on("requestfailed", lambda r: report.failed.append(f"{r.url} {r.failure}")
-            if r.url.startswith(root) else None)
+    page.on(
+        "requestfailed",
+        lambda r: report.failed.append(f"{r.url} {r.failure}") if r.url.startswith(root) else None,
+    )
     page.goto(report.url, wait_until="load")
     page.wait_for_load_state("networkidle")
     report.dom = page.evaluate(DOM_PROBE)
     if report.dom["animations"]:
-        report.dom["animation_step"] = page.evaluate(STEP_ANIMATION, report.dom["animations"][0]["id"])
+        report.dom["animation_step"] = page.evaluate(
+            STEP_ANIMATION, report.dom["animations"][0]["id"]
+        )
     if screenshot is not None:
         screenshot.parent.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(screenshot), full_page=False)
-        page.screenshot(path=str(screenshot.with_name(screenshot.stem + "-full.png")),
-                        full_page=True)
+        page.screenshot(
+            path=str(screenshot.with_name(screenshot.stem + "-full.png")), full_page=True
+        )
         if report.dom["animations"]:  # the first animation (after one "next frame" click)
             page.locator(".animation").first.screenshot(
-                path=str(screenshot.with_name(screenshot.stem + "-anim.png")))
+                path=str(screenshot.with_name(screenshot.stem + "-anim.png"))
+            )
     context.close()
     return report

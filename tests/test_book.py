@@ -12,6 +12,7 @@ or older than any notebook, library module or book source, then
 * checks every internal link and resource of the built HTML;
 * tests the book's notebook pre-processing (widget / static-twin convention) directly.
 """
+
 from __future__ import annotations
 
 import json
@@ -20,10 +21,17 @@ import sys
 from pathlib import Path
 
 import pytest
-
 from book_helpers import (
-    ARTIFACTS, BOOK, CHROMIUM, HTML, ROOT, book_is_stale, build_book, check_links,
-    inspect_page, open_browser,
+    ARTIFACTS,
+    BOOK,
+    CHROMIUM,
+    HTML,
+    ROOT,
+    book_is_stale,
+    build_book,
+    check_links,
+    inspect_page,
+    open_browser,
 )
 
 sys.path.insert(0, str(BOOK))
@@ -84,12 +92,15 @@ def _assert_page_offline_and_rendered(report, book: Path) -> None:
     if dom["math_boxes"]:
         assert dom["mathjax"], f"{where} has math but MathJax did not start"
         assert dom["mathjax"].startswith("3."), dom["mathjax"]
-        assert dom["math_unrendered"] == [], f"{where}: math left unrendered: {dom['math_unrendered']}"
+        assert dom["math_unrendered"] == [], (
+            f"{where}: math left unrendered: {dom['math_unrendered']}"
+        )
         assert dom["mjx"] >= dom["math_boxes"]
     assert dom["raw_tex"] == [], f"{where}: raw TeX visible: {dom['raw_tex']}"
     for tag in dom["tags"]:
         assert tag["drawn"] and tag["label"] == f"({tag['tex']})", (
-            f"{where}: equation \\tag{{{tag['tex']}}} is labelled {tag['label']!r}")
+            f"{where}: equation \\tag{{{tag['tex']}}} is labelled {tag['label']!r}"
+        )
 
 
 @pytest.mark.browser
@@ -113,7 +124,8 @@ def test_required_page_offline(book, browser, name):
             numbers = [t["tex"] for t in dom["tags"]]
             assert numbers and all(TAG.match(n) for n in numbers), numbers
             assert any(n in numbers for n in ("14.15", "14.16", "14.17", "14.18", "14.19")), (
-                f"14.4 page shows none of eqs 14.15-14.19 with its number: {numbers}")
+                f"14.4 page shows none of eqs 14.15-14.19 with its number: {numbers}"
+            )
             assert len(dom["images"]) >= 1, "14.4 page has no figure"
 
 
@@ -139,19 +151,26 @@ def test_mode_shape_animation_plays_offline(book, browser):
 def test_every_page_stays_inside_the_book(book, browser):
     """Every other page of the book (API, references, search, ...) with the network cut."""
     required = {p for name in REQUIRED_PAGES for p in book.glob(REQUIRED_PAGES[name])}
-    pages = sorted(p for p in book.rglob("*.html")
-                   if "_static" not in p.parts and "reports" not in p.parts)
+    pages = sorted(
+        p for p in book.rglob("*.html") if "_static" not in p.parts and "reports" not in p.parts
+    )
     assert len(pages) >= 8
     pages = [p for p in pages if p not in required]  # those are checked in detail above
     problems = {}
     for page in pages:
         report = inspect_page(browser, page, book)
-        found = {k: v for k, v in {
-            "blocked": report.blocked, "failed": report.failed,
-            "console": report.console_errors,
-            "images": [i for i in report.dom["images"] if i["width"] == 0],
-            "unrendered math": report.dom["math_unrendered"],
-            "raw tex": report.dom["raw_tex"]}.items() if v}
+        found = {
+            k: v
+            for k, v in {
+                "blocked": report.blocked,
+                "failed": report.failed,
+                "console": report.console_errors,
+                "images": [i for i in report.dom["images"] if i["width"] == 0],
+                "unrendered math": report.dom["math_unrendered"],
+                "raw tex": report.dom["raw_tex"],
+            }.items()
+            if v
+        }
         if found:
             problems[str(page.relative_to(book))] = found
     assert problems == {}
@@ -170,7 +189,7 @@ def test_chapter_notebooks_are_pages_in_chapter_order(book):
     expected = [p.stem for p in sorted((ROOT / "notebooks").glob("14-*.ipynb"))]
     assert expected, "no chapter notebooks in notebooks/"
     index = (book / "index.html").read_text(encoding="utf-8")
-    main = index[index.index('<main'):]
+    main = index[index.index("<main") :]
     linked = []
     for stem in re.findall(r'href="notebooks/(14-[^"#]+)\.html"', main):
         if stem not in linked:
@@ -193,8 +212,16 @@ def test_api_reference_documents_every_module(book):
 
 def test_bibliography(book):
     refs = (book / "references.html").read_text(encoding="utf-8")
-    for text in ("Brixius", "Traction prediction equations", "87-1622", "Goering",
-                 "Off-Road Vehicle Engineering Principles", "Dwyer", "Smith", "84-1560"):
+    for text in (
+        "Brixius",
+        "Traction prediction equations",
+        "87-1622",
+        "Goering",
+        "Off-Road Vehicle Engineering Principles",
+        "Dwyer",
+        "Smith",
+        "84-1560",
+    ):
         assert text in refs, text
     # the index cites the chapter and Brixius, and the citations link to the bibliography
     index = (book / "index.html").read_text(encoding="utf-8")
@@ -213,6 +240,7 @@ def test_mathjax_is_local(book):
 
 # -- the notebook pre-processing, tested directly --------------------------------------------
 
+
 def _cell(kind, source, tags=()):
     cell = {"cell_type": kind, "metadata": {"tags": list(tags)} if tags else {}, "source": source}
     if kind == "code":
@@ -221,10 +249,15 @@ def _cell(kind, source, tags=()):
 
 
 def test_widget_cells_removed_and_twins_announced():
-    nb = {"cells": [_cell("markdown", "# 14.4 Title"), _cell("code", "import x"),
-                    _cell("code", "app()", ["widget", "nbval-ignore-output"]),
-                    _cell("markdown", "Between."),
-                    _cell("code", "static_app()", ["static-twin"])]}
+    nb = {
+        "cells": [
+            _cell("markdown", "# 14.4 Title"),
+            _cell("code", "import x"),
+            _cell("code", "app()", ["widget", "nbval-ignore-output"]),
+            _cell("markdown", "Between."),
+            _cell("code", "static_app()", ["static-twin"]),
+        ]
+    }
     nb, problems = book_ext.preprocess_notebook(nb, "14-04-static-forces.ipynb", "abc123")
     assert problems == []
     sources = [c["source"] for c in nb["cells"]]
@@ -240,8 +273,13 @@ def test_widget_cells_removed_and_twins_announced():
 
 
 def test_widget_without_twin_is_reported():
-    nb = {"cells": [_cell("markdown", "# T"), _cell("code", "app()", ["widget"]),
-                    _cell("code", "print(1)")]}
+    nb = {
+        "cells": [
+            _cell("markdown", "# T"),
+            _cell("code", "app()", ["widget"]),
+            _cell("code", "print(1)"),
+        ]
+    }
     _, problems = book_ext.preprocess_notebook(nb, "n.ipynb")
     assert len(problems) == 1 and "static-twin" in problems[0]
     plain = {"cells": [_cell("markdown", "# T"), _cell("code", "print(1)")]}
@@ -261,9 +299,11 @@ def test_library_hash_follows_sources(tmp_path):
 
 
 def test_cdn_stylesheets_stripped_from_outputs():
-    html = ('<link rel="stylesheet" href="https://maxcdn.bootstrapcdn.com/font-awesome/4.4.0/'
-            'css/font-awesome.min.css">\n<div class="animation"><img id="_anim_img1"></div>'
-            '<a href="https://example.org/">a link</a>')
+    html = (
+        '<link rel="stylesheet" href="https://maxcdn.bootstrapcdn.com/font-awesome/4.4.0/'
+        'css/font-awesome.min.css">\n<div class="animation"><img id="_anim_img1"></div>'
+        '<a href="https://example.org/">a link</a>'
+    )
     cleaned, leftovers = book_ext.strip_external_links(html)
     assert "maxcdn" not in cleaned and "_anim_img1" in cleaned and leftovers == []
     _, leftovers = book_ext.strip_external_links('<script src="https://cdn.example/x.js"></script>')
@@ -271,8 +311,14 @@ def test_cdn_stylesheets_stripped_from_outputs():
 
 
 def test_absolute_value_bars_escaped_in_docstrings():
-    lines = ["Valid for |beta| < pi/2, ratio |Z|/|Theta|.", "   >>> abs(-1)  # |x|", "1",
-             "", ":math:`|x|` and ``|y|`` and a |link|_", "| a line block"]
+    lines = [
+        "Valid for |beta| < pi/2, ratio |Z|/|Theta|.",
+        "   >>> abs(-1)  # |x|",
+        "1",
+        "",
+        ":math:`|x|` and ``|y|`` and a |link|_",
+        "| a line block",
+    ]
     out = book_ext.escape_absolute_values(lines)
     assert out[0] == r"Valid for \|beta\| < pi/2, ratio \|Z\|/\|Theta\|."
     assert out[1:] == lines[1:]

@@ -8,11 +8,11 @@ that the drawbar app (``tractorlib.widgets.drawbar_app``) rendered its figure, t
 the drawbar-pull slider with the keyboard and checks that the slider value and the figure
 image both changed. Screenshots go to ``tests/artifacts/`` (git-ignored).
 """
+
 import shutil
 from pathlib import Path
 
 import pytest
-
 from lab_helpers import LabServer, launch_chromium
 
 pytestmark = pytest.mark.browser
@@ -21,7 +21,7 @@ ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOK = ROOT / "notebooks" / "14-04-static-forces.ipynb"
 ARTIFACTS = ROOT / "tests" / "artifacts"
 APP = ".tractorlib-app-drawbar"
-TIMEOUT = 180_000          # ms: generous, the machine may be busy
+TIMEOUT = 180_000  # ms: generous, the machine may be busy
 
 
 @pytest.fixture(scope="module")
@@ -39,6 +39,7 @@ def lab(tmp_path_factory):
 @pytest.fixture(scope="module")
 def page(lab):
     from playwright.sync_api import sync_playwright
+
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     with sync_playwright() as p:
         browser = launch_chromium(p)
@@ -66,8 +67,10 @@ def _image_src(page):
 def test_lab_runs_notebook_and_slider_changes_image(lab, page):
     page.goto(lab.lab_url(NOTEBOOK.name))
     page.wait_for_selector(".jp-NotebookPanel .jp-Notebook .jp-Cell")
-    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.shell.currentWidget "
-                           "&& window.jupyterapp.shell.currentWidget.sessionContext")
+    page.wait_for_function(
+        "() => window.jupyterapp && window.jupyterapp.shell.currentWidget "
+        "&& window.jupyterapp.shell.currentWidget.sessionContext"
+    )
     # a kernel-choice dialog appears only if the notebook's kernel is unknown: accept it
     dlg = page.locator(".jp-Dialog .jp-mod-accept")
     if dlg.count():
@@ -88,8 +91,12 @@ def test_lab_runs_notebook_and_slider_changes_image(lab, page):
         return k.status === 'idle' && !busy; }""")
     text = page.inner_text(".jp-Notebook")
     assert "Traceback" not in text, "a notebook cell failed"
-    assert page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']"
-                        ).filter(has_text="Traceback").count() == 0
+    assert (
+        page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']")
+        .filter(has_text="Traceback")
+        .count()
+        == 0
+    )
 
     app = page.locator(APP)
     app.scroll_into_view_if_needed()
@@ -106,13 +113,18 @@ def test_lab_runs_notebook_and_slider_changes_image(lab, page):
     handle.focus()
     for _ in range(3):
         handle.press("PageUp")
-    page.wait_for_function("(old) => { const r = document.querySelector("
-                           f"'{APP} .widget-slider .widget-readout'); "
-                           "return r && r.textContent.trim() !== old; }", arg=before_value.strip())
+    page.wait_for_function(
+        "(old) => { const r = document.querySelector("
+        f"'{APP} .widget-slider .widget-readout'); "
+        "return r && r.textContent.trim() !== old; }",
+        arg=before_value.strip(),
+    )
     after_value = readout.inner_text()
     assert float(after_value) > float(before_value)
-    page.wait_for_function(f"(old) => document.querySelector('{APP} img.tractorlib-figure').src !== old",
-                           arg=before_src)
+    page.wait_for_function(
+        f"(old) => document.querySelector('{APP} img.tractorlib-figure').src !== old",
+        arg=before_src,
+    )
     page.wait_for_function(f"""() => {{ const i = document.querySelector('{APP} img.tractorlib-figure');
         return i.complete && i.naturalWidth > 300; }}""")
     page.wait_for_function("""() => window.jupyterapp.shell.currentWidget.sessionContext.session

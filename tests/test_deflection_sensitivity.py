@@ -6,6 +6,7 @@ re-solves the same problems with the rated-point law built from handbook data al
 (``load_tractor(deflection="handbook")``) and records the shift of every answer. The
 table is printed (``pytest -s``) and attached to the test report as a property.
 """
+
 import re
 
 import pytest
@@ -34,8 +35,11 @@ def moves():
     for key, a in fitted.items():
         b = handbook[key]
         if a.is_numeric:
-            table[key] = (float(a.computed), float(b.computed),
-                          (float(b.computed) - float(a.computed)) / abs(float(a.computed)))
+            table[key] = (
+                float(a.computed),
+                float(b.computed),
+                (float(b.computed) - float(a.computed)) / abs(float(a.computed)),
+            )
         else:
             table[key] = (a.computed, b.computed, None)
     return table
@@ -60,8 +64,11 @@ def test_closed_forms_do_not_depend_on_deflection(moves):
 
 
 def test_verdicts_unchanged(moves):
-    for key in ("14.4b.traction_sufficient", "14.5b.traction_sufficient",
-                "14.5c.torque_sufficient_gear3"):
+    for key in (
+        "14.4b.traction_sufficient",
+        "14.5b.traction_sufficient",
+        "14.5c.torque_sufficient_gear3",
+    ):
         a, b, _ = moves[key]
         assert a == b
 
@@ -73,7 +80,9 @@ def test_moves_are_bounded(moves):
     # about 1 % (TIRE_DEFLECTION.md)
     assert 0.005 < rel["14.6a.TFf"] < 0.02
     assert 0.005 < rel["14.7.TFf"] < 0.02
-    assert rel["14.6a.TFf"] == max(rel["14.6a.TFf"], rel["14.6a.TFr"], rel["14.6a.Fr"], rel["14.6a.Rf"])
+    assert rel["14.6a.TFf"] == max(
+        rel["14.6a.TFf"], rel["14.6a.TFr"], rel["14.6a.Fr"], rel["14.6a.Rf"]
+    )
     # forces and speeds move far less than the resistance itself
     for key in ("14.6a.Rf", "14.6a.speed", "14.7.Rf", "14.7.speed", "14.5d.speed"):
         assert rel[key] < 2e-3, key

@@ -5,6 +5,7 @@ of 14.4--14.5 (tractorlib.statics), the linear bounce--pitch frequencies of 14.4
 (tractorlib.ride and the K1..K8 of EQUATIONS.md section 8 computed here), conservation of
 energy, and the overturn criterion 14.29 of problem 14.8.
 """
+
 import math
 
 import matplotlib
@@ -73,8 +74,9 @@ def test_inline_traction_equals_traction_module(tractor):
         for s in (0.0, 0.05, 0.3):
             w = load_axle / 4
             dl = tire.deflection(w)
-            bn = traction.mobility_number(1750e3, tire.section_width, tire.overall_diameter, w, dl,
-                                          tire.section_height)
+            bn = traction.mobility_number(
+                1750e3, tire.section_width, tire.overall_diameter, w, dl, tire.section_height
+            )
             F, TF = m.rear.traction(load_axle, s, 1.0, True)
             assert F == pytest.approx(4 * w * traction.gross_traction_ratio(bn, s), rel=1e-12)
             assert TF == pytest.approx(4 * w * traction.motion_resistance_ratio(bn, s), rel=1e-12)
@@ -97,7 +99,7 @@ def _frequencies_14_44(t):
     m, i = t.mass, t.pitch_inertia
     k3, k4 = (K_f + K_r) / m, (K_r * a1 - K_f * a2) / m
     k7 = (K_r * a1 - K_f * a2) / i
-    k8 = (K_f * a2 ** 2 + K_r * a1 ** 2 - R_fs * b2 - R_rs * b1) / i
+    k8 = (K_f * a2**2 + K_r * a1**2 - R_fs * b2 - R_rs * b1) / i
     disc = math.sqrt((k3 + k8) ** 2 - 4 * (k3 * k8 - k4 * k7))
     return np.sqrt([(k3 + k8 - disc) / 2, (k3 + k8 + disc) / 2]) / (2 * math.pi)
 
@@ -117,11 +119,17 @@ def _fit_two_modes(t, signals):
     def resid(p):
         out = []
         for j, s in enumerate(signals):
-            c = p[2 + 5 * j: 7 + 5 * j]
-            mdl = (c[0] + c[1] * np.cos(2 * np.pi * p[0] * t) + c[2] * np.sin(2 * np.pi * p[0] * t)
-                   + c[3] * np.cos(2 * np.pi * p[1] * t) + c[4] * np.sin(2 * np.pi * p[1] * t))
+            c = p[2 + 5 * j : 7 + 5 * j]
+            mdl = (
+                c[0]
+                + c[1] * np.cos(2 * np.pi * p[0] * t)
+                + c[2] * np.sin(2 * np.pi * p[0] * t)
+                + c[3] * np.cos(2 * np.pi * p[1] * t)
+                + c[4] * np.sin(2 * np.pi * p[1] * t)
+            )
             out.append((mdl - s) / np.std(s))
         return np.concatenate(out)
+
     p0 = np.concatenate([f0] + [[s.mean(), 0, 0, 0, 0] for s in signals])
     return np.sort(least_squares(resid, p0).x[:2]), np.array(f0)
 
@@ -130,17 +138,18 @@ def _fit_two_modes(t, signals):
 def test_bump_response_frequencies_match_14_44(tractor, tire_model):
     bump = dynamics.Bump(start=0.5, length=0.3, height=0.003)
     speed = 2.0
-    run = dynamics.terrain(tractor, speed, bump, duration=12.0, damping_ratio=0.0,
-                           tire_model=tire_model)
-    after = run.t > (bump.start + bump.length + tractor.wheelbase) / speed + 0.1   # both axles past
+    run = dynamics.terrain(
+        tractor, speed, bump, duration=12.0, damping_ratio=0.0, tire_model=tire_model
+    )
+    after = run.t > (bump.start + bump.length + tractor.wheelbase) / speed + 0.1  # both axles past
     tt = run.t[after] - run.t[after][0]
     fit, fft_peaks = _fit_two_modes(tt, [run["z_w"][after], run["theta"][after]])
     expected = _frequencies_14_44(tractor)
     lib = np.sort(ride.natural_frequencies(tractor).frequency)
     assert lib == pytest.approx(expected, rel=1e-9)
-    assert fft_peaks == pytest.approx(expected, rel=0.02)       # zero-padded FFT peaks (issue: 2 %)
+    assert fft_peaks == pytest.approx(expected, rel=0.02)  # zero-padded FFT peaks (issue: 2 %)
     assert fit == pytest.approx(expected, rel=0.02)
-    assert fit == pytest.approx(expected, rel=2e-3)             # what it actually achieves
+    assert fit == pytest.approx(expected, rel=2e-3)  # what it actually achieves
 
 
 def test_terrain_keeps_cg_speed_constant(tractor):
@@ -152,27 +161,29 @@ def test_terrain_keeps_cg_speed_constant(tractor):
     cg_speed = (m.m_c * (xd + dZc * thd) + m.m_w * xd) / m.m_t
     assert np.max(np.abs(cg_speed - 3.0)) < 1e-6
     assert run["R_f"].min() >= 0.0 and run["R_r"].min() >= 0.0
-    assert np.std(run["theta"]) > 1e-4                    # the field does excite pitch
+    assert np.std(run["theta"]) > 1e-4  # the field does excite pitch
 
 
 # ------------------------------------------------------------------ energy conservation
 @pytest.mark.parametrize("tire_model", ["nonlinear", "linear"])
 def test_energy_conserved_without_damping_traction_drawbar(tractor, tire_model):
-    m = dynamics.PlanarModel(tractor, traction=False, damping_ratio=0.0, tire_model=tire_model,
-                             mode="free", clutch=False)
+    m = dynamics.PlanarModel(
+        tractor, traction=False, damping_ratio=0.0, tire_model=tire_model, mode="free", clutch=False
+    )
     y_rest = m.static_state()
     e_rest = m.energy(y_rest)
     y0 = m.static_state(speed=1.5)
-    y0[1] += 0.01            # 10 mm bounce
-    y0[2] += 0.01            # 0.57 deg pitch
-    y0[7] += 0.3             # extra wheel spin relative to the chassis
-    run = m.simulate(10.0, y0, method="DOP853", rtol=1e-11, atol=np.full(8, 1e-12),
-                     stop_at_overturn=False)
+    y0[1] += 0.01  # 10 mm bounce
+    y0[2] += 0.01  # 0.57 deg pitch
+    y0[7] += 0.3  # extra wheel spin relative to the chassis
+    run = m.simulate(
+        10.0, y0, method="DOP853", rtol=1e-11, atol=np.full(8, 1e-12), stop_at_overturn=False
+    )
     e = np.array([m.energy(run.states[:, i]) for i in range(run.t.size)])
-    e_in = e[0] - e_rest     # the energy put into the motion
+    e_in = e[0] - e_rest  # the energy put into the motion
     assert e_in > 1e3
     assert np.max(np.abs(e - e[0])) / e_in < 1e-6
-    assert np.ptp(run["theta"]) > 0.015     # it did vibrate
+    assert np.ptp(run["theta"]) > 0.015  # it did vibrate
 
 
 def test_damping_dissipates_energy(tractor):
@@ -180,7 +191,9 @@ def test_damping_dissipates_energy(tractor):
     y0 = m.static_state()
     y0[1] += 0.01
     run = m.simulate(5.0, y0, stop_at_overturn=False, rtol=1e-9)
-    e = np.array([m.energy(run.states[:, i]) for i in range(run.t.size)]) - m.energy(m.static_state())
+    e = np.array([m.energy(run.states[:, i]) for i in range(run.t.size)]) - m.energy(
+        m.static_state()
+    )
     assert e[-1] < 0.01 * e[0]
     assert np.all(np.diff(e) <= 1e-6 * e[0])
 
@@ -190,12 +203,14 @@ def _critical_rate_14_29(t, theta_s, beta):
     c = t.chassis
     h1c, th1c = math.hypot(c.x, c.z), math.atan2(c.z, c.x)
     w_c = c.mass * t.gravity
-    return math.sqrt(2 * w_c * h1c * (1 - math.sin(th1c + beta + theta_s)) / (c.inertia + c.mass * h1c ** 2))
+    return math.sqrt(
+        2 * w_c * h1c * (1 - math.sin(th1c + beta + theta_s)) / (c.inertia + c.mass * h1c**2)
+    )
 
 
 def test_critical_rate_is_the_books_answer(tractor):
     crit = _critical_rate_14_29(tractor, math.radians(20), math.radians(15))
-    assert round(crit, 2) == 1.31          # printed answer of problem 14.8
+    assert round(crit, 2) == 1.31  # printed answer of problem 14.8
 
 
 @pytest.mark.parametrize("factor", [0.97, 1.03])
@@ -208,7 +223,7 @@ def test_post_chained_declutched_overturns_iff_above_14_29(tractor, factor):
         assert not run.overturned
         assert run["theta"].max() < run.model.overturn_angle()
         after = run.t > run.t[np.argmax(run["theta"])]
-        assert run["R_f"][after].max() > 0      # fell back onto its front wheels
+        assert run["R_f"][after].max() > 0  # fell back onto its front wheels
 
 
 def test_post_chained_book_rate_overturns(tractor):
@@ -237,9 +252,10 @@ def test_front_lift_overturns_unless_declutched(tractor):
     assert below.status == "ok" and below["R_f"][below.t > 3].min() > 0
     over = dynamics.front_lift(tractor, 1.1 * p_s, gear=3, duration=10)
     assert over.overturned
-    assert over["R_f"].min() == 0.0             # the tyre left the ground, force never negative
-    saved = dynamics.front_lift(tractor, 1.1 * p_s, gear=3, duration=10,
-                                declutch_angle=math.radians(10))
+    assert over["R_f"].min() == 0.0  # the tyre left the ground, force never negative
+    saved = dynamics.front_lift(
+        tractor, 1.1 * p_s, gear=3, duration=10, declutch_angle=math.radians(10)
+    )
     assert not saved.overturned
     assert saved["R_f"].min() == 0.0 and saved.final("R_f") > 0
     assert saved.final("theta") < math.radians(2)
@@ -287,8 +303,14 @@ def test_towed_implement_steady_state_matches_statics_at_its_draft(tractor):
 
 
 def test_simulate_leaves_the_model_unchanged(tractor):
-    m = dynamics.PlanarModel(tractor, gear=1, slope=math.radians(15), engine_speed=1800 * rpm,
-                             mode="post", traction=False)
+    m = dynamics.PlanarModel(
+        tractor,
+        gear=1,
+        slope=math.radians(15),
+        engine_speed=1800 * rpm,
+        mode="post",
+        traction=False,
+    )
     a = m.simulate(3.0, declutch_angle=math.radians(20))
     b = m.simulate(3.0, declutch_angle=math.radians(20))
     assert m.clutch and a.events == b.events and np.array_equal(a["theta"], b["theta"])

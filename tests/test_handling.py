@@ -1,12 +1,13 @@
 """Bicycle-model handling (section 14.8, eqs 14.46-14.52) and problem 14.10."""
+
 import dataclasses
 import math
 
 import numpy as np
 import pytest
 
-from tractorlib import load_tractor
 from tractorlib import handling as hd
+from tractorlib import load_tractor
 from tractorlib.errors import InputError, PhysicalLimitError
 from tractorlib.homework import Answer, answers_by_id
 
@@ -20,7 +21,7 @@ def with_rear_cornering(t, per_tyre):
     return t.replace(rear=dataclasses.replace(t.rear, tire=tire))
 
 
-OVER = with_rear_cornering(T, 50e3)          # 4 x 50 kN/rad: oversteers
+OVER = with_rear_cornering(T, 50e3)  # 4 x 50 kN/rad: oversteers
 
 
 # ------------------------------------------------------------ problem 14.10
@@ -72,7 +73,7 @@ def test_steady_state_steer_14_52_and_ackermann():
     assert hd.ackermann_angle(T.wheelbase, R) == pytest.approx(T.wheelbase / R)
     u = 6.0
     d = hd.steady_state_steer(T, u, R)
-    assert np.all(d > T.wheelbase / R)         # understeer needs more than Ackermann
+    assert np.all(d > T.wheelbase / R)  # understeer needs more than Ackermann
     assert hd.turn_radius(T, u, d) == pytest.approx(R, rel=1e-12)
     # at the characteristic speed the steer angle is twice Ackermann
     uch = hd.characteristic_speed(T)
@@ -83,8 +84,8 @@ def test_slip_angles_from_lateral_forces_reproduce_14_52():
     """Build delta from the slip angles and the geometry L/R = |a_r| + delta - |a_f|."""
     m = hd.bicycle_model(T)
     u, R = 7.0, 25.0
-    lat = m.mass * u ** 2 / R
-    lf = lat * m.x_cg / m.wheelbase           # 14.51 moment balance
+    lat = m.mass * u**2 / R
+    lf = lat * m.x_cg / m.wheelbase  # 14.51 moment balance
     lr = lat - lf
     assert lf * m.x_fw == pytest.approx(lr * m.x_cg)
     delta = m.wheelbase / R + lf / m.C_af - lr / m.C_ar
@@ -125,7 +126,9 @@ def test_state_matrices_linearise_the_nonlinear_equations():
     u, eps = 6.0, 1e-7
     A, B = hd.state_matrices(m, u)
     for j, (dv, dr) in enumerate(((eps, 0.0), (0.0, eps))):
-        num = (_nonlinear_rates(m, u, dv, dr, 0.0) - _nonlinear_rates(m, u, -dv, -dr, 0.0)) / (2 * eps)
+        num = (_nonlinear_rates(m, u, dv, dr, 0.0) - _nonlinear_rates(m, u, -dv, -dr, 0.0)) / (
+            2 * eps
+        )
         assert num == pytest.approx(A[:, j], rel=1e-6)
     num = (_nonlinear_rates(m, u, 0, 0, eps) - _nonlinear_rates(m, u, 0, 0, -eps)) / (2 * eps)
     assert num == pytest.approx(B, rel=1e-6)
@@ -137,7 +140,9 @@ def test_eigenvalues_vectorised_match_numpy():
     A, _ = hd.state_matrices(T, u, yaw_inertia="pitch")
     ref = np.linalg.eigvals(A)
     for i in range(u.size):
-        assert np.sort_complex(lam[i]) == pytest.approx(np.sort_complex(ref[i]), rel=1e-9, abs=1e-12)
+        assert np.sort_complex(lam[i]) == pytest.approx(
+            np.sort_complex(ref[i]), rel=1e-9, abs=1e-12
+        )
 
 
 def test_understeer_is_stable_at_all_speeds():
@@ -152,7 +157,7 @@ def test_oversteer_eigenvalue_crosses_zero_at_critical_speed():
     top = lam[:, -1]
     assert top[0].real < 0 and top[2].real > 0
     scale = np.max(np.abs(lam[1]))
-    assert abs(top[1]) < 1e-9 * scale        # exactly zero at u_c
+    assert abs(top[1]) < 1e-9 * scale  # exactly zero at u_c
     # the crossing is a real eigenvalue (divergence, not flutter)
     assert abs(top[2].imag) == 0.0
     # below u_c: stable everywhere
@@ -164,22 +169,24 @@ def test_step_steer_settles_to_14_52():
     u, delta = 6.0, 0.08
     s = hd.step_steer(T, u, delta, duration=12.0, sample_rate=200.0, yaw_inertia="pitch")
     assert s.stable
-    R = hd.turn_radius(T, u, delta)                        # from 14.52
+    R = hd.turn_radius(T, u, delta)  # from 14.52
     assert s.r[-1] == pytest.approx(u / R, rel=1e-6)
     assert s.r_ss == pytest.approx(u / R, rel=1e-12)
-    assert s.lateral_acceleration[-1] == pytest.approx(u ** 2 / R, rel=1e-5)
+    assert s.lateral_acceleration[-1] == pytest.approx(u**2 / R, rel=1e-5)
     assert s.radius[-1] == pytest.approx(R, rel=1e-6)
     assert s.r[0] == 0.0 and s.v[0] == 0.0
 
 
 def test_step_steer_matches_solve_ivp():
     from scipy.integrate import solve_ivp
+
     m = hd.bicycle_model(T, yaw_inertia="pitch")
     u, delta = 4.0, 0.05
     s = hd.step_steer(m, u, delta, duration=3.0, sample_rate=50.0)
     A, B = hd.state_matrices(m, u)
-    sol = solve_ivp(lambda t, x: A @ x + B * delta, (0, 3.0), [0.0, 0.0], t_eval=s.t,
-                    rtol=1e-10, atol=1e-13)
+    sol = solve_ivp(
+        lambda t, x: A @ x + B * delta, (0, 3.0), [0.0, 0.0], t_eval=s.t, rtol=1e-10, atol=1e-13
+    )
     assert sol.y[1] == pytest.approx(s.r, rel=1e-6, abs=1e-10)
     assert sol.y[0] == pytest.approx(s.v, rel=1e-6, abs=1e-10)
 

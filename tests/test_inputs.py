@@ -3,6 +3,7 @@
 Covers the data model, the data-file loader, the traction relations and the measurement
 formulas. (The solvers' own bad-input tests live beside their modules' tests.)
 """
+
 import dataclasses
 import shutil
 
@@ -26,49 +27,119 @@ CASES = [
     ("tire negative width", lambda: tire(section_width=-0.475), "section_width"),
     ("tire zero diameter", lambda: tire(overall_diameter=0.0), "overall_diameter"),
     ("tire rim >= diameter", lambda: tire(rim_diameter=2.0), "rim_diameter"),
-    ("tire loaded radius above d/2", lambda: tire(static_loaded_radius=0.95), "static_loaded_radius"),
+    (
+        "tire loaded radius above d/2",
+        lambda: tire(static_loaded_radius=0.95),
+        "static_loaded_radius",
+    ),
     ("tire zero pressure", lambda: tire(inflation_pressure=0.0), "inflation_pressure"),
     ("tire negative rated load", lambda: tire(rated_load=-30e3), "rated_load"),
     ("tire unknown construction", lambda: tire(construction="solid"), "construction"),
     ("tire NaN width", lambda: tire(section_width=float("nan")), "section_width"),
-    ("tire negative cornering stiffness", lambda: tire(cornering_stiffness=-1.0), "cornering_stiffness"),
+    (
+        "tire negative cornering stiffness",
+        lambda: tire(cornering_stiffness=-1.0),
+        "cornering_stiffness",
+    ),
     ("axle zero tyres", lambda: Axle(REAR, 0, True), "tires"),
-    ("Bn zero cone index", lambda: traction.mobility_number(0.0, 0.475, 1.862, 18e3, 0.06, 0.3976), "cone_index"),
-    ("Bn negative load", lambda: traction.mobility_number(1750e3, 0.475, 1.862, -18e3, 0.06, 0.3976), "load"),
-    ("Bn deflection >= section height", lambda: traction.mobility_number(1750e3, 0.475, 1.862, 18e3, 0.5, 0.3976), "deflection"),
+    (
+        "Bn zero cone index",
+        lambda: traction.mobility_number(0.0, 0.475, 1.862, 18e3, 0.06, 0.3976),
+        "cone_index",
+    ),
+    (
+        "Bn negative load",
+        lambda: traction.mobility_number(1750e3, 0.475, 1.862, -18e3, 0.06, 0.3976),
+        "load",
+    ),
+    (
+        "Bn deflection >= section height",
+        lambda: traction.mobility_number(1750e3, 0.475, 1.862, 18e3, 0.5, 0.3976),
+        "deflection",
+    ),
     ("mu_g slip 1", lambda: traction.gross_traction_ratio(50.0, 1.0), "slip"),
     ("mu_g negative slip", lambda: traction.gross_traction_ratio(50.0, -0.1), "slip"),
     ("rho NaN slip", lambda: traction.motion_resistance_ratio(50.0, float("nan")), "slip"),
     ("mu_max negative Bn", lambda: traction.max_traction_ratio(-5.0), "mobility_number"),
-    ("deflection law zero exponent", lambda: traction.PowerLawDeflection(0.01, 1e3, 0.0), "exponent"),
+    (
+        "deflection law zero exponent",
+        lambda: traction.PowerLawDeflection(0.01, 1e3, 0.0),
+        "exponent",
+    ),
     ("deflection law negative load", lambda: FRONT.deflection(-1.0), "load"),
     ("tractor zero mass", lambda: T.replace(mass=0.0), "mass"),
     ("tractor negative wheelbase", lambda: T.replace(wheelbase=-2.675), "wheelbase"),
     ("tractor CG behind rear axle", lambda: T.replace(cg_ahead=-0.1), "cg_ahead"),
     ("tractor CG ahead of front axle", lambda: T.replace(cg_ahead=3.0), "cg_ahead"),
     ("tractor negative pitch inertia", lambda: T.replace(pitch_inertia=-1.0), "pitch_inertia"),
-    ("tractor pitch inertia below its wheels' share", lambda: T.replace(pitch_inertia=100.0), "pitch_inertia"),
-    ("tractor wheels heavier than tractor", lambda: T.replace(rear_wheel_mass=2e4), "rear_wheel_mass"),
+    (
+        "tractor pitch inertia below its wheels' share",
+        lambda: T.replace(pitch_inertia=100.0),
+        "pitch_inertia",
+    ),
+    (
+        "tractor wheels heavier than tractor",
+        lambda: T.replace(rear_wheel_mass=2e4),
+        "rear_wheel_mass",
+    ),
     ("hitch below the ground", lambda: T.with_hitch(Hitch(0.907, 0.95)), "hitch.below"),
     ("hitch beyond the tractor's reach", lambda: T.with_hitch(Hitch(3.0, 0.337)), "hitch.behind"),
     ("hitch ahead of the rear axle", lambda: Hitch(-0.2, 0.337), "hitch.behind"),
     ("unknown hitch name", lambda: T.with_hitch("drawbar2"), "hitch"),
     ("efficiency above 1", lambda: dataclasses.replace(T.drivetrain, efficiency=1.5), "efficiency"),
-    ("negative gear ratio", lambda: dataclasses.replace(T.drivetrain, gear_ratios=(100.0, -5.0)), "gear_ratios"),
+    (
+        "negative gear ratio",
+        lambda: dataclasses.replace(T.drivetrain, gear_ratios=(100.0, -5.0)),
+        "gear_ratios",
+    ),
     ("gear 0", lambda: T.drivetrain.ratio(0), "gear"),
     ("gear 16", lambda: T.drivetrain.ratio(16), "gear"),
     ("gear as text", lambda: T.drivetrain.ratio("3"), "gear"),
-    ("engine speeds not increasing", lambda: EngineCurve((0.0, 200.0, 150.0), (1000.0, 500.0, 0.0)), "engine speeds"),
-    ("engine torque rising above peak", lambda: EngineCurve((0.0, 100.0, 200.0, 250.0), (500.0, 800.0, 300.0, 400.0)), "engine torques"),
+    (
+        "engine speeds not increasing",
+        lambda: EngineCurve((0.0, 200.0, 150.0), (1000.0, 500.0, 0.0)),
+        "engine speeds",
+    ),
+    (
+        "engine torque rising above peak",
+        lambda: EngineCurve((0.0, 100.0, 200.0, 250.0), (500.0, 800.0, 300.0, 400.0)),
+        "engine torques",
+    ),
     ("engine negative speed", lambda: T.drivetrain.engine.torque(-10.0), "engine_speed"),
-    ("pendulum period too short", lambda: measurement.pendulum_inertia(2.0, 10188.0, 2.0087, 9.806), "period"),
+    (
+        "pendulum period too short",
+        lambda: measurement.pendulum_inertia(2.0, 10188.0, 2.0087, 9.806),
+        "period",
+    ),
     ("pendulum zero mass", lambda: measurement.pendulum_inertia(3.694, 0.0, 2.0087, 9.806), "mass"),
-    ("weighing zero wheelbase", lambda: measurement.cg_from_level_weighing(44e3, 55e3, 0.0), "wheelbase"),
-    ("raised weighing front not raised", lambda: measurement.raised_tilt_angle(2.675, 0.632, 0.846, 0.5), "raised_height"),
-    ("raised load above weight", lambda: measurement.cg_height_from_raised_weighing(1.2, 99e3, 120e3, 2.675, 0.632, 0.846, 1.6), "raised_front_load"),
-    ("remove part heavier than whole", lambda: measurement.remove_part(measurement.Part(1.0, 0, 0), measurement.Part(2.0, 0, 0)), "part.mass"),
+    (
+        "weighing zero wheelbase",
+        lambda: measurement.cg_from_level_weighing(44e3, 55e3, 0.0),
+        "wheelbase",
+    ),
+    (
+        "raised weighing front not raised",
+        lambda: measurement.raised_tilt_angle(2.675, 0.632, 0.846, 0.5),
+        "raised_height",
+    ),
+    (
+        "raised load above weight",
+        lambda: measurement.cg_height_from_raised_weighing(
+            1.2, 99e3, 120e3, 2.675, 0.632, 0.846, 1.6
+        ),
+        "raised_front_load",
+    ),
+    (
+        "remove part heavier than whole",
+        lambda: measurement.remove_part(measurement.Part(1.0, 0, 0), measurement.Part(2.0, 0, 0)),
+        "part.mass",
+    ),
     ("part negative inertia", lambda: measurement.Part(1.0, 0.0, 0.0, -1.0), "inertia"),
-    ("load_tractor unknown deflection model", lambda: load_tractor(deflection="linear"), "deflection"),
+    (
+        "load_tractor unknown deflection model",
+        lambda: load_tractor(deflection="linear"),
+        "deflection",
+    ),
 ]
 
 
@@ -96,24 +167,109 @@ def _edit(path, old, new):
 
 
 FILE_CASES = [
-    ("wrong unit for a length", "homework_tractor.toml", "wheelbase_mm = 2675.0", "wheelbase_kg = 2675.0", "tractor.wheelbase_kg", "length"),
-    ("unknown unit suffix", "tires.toml", "rated_load_kN = 30.889", "rated_load_lbf = 30.889", "rated_load_lbf", "force"),
-    ("missing key", "homework_tractor.toml", "period_s = 3.694", "", "measurements.pendulum.period", "time"),
-    ("text instead of number", "homework_tractor.toml", "period_s = 3.694", 'period_s = "3.694"', "period_s", "a number"),
-    ("two units for one value", "homework_tractor.toml", "wheelbase_mm = 2675.0", "wheelbase_mm = 2675.0\nwheelbase_m = 2.675", "wheelbase", "one unit"),
-    ("unknown tyre", "homework_tractor.toml", 'tire = "18.4R42"', 'tire = "18.4R38"', "axles.rear.tire", "a tyre named"),
-    ("non-integer tyre count", "homework_tractor.toml", "tires = 4 ", "tires = 4.5 ", "axles.rear.tires", "int"),
-    ("negative value reaches the dataclass", "tires.toml", "section_width_mm = 475.0", "section_width_mm = -475.0", "section_width", "must be"),
-    ("gear ratios not numbers", "homework_tractor.toml", "gear_ratios = [316.55,", 'gear_ratios = ["a",', "drivetrain.gear_ratios", "numbers"),
-    ("unknown deflection model", "tires.toml", 'model = "power_law"', 'model = "cubic"', "deflection.model", "power_law"),
-    ("engine lists of unequal length", "homework_tractor.toml", "torque_Nm = [1360.0, 500.0, 0.0]", "torque_Nm = [1360.0, 500.0]", "engine.torque_Nm", "one per speed"),
-    ("pendulum pivot below the CG", "homework_tractor.toml", "pivot_above_rear_axle_mm = 2200.0", "pivot_above_rear_axle_mm = 100.0", "pivot_above_rear_axle", "pivot above the CG"),
+    (
+        "wrong unit for a length",
+        "homework_tractor.toml",
+        "wheelbase_mm = 2675.0",
+        "wheelbase_kg = 2675.0",
+        "tractor.wheelbase_kg",
+        "length",
+    ),
+    (
+        "unknown unit suffix",
+        "tires.toml",
+        "rated_load_kN = 30.889",
+        "rated_load_lbf = 30.889",
+        "rated_load_lbf",
+        "force",
+    ),
+    (
+        "missing key",
+        "homework_tractor.toml",
+        "period_s = 3.694",
+        "",
+        "measurements.pendulum.period",
+        "time",
+    ),
+    (
+        "text instead of number",
+        "homework_tractor.toml",
+        "period_s = 3.694",
+        'period_s = "3.694"',
+        "period_s",
+        "a number",
+    ),
+    (
+        "two units for one value",
+        "homework_tractor.toml",
+        "wheelbase_mm = 2675.0",
+        "wheelbase_mm = 2675.0\nwheelbase_m = 2.675",
+        "wheelbase",
+        "one unit",
+    ),
+    (
+        "unknown tyre",
+        "homework_tractor.toml",
+        'tire = "18.4R42"',
+        'tire = "18.4R38"',
+        "axles.rear.tire",
+        "a tyre named",
+    ),
+    (
+        "non-integer tyre count",
+        "homework_tractor.toml",
+        "tires = 4 ",
+        "tires = 4.5 ",
+        "axles.rear.tires",
+        "int",
+    ),
+    (
+        "negative value reaches the dataclass",
+        "tires.toml",
+        "section_width_mm = 475.0",
+        "section_width_mm = -475.0",
+        "section_width",
+        "must be",
+    ),
+    (
+        "gear ratios not numbers",
+        "homework_tractor.toml",
+        "gear_ratios = [316.55,",
+        'gear_ratios = ["a",',
+        "drivetrain.gear_ratios",
+        "numbers",
+    ),
+    (
+        "unknown deflection model",
+        "tires.toml",
+        'model = "power_law"',
+        'model = "cubic"',
+        "deflection.model",
+        "power_law",
+    ),
+    (
+        "engine lists of unequal length",
+        "homework_tractor.toml",
+        "torque_Nm = [1360.0, 500.0, 0.0]",
+        "torque_Nm = [1360.0, 500.0]",
+        "engine.torque_Nm",
+        "one per speed",
+    ),
+    (
+        "pendulum pivot below the CG",
+        "homework_tractor.toml",
+        "pivot_above_rear_axle_mm = 2200.0",
+        "pivot_above_rear_axle_mm = 100.0",
+        "pivot_above_rear_axle",
+        "pivot above the CG",
+    ),
     ("invalid TOML", "homework_tractor.toml", "[engine]", "[engine", "(file)", "valid TOML"),
 ]
 
 
-@pytest.mark.parametrize("fname,old,new,key,expect", [c[1:] for c in FILE_CASES],
-                         ids=[c[0] for c in FILE_CASES])
+@pytest.mark.parametrize(
+    "fname,old,new,key,expect", [c[1:] for c in FILE_CASES], ids=[c[0] for c in FILE_CASES]
+)
 def test_malformed_file_names_file_key_and_expectation(data_copy, fname, old, new, key, expect):
     _edit(data_copy / fname, old, new)
     with pytest.raises(DataFileError) as info:

@@ -1,5 +1,6 @@
 """The README stays true: its Python example runs and prints what its comment says, and
 every make target it names exists."""
+
 import re
 import subprocess
 import sys
@@ -11,8 +12,9 @@ README = (ROOT / "README.md").read_text()
 
 def test_readme_python_example_runs_and_matches_its_comment():
     block = re.search(r"```python\n(.*?)```", README, re.S).group(1)
-    out = subprocess.run([sys.executable, "-c", block], capture_output=True, text=True,
-                         cwd=ROOT, check=True).stdout.split()
+    out = subprocess.run(
+        [sys.executable, "-c", block], capture_output=True, text=True, cwd=ROOT, check=True
+    ).stdout.split()
     rf, slip, speed = (float(x) for x in out[:3])
     assert round(rf, 2) == 34.18 and round(slip, 3) == 0.074 and round(speed, 3) == 1.977
 

@@ -1,4 +1,5 @@
 """Bounce-pitch ride model (section 14.7, eqs 14.30-14.45) and problem 14.9."""
+
 import dataclasses
 import math
 
@@ -6,8 +7,7 @@ import numpy as np
 import pytest
 from scipy import linalg, signal
 
-from tractorlib import load_tractor
-from tractorlib import ride
+from tractorlib import load_tractor, ride
 from tractorlib.errors import PhysicalLimitError
 from tractorlib.homework import answers_by_id
 
@@ -84,7 +84,7 @@ def _nonlinear_generalised_forces(mdl, z, theta, zgf=0.0, zgr=0.0):
     r_fs, r_rs = mdl.static_loads
     rr = r_rs + mdl.K_r * (z + h1 * math.sin(th1 + theta) - h1 * math.sin(th1) - zgr)
     rf = r_fs + mdl.K_f * (z + h2 * math.sin(th2 - theta) - h2 * math.sin(th2) - zgf)
-    fz = mdl.weight - rr - rf                                              # 14.30
+    fz = mdl.weight - rr - rf  # 14.30
     mth = rf * h2 * math.cos(th2 - theta) - rr * h1 * math.cos(th1 + theta)  # 14.31
     return np.array([fz, mth])
 
@@ -104,8 +104,12 @@ def test_stiffness_matrix_is_the_linearisation_of_the_nonlinear_equations():
     # symmetric in physical coordinates, static-load terms included
     assert MODEL.stiffness_matrix[0, 1] == MODEL.stiffness_matrix[1, 0]
     c = MODEL.coefficients()
-    assert np.allclose(np.diag([MODEL.mass, MODEL.pitch_inertia]) @ [[c["K3"], c["K4"]], [c["K7"], c["K8"]]],
-                       k_fd, rtol=1e-6, atol=1e-3)
+    assert np.allclose(
+        np.diag([MODEL.mass, MODEL.pitch_inertia]) @ [[c["K3"], c["K4"]], [c["K7"], c["K8"]]],
+        k_fd,
+        rtol=1e-6,
+        atol=1e-3,
+    )
     # while the book's coefficient matrix M^-1 K is not symmetric
     assert abs(c["K4"] - c["K7"]) > 0.1 * abs(c["K7"])
 
@@ -120,7 +124,7 @@ def test_k8_ground_input_terms_match_linearisation_about_a_displaced_ground():
 
 def test_static_load_terms_lower_k8():
     c = MODEL.coefficients()
-    no_static = (MODEL.K_f * MODEL.a2 ** 2 + MODEL.K_r * MODEL.a1 ** 2) / MODEL.pitch_inertia
+    no_static = (MODEL.K_f * MODEL.a2**2 + MODEL.K_r * MODEL.a1**2) / MODEL.pitch_inertia
     assert c["K8"] < no_static
 
 
@@ -135,7 +139,9 @@ def test_quadratic_formula_equals_generalised_eigenproblem():
         w2 = linalg.eigh(mdl.stiffness_matrix, mdl.mass_matrix, eigvals_only=True)
         assert nf.omega[i] ** 2 == pytest.approx(w2, rel=1e-10)
         # and the non-symmetric M^-1 K route agrees
-        w2b = np.sort(np.linalg.eigvals(np.linalg.solve(mdl.mass_matrix, mdl.stiffness_matrix)).real)
+        w2b = np.sort(
+            np.linalg.eigvals(np.linalg.solve(mdl.mass_matrix, mdl.stiffness_matrix)).real
+        )
         assert nf.omega[i] ** 2 == pytest.approx(w2b, rel=1e-10)
 
 
@@ -157,7 +163,7 @@ def test_vectorised_frequencies_equal_scalar_calls_and_shape():
 def test_frequency_equation_residuals_vanish():
     c = MODEL.coefficients()
     nf = ride.natural_frequencies(MODEL)
-    for w2, r in zip(nf.omega ** 2, nf.ratio):
+    for w2, r in zip(nf.omega**2, nf.ratio):
         # (K3 - w^2) Z + K4 Theta = 0 and K7 Z + (K8 - w^2) Theta = 0 with Theta = 1
         assert abs((c["K3"] - w2) * r + c["K4"]) < 1e-9 * c["K3"]
         assert abs(c["K7"] * r + (c["K8"] - w2)) < 1e-9 * c["K8"]
@@ -171,9 +177,9 @@ def test_mode_shapes_signs_and_nodes():
     # low mode (1.68 Hz): node between the axles, behind the CG, near the rear axle ->
     # mostly pitch; nose-up pitch goes with the CG rising (z down positive => Z/Theta < 0)
     assert -a1 < n1 < 0
-    front, rear = (1 * n1 - a2), (1 * n1 + a1)        # displacement for Theta = 1
-    assert abs(front) > 3 * abs(rear)                 # the front end moves most
-    assert front < 0 < rear                           # front up, rear down: opposite phase
+    front, rear = (1 * n1 - a2), (1 * n1 + a1)  # displacement for Theta = 1
+    assert abs(front) > 3 * abs(rear)  # the front end moves most
+    assert front < 0 < rear  # front up, rear down: opposite phase
     # high mode (2.45 Hz): node ahead of the front axle -> mostly bounce, both axles in
     # phase; the rear axle, further from the node, moves more
     assert n2 > a2
@@ -192,7 +198,7 @@ def test_mode_frames_node_is_still_and_amplitude_scaled():
     x = np.array([-MODEL.a1, nf.node[0], 0.0, MODEL.a2])
     fr = ride.mode_frames(T, phase=np.linspace(0, 2 * np.pi, 25), amplitude=0.08, x=x)
     assert fr.displacement.shape == (2, 25, 4)
-    assert np.max(np.abs(fr.displacement[0, :, 1])) < 1e-15        # the node does not move
+    assert np.max(np.abs(fr.displacement[0, :, 1])) < 1e-15  # the node does not move
     for j in range(2):
         assert np.max(np.abs(fr.displacement[j])) == pytest.approx(0.08, rel=1e-12)
         # displacement is z - x theta at every frame
@@ -200,7 +206,7 @@ def test_mode_frames_node_is_still_and_amplitude_scaled():
     # double exposure: the two extreme frames are mirror images
     de = ride.mode_frames(T, phase=[np.pi / 2, 3 * np.pi / 2], amplitude=0.1)
     assert de.displacement[:, 0] == pytest.approx(-de.displacement[:, 1])
-    assert de.theta[0, 0] > 0                       # nose-up at phase pi/2
+    assert de.theta[0, 0] > 0  # nose-up at phase pi/2
     assert np.allclose(de.rise, -de.displacement)
 
 
@@ -225,7 +231,7 @@ def test_frequency_response_tends_to_one_at_low_frequency():
 
 
 def test_frequency_response_peaks_near_natural_frequencies():
-    mdl = MODEL.with_damping(500.0, 1000.0)       # light damping
+    mdl = MODEL.with_damping(500.0, 1000.0)  # light damping
     f = np.linspace(0.5, 4.0, 3501)
     nf = ride.natural_frequencies(mdl).frequency
     # at a speed where a ground wave of frequency f1 hits the axles in opposite phase,
@@ -239,7 +245,7 @@ def test_frequency_response_matches_time_domain_steady_state():
     mdl = MODEL.with_damping(6e3, 1.2e4)
     u, lam, amp = 4.0, 2.0, 0.01
     f = u / lam
-    prof = lambda x: amp * np.sin(2 * np.pi * x / lam)          # noqa: E731
+    prof = lambda x: amp * np.sin(2 * np.pi * x / lam)  # noqa: E731
     resp = ride.ride_response(mdl, u, prof, 40.0, 400.0, initial="zero")
     fr = ride.frequency_response(mdl, f, u)
     tail = resp.t > 30.0
@@ -260,8 +266,13 @@ def test_ride_response_matches_lsim_with_ground_velocity_input():
     a, b0, b1 = mdl.state_space()
     x = u * r.t
     xr = x - mdl.wheelbase
-    d = lambda xx: (0.02 * 2 * np.pi / 3.0 * np.cos(2 * np.pi * xx / 3.0)  # noqa: E731
-                    + 0.01 * 2 * np.pi / 1.1 * np.cos(2 * np.pi * xx / 1.1)) * u
+
+    def d(xx):
+        return (
+            0.02 * 2 * np.pi / 3.0 * np.cos(2 * np.pi * xx / 3.0)
+            + 0.01 * 2 * np.pi / 1.1 * np.cos(2 * np.pi * xx / 1.1)
+        ) * u
+
     U = np.stack([prof(x), prof(xr), d(x), d(xr)], axis=1)
     x0 = np.zeros(4)
     x0[:2] = np.linalg.solve(mdl.stiffness_matrix, mdl.ground_stiffness_matrix @ U[0, :2])
@@ -271,8 +282,8 @@ def test_ride_response_matches_lsim_with_ground_velocity_input():
 
 
 def test_rear_input_is_front_input_delayed_by_wheelbase_over_speed():
-    u, fs = 2.675, 100.0                      # L/u = 1 s = 100 samples
-    prof = lambda x: 0.05 * np.exp(-((x - 3.0) / 0.3) ** 2)      # noqa: E731
+    u, fs = 2.675, 100.0  # L/u = 1 s = 100 samples
+    prof = lambda x: 0.05 * np.exp(-(((x - 3.0) / 0.3) ** 2))  # noqa: E731
     r = ride.ride_response(MODEL.with_damping(4e3, 8e3), u, prof, 6.0, fs)
     assert r.z_gr[100:] == pytest.approx(r.z_gf[:-100], abs=1e-15)
     # nothing moves before the bump reaches the front tyre (x = 3 - 5 widths at t ~ 0.56 s),
@@ -296,7 +307,7 @@ def test_step_settles_to_new_static_height_exactly_for_piecewise_linear_profile(
 
 
 def test_undamped_response_conserves_energy_after_the_bump():
-    prof = lambda x: np.where((x > 1.0) & (x < 1.2), -0.02, 0.0)   # noqa: E731
+    prof = lambda x: np.where((x > 1.0) & (x < 1.2), -0.02, 0.0)  # noqa: E731
     r = ride.ride_response(MODEL, 2.0, prof, 20.0, 500.0)
     k, m = MODEL.stiffness_matrix, MODEL.mass_matrix
     after = r.t > 5.0
@@ -307,7 +318,7 @@ def test_undamped_response_conserves_energy_after_the_bump():
 
 
 def test_accelerations_are_derivatives_of_velocities():
-    prof = lambda x: 0.02 * np.sin(2 * np.pi * x / 4.0)          # noqa: E731
+    prof = lambda x: 0.02 * np.sin(2 * np.pi * x / 4.0)  # noqa: E731
     r = ride.ride_response(MODEL.with_damping(4e3, 8e3), 3.0, prof, 10.0, 1000.0)
     num = np.gradient(r.z_dot, r.t)
     assert np.max(np.abs(num[5:-5] - r.z_ddot[5:-5])) < 2e-3 * np.max(np.abs(r.z_ddot))
@@ -317,16 +328,16 @@ def test_parametric_k8_terms_are_second_order_small():
     mdl = MODEL.with_damping(4e3, 8e3)
     rel = []
     for amp in (0.02, 0.002):
-        prof = lambda x, a=amp: a * np.sin(2 * np.pi * x / 3.0)   # noqa: E731
+        prof = lambda x, a=amp: a * np.sin(2 * np.pi * x / 3.0)  # noqa: E731
         lti = ride.ride_response(mdl, 3.0, prof, 10.0, 200.0)
         par = ride.ride_response(mdl, 3.0, prof, 10.0, 200.0, parametric=True)
         assert par.method.startswith("rk4")
         rel.append(np.max(np.abs(par.theta - lti.theta)) / np.max(np.abs(lti.theta)))
-    assert rel[0] > 1e-4                       # they do change the answer
-    assert rel[0] / rel[1] == pytest.approx(10.0, rel=0.05)   # in proportion to amplitude
+    assert rel[0] > 1e-4  # they do change the answer
+    assert rel[0] / rel[1] == pytest.approx(10.0, rel=0.05)  # in proportion to amplitude
     # with the CG level with the axle centres the parametric terms vanish
     flat = dataclasses.replace(mdl, cg_height=0.0, front_drop=0.0)
-    prof = lambda x: 0.02 * np.sin(2 * np.pi * x / 3.0)           # noqa: E731
+    prof = lambda x: 0.02 * np.sin(2 * np.pi * x / 3.0)  # noqa: E731
     a = ride.ride_response(flat, 3.0, prof, 10.0, 200.0)
     b = ride.ride_response(flat, 3.0, prof, 10.0, 200.0, parametric=True)
     assert np.max(np.abs(a.theta - b.theta)) < 1e-6 * np.max(np.abs(a.theta))

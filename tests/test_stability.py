@@ -1,6 +1,7 @@
 """Cross-checks of tractorlib.stability (sections 14.6 and 14.9) by independent routes:
 simulation versus the energy integral, free-body vector moments versus the printed
 equations, and 3-D cross products versus the closed-form overturn speed."""
+
 import math
 
 import numpy as np
@@ -25,11 +26,14 @@ def tractor():
 # ------------------------------------------------------------------ helpers (independent)
 def _bisect_critical_rate(tractor, theta0, slope, lo=0.05, hi=8.0, rel=1e-10):
     """Smallest initial pitch rate for which the simulation reaches static instability."""
+
     def outcome(w):
-        r = st.simulate_rearward_pitch(tractor, theta0, w, slope, t_max=200.0, points=2,
-                                       rtol=1e-12, atol=1e-14)
+        r = st.simulate_rearward_pitch(
+            tractor, theta0, w, slope, t_max=200.0, points=2, rtol=1e-12, atol=1e-14
+        )
         assert r.outcome in ("overturns", "recovers"), (w, r.outcome)
         return r.outcome
+
     assert outcome(lo) == "recovers" and outcome(hi) == "overturns"
     while (hi - lo) > rel * hi:
         mid = 0.5 * (lo + hi)
@@ -42,7 +46,7 @@ def _bisect_critical_rate(tractor, theta0, slope, lo=0.05, hi=8.0, rel=1e-10):
 
 def _chassis_geometry(tractor):
     c = tractor.chassis
-    return c.mass, c.x, c.z, c.inertia + c.mass * (c.x ** 2 + c.z ** 2)
+    return c.mass, c.x, c.z, c.inertia + c.mass * (c.x**2 + c.z**2)
 
 
 def _cross2(r, f):
@@ -66,34 +70,37 @@ def test_critical_rate_equals_simulated_threshold(tractor, theta0_deg, slope_deg
 
 def test_energy_conserved_along_free_rotation(tractor):
     slope = 15 * DEG
-    res = st.simulate_rearward_pitch(tractor, 20 * DEG, 1.25, slope, points=400,
-                                     rtol=1e-11, atol=1e-13)
+    res = st.simulate_rearward_pitch(
+        tractor, 20 * DEG, 1.25, slope, points=400, rtol=1e-11, atol=1e-13
+    )
     assert res.outcome == "recovers"
     m, x, z, i_axle = _chassis_geometry(tractor)
     w_c = m * tractor.gravity
     # CG height above the axle, measured vertically (the slope tilts the body datum)
     height = math.hypot(x, z) * np.sin(math.atan2(z, x) + slope + res.theta)
-    energy = 0.5 * i_axle * res.theta_dot ** 2 + w_c * height
+    energy = 0.5 * i_axle * res.theta_dot**2 + w_c * height
     scale = w_c * math.hypot(x, z)
     assert np.ptp(energy) / scale < 1e-8
     lib = st.chassis_pivot(tractor).energy(res.theta, res.theta_dot, slope)
     assert np.allclose(lib, energy, rtol=1e-12)
     # the motion really did exchange energy (the test is not trivially satisfied)
-    assert np.ptp(0.5 * i_axle * res.theta_dot ** 2) / scale > 1e-2
+    assert np.ptp(0.5 * i_axle * res.theta_dot**2) / scale > 1e-2
 
 
 def test_torque_phase_obeys_work_energy(tractor):
     """Clutch engaged from rest at theta = 0 until 20 deg, then free: work of T_r at declutch."""
     slope, torque, release = 15 * DEG, 1.25e5, 20 * DEG
-    res = st.simulate_rearward_pitch(tractor, 0.0, 0.0, slope, axle_torque=torque,
-                                     declutch_angle=release, rtol=1e-11, atol=1e-13)
+    res = st.simulate_rearward_pitch(
+        tractor, 0.0, 0.0, slope, axle_torque=torque, declutch_angle=release, rtol=1e-11, atol=1e-13
+    )
     assert res.declutch_time is not None
     k = int(np.argmin(np.abs(res.t - res.declutch_time)))
     assert res.theta[k] == pytest.approx(release, rel=1e-9)
     m, x, z, i_axle = _chassis_geometry(tractor)
     h1c, th1c = math.hypot(x, z), math.atan2(z, x)
     work = torque * release - m * tractor.gravity * h1c * (
-        math.sin(th1c + slope + release) - math.sin(th1c + slope))
+        math.sin(th1c + slope + release) - math.sin(th1c + slope)
+    )
     assert 0.5 * i_axle * res.theta_dot[k] ** 2 == pytest.approx(work, rel=1e-8)
     # after declutch the rotation is free: the verdict must agree with eq. 14.29
     crit = st.critical_pitch_rate(tractor, release, slope)
@@ -105,8 +112,9 @@ def test_torque_sizes_give_both_outcomes(tractor):
     slope, release = 15 * DEG, 20 * DEG
     outcomes = {}
     for torque in (1.15e5, 2.5e5):
-        r = st.simulate_rearward_pitch(tractor, 0.0, 0.0, slope, axle_torque=torque,
-                                       declutch_angle=release)
+        r = st.simulate_rearward_pitch(
+            tractor, 0.0, 0.0, slope, axle_torque=torque, declutch_angle=release
+        )
         outcomes[torque] = r.outcome
     assert outcomes == {1.15e5: "recovers", 2.5e5: "overturns"}
 
@@ -122,13 +130,17 @@ def test_simulation_history_ends_at_event(tractor):
     assert back.theta_max < back.theta_static
 
 
-@pytest.mark.parametrize("theta_deg, slope_deg, pull, alpha_deg, torque, xa, za", [
-    (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-    (12.0, 8.0, 30e3, 15.0, 4e4, 0.7, -1.2),
-    (35.0, -5.0, 60e3, -10.0, -2e4, -0.3, 2.0),
-])
-def test_pitch_acceleration_matches_free_body(tractor, theta_deg, slope_deg, pull, alpha_deg,
-                                              torque, xa, za):
+@pytest.mark.parametrize(
+    "theta_deg, slope_deg, pull, alpha_deg, torque, xa, za",
+    [
+        (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        (12.0, 8.0, 30e3, 15.0, 4e4, 0.7, -1.2),
+        (35.0, -5.0, 60e3, -10.0, -2e4, -0.3, 2.0),
+    ],
+)
+def test_pitch_acceleration_matches_free_body(
+    tractor, theta_deg, slope_deg, pull, alpha_deg, torque, xa, za
+):
     """Eq. 14.26 against moments of force vectors about the axle (x forward, y up)."""
     theta, beta, alpha = theta_deg * DEG, slope_deg * DEG, alpha_deg * DEG
     m, x, z, i_axle = _chassis_geometry(tractor)
@@ -137,7 +149,7 @@ def test_pitch_acceleration_matches_free_body(tractor, theta_deg, slope_deg, pul
     weight = np.array([-m * g * math.sin(beta), -m * g * math.cos(beta)])
     r_hitch = _rot(theta, (-tractor.hitch.behind, -tractor.hitch.below))
     drawbar = np.array([-pull * math.cos(alpha), -pull * math.sin(alpha)])
-    inertia = -m * np.array([xa, -za])          # D'Alembert force of the axle's acceleration
+    inertia = -m * np.array([xa, -za])  # D'Alembert force of the axle's acceleration
     moment = torque + _cross2(r_cg, weight) + _cross2(r_hitch, drawbar) + _cross2(r_cg, inertia)
     got = st.chassis_pitch_acceleration(tractor, theta, beta, pull, alpha, torque, xa, za)
     assert got == pytest.approx(moment / i_axle, rel=1e-12, abs=1e-12)
@@ -148,8 +160,9 @@ def test_hitch_matters_only_with_a_drawbar_load(tractor):
     high = tractor.with_hitch(Hitch(0.907, 0.037))
     assert st.chassis_pitch_acceleration(low, 0.2) == st.chassis_pitch_acceleration(high, 0.2)
     # a lower hitch gives the pull a longer arm below the axle: less nose-up moment
-    assert (st.chassis_pitch_acceleration(low, 0.2, drawbar_force=50e3)
-            < st.chassis_pitch_acceleration(high, 0.2, drawbar_force=50e3))
+    assert st.chassis_pitch_acceleration(
+        low, 0.2, drawbar_force=50e3
+    ) < st.chassis_pitch_acceleration(high, 0.2, drawbar_force=50e3)
 
 
 def test_acceleration_zero_at_static_instability(tractor):
@@ -170,8 +183,9 @@ def test_critical_rate_broadcasts(tractor):
     assert grid.shape == (4, 3)
     for i in range(4):
         for j in range(3):
-            assert grid[i, j] == st.critical_pitch_rate(tractor, float(thetas[i, 0]),
-                                                        float(slopes[0, j]))
+            assert grid[i, j] == st.critical_pitch_rate(
+                tractor, float(thetas[i, 0]), float(slopes[0, j])
+            )
     # rate falls as the tractor approaches the balance point or the slope steepens
     assert np.all(np.diff(grid, axis=0) < 0) and np.all(np.diff(grid, axis=1) < 0)
 
@@ -188,18 +202,21 @@ def test_problem_14_8_simulation_agrees(tractor):
 # ------------------------------------------------------------------ lateral overturn
 def _vector_moment(x, y, z, weight, speed, radius, axis, gravity):
     """Moment about the tipping axis (toward tipping) from 3-D cross products, N m."""
-    r_cg = np.array([x, y, -z])                     # k points down; CG above the ground
+    r_cg = np.array([x, y, -z])  # k points down; CG above the ground
     contact_front = np.array([axis.wheelbase, axis.y1, 0.0])
     unit = contact_front / np.linalg.norm(contact_front)
     mass = weight / gravity
-    inertia_force = np.array([0.0, -mass * speed ** 2 / radius, 0.0])   # outward, to the left
+    inertia_force = np.array([0.0, -mass * speed**2 / radius, 0.0])  # outward, to the left
     weight_force = np.array([0.0, 0.0, weight])
     # moment of a force about an axis: (r x F) . l, with r from any point on the axis
-    return -(np.dot(np.cross(r_cg, inertia_force), unit) + np.dot(np.cross(r_cg, weight_force), unit))
+    return -(
+        np.dot(np.cross(r_cg, inertia_force), unit) + np.dot(np.cross(r_cg, weight_force), unit)
+    )
 
 
-@pytest.mark.parametrize("loader", [None, st.FrontLoader(9000.0, 2.0, 1.75),
-                                    st.FrontLoader(2500.0, 1.5, 0.9)])
+@pytest.mark.parametrize(
+    "loader", [None, st.FrontLoader(9000.0, 2.0, 1.75), st.FrontLoader(2500.0, 1.5, 0.9)]
+)
 @pytest.mark.parametrize("radius", [3.0, 7.0, 15.0])
 def test_overturn_speed_equals_vector_moment_zero(tractor, loader, radius):
     cg = st.lateral_cg(tractor, loader)
@@ -213,18 +230,24 @@ def test_overturn_speed_equals_vector_moment_zero(tractor, loader, radius):
     assert st.overturn_speed(tractor, radius, loader) == pytest.approx(root, rel=1e-9)
     # and the library's tipping moment equals the vector moment at other speeds
     for u in (0.0, 0.5 * root, 1.3 * root):
-        assert st.tipping_moment(tractor, u, radius, loader) == pytest.approx(m(u), rel=1e-9, abs=1e-6)
+        assert st.tipping_moment(tractor, u, radius, loader) == pytest.approx(
+            m(u), rel=1e-9, abs=1e-6
+        )
 
 
 @settings(max_examples=200, deadline=None)
-@given(big_l=st_.floats(0.5, 5.0), frac_y1=st_.floats(0.0, 0.49), fx=st_.floats(0.01, 0.99),
-       fy=st_.floats(0.01, 0.99))
+@given(
+    big_l=st_.floats(0.5, 5.0),
+    frac_y1=st_.floats(0.0, 0.49),
+    fx=st_.floats(0.01, 0.99),
+    fy=st_.floats(0.01, 0.99),
+)
 def test_arm_equals_closed_form(big_l, frac_y1, fx, fy):
     tread = 2.0
     y1 = frac_y1 * tread
     axis = st.TippingAxis(big_l, y1)
     x = fx * big_l
-    lo, hi = x * y1 / big_l, tread - x * y1 / big_l     # inside the support triangle
+    lo, hi = x * y1 / big_l, tread - x * y1 / big_l  # inside the support triangle
     y = lo + fy * (hi - lo)
     expected = abs(x * y1 - y * big_l) / math.hypot(big_l, y1)
     assert axis.arm(x, y) == pytest.approx(expected, rel=1e-9, abs=1e-12)
@@ -237,7 +260,9 @@ def test_lateral_cg_is_weighted_mean(tractor):
     w = tractor.weight
     assert cg.weight == pytest.approx(w + 9000.0)
     assert cg.x == pytest.approx((w * tractor.cg_ahead + 9000.0 * 2.0) / (w + 9000.0))
-    assert cg.z == pytest.approx(tractor.r_r + (w * tractor.cg_height + 9000.0 * 1.75) / (w + 9000.0))
+    assert cg.z == pytest.approx(
+        tractor.r_r + (w * tractor.cg_height + 9000.0 * 1.75) / (w + 9000.0)
+    )
     assert cg.y == pytest.approx(tractor.rear_tread / 2)
 
 
@@ -297,12 +322,15 @@ def test_front_that_never_lifts_recovers_at_once(tractor):
 
 def test_plot_returns_artists(tractor):
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    res = st.simulate_rearward_pitch(tractor, 0.0, 0.0, 15 * DEG, axle_torque=2.5e5,
-                                     declutch_angle=20 * DEG)
+
+    res = st.simulate_rearward_pitch(
+        tractor, 0.0, 0.0, 15 * DEG, axle_torque=2.5e5, declutch_angle=20 * DEG
+    )
     fig, ax = plt.subplots()
     artists = res.plot(ax)
-    assert len(artists) == 3                      # history, instability line, declutch line
+    assert len(artists) == 3  # history, instability line, declutch line
     assert np.allclose(artists[0].get_ydata(), np.degrees(res.theta))
     plt.close(fig)

@@ -4,6 +4,7 @@ Independent checks: balances recomputed here from the result fields, the tyre re
 recomputed with :mod:`tractorlib.traction`, the drive line from the engine curve, and the
 per-point fsolve baseline of ``benchmarks/solver.py``.
 """
+
 import dataclasses
 import importlib.util
 import math
@@ -13,11 +14,21 @@ import numpy as np
 import pytest
 
 from tractorlib import load_tractor, traction
-from tractorlib.errors import (EngineTorqueLimitError, PhysicalLimitError,
-                               StabilityLimitError, TractionLimitError)
-from tractorlib.statics import (BrakingRequiredError, axle_reactions, max_drawbar_pull,
-                                operating_point, solve_forces, stability_limited_pull,
-                                traction_check)
+from tractorlib.errors import (
+    EngineTorqueLimitError,
+    PhysicalLimitError,
+    StabilityLimitError,
+    TractionLimitError,
+)
+from tractorlib.statics import (
+    BrakingRequiredError,
+    axle_reactions,
+    max_drawbar_pull,
+    operating_point,
+    solve_forces,
+    stability_limited_pull,
+    traction_check,
+)
 from tractorlib.traction import BIAS, PowerLawDeflection
 
 A15 = math.radians(15)
@@ -55,9 +66,14 @@ def test_closed_form_balances(t):
     # moment about the ground point below the rear-axle centre, counter-clockwise positive
     x_rf, x_rr = t.wheelbase + rho_f * t.r_f, rho_r * t.r_r
     hitch_x, hitch_z = -t.hitch.behind, t.r_r - t.hitch.below
-    m = (r.R_f * x_rf + r.R_r * x_rr - W * math.cos(beta) * t.cg_ahead
-         + W * math.sin(beta) * (t.r_r + t.cg_height)
-         + hitch_x * (-P * math.sin(A15)) - hitch_z * (-P * math.cos(A15)))
+    m = (
+        r.R_f * x_rf
+        + r.R_r * x_rr
+        - W * math.cos(beta) * t.cg_ahead
+        + W * math.sin(beta) * (t.r_r + t.cg_height)
+        + hitch_x * (-P * math.sin(A15))
+        - hitch_z * (-P * math.cos(A15))
+    )
     assert abs(m) < 1e-9 * W * t.wheelbase
 
 
@@ -89,12 +105,15 @@ def test_closed_form_broadcasts(t):
 
 def test_front_lift_scalar_raises_and_array_reports(t):
     lim = stability_limited_pull(t, drawbar_angle=A15, rear_resistance_ratio=0.0325)
-    below = axle_reactions(t, lim.pull * (1 - 1e-6), drawbar_angle=A15, rear_resistance_ratio=0.0325)
+    below = axle_reactions(
+        t, lim.pull * (1 - 1e-6), drawbar_angle=A15, rear_resistance_ratio=0.0325
+    )
     assert 0 < below.R_f < 1e-5 * t.weight
     with pytest.raises(StabilityLimitError):
         axle_reactions(t, lim.pull * (1 + 1e-6), drawbar_angle=A15, rear_resistance_ratio=0.0325)
-    arr = axle_reactions(t, [0.5 * lim.pull, 1.5 * lim.pull], drawbar_angle=A15,
-                         rear_resistance_ratio=0.0325)
+    arr = axle_reactions(
+        t, [0.5 * lim.pull, 1.5 * lim.pull], drawbar_angle=A15, rear_resistance_ratio=0.0325
+    )
     assert arr.status.tolist() == ["ok", "front_lift"]
     assert np.isnan(arr.R_f[1]) and np.isnan(arr.R_r[1]) and arr.R_f[0] > 0
 
@@ -121,12 +140,20 @@ def test_stability_limit_never_reached_and_always_lifted(t):
 # ------------------------------------------------------------- simultaneous solution
 def _check_tyres(sol, tractor, ci_f, ci_r):
     """Recompute every tyre relation of eq. 14.20 with tractorlib.traction."""
-    for axle, R, s, TF, F, Bn, ci in ((tractor.front, sol.R_f, sol.s_f, sol.TF_f, sol.F_f, sol.Bn_f, ci_f),
-                                      (tractor.rear, sol.R_r, sol.s_r, sol.TF_r, sol.F_r, sol.Bn_r, ci_r)):
+    for axle, R, s, TF, F, Bn, ci in (
+        (tractor.front, sol.R_f, sol.s_f, sol.TF_f, sol.F_f, sol.Bn_f, ci_f),
+        (tractor.rear, sol.R_r, sol.s_r, sol.TF_r, sol.F_r, sol.Bn_r, ci_r),
+    ):
         tire = axle.tire
         Wt = R / axle.tires
-        bn = traction.mobility_number(ci, tire.section_width, tire.overall_diameter, Wt,
-                                      tire.deflection(Wt), tire.section_height)
+        bn = traction.mobility_number(
+            ci,
+            tire.section_width,
+            tire.overall_diameter,
+            Wt,
+            tire.deflection(Wt),
+            tire.section_height,
+        )
         assert Bn == pytest.approx(bn, rel=1e-12)
         co = tire.coefficients
         assert TF == pytest.approx(traction.motion_resistance_ratio(bn, s, co) * R, rel=1e-12)
@@ -143,16 +170,21 @@ def _balances(sol, tractor, pull, beta, alpha):
     e_f, e_r = sol.TF_f / sol.R_f * tractor.r_f, sol.TF_r / sol.R_r * tractor.r_r
     # true force system: R_i at e_i ahead of the wheel centre, TF_i and F_i at the ground;
     # moments about the rear contact point below the axle centre
-    mom = (sol.R_f * (tractor.wheelbase + e_f) + sol.R_r * e_r
-           - W * math.cos(beta) * tractor.cg_ahead + W * math.sin(beta) * (tractor.r_r + tractor.cg_height)
-           + P * math.sin(alpha) * tractor.hitch.behind
-           + P * math.cos(alpha) * (tractor.r_r - tractor.hitch.below))
+    mom = (
+        sol.R_f * (tractor.wheelbase + e_f)
+        + sol.R_r * e_r
+        - W * math.cos(beta) * tractor.cg_ahead
+        + W * math.sin(beta) * (tractor.r_r + tractor.cg_height)
+        + P * math.sin(alpha) * tractor.hitch.behind
+        + P * math.cos(alpha) * (tractor.r_r - tractor.hitch.below)
+    )
     return vert / W, horiz / W, mom / (W * tractor.wheelbase)
 
 
 @pytest.mark.parametrize("four", [False, True])
-@pytest.mark.parametrize("pull,beta", [(0.0, 0.0), (30e3, 0.0), (30e3, math.radians(10)),
-                                       (60e3, math.radians(-5))])
+@pytest.mark.parametrize(
+    "pull,beta", [(0.0, 0.0), (30e3, 0.0), (30e3, math.radians(10)), (60e3, math.radians(-5))]
+)
 def test_full_solution_satisfies_every_equation(t, four, pull, beta):
     tt = t.four_wheel_drive() if four else t
     sol = solve_forces(tt, pull, beta, A15, cone_index=CI, cone_index_front=1.3 * CI)
@@ -167,8 +199,13 @@ def test_full_solution_satisfies_every_equation(t, four, pull, beta):
 
 def test_closed_form_agrees_with_full_solution(t4):
     sol = solve_forces(t4, 30e3, drawbar_angle=A15)
-    r = axle_reactions(t4, 30e3, drawbar_angle=A15, rear_resistance_ratio=sol.rho_r,
-                       front_resistance_ratio=sol.rho_f)
+    r = axle_reactions(
+        t4,
+        30e3,
+        drawbar_angle=A15,
+        rear_resistance_ratio=sol.rho_r,
+        front_resistance_ratio=sol.rho_f,
+    )
     assert r.R_f == pytest.approx(sol.R_f, rel=1e-12)
     assert r.R_r == pytest.approx(sol.R_r, rel=1e-12)
 
@@ -193,7 +230,9 @@ def test_two_dimensional_grid_with_failed_points(t):
     assert {"ok", "traction", "braking"} <= set(grid.status.ravel().tolist())
     for i in range(4):
         for j in range(3):
-            one = solve_forces(t, pulls[i, 0], slopes[0, j], A15, cone_index=[1200e3, 1750e3, 2500e3][j])
+            one = solve_forces(
+                t, pulls[i, 0], slopes[0, j], A15, cone_index=[1200e3, 1750e3, 2500e3][j]
+            )
             assert grid.status[i, j] == one.status
             if one.status == "ok":
                 assert grid.s_r[i, j] == pytest.approx(one.s_r, rel=1e-10)
@@ -205,8 +244,9 @@ def test_fixed_ratio_mode_matches_traction_check(t):
     lim = stability_limited_pull(tr, drawbar_angle=A15, rear_resistance_ratio=0.0325)
     pulls = np.array([0.3, 0.7, 1.0]) * lim.pull
     chk = traction_check(tr, pulls, drawbar_angle=A15)
-    sol = solve_forces(tr, pulls, drawbar_angle=A15, rear_resistance_ratio=0.0325,
-                       front_resistance_ratio=0.0)
+    sol = solve_forces(
+        tr, pulls, drawbar_angle=A15, rear_resistance_ratio=0.0325, front_resistance_ratio=0.0
+    )
     np.testing.assert_allclose(sol.s_r, chk.slip, rtol=1e-10)
     np.testing.assert_allclose(sol.mu_g_r, chk.mu_required, rtol=1e-12)
     assert np.all(sol.rho_r == 0.0325)
@@ -222,6 +262,7 @@ def test_traction_check_insufficient(t):
 def test_generic_deflection_law_path(t):
     """A law that is not exactly PowerLawDeflection goes through tire.deflection with a
     numerical derivative; same law, same answer."""
+
     class SameLaw(PowerLawDeflection):
         pass
 
@@ -244,10 +285,14 @@ def test_bias_tyres_use_bias_coefficients(t):
 
     tb = t.replace(front=bias(t.front), rear=bias(t.rear))
     sol = solve_forces(tb, 30e3, drawbar_angle=A15)
-    assert sol.mu_g_r == pytest.approx(traction.gross_traction_ratio(sol.Bn_r, sol.s_r, BIAS), rel=1e-12)
-    assert sol.rho_f == pytest.approx(traction.motion_resistance_ratio(sol.Bn_f, 0.0, BIAS), rel=1e-12)
+    assert sol.mu_g_r == pytest.approx(
+        traction.gross_traction_ratio(sol.Bn_r, sol.s_r, BIAS), rel=1e-12
+    )
+    assert sol.rho_f == pytest.approx(
+        traction.motion_resistance_ratio(sol.Bn_f, 0.0, BIAS), rel=1e-12
+    )
     radial = solve_forces(t, 30e3, drawbar_angle=A15)
-    assert sol.s_r > radial.s_r          # bias tyres slip more for the same pull
+    assert sol.s_r > radial.s_r  # bias tyres slip more for the same pull
 
 
 def test_softer_soil_more_slip(t):
@@ -262,7 +307,11 @@ def test_fsolve_baseline_agrees(t, t4):
             b = base.baseline_point(tt, pull)
             op = operating_point(tt, pull, base.GEAR, drawbar_angle=base.ALPHA, cone_index=base.CI)
             for key, val in b.items():
-                scale = tt.weight if key in ("R_f", "R_r", "TF_f", "TF_r", "F_f", "F_r") else max(abs(val), 1e-3)
+                scale = (
+                    tt.weight
+                    if key in ("R_f", "R_r", "TF_f", "TF_r", "F_f", "F_r")
+                    else max(abs(val), 1e-3)
+                )
                 assert abs(getattr(op, key) - val) <= 1e-8 * scale, (key, pull)
 
 
@@ -280,7 +329,9 @@ def test_front_lift_status_in_full_solution(t):
     tr = t.with_hitch("raised")
     lim = max_drawbar_pull(tr, 3, drawbar_angle=A15)
     assert lim.governing == "stability"
-    sol = solve_forces(tr, [lim.stability * (1 - 1e-6), lim.stability * (1 + 1e-6)], drawbar_angle=A15)
+    sol = solve_forces(
+        tr, [lim.stability * (1 - 1e-6), lim.stability * (1 + 1e-6)], drawbar_angle=A15
+    )
     assert sol.status.tolist() == ["ok", "front_lift"]
     assert 0 <= sol.R_f[0] < 1e-4 * t.weight
     with pytest.raises(StabilityLimitError):
@@ -300,17 +351,26 @@ def test_torque_status_keeps_request(t):
     assert op.status.tolist() == ["ok", "torque"]
     assert op.engine_torque[1] > t.drivetrain.engine.max_torque
     assert np.isnan(op.travel_speed[1]) and np.isnan(op.engine_speed[1])
-    assert not np.isnan(op.F_r[1])                 # the forces themselves are valid
+    assert not np.isnan(op.F_r[1])  # the forces themselves are valid
     with pytest.raises(EngineTorqueLimitError):
         operating_point(t, 70e3, 15, drawbar_angle=A15).raise_for_status()
     assert operating_point(t, 20e3, 15, drawbar_angle=A15).raise_for_status().ok
 
 
 def test_nan_only_with_status(t):
-    op = operating_point(t, np.linspace(0, 200e3, 101), 10, drawbar_angle=A15,
-                         slope=math.radians(2))
-    fields = ("R_f", "R_r", "F_r", "s_r", "engine_speed", "travel_speed", "drawbar_power",
-              "tractive_efficiency")
+    op = operating_point(
+        t, np.linspace(0, 200e3, 101), 10, drawbar_angle=A15, slope=math.radians(2)
+    )
+    fields = (
+        "R_f",
+        "R_r",
+        "F_r",
+        "s_r",
+        "engine_speed",
+        "travel_speed",
+        "drawbar_power",
+        "tractive_efficiency",
+    )
     nan_any = np.zeros(101, bool)
     for f in fields:
         nan_any |= np.isnan(getattr(op, f))
@@ -333,7 +393,9 @@ def test_operating_point_drive_line(t4):
     assert op.travel_speed == pytest.approx(v_f, rel=1e-12)
     assert op.axle_power == pytest.approx(dt.efficiency * op.engine_power)
     # axle power = sum of axle torque x axle speed with T_i = F_i r_i
-    assert op.axle_power == pytest.approx(op.F_f * t4.r_f * op.axle_speed_f + op.F_r * t4.r_r * op.axle_speed_r)
+    assert op.axle_power == pytest.approx(
+        op.F_f * t4.r_f * op.axle_speed_f + op.F_r * t4.r_r * op.axle_speed_r
+    )
     assert op.drawbar_power == pytest.approx(30e3 * op.travel_speed)
     assert op.tractive_efficiency == pytest.approx(op.drawbar_power / op.axle_power)
     assert op.power_delivery_efficiency == pytest.approx(op.drawbar_power / op.engine_power)
@@ -343,7 +405,9 @@ def test_operating_point_drive_line(t4):
 def test_sweep_boundary_matches_traction_limit(t4):
     lim = max_drawbar_pull(t4, 7, drawbar_angle=A15)
     assert lim.governing == "traction" and lim.stability == math.inf
-    sol = solve_forces(t4, [lim.traction * (1 - 1e-6), lim.traction * (1 + 1e-6)], drawbar_angle=A15)
+    sol = solve_forces(
+        t4, [lim.traction * (1 - 1e-6), lim.traction * (1 + 1e-6)], drawbar_angle=A15
+    )
     assert sol.status.tolist() == ["ok", "traction"]
     assert lim.slip_at_max == pytest.approx(sol.s_r[0], abs=2e-3)
 

@@ -3,6 +3,7 @@
 The tractors vary mass, CG, wheelbase, tyre sizes (with the handbook deflection law of
 the scaled tyre) and hitch; the loads vary pull, slope, drawbar angle and soil.
 """
+
 import dataclasses
 import math
 
@@ -11,21 +12,34 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from tractorlib import load_tractor
-from tractorlib.statics import (axle_reactions, max_drawbar_pull, solve_forces,
-                                stability_limited_pull, traction_check)
+from tractorlib.statics import (
+    axle_reactions,
+    max_drawbar_pull,
+    solve_forces,
+    stability_limited_pull,
+    traction_check,
+)
 from tractorlib.tractor import Hitch
 
 BASE = load_tractor()
-SETTINGS = settings(max_examples=40, deadline=None,
-                    suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
+SETTINGS = settings(
+    max_examples=40,
+    deadline=None,
+    suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow],
+)
 
 
 def _scaled_axle(axle, k):
     tire = axle.tire
     new = dataclasses.replace(
-        tire, section_width=tire.section_width * k, overall_diameter=tire.overall_diameter * k,
-        rim_diameter=tire.rim_diameter * k, static_loaded_radius=tire.static_loaded_radius * k,
-        rolling_circumference=tire.rolling_circumference * k, rated_load=tire.rated_load * k ** 2)
+        tire,
+        section_width=tire.section_width * k,
+        overall_diameter=tire.overall_diameter * k,
+        rim_diameter=tire.rim_diameter * k,
+        static_loaded_radius=tire.static_loaded_radius * k,
+        rolling_circumference=tire.rolling_circumference * k,
+        rated_load=tire.rated_load * k**2,
+    )
     return dataclasses.replace(axle, tire=new.with_handbook_deflection())
 
 
@@ -37,19 +51,28 @@ def tractors(draw):
     rear = _scaled_axle(BASE.rear, draw(st.floats(0.85, 1.15)))
     hitch = Hitch(draw(st.floats(0.5, 1.2)), draw(st.floats(-0.2, 0.5)))
     return BASE.replace(
-        mass=BASE.mass * m, wheelbase=L, cg_ahead=L * draw(st.floats(0.3, 0.6)),
-        cg_height=draw(st.floats(0.0, 0.45)), pitch_inertia=BASE.pitch_inertia * m * (L / 2.675) ** 2,
-        rear_wheel_mass=BASE.rear_wheel_mass * m, rear_wheel_inertia=BASE.rear_wheel_inertia * m,
-        front=front, rear=rear, hitch=hitch)
+        mass=BASE.mass * m,
+        wheelbase=L,
+        cg_ahead=L * draw(st.floats(0.3, 0.6)),
+        cg_height=draw(st.floats(0.0, 0.45)),
+        pitch_inertia=BASE.pitch_inertia * m * (L / 2.675) ** 2,
+        rear_wheel_mass=BASE.rear_wheel_mass * m,
+        rear_wheel_inertia=BASE.rear_wheel_inertia * m,
+        front=front,
+        rear=rear,
+        hitch=hitch,
+    )
 
 
-loads = st.fixed_dictionaries({
-    "pull_fraction": st.floats(0.0, 0.6),          # of the weight
-    "slope": st.floats(-math.radians(8), math.radians(12)),
-    "alpha": st.floats(0.0, math.radians(25)),
-    "ci": st.floats(800e3, 3000e3),
-    "ci_front": st.floats(800e3, 3000e3),
-})
+loads = st.fixed_dictionaries(
+    {
+        "pull_fraction": st.floats(0.0, 0.6),  # of the weight
+        "slope": st.floats(-math.radians(8), math.radians(12)),
+        "alpha": st.floats(0.0, math.radians(25)),
+        "ci": st.floats(800e3, 3000e3),
+        "ci_front": st.floats(800e3, 3000e3),
+    }
+)
 
 
 def _balance_residuals(sol, t, pull, beta, alpha):
@@ -61,9 +84,14 @@ def _balance_residuals(sol, t, pull, beta, alpha):
     horiz = sol.F_f + sol.F_r - sol.TF_f - sol.TF_r - W * math.sin(beta) - pull
     e_f = sol.TF_f / sol.R_f * t.r_f if sol.R_f > 0 else 0.0
     e_r = sol.TF_r / sol.R_r * t.r_r
-    mom = (sol.R_f * (t.wheelbase + e_f) + sol.R_r * e_r
-           - W * math.cos(beta) * t.cg_ahead + W * math.sin(beta) * (t.r_r + t.cg_height)
-           + P * math.sin(alpha) * t.hitch.behind + P * math.cos(alpha) * (t.r_r - t.hitch.below))
+    mom = (
+        sol.R_f * (t.wheelbase + e_f)
+        + sol.R_r * e_r
+        - W * math.cos(beta) * t.cg_ahead
+        + W * math.sin(beta) * (t.r_r + t.cg_height)
+        + P * math.sin(alpha) * t.hitch.behind
+        + P * math.cos(alpha) * (t.r_r - t.hitch.below)
+    )
     return abs(vert) / W, abs(horiz) / W, abs(mom) / (W * t.wheelbase)
 
 
@@ -116,16 +144,26 @@ def test_stability_pull_unloads_front_fixed_ratios(t, alpha, rho_r, rho_f):
     assume(math.isfinite(lim.pull))
     chk = traction_check(t, lim.pull, 0.0, alpha, 1750e3, rho_r, rho_f)
     assume(bool(chk.sufficient))
-    sol = solve_forces(t, lim.pull * np.array([1 - 1e-7, 1.0, 1 + 1e-7]), 0.0, alpha, 1750e3,
-                       rear_resistance_ratio=rho_r, front_resistance_ratio=rho_f)
+    sol = solve_forces(
+        t,
+        lim.pull * np.array([1 - 1e-7, 1.0, 1 + 1e-7]),
+        0.0,
+        alpha,
+        1750e3,
+        rear_resistance_ratio=rho_r,
+        front_resistance_ratio=rho_f,
+    )
     assert sol.status[0] == "ok" and sol.status[1] == "ok"
     assert 0 <= sol.R_f[1] < 1e-9 * t.weight
     assert 0 < sol.R_f[0] < 1e-5 * t.weight
     assert sol.status[2] in ("front_lift", "traction")
 
 
-@settings(max_examples=15, deadline=None,
-          suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
+@settings(
+    max_examples=15,
+    deadline=None,
+    suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow],
+)
 @given(tractors(), st.floats(0.0, math.radians(20)), st.booleans())
 def test_stability_pull_unloads_front_brixius(t, alpha, four):
     """With the Brixius resistance: the full model's stability pull equals eq. 14.21 fed

@@ -1,5 +1,6 @@
 """Traction relations, the tyre deflection law and the measurement formulas: properties
 and independent cross-checks."""
+
 import math
 
 import numpy as np
@@ -38,7 +39,9 @@ def test_vectorised_matches_scalar():
     b = np.array([20.0, 50.0, 90.0])
     s = np.array([0.05, 0.1, 0.3])
     vec = traction.gross_traction_ratio(b, s)
-    assert np.allclose(vec, [traction.gross_traction_ratio(x, y) for x, y in zip(b, s)], rtol=0, atol=0)
+    assert np.allclose(
+        vec, [traction.gross_traction_ratio(x, y) for x, y in zip(b, s)], rtol=0, atol=0
+    )
 
 
 def test_radial_coefficients_are_the_chapters():
@@ -46,7 +49,8 @@ def test_radial_coefficients_are_the_chapters():
     expect = 0.88 * (1 - math.exp(-4.0)) * (1 - math.exp(-1.9)) + 0.0325
     assert traction.gross_traction_ratio(40.0, 0.2) == pytest.approx(expect, rel=1e-15)
     assert traction.motion_resistance_ratio(40.0, 0.2) == pytest.approx(
-        0.9 / 40 + 0.0325 + 0.5 * 0.2 / math.sqrt(40), rel=1e-15)
+        0.9 / 40 + 0.0325 + 0.5 * 0.2 / math.sqrt(40), rel=1e-15
+    )
 
 
 @given(st.floats(1e-3, 0.1), st.floats(100.0, 1e5), st.floats(0.3, 1.5), st.floats(500.0, 5e4))
@@ -62,7 +66,8 @@ def test_handbook_law_passes_through_rated_point():
     t = load_tractor(deflection="handbook")
     tire = t.rear.tire
     assert tire.deflection(tire.rated_load) == pytest.approx(
-        tire.overall_diameter / 2 - tire.static_loaded_radius, rel=1e-12)
+        tire.overall_diameter / 2 - tire.static_loaded_radius, rel=1e-12
+    )
 
 
 def test_fitted_law_reproduces_implied_deflection():
@@ -73,8 +78,9 @@ def test_fitted_law_reproduces_implied_deflection():
 
 
 # ------------------------------------------------------------------- measurement
-parts = st.builds(measurement.Part, st.floats(1.0, 1e4), st.floats(-3, 3), st.floats(-2, 2),
-                  st.floats(0.0, 1e4))
+parts = st.builds(
+    measurement.Part, st.floats(1.0, 1e4), st.floats(-3, 3), st.floats(-2, 2), st.floats(0.0, 1e4)
+)
 
 
 @given(st.lists(parts, min_size=2, max_size=5))
@@ -95,10 +101,10 @@ def _raised_front_load(l, h, w, big_l, rf, rr, n):
     dr = rr - rf
     # body datum through the rear-axle centre; front-axle centre is at (L, -dr) in body axes
     ax_len = math.hypot(big_l, dr)
-    lam1 = math.asin((n - rr) / ax_len)          # tilt of the axle-centre line
-    lam = lam1 + math.atan2(dr, big_l)             # tilt of the body datum
+    lam1 = math.asin((n - rr) / ax_len)  # tilt of the axle-centre line
+    lam = lam1 + math.atan2(dr, big_l)  # tilt of the body datum
     c, s = math.cos(lam), math.sin(lam)
-    front_x = big_l * c + dr * s                   # horizontal axle spacing
+    front_x = big_l * c + dr * s  # horizontal axle spacing
     cg_x = l * c - h * s
     return w * cg_x / front_x
 
@@ -115,7 +121,7 @@ def test_cg_height_recovered_from_synthetic_weighing(l, h, n):
 @given(st.floats(1e3, 2e4), st.floats(0.5, 3.0), st.floats(100.0, 5e4))
 def test_pendulum_round_trip(m, ro, i_cg):
     g = 9.806
-    period = 2 * math.pi * math.sqrt((i_cg + m * ro ** 2) / (m * g * ro))
+    period = 2 * math.pi * math.sqrt((i_cg + m * ro**2) / (m * g * ro))
     assert measurement.pendulum_inertia(period, m, ro, g) == pytest.approx(i_cg, rel=1e-7)
 
 

@@ -6,6 +6,7 @@ show a readable message ON the figure (never a traceback), and the message goes 
 when the sliders return to a possible state. The pure ``compute_*`` functions are checked
 against the physics modules they wrap, and every static twin draws something.
 """
+
 import hashlib
 import math
 
@@ -33,6 +34,7 @@ def apps():
         if name not in built:
             built[name] = W.APPS[name][1]()
         return built[name]
+
     return get
 
 
@@ -69,8 +71,14 @@ def slider_points(control):
 
 
 def test_registry_is_complete():
-    assert APP_NAMES == ["drawbar", "handling", "lateral_overturn", "operating_point",
-                         "rearward_overturn", "ride"]
+    assert APP_NAMES == [
+        "drawbar",
+        "handling",
+        "lateral_overturn",
+        "operating_point",
+        "rearward_overturn",
+        "ride",
+    ]
     for name, (compute, app, static) in W.APPS.items():
         assert compute.__name__ == f"compute_{name}"
         assert app.__name__ == f"{name}_app"
@@ -88,7 +96,7 @@ def test_app_structure(apps, name):
     assert app.controls, "an app needs at least one control"
     for c in app.controls.values():
         if isinstance(c, (ipywidgets.FloatSlider, ipywidgets.IntSlider)):
-            assert c.continuous_update is False     # a solve runs on every change
+            assert c.continuous_update is False  # a solve runs on every change
     assert set(app.controls) <= set(app.values())
 
 
@@ -144,7 +152,7 @@ def test_impossible_states_show_a_message(apps, name, setting, words):
         assert words in app.result["message"]
         assert words in app.figure_texts().replace("\n", " ")
         before = png(app)
-        app.set(**start)                       # back to a possible state: message cleared
+        app.set(**start)  # back to a possible state: message cleared
         assert app.result["status"] == "ok", app.result["message"]
         assert app.message_text.get_text() == ""
         assert png(app) != before
@@ -168,7 +176,7 @@ def test_compute_drawbar_matches_statics():
     op = statics.operating_point(t, 30e3, 7, drawbar_angle=W.DEFAULT_DRAWBAR_ANGLE)
     assert r["R_f"] == pytest.approx(op.R_f, rel=1e-9)
     assert r["R_r"] == pytest.approx(op.R_r, rel=1e-9)
-    assert r["transfer"] > 0                       # the pull unloads the front axle
+    assert r["transfer"] > 0  # the pull unloads the front axle
     # the limit found on the sweep agrees with statics.max_drawbar_pull
     lim = statics.max_drawbar_pull(t, 7, drawbar_angle=W.DEFAULT_DRAWBAR_ANGLE)
     assert r["limited_by"] == lim.governing
@@ -180,9 +188,12 @@ def test_compute_operating_point_matches_statics():
     t = load_tractor()
     r = W.compute_operating_point(7, 30e3, tractor=t)
     op = statics.operating_point(t, 30e3, 7, drawbar_angle=W.DEFAULT_DRAWBAR_ANGLE)
-    for key, field in (("slip", "s_r"), ("travel_speed", "travel_speed"),
-                       ("tractive_efficiency", "tractive_efficiency"),
-                       ("engine_power", "engine_power")):
+    for key, field in (
+        ("slip", "s_r"),
+        ("travel_speed", "travel_speed"),
+        ("tractive_efficiency", "tractive_efficiency"),
+        ("engine_power", "engine_power"),
+    ):
         assert r[key] == pytest.approx(getattr(op, field), rel=1e-9)
 
 
@@ -218,9 +229,13 @@ def test_compute_handling_matches_handling():
     assert r["character"] == "understeer" and math.isinf(r["critical_speed"])
     over = W.compute_handling(5.0, 0.05, rear_stiffness_scale=0.3, tractor=t)
     assert over["character"] == "oversteer"
-    assert over["status"] == "ok"                 # below its critical speed
-    assert W.compute_handling(over["critical_speed"] * 1.05, 0.05, rear_stiffness_scale=0.3,
-                              tractor=t)["status"] == "unstable"
+    assert over["status"] == "ok"  # below its critical speed
+    assert (
+        W.compute_handling(
+            over["critical_speed"] * 1.05, 0.05, rear_stiffness_scale=0.3, tractor=t
+        )["status"]
+        == "unstable"
+    )
 
 
 def test_compute_lateral_overturn_matches_stability():

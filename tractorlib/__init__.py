@@ -8,24 +8,63 @@ One module per analysis of the chapter; SI units inside (see :mod:`tractorlib.un
 >>> t.name
 'Homework tractor (Goering et al. 2003, ch. 14)'
 """
-from . import errors, measurement, traction, units
-from . import stability  # sections 14.6 and 14.9
-from . import statics  # sections 14.4 and 14.5
-from . import handling, ride  # sections 14.7 and 14.8
-from .statics import (axle_reactions, max_drawbar_pull, operating_point, solve_forces,
-                      stability_limited_pull)
-from .errors import (DataFileError, EngineTorqueLimitError, InputError, PhysicalLimitError,
-                     StabilityLimitError, TractionLimitError)
-from .tractor import (Axle, Drivetrain, EngineCurve, Hitch, Tire, Tractor, load_tires,
-                      load_tractor)
+
+from . import (  # sections 14.7 and 14.8
+    errors,
+    handling,
+    measurement,
+    ride,
+    stability,  # sections 14.6 and 14.9
+    statics,  # sections 14.4 and 14.5
+    traction,
+    units,
+)
+from .errors import (
+    DataFileError,
+    EngineTorqueLimitError,
+    InputError,
+    PhysicalLimitError,
+    StabilityLimitError,
+    TractionLimitError,
+)
+from .statics import (
+    axle_reactions,
+    max_drawbar_pull,
+    operating_point,
+    solve_forces,
+    stability_limited_pull,
+)
+from .tractor import Axle, Drivetrain, EngineCurve, Hitch, Tire, Tractor, load_tires, load_tractor
 
 __version__ = "0.1.0"
 
-__all__ = ["units", "errors", "traction", "measurement", "load_tractor", "load_tires",
-           "Tractor", "Tire", "Axle", "Hitch", "EngineCurve", "Drivetrain",
-           "InputError", "DataFileError", "PhysicalLimitError", "StabilityLimitError",
-           "TractionLimitError", "EngineTorqueLimitError"]
+__all__ = [
+    "units",
+    "errors",
+    "traction",
+    "measurement",
+    "load_tractor",
+    "load_tires",
+    "Tractor",
+    "Tire",
+    "Axle",
+    "Hitch",
+    "EngineCurve",
+    "Drivetrain",
+    "InputError",
+    "DataFileError",
+    "PhysicalLimitError",
+    "StabilityLimitError",
+    "TractionLimitError",
+    "EngineTorqueLimitError",
+]
 __all__ += ["stability"]
 __all__ += ["ride", "handling"]
-__all__ += ["statics", "axle_reactions", "stability_limited_pull", "solve_forces",
-            "operating_point", "max_drawbar_pull"]
+__all__ += [
+    "statics",
+    "axle_reactions",
+    "stability_limited_pull",
+    "solve_forces",
+    "operating_point",
+    "max_drawbar_pull",
+]

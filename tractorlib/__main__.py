@@ -1,4 +1,5 @@
 """Command line: ``python -m tractorlib homework [--json] [--handbook-deflection]``."""
+
 import argparse
 import json
 import sys
@@ -12,30 +13,45 @@ def _fmt(x):
 
 def homework(args):
     from .homework import solve_all
+
     answers = solve_all(deflection="handbook" if args.handbook_deflection else None)
     if args.json:
         print(json.dumps([a.as_dict() for a in answers], indent=2))
     else:
         rows = [("id", "book", "computed", "unit", "rel diff", "ok")]
         for a in answers:
-            rows.append((a.id, _fmt(a.printed), _fmt(a.computed), a.unit,
-                         f"{a.rel_diff:+.2e}" if a.is_numeric else "", "yes" if a.within else "NO"))
+            rows.append(
+                (
+                    a.id,
+                    _fmt(a.printed),
+                    _fmt(a.computed),
+                    a.unit,
+                    f"{a.rel_diff:+.2e}" if a.is_numeric else "",
+                    "yes" if a.within else "NO",
+                )
+            )
         widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
         for r in rows:
             print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
         bad = sum(not a.within for a in answers)
-        print(f"\n{len(answers) - bad} of {len(answers)} answers within the book's printed rounding")
+        print(
+            f"\n{len(answers) - bad} of {len(answers)} answers within the book's printed rounding"
+        )
     return 0 if all(a.within for a in answers) or args.handbook_deflection else 1
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="python -m tractorlib",
-                                     description="tractorlib: Chapter 14 companion library")
+    parser = argparse.ArgumentParser(
+        prog="python -m tractorlib", description="tractorlib: Chapter 14 companion library"
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     hw = sub.add_parser("homework", help="every homework answer: book vs computed")
     hw.add_argument("--json", action="store_true", help="print JSON (values in the book's units)")
-    hw.add_argument("--handbook-deflection", action="store_true",
-                    help="use the handbook-only tyre deflection law instead of the fitted one")
+    hw.add_argument(
+        "--handbook-deflection",
+        action="store_true",
+        help="use the handbook-only tyre deflection law instead of the fitted one",
+    )
     hw.set_defaults(func=homework)
     args = parser.parse_args(argv)
     return args.func(args)

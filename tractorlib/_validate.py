@@ -1,4 +1,5 @@
 """Input checks shared by every module. Each raises :class:`~tractorlib.errors.InputError`."""
+
 import math
 
 import numpy as np

@@ -38,27 +38,47 @@ Examples
 >>> len(fig.axes)
 1
 """
+
 from __future__ import annotations
 
 import math
 
-import numpy as np
 import matplotlib.pyplot as plt
+import numpy as np
 from matplotlib.animation import FuncAnimation
 from matplotlib.patches import Circle, Polygon
 
 from . import _validate as v
 from .errors import InputError
 
-__all__ = ["TractorSketch", "sketch_points", "draw_tractor", "draw_forces", "free_body_diagram",
-           "draw_mode_shape", "mode_shapes_figure", "double_exposure",
-           "animate_modes", "animate_overturn", "plan_view_tipping", "FORCE_NAMES"]
+__all__ = [
+    "TractorSketch",
+    "sketch_points",
+    "draw_tractor",
+    "draw_forces",
+    "free_body_diagram",
+    "draw_mode_shape",
+    "mode_shapes_figure",
+    "double_exposure",
+    "animate_modes",
+    "animate_overturn",
+    "plan_view_tipping",
+    "FORCE_NAMES",
+]
 
 #: Force names :func:`draw_forces` knows, in drawing order.
 FORCE_NAMES = ("W", "R_f", "R_r", "F_r", "F_f", "TF_f", "TF_r", "P")
 
-_FORCE_COLORS = {"W": "k", "R_f": "C2", "R_r": "C2", "F_r": "C3", "F_f": "C3",
-                 "TF_f": "C4", "TF_r": "C4", "P": "C1"}
+_FORCE_COLORS = {
+    "W": "k",
+    "R_f": "C2",
+    "R_r": "C2",
+    "F_r": "C3",
+    "F_f": "C3",
+    "TF_f": "C4",
+    "TF_r": "C4",
+    "P": "C1",
+}
 
 
 def _rot(angle):
@@ -69,18 +89,20 @@ def _rot(angle):
 def _body_outline(tractor):
     """Chassis outline in the body frame (origin at the rear-axle centre), m."""
     r, rf, L = tractor.r_r, tractor.r_f, tractor.wheelbase
-    yf = rf - r                         # front-axle centre relative to the rear one
-    return np.array([
-        (-0.45 * r, -0.12 * r),
-        (-0.45 * r, 0.55 * r),
-        (-0.35 * r, 1.25 * r),          # cab roof, rear
-        (0.45 * r, 1.25 * r),           # cab roof, front
-        (0.55 * r, 0.50 * r),           # windscreen foot
-        (L + 0.45 * rf, yf + 0.80 * rf),  # hood, front top
-        (L + 0.65 * rf, yf + 0.10 * rf),  # grille foot
-        (L - 0.2 * rf, yf - 0.05 * rf),
-        (0.5 * r, -0.12 * r),
-    ])
+    yf = rf - r  # front-axle centre relative to the rear one
+    return np.array(
+        [
+            (-0.45 * r, -0.12 * r),
+            (-0.45 * r, 0.55 * r),
+            (-0.35 * r, 1.25 * r),  # cab roof, rear
+            (0.45 * r, 1.25 * r),  # cab roof, front
+            (0.55 * r, 0.50 * r),  # windscreen foot
+            (L + 0.45 * rf, yf + 0.80 * rf),  # hood, front top
+            (L + 0.65 * rf, yf + 0.10 * rf),  # grille foot
+            (L - 0.2 * rf, yf - 0.05 * rf),
+            (0.5 * r, -0.12 * r),
+        ]
+    )
 
 
 def sketch_points(tractor):
@@ -122,31 +144,65 @@ class TractorSketch:
     artists : list -- every artist above (for FuncAnimation blitting)
     """
 
-    def __init__(self, ax, tractor, pitch, bounce, slope, pivot, color, linestyle, alpha,
-                 show_cg, show_hitch, show_ground):
+    def __init__(
+        self,
+        ax,
+        tractor,
+        pitch,
+        bounce,
+        slope,
+        pivot,
+        color,
+        linestyle,
+        alpha,
+        show_cg,
+        show_hitch,
+        show_ground,
+    ):
         if pivot not in ("rear_axle", "cg"):
             raise InputError("pivot", repr(pivot), "'rear_axle' or 'cg'")
         self.ax, self.tractor, self.pivot = ax, tractor, pivot
         self._pts = sketch_points(tractor)
         kw = dict(ec=color, ls=linestyle, alpha=alpha, lw=1.6)
-        self.body = Polygon(self._pts["outline"], closed=True, fc=color if linestyle == "-" else "none",
-                            **kw)
+        self.body = Polygon(
+            self._pts["outline"], closed=True, fc=color if linestyle == "-" else "none", **kw
+        )
         if linestyle == "-":
             self.body.set_facecolor((*_rgb(color), 0.25 * alpha))
         self.rear_wheel = Circle((0, 0), tractor.r_r, fc="none", **kw)
         self.front_wheel = Circle((0, 0), tractor.r_f, fc="none", **kw)
         for p in (self.body, self.rear_wheel, self.front_wheel):
             ax.add_patch(p)
-        self.hubs, = ax.plot([], [], "o", color=color, ms=3, alpha=alpha)
-        self.hitch, = ax.plot([], [], color=color, lw=2.5, ls=linestyle, alpha=alpha,
-                              marker="o", markevery=[1], ms=5, visible=show_hitch)
-        self.cg, = ax.plot([], [], "o", mfc="w", mec="k", ms=11, mew=1.5, alpha=alpha,
-                           visible=show_cg, zorder=5)
-        self.cg_cross, = ax.plot([], [], "+", color="k", ms=11, mew=1.5, alpha=alpha,
-                                 visible=show_cg, zorder=6)
-        self.ground, = ax.plot([], [], "-", color="0.3", lw=1.2, visible=show_ground)
-        self.artists = [self.body, self.rear_wheel, self.front_wheel, self.hubs, self.hitch,
-                        self.cg, self.cg_cross, self.ground]
+        (self.hubs,) = ax.plot([], [], "o", color=color, ms=3, alpha=alpha)
+        (self.hitch,) = ax.plot(
+            [],
+            [],
+            color=color,
+            lw=2.5,
+            ls=linestyle,
+            alpha=alpha,
+            marker="o",
+            markevery=[1],
+            ms=5,
+            visible=show_hitch,
+        )
+        (self.cg,) = ax.plot(
+            [], [], "o", mfc="w", mec="k", ms=11, mew=1.5, alpha=alpha, visible=show_cg, zorder=5
+        )
+        (self.cg_cross,) = ax.plot(
+            [], [], "+", color="k", ms=11, mew=1.5, alpha=alpha, visible=show_cg, zorder=6
+        )
+        (self.ground,) = ax.plot([], [], "-", color="0.3", lw=1.2, visible=show_ground)
+        self.artists = [
+            self.body,
+            self.rear_wheel,
+            self.front_wheel,
+            self.hubs,
+            self.hitch,
+            self.cg,
+            self.cg_cross,
+            self.ground,
+        ]
         self.update(pitch, bounce, slope)
 
     def transform(self, body_xy, pitch=None, bounce=None, slope=None):
@@ -161,7 +217,7 @@ class TractorSketch:
         else:
             centre = self._pts["cg"]
         moved = (pts - centre) @ _rot(pitch).T + centre
-        moved = moved + np.array([0.0, t.r_r - bounce])   # to ground frame, then bounce down
+        moved = moved + np.array([0.0, t.r_r - bounce])  # to ground frame, then bounce down
         return moved @ _rot(slope).T
 
     def update(self, pitch=0.0, bounce=0.0, slope=None):
@@ -174,8 +230,9 @@ class TractorSketch:
             self.slope = float(slope or 0.0)
         p = self._pts
         self.body.set_xy(self.transform(p["outline"]))
-        ra, fa, cg, hi = self.transform(np.vstack([p["rear_axle"], p["front_axle"], p["cg"],
-                                                   p["hitch"]]))
+        ra, fa, cg, hi = self.transform(
+            np.vstack([p["rear_axle"], p["front_axle"], p["cg"], p["hitch"]])
+        )
         self.rear_wheel.set_center(tuple(ra))
         self.front_wheel.set_center(tuple(fa))
         self.hubs.set_data([ra[0], fa[0]], [ra[1], fa[1]])
@@ -190,6 +247,7 @@ class TractorSketch:
 
 def _rgb(color):
     from matplotlib.colors import to_rgb
+
     return to_rgb(color)
 
 
@@ -202,9 +260,20 @@ def _setup_axes(ax, tractor, margin=0.6):
     ax.set_ylabel("y (m)")
 
 
-def draw_tractor(ax, tractor, pitch=0.0, bounce=0.0, slope=0.0, pivot="rear_axle",
-                 color="C0", linestyle="-", alpha=1.0, show_cg=True, show_hitch=True,
-                 show_ground=True):
+def draw_tractor(
+    ax,
+    tractor,
+    pitch=0.0,
+    bounce=0.0,
+    slope=0.0,
+    pivot="rear_axle",
+    color="C0",
+    linestyle="-",
+    alpha=1.0,
+    show_cg=True,
+    show_hitch=True,
+    show_ground=True,
+):
     """Draw a side-view sketch of ``tractor`` on ``ax`` and return a :class:`TractorSketch`.
 
     Parameters
@@ -234,8 +303,20 @@ def draw_tractor(ax, tractor, pitch=0.0, bounce=0.0, slope=0.0, pivot="rear_axle
     v.finite("pitch", pitch, "rad")
     v.finite("bounce", bounce, "m")
     v.in_range("slope", slope, -math.pi / 2, math.pi / 2, "rad", lo_open=True, hi_open=True)
-    sk = TractorSketch(ax, tractor, pitch, bounce, slope, pivot, color, linestyle, alpha,
-                       show_cg, show_hitch, show_ground)
+    sk = TractorSketch(
+        ax,
+        tractor,
+        pitch,
+        bounce,
+        slope,
+        pivot,
+        color,
+        linestyle,
+        alpha,
+        show_cg,
+        show_hitch,
+        show_ground,
+    )
     if not ax.get_xlabel():
         _setup_axes(ax, tractor)
     return sk
@@ -247,8 +328,18 @@ def _get_force(forces, name):
     return getattr(forces, name, None)
 
 
-def draw_forces(ax, tractor, forces, drawbar_angle=0.0, slope=0.0, scale=None, sketch=None,
-                fontsize=9, math_labels=True, values=True):
+def draw_forces(
+    ax,
+    tractor,
+    forces,
+    drawbar_angle=0.0,
+    slope=0.0,
+    scale=None,
+    sketch=None,
+    fontsize=9,
+    math_labels=True,
+    values=True,
+):
     """Draw labelled free-body arrows at their points of action (Figs 14.3-14.5).
 
     Parameters
@@ -336,23 +427,26 @@ def draw_forces(ax, tractor, forces, drawbar_angle=0.0, slope=0.0, scale=None, s
         tail, d = spec[name]
         head = tail + d * mag * scale
         col = _FORCE_COLORS[name]
-        arr = ax.annotate("", xy=tuple(head), xytext=tuple(tail),
-                          arrowprops=dict(arrowstyle="-|>", lw=2.0, color=col, shrinkA=0, shrinkB=0),
-                          zorder=7)
+        arr = ax.annotate(
+            "",
+            xy=tuple(head),
+            xytext=tuple(tail),
+            arrowprops=dict(arrowstyle="-|>", lw=2.0, color=col, shrinkA=0, shrinkB=0),
+            zorder=7,
+        )
         if math_labels:
             label = "$" + name.replace("_", "_{") + ("}" if "_" in name else "") + "$"
         else:
             label = name
         ha, va = ("left" if d[0] >= -0.1 else "right"), "bottom"
         where = head + 0.08 * d + np.array([0.03, 0.03])
-        if name == "W":                       # beside the middle of the arrow, clear of F_r
+        if name == "W":  # beside the middle of the arrow, clear of F_r
             where, va = 0.5 * (head + tail) + np.array([0.06, 0.0]), "center"
-        elif name in ("F_r", "F_f"):          # below the ground line
+        elif name in ("F_r", "F_f"):  # below the ground line
             where, va = head + np.array([0.0, -0.06]), "top"
         if values:
             label = f"{label} {abs(mag) / 1e3:.1f} kN"
-        txt = ax.text(*where, label, color=col, fontsize=fontsize,
-                      ha=ha, va=va, zorder=8)
+        txt = ax.text(*where, label, color=col, fontsize=fontsize, ha=ha, va=va, zorder=8)
         out[name] = (arr, txt)
     return out
 
@@ -379,8 +473,10 @@ def free_body_diagram(tractor, forces, drawbar_angle=0.0, slope=0.0, ax=None, ti
     fig, ax = _new_fig(ax)
     sk = draw_tractor(ax, tractor, slope=slope, alpha=0.6)
     draw_forces(ax, tractor, forces, drawbar_angle=drawbar_angle, slope=slope, sketch=sk)
-    ax.set_ylim(-0.4 - 0.5 * tractor.wheelbase * abs(math.sin(slope)),
-                2.4 * tractor.r_r + 0.9 + 0.5 * tractor.wheelbase * abs(math.sin(slope)))
+    ax.set_ylim(
+        -0.4 - 0.5 * tractor.wheelbase * abs(math.sin(slope)),
+        2.4 * tractor.r_r + 0.9 + 0.5 * tractor.wheelbase * abs(math.sin(slope)),
+    )
     ax.set_title(title or "free body: forces on the tractor")
     return fig
 
@@ -394,8 +490,10 @@ def _mode_tuple(mode):
             return None, float(mode[0]), float(mode[1])
         return float(mode[0]), float(mode[1]), float(mode[2])
     else:
+
         def get(k):
             return getattr(mode, k, None)
+
     f = get("frequency")
     Z = get("Z") if get("Z") is not None else get("bounce")
     Th = get("Theta") if get("Theta") is not None else get("pitch")
@@ -441,15 +539,23 @@ def draw_mode_shape(ax, tractor, bounce, pitch, amplitude=0.15, label=None):
     """
     v.positive("amplitude", amplitude, "m")
     k = _mode_scale(tractor, bounce, pitch, amplitude)
-    ref = draw_tractor(ax, tractor, pivot="cg", color="0.5", linestyle="--", show_cg=False,
-                       show_hitch=False)
+    ref = draw_tractor(
+        ax, tractor, pivot="cg", color="0.5", linestyle="--", show_cg=False, show_hitch=False
+    )
     disp = draw_tractor(ax, tractor, pitch=k * pitch, bounce=k * bounce, pivot="cg")
     if pitch != 0 and abs(bounce / pitch) < 2 * tractor.wheelbase:
         xn = tractor.cg_ahead + bounce / pitch
         yn = tractor.r_r + tractor.cg_height
         ax.plot([xn], [yn], "v", color="C3", ms=8, zorder=9)
-        ax.annotate("node", (xn, yn), (0, 8), textcoords="offset points", color="C3",
-                    ha="center", fontsize=8)
+        ax.annotate(
+            "node",
+            (xn, yn),
+            (0, 8),
+            textcoords="offset points",
+            color="C3",
+            ha="center",
+            fontsize=8,
+        )
     if label:
         ax.set_title(label, fontsize=10)
     return ref, disp
@@ -484,16 +590,18 @@ def mode_shapes_figure(tractor, modes, amplitude=0.15):
     ms = [_mode_tuple(m) for m in modes]
     if not ms:
         raise InputError("modes", modes, "at least one mode")
-    fig, axes = plt.subplots(len(ms), 1, figsize=(7, 3.2 * len(ms)), layout="constrained",
-                             squeeze=False)
+    fig, axes = plt.subplots(
+        len(ms), 1, figsize=(7, 3.2 * len(ms)), layout="constrained", squeeze=False
+    )
     plt.close(fig)
     for i, (f, Z, Th) in enumerate(ms):
         draw_mode_shape(axes[i, 0], tractor, Z, Th, amplitude, _mode_label(i, f, Z, Th, tractor))
     return fig
 
 
-def double_exposure(tractor, pitch=0.0, bounce=0.0, slope=0.0, pivot="rear_axle", ax=None,
-                    title=None):
+def double_exposure(
+    tractor, pitch=0.0, bounce=0.0, slope=0.0, pivot="rear_axle", ax=None, title=None
+):
     """The book's "double exposure": dashed undisturbed outline plus the displaced tractor.
 
     Parameters as in :func:`draw_tractor`; ``pivot="rear_axle"`` shows a rearward-overturn
@@ -505,8 +613,17 @@ def double_exposure(tractor, pitch=0.0, bounce=0.0, slope=0.0, pivot="rear_axle"
     'pitch 2.9 deg, bounce 30 mm'
     """
     fig, ax = _new_fig(ax)
-    draw_tractor(ax, tractor, slope=slope, pivot=pivot, color="0.5", linestyle="--",
-                 show_cg=True, show_hitch=True, alpha=0.8)
+    draw_tractor(
+        ax,
+        tractor,
+        slope=slope,
+        pivot=pivot,
+        color="0.5",
+        linestyle="--",
+        show_cg=True,
+        show_hitch=True,
+        alpha=0.8,
+    )
     draw_tractor(ax, tractor, pitch=pitch, bounce=bounce, slope=slope, pivot=pivot)
     ax.set_ylim(-0.4, 2.4 * tractor.r_r + 0.6 + tractor.wheelbase * abs(math.sin(pitch + slope)))
     ax.set_title(title or f"pitch {math.degrees(pitch):.1f} deg, bounce {bounce * 1e3:.0f} mm")
@@ -534,14 +651,16 @@ def animate_modes(tractor, modes, amplitude=0.15, frames=40, interval=50):
     if not ms:
         raise InputError("modes", modes, "at least one mode")
     v.integer_at_least("frames", frames, 2)
-    fig, axes = plt.subplots(len(ms), 1, figsize=(6, 2.9 * len(ms)), layout="constrained",
-                             squeeze=False)
+    fig, axes = plt.subplots(
+        len(ms), 1, figsize=(6, 2.9 * len(ms)), layout="constrained", squeeze=False
+    )
     moving = []
     for i, (f, Z, Th) in enumerate(ms):
         ax = axes[i, 0]
         k = _mode_scale(tractor, Z, Th, amplitude)
-        draw_tractor(ax, tractor, pivot="cg", color="0.5", linestyle="--", show_cg=False,
-                     show_hitch=False)
+        draw_tractor(
+            ax, tractor, pivot="cg", color="0.5", linestyle="--", show_cg=False, show_hitch=False
+        )
         sk = draw_tractor(ax, tractor, pivot="cg")
         ax.set_title(_mode_label(i, f, Z, Th, tractor), fontsize=10)
         moving.append((sk, k * Z, k * Th))
@@ -590,8 +709,11 @@ def animate_overturn(tractor, times, theta, slope=0.0, frames=60, interval=50, c
     tt = np.asarray(v.finite("times", times, "s"), dtype=float)
     th = np.asarray(v.finite("theta", theta, "rad"), dtype=float)
     if tt.ndim != 1 or tt.shape != th.shape or tt.size < 2:
-        raise InputError("times/theta", f"shapes {tt.shape}, {th.shape}",
-                         "two 1-D arrays of the same length >= 2")
+        raise InputError(
+            "times/theta",
+            f"shapes {tt.shape}, {th.shape}",
+            "two 1-D arrays of the same length >= 2",
+        )
     if np.any(np.diff(tt) <= 0):
         raise InputError("times", "not increasing", "strictly increasing", "s")
     v.integer_at_least("frames", frames, 2)
@@ -604,8 +726,9 @@ def animate_overturn(tractor, times, theta, slope=0.0, frames=60, interval=50, c
         theta1 = tractor.theta1t
     balance = math.degrees(math.pi / 2 - theta1 - slope)
 
-    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(9, 3.8), layout="constrained",
-                                  gridspec_kw=dict(width_ratios=[1.6, 1]))
+    fig, (ax, ax2) = plt.subplots(
+        1, 2, figsize=(9, 3.8), layout="constrained", gridspec_kw=dict(width_ratios=[1.6, 1])
+    )
     draw_tractor(ax, tractor, slope=slope, color="0.5", linestyle="--", alpha=0.8)
     sk = draw_tractor(ax, tractor, slope=slope)
     axle = sk.points["rear_axle"]
@@ -618,7 +741,7 @@ def animate_overturn(tractor, times, theta, slope=0.0, frames=60, interval=50, c
     ax2.plot(tt, np.degrees(th), "C0-")
     ax2.axhline(balance, color="C3", ls=":", lw=1)
     ax2.text(tt[0], balance, " balance (CG over axle)", color="C3", va="bottom", fontsize=8)
-    dot, = ax2.plot([], [], "o", color="C1")
+    (dot,) = ax2.plot([], [], "o", color="C1")
     ax2.set_xlabel("time (s)")
     ax2.set_ylabel("pitch theta (deg)")
 
@@ -634,8 +757,9 @@ def animate_overturn(tractor, times, theta, slope=0.0, frames=60, interval=50, c
     return anim
 
 
-def plan_view_tipping(tractor, cg=None, cg_with_loader=None, front_tread=None, rear_tread=None,
-                      ax=None):
+def plan_view_tipping(
+    tractor, cg=None, cg_with_loader=None, front_tread=None, rear_tread=None, ax=None
+):
     """Plan view of the support polygon and the tipping axis of a tricycle tractor (14.9).
 
     Axes as in sec. 14.9 (EQUATIONS.md sec. 1.5): origin on the ground under the left rear
@@ -672,13 +796,22 @@ def plan_view_tipping(tractor, cg=None, cg_with_loader=None, front_tread=None, r
     fig, ax = _new_fig(ax, figsize=(6, 3.6))
     rear = np.array([[0, 0], [0, T_r]])
     front = np.array([[L, y1], [L, y1 + T_f]])
-    ax.fill([0, L, L, 0], [0, y1, y1 + T_f, T_r], color="C0", alpha=0.12,
-            label="support polygon")
-    for (x, y) in np.vstack([rear, front]):
-        ax.add_patch(Polygon([(x - 0.35, y - 0.12), (x + 0.35, y - 0.12),
-                              (x + 0.35, y + 0.12), (x - 0.35, y + 0.12)], fc="0.3"))
-    ax.plot([-0.3, L + 0.3], [-0.3 * y1 / L, (L + 0.3) * y1 / L], "C3-", lw=1.5,
-            label="tipping axis")
+    ax.fill([0, L, L, 0], [0, y1, y1 + T_f, T_r], color="C0", alpha=0.12, label="support polygon")
+    for x, y in np.vstack([rear, front]):
+        ax.add_patch(
+            Polygon(
+                [
+                    (x - 0.35, y - 0.12),
+                    (x + 0.35, y - 0.12),
+                    (x + 0.35, y + 0.12),
+                    (x - 0.35, y + 0.12),
+                ],
+                fc="0.3",
+            )
+        )
+    ax.plot(
+        [-0.3, L + 0.3], [-0.3 * y1 / L, (L + 0.3) * y1 / L], "C3-", lw=1.5, label="tipping axis"
+    )
     B = math.hypot(L, y1)
     lvec = np.array([L / B, y1 / B])
     cgs = [("CG", cg if cg is not None else (t.cg_ahead, T_r / 2), "k")]
@@ -693,11 +826,18 @@ def plan_view_tipping(tractor, cg=None, cg_with_loader=None, front_tread=None, r
         ax.plot([x], [y], "o", mfc="w", mec=col, ms=10, mew=1.5)
         ax.plot([x], [y], "+", color=col, ms=10, mew=1.5)
         ax.plot([x, D[0]], [y, D[1]], "--", color=col, lw=1)
-        ax.annotate(f"{name}: A = {A:.3f} m", (x, y), (10, 10 + 14 * k), textcoords="offset points",
-                    color=col, fontsize=9, va="top")
+        ax.annotate(
+            f"{name}: A = {A:.3f} m",
+            (x, y),
+            (10, 10 + 14 * k),
+            textcoords="offset points",
+            color=col,
+            fontsize=9,
+            va="top",
+        )
     ax.set_aspect("equal")
     ax.set_xlim(-0.8, L + 0.8)
-    ax.set_ylim(T_r + 0.5, -0.5)     # y (to the right of the tractor) points down the page
+    ax.set_ylim(T_r + 0.5, -0.5)  # y (to the right of the tractor) points down the page
     ax.set_xlabel("x forward (m)")
     ax.set_ylabel("y to the right (m)")
     ax.legend(loc="lower right", fontsize=8)

@@ -101,10 +101,12 @@ Examples
 >>> round(run.final("travel_speed"), 2), round(run.final("R_f") / 1e3, 1)
 (1.98, 34.2)
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+
 import numpy as np
 from scipy.integrate import solve_ivp
 
@@ -113,8 +115,20 @@ from .errors import InputError
 from .tractor import Hitch
 from .units import rpm
 
-__all__ = ["PlanarModel", "Simulation", "Bump", "RoughProfile", "Implement", "constant_pull", "front_lift",
-           "post_chained", "terrain", "free_vibration", "CHANNELS", "HIGH_HITCH"]
+__all__ = [
+    "PlanarModel",
+    "Simulation",
+    "Bump",
+    "RoughProfile",
+    "Implement",
+    "constant_pull",
+    "front_lift",
+    "post_chained",
+    "terrain",
+    "free_vibration",
+    "CHANNELS",
+    "HIGH_HITCH",
+]
 
 #: A hitch point 0.3 m behind and 0.5 m *above* the rear-axle centre (a chain hooked high,
 #: e.g. on the top-link bracket): the classic cause of a rearward overturn, and the default
@@ -124,15 +138,25 @@ HIGH_HITCH = Hitch(behind=0.3, below=-0.5)
 
 #: Named channels of a :class:`Simulation` (SI units).
 CHANNELS = {
-    "x_w": "rear-axle position along the ground, m", "z_w": "rear-axle position, downward, m",
-    "theta": "pitch, nose-up, rad", "phi_w": "rear-wheel angle relative to the chassis, rad",
+    "x_w": "rear-axle position along the ground, m",
+    "z_w": "rear-axle position, downward, m",
+    "theta": "pitch, nose-up, rad",
+    "phi_w": "rear-wheel angle relative to the chassis, rad",
     "phi_wf": "front-wheel angle relative to the chassis (4WD), rad",
-    "travel_speed": "rear-axle forward speed, m/s", "pitch_rate": "rad/s",
-    "R_f": "front normal reaction (axle), N", "R_r": "rear normal reaction (axle), N",
-    "F_f": "front gross traction, N", "F_r": "rear gross traction, N",
-    "TF_f": "front motion resistance, N", "TF_r": "rear motion resistance, N",
-    "s_f": "front slip", "s_r": "rear slip", "P": "drawbar force, N",
-    "engine_speed": "rad/s", "engine_torque": "N m", "axle_torque": "T_r, N m",
+    "travel_speed": "rear-axle forward speed, m/s",
+    "pitch_rate": "rad/s",
+    "R_f": "front normal reaction (axle), N",
+    "R_r": "rear normal reaction (axle), N",
+    "F_f": "front gross traction, N",
+    "F_r": "rear gross traction, N",
+    "TF_f": "front motion resistance, N",
+    "TF_r": "rear motion resistance, N",
+    "s_f": "front slip",
+    "s_r": "rear slip",
+    "P": "drawbar force, N",
+    "engine_speed": "rad/s",
+    "engine_torque": "N m",
+    "axle_torque": "T_r, N m",
     "clutch": "1 engaged, 0 open",
 }
 
@@ -159,13 +183,15 @@ class Bump:
         v.finite("height", self.height, "m")
 
     def __call__(self, x):
-        if isinstance(x, float):                  # scalar fast path (inside the ODE)
+        if isinstance(x, float):  # scalar fast path (inside the ODE)
             u = (x - self.start) / self.length
             if u <= 0.0 or u >= 1.0:
                 return 0.0, 0.0
             a = 2 * math.pi * u
-            return (-0.5 * self.height * (1 - math.cos(a)),
-                    -0.5 * self.height * (2 * math.pi / self.length) * math.sin(a))
+            return (
+                -0.5 * self.height * (1 - math.cos(a)),
+                -0.5 * self.height * (2 * math.pi / self.length) * math.sin(a),
+            )
         u = (np.asarray(x, dtype=float) - self.start) / self.length
         inside = (u > 0) & (u < 1)
         w = 2 * math.pi / self.length
@@ -200,14 +226,14 @@ class RoughProfile:
         v.integer_at_least("components", self.components, 1)
         rng = np.random.default_rng(self.seed)
         lam = np.geomspace(self.shortest, self.longest, self.components)
-        amp = lam / np.sqrt(np.sum(lam ** 2) / 2) * self.rms
+        amp = lam / np.sqrt(np.sum(lam**2) / 2) * self.rms
         k = 2 * math.pi / lam
         ph = rng.uniform(0, 2 * math.pi, self.components)
         object.__setattr__(self, "_table", (amp, k, ph))
 
     def __call__(self, x):
         amp, k, ph = self._table
-        if isinstance(x, float):                  # scalar fast path (inside the ODE)
+        if isinstance(x, float):  # scalar fast path (inside the ODE)
             arg = k * x + ph
             return float(amp @ np.sin(arg)), float((amp * k) @ np.cos(arg))
         xx = np.asarray(x, dtype=float)[..., None]
@@ -255,20 +281,24 @@ class _TyreAxle:
         self.dref, self.wref, self.k = law.reference_deflection, law.reference_load, law.exponent
         self.p = 1.0 / self.k
         w_s = static_load / self.n
-        self.delta_s = tire.deflection(w_s)                    # per tyre static deflection
-        self.K = self.n * tire.spring_rate(w_s)                # axle rate at static load
+        self.delta_s = tire.deflection(w_s)  # per tyre static deflection
+        self.K = self.n * tire.spring_rate(w_s)  # axle rate at static load
         self.R_s = static_load
-        self.free_radius = radius + self.delta_s               # static attitude: axle at r
+        self.free_radius = radius + self.delta_s  # static attitude: axle at r
         self.radius = radius
         self.C = 2.0 * damping_ratio * math.sqrt(self.K * static_load / gravity)
         self.linear = model == "linear"
-        self.delta0 = self.delta_s - self.R_s / self.K         # linear spring's zero-load point
+        self.delta0 = self.delta_s - self.R_s / self.K  # linear spring's zero-load point
         c = tire.coefficients
         self.a, self.kb, self.c, self.mu0 = c.a, c.k, c.c, c.mu0
         self.rho1, self.rho0, self.rho2 = c.rho1, c.rho0, c.rho2
         self.h = tire.section_height
-        self.bn_geom = cone_index * tire.section_width * tire.overall_diameter / (
-            1.0 + 3.0 * tire.section_width / tire.overall_diameter)
+        self.bn_geom = (
+            cone_index
+            * tire.section_width
+            * tire.overall_diameter
+            / (1.0 + 3.0 * tire.section_width / tire.overall_diameter)
+        )
 
     def spring(self, delta):
         """Spring force of the axle (N) at a per-tyre deflection ``delta`` (m), >= 0."""
@@ -347,11 +377,26 @@ class PlanarModel:
     (44686, 55218)
     """
 
-    def __init__(self, tractor, gear=1, drawbar_pull=0.0, drawbar_angle=0.0, slope=0.0,
-                 cone_index=1750e3, cone_index_front=None, tire_model="nonlinear",
-                 damping_ratio=0.1, traction=True, throttle=1.0, clutch=True,
-                 engine_speed=None, ground=None, mode="free", slip_speed=0.02,
-                 front_wheel_inertia=0.0):
+    def __init__(
+        self,
+        tractor,
+        gear=1,
+        drawbar_pull=0.0,
+        drawbar_angle=0.0,
+        slope=0.0,
+        cone_index=1750e3,
+        cone_index_front=None,
+        tire_model="nonlinear",
+        damping_ratio=0.1,
+        traction=True,
+        throttle=1.0,
+        clutch=True,
+        engine_speed=None,
+        ground=None,
+        mode="free",
+        slip_speed=0.02,
+        front_wheel_inertia=0.0,
+    ):
         t = tractor
         self.tractor = t
         self.G = t.drivetrain.ratio(gear)
@@ -364,11 +409,22 @@ class PlanarModel:
         else:
             p0 = v.nonnegative("drawbar_pull", drawbar_pull, "N")
             self.pull = lambda tt, vv, p0=p0: p0
-        self.alpha = v.in_range("drawbar_angle", drawbar_angle, -math.pi / 2, math.pi / 2, "rad",
-                                lo_open=True, hi_open=True)
+        self.alpha = v.in_range(
+            "drawbar_angle",
+            drawbar_angle,
+            -math.pi / 2,
+            math.pi / 2,
+            "rad",
+            lo_open=True,
+            hi_open=True,
+        )
         self.beta = v.in_range("slope", slope, -math.pi / 3, math.pi / 3, "rad")
         ci = v.positive("cone_index", cone_index, "Pa")
-        cif = ci if cone_index_front is None else v.positive("cone_index_front", cone_index_front, "Pa")
+        cif = (
+            ci
+            if cone_index_front is None
+            else v.positive("cone_index_front", cone_index_front, "Pa")
+        )
         if tire_model not in ("nonlinear", "linear"):
             raise InputError("tire_model", repr(tire_model), "'nonlinear' or 'linear'")
         self.tire_model = tire_model
@@ -376,13 +432,19 @@ class PlanarModel:
         self.traction_on = bool(traction)
         self.throttle = v.in_range("throttle", throttle, 0.0, 1.0)
         self.clutch = bool(clutch)
-        self.engine_speed = None if engine_speed is None else v.nonnegative("engine_speed", engine_speed, "rad/s")
+        self.engine_speed = (
+            None if engine_speed is None else v.nonnegative("engine_speed", engine_speed, "rad/s")
+        )
         self.ground = ground if ground is not None else _flat
         if mode not in ("free", "ride", "post"):
             raise InputError("mode", repr(mode), "'free', 'ride' or 'post'")
         self.mode = mode
         self.v_eps = v.positive("slip_speed", slip_speed, "m/s")
-        self.I_f = v.nonnegative("front_wheel_inertia", front_wheel_inertia, "kg m^2") if self.four else 0.0
+        self.I_f = (
+            v.nonnegative("front_wheel_inertia", front_wheel_inertia, "kg m^2")
+            if self.four
+            else 0.0
+        )
 
         g = t.gravity
         ch = t.chassis
@@ -390,7 +452,7 @@ class PlanarModel:
         self.m_w, self.I_w = t.rear_wheel_mass, t.rear_wheel_inertia
         self.m_t = self.m_c + self.m_w
         self.W_c, self.W_w = self.m_c * g, self.m_w * g
-        self.h1c2 = self.a_c ** 2 + self.b_c ** 2
+        self.h1c2 = self.a_c**2 + self.b_c**2
         self.theta1c = math.atan2(self.b_c, self.a_c)
         self.r_r, self.r_f = t.r_r, t.r_f
         # body-frame points (forward, up) relative to the rear-axle centre at theta = 0
@@ -421,10 +483,10 @@ class PlanarModel:
     @staticmethod
     def _offset(pt, cth, sth):
         a, b = pt
-        return a * cth - b * sth, -(a * sth + b * cth)       # (dX forward, dZ downward)
+        return a * cth - b * sth, -(a * sth + b * cth)  # (dX forward, dZ downward)
 
     def _qdot(self, y):
-        return self.B @ y[4:4 + self.nu] + self.c
+        return self.B @ y[4 : 4 + self.nu] + self.c
 
     def static_state(self, speed=0.0):
         """State at the static attitude (theta = 0, axles at the rolling radii), moving at
@@ -510,10 +572,28 @@ class PlanarModel:
         out = (Q0, Q1, Q2, Q3, mc * dZc, -mc * dXc)
         if not full:
             return out, None
-        ch = dict(x_w=x, z_w=z, theta=th, phi_w=ph, phi_wf=self.rho * ph, travel_speed=xd,
-                  pitch_rate=thd, R_f=R_f, R_r=R_r, F_f=F_f, F_r=F_r, TF_f=TF_f, TF_r=TF_r,
-                  s_f=s_f, s_r=s_r, P=P, engine_speed=we, engine_torque=te, axle_torque=Tr,
-                  clutch=1.0 if self.clutch else 0.0)
+        ch = dict(
+            x_w=x,
+            z_w=z,
+            theta=th,
+            phi_w=ph,
+            phi_wf=self.rho * ph,
+            travel_speed=xd,
+            pitch_rate=thd,
+            R_f=R_f,
+            R_r=R_r,
+            F_f=F_f,
+            F_r=F_r,
+            TF_f=TF_f,
+            TF_r=TF_r,
+            s_f=s_f,
+            s_r=s_r,
+            P=P,
+            engine_speed=we,
+            engine_torque=te,
+            axle_torque=Tr,
+            clutch=1.0 if self.clutch else 0.0,
+        )
         return out, ch
 
     def _engine_torque(self, we):
@@ -531,10 +611,14 @@ class PlanarModel:
         cth, sth = math.cos(theta), math.sin(theta)
         dXc, dZc = self._offset((self.a_c, self.b_c), cth, sth)
         mc = self.m_c
-        return np.array([[self.m_t, 0.0, mc * dZc, 0.0],
-                         [0.0, self.m_t, -mc * dXc, 0.0],
-                         [mc * dZc, -mc * dXc, self._J, self._K],
-                         [0.0, 0.0, self._K, self._N]])
+        return np.array(
+            [
+                [self.m_t, 0.0, mc * dZc, 0.0],
+                [0.0, self.m_t, -mc * dXc, 0.0],
+                [mc * dZc, -mc * dXc, self._J, self._K],
+                [0.0, 0.0, self._K, self._N],
+            ]
+        )
 
     def forces(self, t, y):
         """All forces at time ``t`` (s) and state ``y``: a dict of the :data:`CHANNELS`
@@ -559,9 +643,21 @@ class PlanarModel:
         if self.mode == "ride":
             thdd = (Q2 - (A * Q0 + Bc * Q1) / mt) / (J - (A * A + Bc * Bc) / mt)
             return np.array([xd, zd, thd, phd, (Q0 - A * thdd) / mt, (Q1 - Bc * thdd) / mt, thdd])
-        thdd = (Q2 - (A * Q0 + Bc * Q1) / mt - K * Q3 / N) / (J - (A * A + Bc * Bc) / mt - K * K / N)
-        return np.array([xd, zd, thd, phd, (Q0 - A * thdd) / mt, (Q1 - Bc * thdd) / mt, thdd,
-                         (Q3 - K * thdd) / N])
+        thdd = (Q2 - (A * Q0 + Bc * Q1) / mt - K * Q3 / N) / (
+            J - (A * A + Bc * Bc) / mt - K * K / N
+        )
+        return np.array(
+            [
+                xd,
+                zd,
+                thd,
+                phd,
+                (Q0 - A * thdd) / mt,
+                (Q1 - Bc * thdd) / mt,
+                thdd,
+                (Q3 - K * thdd) / N,
+            ]
+        )
 
     def energy(self, y):
         """Total mechanical energy (J): kinetic + gravity + tyre springs. Gravity's zero
@@ -576,13 +672,15 @@ class PlanarModel:
         sb, cb = math.sin(self.beta), math.cos(self.beta)
         zc, zc0 = z + dZc, -self.r_r + dZc0
         xc, xc0 = x + dXc, dXc0
-        pe = (self.W_c * (sb * (xc - xc0) - cb * (zc - zc0))
-              + self.W_w * (sb * x - cb * (z + self.r_r)))
+        pe = self.W_c * (sb * (xc - xc0) - cb * (zc - zc0)) + self.W_w * (
+            sb * x - cb * (z + self.r_r)
+        )
         dXf, dZf = self._offset(self.front_pt, cth, sth)
         zg_r, _ = self.ground(x)
         zg_f, _ = self.ground(x + dXf)
-        se = (self.rear.energy(self.rear.free_radius - (zg_r - z))
-              + self.front.energy(self.front.free_radius - (zg_f - (z + dZf))))
+        se = self.rear.energy(self.rear.free_radius - (zg_r - z)) + self.front.energy(
+            self.front.free_radius - (zg_f - (z + dZf))
+        )
         return ke + pe + se
 
     def overturn_angle(self):
@@ -591,8 +689,18 @@ class PlanarModel:
         return math.pi / 2 - self.theta1c - self.beta
 
     # -- integration ------------------------------------------------------------------
-    def simulate(self, duration, y0=None, declutch_angle=None, stop_at_overturn=True,
-                 sample_rate=100.0, method="LSODA", rtol=1e-6, atol=None, max_step=np.inf):
+    def simulate(
+        self,
+        duration,
+        y0=None,
+        declutch_angle=None,
+        stop_at_overturn=True,
+        sample_rate=100.0,
+        method="LSODA",
+        rtol=1e-6,
+        atol=None,
+        max_step=np.inf,
+    ):
         """Integrate for ``duration`` (s) from ``y0`` (default: static state at rest).
 
         ``declutch_angle`` (rad): open the clutch when the pitch first reaches it.
@@ -611,22 +719,36 @@ class PlanarModel:
 
         def ev_over(t, yy):
             return yy[2] - over
+
         ev_over.terminal, ev_over.direction = stop_at_overturn, 1
 
         def ev_clutch(t, yy):
             return yy[2] - declutch_angle
+
         ev_clutch.terminal, ev_clutch.direction = True, 1
 
         while True:
             evs = [ev_over]
             if declutch_angle is not None and self.clutch:
                 evs.append(ev_clutch)
-            sol = solve_ivp(self.rhs, (t0, duration), y, method=method, rtol=rtol, atol=atol,
-                            events=evs, dense_output=True, max_step=max_step)
+            sol = solve_ivp(
+                self.rhs,
+                (t0, duration),
+                y,
+                method=method,
+                rtol=rtol,
+                atol=atol,
+                events=evs,
+                dense_output=True,
+                max_step=max_step,
+            )
             if not sol.success:
                 raise RuntimeError(f"integration failed: {sol.message}")
-            tt = np.linspace(t0, sol.t[-1], max(2, int(round((sol.t[-1] - t0) * sample_rate)) + 1)) \
-                if sol.t[-1] > t0 else np.array([t0])
+            tt = (
+                np.linspace(t0, sol.t[-1], max(2, int(round((sol.t[-1] - t0) * sample_rate)) + 1))
+                if sol.t[-1] > t0
+                else np.array([t0])
+            )
             ts.append(tt)
             ys.append(sol.sol(tt) if sol.t[-1] > t0 else y[:, None])
             if sol.status == 1 and len(sol.t_events) > 1 and sol.t_events[1].size:
@@ -643,7 +765,7 @@ class PlanarModel:
         t_all = np.concatenate(ts)
         y_all = np.concatenate(ys, axis=1)
         keep = np.concatenate([[True], np.diff(t_all) > 0])
-        self.clutch = clutch0            # the model is left as it was given
+        self.clutch = clutch0  # the model is left as it was given
         return Simulation.from_states(self, t_all[keep], y_all[:, keep], status, events)
 
 
@@ -700,20 +822,30 @@ class Simulation:
         def at(pt):
             a, b = pt
             return np.column_stack([x + a * c - b * s, -z + a * s + b * c])
+
         fa = at(m.front_pt)
         zr = np.asarray(m.ground(x)[0]) * np.ones_like(x)
         zf = np.asarray(m.ground(fa[:, 0])[0]) * np.ones_like(x)
-        return dict(t=self.t[::step], theta=th, rear_axle=np.column_stack([x, -z]),
-                    front_axle=fa, chassis_cg=at((m.a_c, m.b_c)), hitch=at(m.hitch_pt),
-                    ground_rear=np.column_stack([x, -zr]), ground_front=np.column_stack([fa[:, 0], -zf]))
+        return dict(
+            t=self.t[::step],
+            theta=th,
+            rear_axle=np.column_stack([x, -z]),
+            front_axle=fa,
+            chassis_cg=at((m.a_c, m.b_c)),
+            hitch=at(m.hitch_pt),
+            ground_rear=np.column_stack([x, -zr]),
+            ground_front=np.column_stack([fa[:, 0], -zf]),
+        )
 
     def plot(self, channels=("travel_speed", "theta", "R_f", "R_r"), axes=None):
         """Plot channels against time, one axis each; returns the list of Line2D."""
         import matplotlib.pyplot as plt
+
         channels = list(channels)
         if axes is None:
-            _, axes = plt.subplots(len(channels), 1, sharex=True, figsize=(7, 1.8 * len(channels)),
-                                   squeeze=False)
+            _, axes = plt.subplots(
+                len(channels), 1, sharex=True, figsize=(7, 1.8 * len(channels)), squeeze=False
+            )
             axes = axes[:, 0]
         lines = []
         for ax, name in zip(np.atleast_1d(axes), channels):
@@ -733,12 +865,25 @@ def _ramp(p0, ramp_time):
             return p0
         u = t / ramp_time
         return p0 * u * u * (3 - 2 * u)
+
     return pull
 
 
-def constant_pull(tractor, drawbar_pull, gear, duration=20.0, drawbar_angle=0.0, slope=0.0,
-                  cone_index=1750e3, cone_index_front=None, start_speed=None, ramp_time=2.0,
-                  damping_ratio=0.1, tire_model="nonlinear", **options):
+def constant_pull(
+    tractor,
+    drawbar_pull,
+    gear,
+    duration=20.0,
+    drawbar_angle=0.0,
+    slope=0.0,
+    cone_index=1750e3,
+    cone_index_front=None,
+    start_speed=None,
+    ramp_time=2.0,
+    damping_ratio=0.1,
+    tire_model="nonlinear",
+    **options,
+):
     """Constant drawbar pull from a rolling start, settling to the steady operating point.
 
     Parameters
@@ -758,10 +903,18 @@ def constant_pull(tractor, drawbar_pull, gear, duration=20.0, drawbar_angle=0.0,
     Simulation -- its final values are the steady state of 14.4--14.5
     """
     v.nonnegative("drawbar_pull", drawbar_pull, "N")
-    m = PlanarModel(tractor, gear=gear, drawbar_pull=_ramp(drawbar_pull, ramp_time),
-                    drawbar_angle=drawbar_angle, slope=slope, cone_index=cone_index,
-                    cone_index_front=cone_index_front, damping_ratio=damping_ratio,
-                    tire_model=tire_model, **options)
+    m = PlanarModel(
+        tractor,
+        gear=gear,
+        drawbar_pull=_ramp(drawbar_pull, ramp_time),
+        drawbar_angle=drawbar_angle,
+        slope=slope,
+        cone_index=cone_index,
+        cone_index_front=cone_index_front,
+        damping_ratio=damping_ratio,
+        tire_model=tire_model,
+        **options,
+    )
     if start_speed is None:
         eng = tractor.drivetrain.engine
         k = int(np.argmax(np.asarray(eng.torques) * np.asarray(eng.speeds)))
@@ -770,9 +923,21 @@ def constant_pull(tractor, drawbar_pull, gear, duration=20.0, drawbar_angle=0.0,
     return m.simulate(duration, y0)
 
 
-def front_lift(tractor, drawbar_pull, gear, declutch_angle=None, duration=10.0, hitch=HIGH_HITCH,
-               drawbar_angle=0.0, slope=0.0, cone_index=1750e3, ramp_time=1.0,
-               start_speed=None, damping_ratio=0.1, **options):
+def front_lift(
+    tractor,
+    drawbar_pull,
+    gear,
+    declutch_angle=None,
+    duration=10.0,
+    hitch=HIGH_HITCH,
+    drawbar_angle=0.0,
+    slope=0.0,
+    cone_index=1750e3,
+    ramp_time=1.0,
+    start_speed=None,
+    damping_ratio=0.1,
+    **options,
+):
     """A drawbar pull above the stability limit (14.21) lifts the front wheels; declutching
     at ``declutch_angle`` (rad) lets the tractor recover, otherwise it may overturn rearward.
 
@@ -783,10 +948,16 @@ def front_lift(tractor, drawbar_pull, gear, declutch_angle=None, duration=10.0, 
     ``"overturn"`` if the chassis CG passed over the rear axle.
     """
     t = tractor if hitch is None else tractor.with_hitch(hitch)
-    m = PlanarModel(t, gear=gear, drawbar_pull=_ramp(v.nonnegative("drawbar_pull", drawbar_pull, "N"),
-                                                     ramp_time),
-                    drawbar_angle=drawbar_angle, slope=slope, cone_index=cone_index,
-                    damping_ratio=damping_ratio, **options)
+    m = PlanarModel(
+        t,
+        gear=gear,
+        drawbar_pull=_ramp(v.nonnegative("drawbar_pull", drawbar_pull, "N"), ramp_time),
+        drawbar_angle=drawbar_angle,
+        slope=slope,
+        cone_index=cone_index,
+        damping_ratio=damping_ratio,
+        **options,
+    )
     if start_speed is None:
         eng = t.drivetrain.engine
         k = int(np.argmax(np.asarray(eng.torques) * np.asarray(eng.speeds)))
@@ -794,9 +965,18 @@ def front_lift(tractor, drawbar_pull, gear, declutch_angle=None, duration=10.0, 
     return m.simulate(duration, m.static_state(start_speed), declutch_angle=declutch_angle)
 
 
-def post_chained(tractor, engine_speed=2150 * rpm, throttle=1.0, gear=1, slope=math.radians(15),
-                 declutch_angle=math.radians(20), duration=6.0, initial_pitch_rate=None,
-                 damping_ratio=0.1, **options):
+def post_chained(
+    tractor,
+    engine_speed=2150 * rpm,
+    throttle=1.0,
+    gear=1,
+    slope=math.radians(15),
+    declutch_angle=math.radians(20),
+    duration=6.0,
+    initial_pitch_rate=None,
+    damping_ratio=0.1,
+    **options,
+):
     """Problem 14.8: wheels held by a chained post, clutch in, the axle torque lifts the
     chassis about the rear axle; the clutch opens at ``declutch_angle``.
 
@@ -812,8 +992,17 @@ def post_chained(tractor, engine_speed=2150 * rpm, throttle=1.0, gear=1, slope=m
     Returns a :class:`Simulation`; ``events["declutch_pitch_rate"]`` is the pitch rate
     when the clutch opened and ``status`` is ``"overturn"`` if the chassis went over.
     """
-    m = PlanarModel(tractor, gear=gear, slope=slope, engine_speed=engine_speed, throttle=throttle,
-                    mode="post", traction=False, damping_ratio=damping_ratio, **options)
+    m = PlanarModel(
+        tractor,
+        gear=gear,
+        slope=slope,
+        engine_speed=engine_speed,
+        throttle=throttle,
+        mode="post",
+        traction=False,
+        damping_ratio=damping_ratio,
+        **options,
+    )
     # starts at rest at theta = 0 with the front tyres at their level-ground deflection; the
     # effective slope (the wheels sunk at the rear) is felt only through gravity's direction
     y0 = m.static_state()
@@ -828,8 +1017,9 @@ def post_chained(tractor, engine_speed=2150 * rpm, throttle=1.0, gear=1, slope=m
     return m.simulate(duration, y0, declutch_angle=declutch_angle, rtol=1e-9)
 
 
-def terrain(tractor, speed, profile, duration=10.0, damping_ratio=0.1, tire_model="nonlinear",
-            **options):
+def terrain(
+    tractor, speed, profile, duration=10.0, damping_ratio=0.1, tire_model="nonlinear", **options
+):
     """Travel over a bump or a rough field profile at constant speed (section 14.7).
 
     The drive line holds the wheel speed and no force acts along the ground (the
@@ -840,20 +1030,43 @@ def terrain(tractor, speed, profile, duration=10.0, damping_ratio=0.1, tire_mode
     ``RoughProfile.shortest``; 0.01 s for other profiles).
     """
     speed = v.nonnegative("speed", speed, "m/s")
-    m = PlanarModel(tractor, ground=profile, mode="ride", traction=False,
-                    damping_ratio=damping_ratio, tire_model=tire_model, **options)
+    m = PlanarModel(
+        tractor,
+        ground=profile,
+        mode="ride",
+        traction=False,
+        damping_ratio=damping_ratio,
+        tire_model=tire_model,
+        **options,
+    )
     # the step must resolve the shortest ground feature, or the solver may step over it
     feature = getattr(profile, "length", getattr(profile, "shortest", None))
     max_step = 0.01 if feature is None or speed == 0 else min(0.05, feature / speed / 8)
     return m.simulate(duration, m.static_state(speed), stop_at_overturn=False, max_step=max_step)
 
 
-def free_vibration(tractor, bounce=0.0, pitch=0.0, duration=10.0, damping_ratio=0.0,
-                   tire_model="nonlinear", mode="ride", method="DOP853", rtol=1e-10, **options):
+def free_vibration(
+    tractor,
+    bounce=0.0,
+    pitch=0.0,
+    duration=10.0,
+    damping_ratio=0.0,
+    tire_model="nonlinear",
+    mode="ride",
+    method="DOP853",
+    rtol=1e-10,
+    **options,
+):
     """Free bounce--pitch vibration from an initial bounce (m, down) and pitch (rad) about
     the static attitude, no traction, no drawbar: the setting of 14.38--14.45."""
-    m = PlanarModel(tractor, mode=mode, traction=False, damping_ratio=damping_ratio,
-                    tire_model=tire_model, **options)
+    m = PlanarModel(
+        tractor,
+        mode=mode,
+        traction=False,
+        damping_ratio=damping_ratio,
+        tire_model=tire_model,
+        **options,
+    )
     y0 = m.static_state()
     y0[1] += bounce
     y0[2] += pitch

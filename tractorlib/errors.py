@@ -19,8 +19,15 @@ Examples
 slip = 1.2 is invalid: must be 0 <= slip < 1
 """
 
-__all__ = ["InputError", "DataFileError", "PhysicalLimitError", "StabilityLimitError",
-           "TractionLimitError", "EngineTorqueLimitError", "OverturnError"]
+__all__ = [
+    "InputError",
+    "DataFileError",
+    "PhysicalLimitError",
+    "StabilityLimitError",
+    "TractionLimitError",
+    "EngineTorqueLimitError",
+    "OverturnError",
+]
 
 
 class InputError(ValueError):

@@ -39,6 +39,7 @@ Examples
 >>> handling.critical_speed(t)                             # none: understeers
 inf
 """
+
 from __future__ import annotations
 
 import math
@@ -50,10 +51,23 @@ from scipy import linalg
 from . import _validate as v
 from .errors import InputError
 
-__all__ = ["BicycleModel", "bicycle_model", "axle_cornering_stiffness", "understeer_coefficient",
-           "steer_behaviour", "critical_speed", "characteristic_speed", "ackermann_angle",
-           "steady_state_steer", "turn_radius", "yaw_rate_gain", "state_matrices", "eigenvalues",
-           "step_steer", "StepSteerResponse"]
+__all__ = [
+    "BicycleModel",
+    "bicycle_model",
+    "axle_cornering_stiffness",
+    "understeer_coefficient",
+    "steer_behaviour",
+    "critical_speed",
+    "characteristic_speed",
+    "ackermann_angle",
+    "steady_state_steer",
+    "turn_radius",
+    "yaw_rate_gain",
+    "state_matrices",
+    "eigenvalues",
+    "step_steer",
+    "StepSteerResponse",
+]
 
 NEUTRAL_TOL = 1e-9  # |K_us| (rad) below which a vehicle is called neutral steer
 
@@ -125,9 +139,12 @@ class BicycleModel:
 
     def require_yaw_inertia(self):
         if self.yaw_inertia is None:
-            raise InputError("yaw_inertia", None,
-                             "> 0 kg m^2 for a transient (the tractor has none: pass "
-                             "yaw_inertia=<kg m^2>, or yaw_inertia='pitch' to assume I_zz = I_yy)")
+            raise InputError(
+                "yaw_inertia",
+                None,
+                "> 0 kg m^2 for a transient (the tractor has none: pass "
+                "yaw_inertia=<kg m^2>, or yaw_inertia='pitch' to assume I_zz = I_yy)",
+            )
         return float(self.yaw_inertia)
 
 
@@ -142,8 +159,11 @@ def axle_cornering_stiffness(tractor):
     for name, axle in (("front", tractor.front), ("rear", tractor.rear)):
         c = axle.tire.cornering_stiffness
         if c is None:
-            raise InputError(f"{name} tire cornering_stiffness", None,
-                             "> 0 N/rad per tyre (not in the data: pass C_af/C_ar)")
+            raise InputError(
+                f"{name} tire cornering_stiffness",
+                None,
+                "> 0 N/rad per tyre (not in the data: pass C_af/C_ar)",
+            )
         out.append(c * axle.tires)
     return tuple(out)
 
@@ -172,14 +192,16 @@ def bicycle_model(tractor, C_af=None, C_ar=None, yaw_inertia=None):
         yaw_inertia = tractor.pitch_inertia
     elif yaw_inertia is None:
         yaw_inertia = tractor.yaw_inertia
-    return BicycleModel(tractor.mass, tractor.wheelbase, tractor.cg_ahead, C_af, C_ar,
-                        yaw_inertia, tractor.gravity)
+    return BicycleModel(
+        tractor.mass, tractor.wheelbase, tractor.cg_ahead, C_af, C_ar, yaw_inertia, tractor.gravity
+    )
 
 
 def _as_model(system, yaw_inertia=None):
     if isinstance(system, BicycleModel):
         if yaw_inertia is not None and not isinstance(yaw_inertia, str):
             from dataclasses import replace
+
             return replace(system, yaw_inertia=yaw_inertia)
         return system
     if hasattr(system, "front") and hasattr(system, "wheelbase"):
@@ -291,15 +313,18 @@ def turn_radius(system, speed, steer_angle):
     20.0
     """
     from .errors import PhysicalLimitError
+
     m = _as_model(system)
     u = np.asarray(v.nonnegative("speed", speed, "m/s"), float)
     d = np.asarray(v.finite("steer_angle", steer_angle, "rad"), float)
     if np.any(d == 0):
         raise InputError("steer_angle", 0.0, "non-zero (a zero steer angle drives straight)", "rad")
-    num = m.wheelbase + m.K_us * u ** 2 / m.gravity
+    num = m.wheelbase + m.K_us * u**2 / m.gravity
     if np.any(num <= 0):
-        raise PhysicalLimitError("no steady turn: the speed is at or above the critical speed "
-                                 f"{critical_speed(m):.3g} m/s of this oversteering vehicle")
+        raise PhysicalLimitError(
+            "no steady turn: the speed is at or above the critical speed "
+            f"{critical_speed(m):.3g} m/s of this oversteering vehicle"
+        )
     out = num / np.abs(d)
     return float(out) if out.ndim == 0 else out
 
@@ -317,7 +342,7 @@ def yaw_rate_gain(system, speed):
     m = _as_model(system)
     u = np.asarray(v.nonnegative("speed", speed, "m/s"), float)
     with np.errstate(divide="ignore"):
-        out = (u / m.wheelbase) / (1 + m.K_us * u ** 2 / (m.gravity * m.wheelbase))
+        out = (u / m.wheelbase) / (1 + m.K_us * u**2 / (m.gravity * m.wheelbase))
     return float(out) if out.ndim == 0 else out
 
 
@@ -349,7 +374,7 @@ def state_matrices(system, speed, yaw_inertia=None):
     A[..., 0, 0] = -(cf + cr) / (mass * u)
     A[..., 0, 1] = -u - (cf * a - cr * b) / (mass * u)
     A[..., 1, 0] = -(cf * a - cr * b) / (i * u)
-    A[..., 1, 1] = -(cf * a ** 2 + cr * b ** 2) / (i * u)
+    A[..., 1, 1] = -(cf * a**2 + cr * b**2) / (i * u)
     B = np.empty(u.shape + (2,))
     B[..., 0] = cf / mass
     B[..., 1] = cf * a / i
@@ -369,7 +394,7 @@ def eigenvalues(system, speed, yaw_inertia=None):
     A, _ = state_matrices(system, speed, yaw_inertia)
     tr = A[..., 0, 0] + A[..., 1, 1]
     det = A[..., 0, 0] * A[..., 1, 1] - A[..., 0, 1] * A[..., 1, 0]
-    disc = np.sqrt((0.25 * tr ** 2 - det).astype(complex))
+    disc = np.sqrt((0.25 * tr**2 - det).astype(complex))
     lam = np.stack([0.5 * tr - disc, 0.5 * tr + disc], axis=-1)
     order = np.argsort(lam.real, axis=-1, kind="stable")
     return np.take_along_axis(lam, order, axis=-1)
@@ -426,14 +451,16 @@ def step_steer(system, speed, steer_angle, duration=5.0, sample_rate=100.0, yaw_
     """
     m = _as_model(system, yaw_inertia)
     u = v.positive("speed", speed, "m/s")
-    d = v.in_range("steer_angle", steer_angle, -math.pi / 2, math.pi / 2, "rad",
-                   lo_open=True, hi_open=True)
+    d = v.in_range(
+        "steer_angle", steer_angle, -math.pi / 2, math.pi / 2, "rad", lo_open=True, hi_open=True
+    )
     dur = v.positive("duration", duration, "s")
     fs = v.positive("sample_rate", sample_rate, "Hz")
     n = int(math.floor(dur * fs + 1e-9)) + 1
     if n < 2:
-        raise InputError("sample_rate", fs, f">= 1/duration = {1 / dur:.3g} Hz (at least 2 samples)",
-                         "Hz")
+        raise InputError(
+            "sample_rate", fs, f">= 1/duration = {1 / dur:.3g} Hz (at least 2 samples)", "Hz"
+        )
     A, B = state_matrices(m, u)
     t = np.arange(n) / fs
     big = np.zeros((3, 3))
@@ -451,5 +478,6 @@ def step_steer(system, speed, steer_angle, duration=5.0, sample_rate=100.0, yaw_
     lam = eigenvalues(m, u)
     stable = bool(np.all(lam.real < 0))
     ss = np.linalg.solve(A, -B * d)
-    return StepSteerResponse(t, states[:, 0], states[:, 1], lat, u, d, stable,
-                             float(ss[1]), float(ss[0]))
+    return StepSteerResponse(
+        t, states[:, 0], states[:, 1], lat, u, d, stable, float(ss[1]), float(ss[0])
+    )

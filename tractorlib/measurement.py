@@ -18,15 +18,23 @@ Problem 14.1 with the homework tractor's weighings:
 >>> round(h * 1e3, 1)
 191.3
 """
+
 import math
 from dataclasses import dataclass
 
 from . import _validate as v
 from .errors import InputError
 
-__all__ = ["cg_from_level_weighing", "raised_tilt_angle", "cg_height_from_raised_weighing",
-           "pendulum_inertia", "minimum_pendulum_period", "Part", "combine_parts",
-           "remove_part"]
+__all__ = [
+    "cg_from_level_weighing",
+    "raised_tilt_angle",
+    "cg_height_from_raised_weighing",
+    "pendulum_inertia",
+    "minimum_pendulum_period",
+    "Part",
+    "combine_parts",
+    "remove_part",
+]
 
 
 def cg_from_level_weighing(front_axle_load, rear_axle_load, wheelbase):
@@ -68,15 +76,26 @@ def raised_tilt_angle(wheelbase, front_radius, rear_radius, raised_height):
     dr = rr - rf
     rise = n - rr
     if rise <= 0:
-        raise InputError("raised_height", n, f"> rear_radius = {rr:g} m (front must be raised above the rear axle)", "m")
-    reach2 = big_l ** 2 + dr ** 2 - rise ** 2
+        raise InputError(
+            "raised_height",
+            n,
+            f"> rear_radius = {rr:g} m (front must be raised above the rear axle)",
+            "m",
+        )
+    reach2 = big_l**2 + dr**2 - rise**2
     if reach2 <= 0:
-        raise InputError("raised_height", n, f"< rear_radius + sqrt(L^2 + dr^2) = {rr + math.hypot(big_l, dr):g} m", "m")
+        raise InputError(
+            "raised_height",
+            n,
+            f"< rear_radius + sqrt(L^2 + dr^2) = {rr + math.hypot(big_l, dr):g} m",
+            "m",
+        )
     return math.atan2(rise, math.sqrt(reach2)) + math.atan2(dr, big_l)
 
 
-def cg_height_from_raised_weighing(cg_ahead, weight, raised_front_load, wheelbase,
-                                   front_radius, rear_radius, raised_height):
+def cg_height_from_raised_weighing(
+    cg_ahead, weight, raised_front_load, wheelbase, front_radius, rear_radius, raised_height
+):
     """CG height above the rear-axle centre from weighing with the front raised (eq. 14.60).
 
     ``h = (l W - R'_f L)/(W tan(lambda)) - R'_f (r_r - r_f)/W`` with the tilt from
@@ -137,10 +156,15 @@ def pendulum_inertia(period, mass, pivot_to_cg, gravity):
     ro = v.positive("pivot_to_cg", pivot_to_cg, "m")
     t_min = minimum_pendulum_period(ro, gravity)
     if t <= t_min:
-        raise InputError("period", t, f"> {t_min:.4g} s (a point mass at R_o = {ro:g} m swings that fast; "
-                                      "a real body swings slower)", "s")
+        raise InputError(
+            "period",
+            t,
+            f"> {t_min:.4g} s (a point mass at R_o = {ro:g} m swings that fast; "
+            "a real body swings slower)",
+            "s",
+        )
     io = m * gravity * ro * (t / (2 * math.pi)) ** 2
-    return io - m * ro ** 2
+    return io - m * ro**2
 
 
 @dataclass(frozen=True)
@@ -190,12 +214,20 @@ def remove_part(whole, part):
         raise InputError("part.mass", part.mass, f"< whole.mass = {whole.mass:g} kg", "kg")
     x = (whole.mass * whole.x - part.mass * part.x) / mr
     z = (whole.mass * whole.z - part.mass * part.z) / mr
-    i = (whole.inertia - part.inertia
-         - part.mass * ((part.x - whole.x) ** 2 + (part.z - whole.z) ** 2)
-         - mr * ((x - whole.x) ** 2 + (z - whole.z) ** 2))
-    scale = whole.inertia + whole.mass * (whole.x ** 2 + whole.z ** 2) \
-        + part.mass * (part.x ** 2 + part.z ** 2)
+    i = (
+        whole.inertia
+        - part.inertia
+        - part.mass * ((part.x - whole.x) ** 2 + (part.z - whole.z) ** 2)
+        - mr * ((x - whole.x) ** 2 + (z - whole.z) ** 2)
+    )
+    scale = (
+        whole.inertia + whole.mass * (whole.x**2 + whole.z**2) + part.mass * (part.x**2 + part.z**2)
+    )
     if i < -1e-9 * scale:
-        raise InputError("whole.inertia", whole.inertia,
-                         "large enough that the remainder's inertia is >= 0", "kg m^2")
+        raise InputError(
+            "whole.inertia",
+            whole.inertia,
+            "large enough that the remainder's inertia is >= 0",
+            "kg m^2",
+        )
     return Part(mr, x, z, max(i, 0.0))  # clamp round-off only

@@ -56,6 +56,7 @@ Examples
 >>> [round(float(x), 3) for x in modes.node]  # node positions, m ahead of the CG
 [-0.706, 3.926]
 """
+
 from __future__ import annotations
 
 import math
@@ -67,10 +68,23 @@ from scipy import linalg
 from . import _validate as v
 from .errors import InputError
 
-__all__ = ["SpringRates", "tire_spring_rates", "RideModel", "ride_model", "natural_frequencies",
-           "NaturalModes", "modes_eigen", "mode_frames", "ModeFrames", "road_lope_speeds",
-           "RoadLopeSpeeds", "frequency_response", "FrequencyResponse", "ride_response",
-           "RideResponse"]
+__all__ = [
+    "SpringRates",
+    "tire_spring_rates",
+    "RideModel",
+    "ride_model",
+    "natural_frequencies",
+    "NaturalModes",
+    "modes_eigen",
+    "mode_frames",
+    "ModeFrames",
+    "road_lope_speeds",
+    "RoadLopeSpeeds",
+    "frequency_response",
+    "FrequencyResponse",
+    "ride_response",
+    "RideResponse",
+]
 
 
 # ------------------------------------------------------------------ tyre spring rates
@@ -121,8 +135,12 @@ def tire_spring_rates(tractor):
     """
     r_fs, r_rs = tractor.static_axle_loads
     nf, nr = tractor.front.tires, tractor.rear.tires
-    return SpringRates(float(tractor.front.tire.spring_rate(r_fs / nf)),
-                       float(tractor.rear.tire.spring_rate(r_rs / nr)), nf, nr)
+    return SpringRates(
+        float(tractor.front.tire.spring_rate(r_fs / nf)),
+        float(tractor.rear.tire.spring_rate(r_rs / nr)),
+        nf,
+        nr,
+    )
 
 
 # ------------------------------------------------------------------------ the model
@@ -171,8 +189,19 @@ class RideModel:
         v.nonnegative("C_f", self.C_f, "N s/m")
         v.nonnegative("C_r", self.C_r, "N s/m")
         v.in_range("gravity", self.gravity, 0.0, 30.0, "m/s^2", lo_open=True)
-        for name in ("mass", "pitch_inertia", "wheelbase", "cg_ahead", "cg_height", "front_drop",
-                     "K_f", "K_r", "C_f", "C_r", "gravity"):
+        for name in (
+            "mass",
+            "pitch_inertia",
+            "wheelbase",
+            "cg_ahead",
+            "cg_height",
+            "front_drop",
+            "K_f",
+            "K_r",
+            "C_f",
+            "C_r",
+            "gravity",
+        ):
             object.__setattr__(self, name, float(getattr(self, name)))
 
     # geometry
@@ -228,11 +257,17 @@ class RideModel:
         r_fs, r_rs = self.static_loads
         ff = r_fs - kf * np.asarray(z_gf, float) - cf * np.asarray(zdot_gf, float)
         fr = r_rs - kr * np.asarray(z_gr, float) - cr * np.asarray(zdot_gr, float)
-        k8 = (kf * a2 ** 2 + kr * a1 ** 2 - ff * b2 - fr * b1) / i
-        return {"K1": (cf + cr) / m, "K2": (cr * a1 - cf * a2) / m,
-                "K3": (kf + kr) / m, "K4": (kr * a1 - kf * a2) / m,
-                "K5": (cr * a1 - cf * a2) / i, "K6": (cf * a2 ** 2 + cr * a1 ** 2) / i,
-                "K7": (kr * a1 - kf * a2) / i, "K8": float(k8) if k8.ndim == 0 else k8}
+        k8 = (kf * a2**2 + kr * a1**2 - ff * b2 - fr * b1) / i
+        return {
+            "K1": (cf + cr) / m,
+            "K2": (cr * a1 - cf * a2) / m,
+            "K3": (kf + kr) / m,
+            "K4": (kr * a1 - kf * a2) / m,
+            "K5": (cr * a1 - cf * a2) / i,
+            "K6": (cf * a2**2 + cr * a1**2) / i,
+            "K7": (kr * a1 - kf * a2) / i,
+            "K8": float(k8) if k8.ndim == 0 else k8,
+        }
 
     # matrices, q = (z, theta), z_g = (z_gf, z_gr)
     @property
@@ -246,14 +281,16 @@ class RideModel:
         a1, a2, kf, kr = self.a1, self.a2, self.K_f, self.K_r
         r_fs, r_rs = self.static_loads
         c = kr * a1 - kf * a2
-        return np.array([[kf + kr, c], [c, kf * a2 ** 2 + kr * a1 ** 2 - r_fs * self.b2 - r_rs * self.b1]])
+        return np.array(
+            [[kf + kr, c], [c, kf * a2**2 + kr * a1**2 - r_fs * self.b2 - r_rs * self.b1]]
+        )
 
     @property
     def damping_matrix(self):
         """C (symmetric), N s/m etc."""
         a1, a2, cf, cr = self.a1, self.a2, self.C_f, self.C_r
         c = cr * a1 - cf * a2
-        return np.array([[cf + cr, c], [c, cf * a2 ** 2 + cr * a1 ** 2]])
+        return np.array([[cf + cr, c], [c, cf * a2**2 + cr * a1**2]])
 
     @property
     def ground_stiffness_matrix(self):
@@ -302,8 +339,19 @@ def ride_model(tractor, K_f=None, K_r=None, C_f=0.0, C_r=0.0):
         rates = tire_spring_rates(tractor)
         K_f = rates.K_f if K_f is None else K_f
         K_r = rates.K_r if K_r is None else K_r
-    return RideModel(tractor.mass, tractor.pitch_inertia, tractor.wheelbase, tractor.cg_ahead,
-                     tractor.cg_height, tractor.front_drop, K_f, K_r, C_f, C_r, tractor.gravity)
+    return RideModel(
+        tractor.mass,
+        tractor.pitch_inertia,
+        tractor.wheelbase,
+        tractor.cg_ahead,
+        tractor.cg_height,
+        tractor.front_drop,
+        K_f,
+        K_r,
+        C_f,
+        C_r,
+        tractor.gravity,
+    )
 
 
 def _as_model(system):
@@ -387,9 +435,9 @@ def natural_frequencies(system, K_f=None, K_r=None):
     k3 = (kf + kr) / m
     c = kr * a1 - kf * a2
     k4, k7 = c / m, c / i
-    k8 = (kf * a2 ** 2 + kr * a1 ** 2 - r_fs * mdl.b2 - r_rs * mdl.b1) / i
+    k8 = (kf * a2**2 + kr * a1**2 - r_fs * mdl.b2 - r_rs * mdl.b1) / i
     s = k3 + k8
-    disc = np.sqrt((k3 - k8) ** 2 + 4 * k4 * k7)          # = sqrt(s^2 - 4 p) >= 0
+    disc = np.sqrt((k3 - k8) ** 2 + 4 * k4 * k7)  # = sqrt(s^2 - 4 p) >= 0
     p = k3 * k8 - k4 * k7
     w2_hi = 0.5 * (s + disc)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -430,11 +478,14 @@ def modes_eigen(system):
     [1.68, 2.45]
     """
     from .errors import PhysicalLimitError
+
     mdl = _as_model(system)
     w2, vec = linalg.eigh(mdl.stiffness_matrix, mdl.mass_matrix)
     if np.any(w2 <= 0):
-        raise PhysicalLimitError(f"a bounce-pitch mode is unstable (omega^2 = {w2.min():.4g} "
-                                 "1/s^2): the static-load pitch terms exceed the tyre stiffness")
+        raise PhysicalLimitError(
+            f"a bounce-pitch mode is unstable (omega^2 = {w2.min():.4g} "
+            "1/s^2): the static-load pitch terms exceed the tyre stiffness"
+        )
     return np.sqrt(w2), vec
 
 
@@ -502,15 +553,23 @@ def mode_frames(system, phase=None, amplitude=0.05, x=None, t=None):
     if t is not None and phase is not None:
         raise InputError("phase", "given with t", "None when t is given (one or the other)")
     if t is None:
-        ph = np.atleast_1d(np.asarray(v.finite("phase", 2 * np.pi * np.arange(48) / 48
-                                                if phase is None else phase, "rad"), float))
+        ph = np.atleast_1d(
+            np.asarray(
+                v.finite(
+                    "phase", 2 * np.pi * np.arange(48) / 48 if phase is None else phase, "rad"
+                ),
+                float,
+            )
+        )
     else:
         tt = np.atleast_1d(np.asarray(v.finite("t", t, "s"), float))
-    xs = np.atleast_1d(np.asarray(v.finite("x", [-mdl.a1, 0.0, mdl.a2] if x is None else x, "m"),
-                                  float))
+    xs = np.atleast_1d(
+        np.asarray(v.finite("x", [-mdl.a1, 0.0, mdl.a2] if x is None else x, "m"), float)
+    )
     modes = natural_frequencies(mdl)
     if not np.all(modes.stable):
         from .errors import PhysicalLimitError
+
         raise PhysicalLimitError("a bounce-pitch mode is unstable; it has no vibration shape")
     zs, ts = [], []
     for r in modes.ratio:
@@ -559,11 +618,13 @@ def road_lope_speeds(tractor, frequencies=None):
         f = natural_frequencies(tractor).frequency
         if not np.all(np.isfinite(f)):
             from .errors import PhysicalLimitError
+
             raise PhysicalLimitError("a bounce-pitch mode is unstable; no natural frequency")
     else:
         f = np.asarray(v.positive("frequencies", frequencies, "Hz"), float)
-    return RoadLopeSpeeds(f * tractor.front.tire.rolling_circumference,
-                          f * tractor.rear.tire.rolling_circumference, f)
+    return RoadLopeSpeeds(
+        f * tractor.front.tire.rolling_circumference, f * tractor.rear.tire.rolling_circumference, f
+    )
 
 
 # ---------------------------------------------------------------- frequency response
@@ -611,7 +672,7 @@ def frequency_response(system, frequency, speed):
     w = 2 * math.pi * f
     m, k, c = mdl.mass_matrix, mdl.stiffness_matrix, mdl.damping_matrix
     kg, cg = mdl.ground_stiffness_matrix, mdl.ground_damping_matrix
-    d = k - (w ** 2)[..., None, None] * m + 1j * w[..., None, None] * c
+    d = k - (w**2)[..., None, None] * m + 1j * w[..., None, None] * c
     g = kg + 1j * w[..., None, None] * cg
     zin = np.stack([np.ones_like(w, dtype=complex), np.exp(-1j * w * mdl.wheelbase / u)], axis=-1)
     rhs = np.einsum("...ij,...j->...i", g, zin)
@@ -671,11 +732,13 @@ def _profile_function(profile):
     except (TypeError, ValueError) as err:
         if isinstance(err, InputError):
             raise
-        raise InputError("profile", type(profile).__name__,
-                         "a callable z_g(x) or a pair of arrays (x, z)") from None
+        raise InputError(
+            "profile", type(profile).__name__, "a callable z_g(x) or a pair of arrays (x, z)"
+        ) from None
     if xs.ndim != 1 or xs.shape != zs.shape or xs.size < 2:
-        raise InputError("profile", f"x {xs.shape}, z {zs.shape}",
-                         "two 1-D arrays of equal length >= 2")
+        raise InputError(
+            "profile", f"x {xs.shape}, z {zs.shape}", "two 1-D arrays of equal length >= 2"
+        )
     if np.any(np.diff(xs) <= 0):
         raise InputError("profile x", "not increasing", "strictly increasing positions", "m")
     return (lambda x: np.interp(x, xs, zs)), (xs[0], xs[-1])
@@ -695,12 +758,12 @@ def _foh(a, b, h):
     n, m = b.shape
     big = np.zeros((n + 2 * m, n + 2 * m))
     big[:n, :n] = a * h
-    big[:n, n:n + m] = b * h
-    big[n:n + m, n + m:] = np.eye(m)
+    big[:n, n : n + m] = b * h
+    big[n : n + m, n + m :] = np.eye(m)
     e = linalg.expm(big)
     ad = e[:n, :n]
-    g_int = e[:n, n:n + m]          # int_0^h e^{A s} ds B
-    g_ramp = e[:n, n + m:]          # int_0^h e^{A s} (h - s)/h ds B
+    g_int = e[:n, n : n + m]  # int_0^h e^{A s} ds B
+    g_ramp = e[:n, n + m :]  # int_0^h e^{A s} (h - s)/h ds B
     return ad, g_int - g_ramp, g_ramp
 
 
@@ -718,11 +781,12 @@ def _recur(ad, x0, forcing):
     (nearly coincident eigenvalues) a plain loop is used instead.
     """
     from scipy.signal import lfilter
+
     n = forcing.shape[0] + 1
     mu, vec = np.linalg.eig(ad)
     if np.linalg.cond(vec) < 1e6:
         vinv = np.linalg.inv(vec)
-        g = np.vstack([vinv @ x0, _rows(forcing, vinv)])      # (n, 4) complex
+        g = np.vstack([vinv @ x0, _rows(forcing, vinv)])  # (n, 4) complex
         eta = np.empty_like(g)
         for i in range(mu.size):
             eta[:, i] = lfilter([1.0], [1.0, -mu[i]], g[:, i])
@@ -736,8 +800,17 @@ def _recur(ad, x0, forcing):
     return out
 
 
-def ride_response(system, speed, profile, duration, sample_rate=200.0, damping=None, x0=None,
-                  parametric=False, initial="static"):
+def ride_response(
+    system,
+    speed,
+    profile,
+    duration,
+    sample_rate=200.0,
+    damping=None,
+    x0=None,
+    parametric=False,
+    initial="static",
+):
     """Response of the bounce--pitch model to travel over a terrain profile (14.36--14.37).
 
     The front tyre at time t is at ``x0 + u t`` on the profile and the rear tyre a
@@ -791,15 +864,18 @@ def ride_response(system, speed, profile, duration, sample_rate=200.0, damping=N
     modes = natural_frequencies(mdl)
     if not np.all(modes.stable):
         from .errors import PhysicalLimitError
+
         raise PhysicalLimitError("a bounce-pitch mode is unstable; no ride response")
     f_hi = float(np.max(modes.frequency))
     if fs <= 2 * f_hi:
-        raise InputError("sample_rate", fs, f"> 2 x the highest natural frequency = {2 * f_hi:.3g} Hz",
-                         "Hz")
+        raise InputError(
+            "sample_rate", fs, f"> 2 x the highest natural frequency = {2 * f_hi:.3g} Hz", "Hz"
+        )
     n = int(math.floor(dur * fs + 1e-9)) + 1
     if n < 2:
-        raise InputError("sample_rate", fs, f">= 1/duration = {1 / dur:.3g} Hz (at least 2 samples)",
-                         "Hz")
+        raise InputError(
+            "sample_rate", fs, f">= 1/duration = {1 / dur:.3g} Hz (at least 2 samples)", "Hz"
+        )
     fn, (xlo, xhi) = _profile_function(profile)
     L = mdl.wheelbase
     if x0 is None:
@@ -809,10 +885,14 @@ def ride_response(system, speed, profile, duration, sample_rate=200.0, damping=N
     xf = x0 + u * t
     xr = xf - L
     if xr[0] < xlo - 1e-12 or xf[-1] > xhi + 1e-12:
-        raise InputError("profile", f"x from {xlo:g} to {xhi:g} m",
-                         f"a profile covering {xr[0]:g} to {xf[-1]:g} m (rear tyre at start to "
-                         "front tyre at the end)", "")
-    zg = np.stack([_eval_profile(fn, xf), _eval_profile(fn, xr)], axis=-1)     # (n, 2)
+        raise InputError(
+            "profile",
+            f"x from {xlo:g} to {xhi:g} m",
+            f"a profile covering {xr[0]:g} to {xf[-1]:g} m (rear tyre at start to "
+            "front tyre at the end)",
+            "",
+        )
+    zg = np.stack([_eval_profile(fn, xf), _eval_profile(fn, xr)], axis=-1)  # (n, 2)
     a, b0, b1 = mdl.state_space()
     kmat, kg = mdl.stiffness_matrix, mdl.ground_stiffness_matrix
     x_init = np.zeros(4)
@@ -830,7 +910,7 @@ def ride_response(system, speed, profile, duration, sample_rate=200.0, damping=N
         # classical 4th-order Runge-Kutta, two steps per sample interval; on each interval
         # the ground input is linear in time, so the right-hand side is smooth there
         i = mdl.pitch_inertia
-        slope = np.diff(zg, axis=0) * fs                              # (n-1, 2) = z_g'
+        slope = np.diff(zg, axis=0) * fs  # (n-1, 2) = z_g'
         kpar = np.array([mdl.K_f * mdl.b2, mdl.K_r * mdl.b1]) / i
         cpar = np.array([mdl.C_f * mdl.b2, mdl.C_r * mdl.b1]) / i
         sub = 2
@@ -866,8 +946,25 @@ def ride_response(system, speed, profile, duration, sample_rate=200.0, damping=N
         method = "rk4 (parametric K8)"
     acc = _rows(states, a) + _rows(zg, b0) + _rows(zg_dot, b1)
     if parametric:
-        acc[:, 3] -= ((mdl.K_f * zg[:, 0] + mdl.C_f * zg_dot[:, 0]) * mdl.b2
-                      + (mdl.K_r * zg[:, 1] + mdl.C_r * zg_dot[:, 1]) * mdl.b1) \
-            / mdl.pitch_inertia * states[:, 1]
-    return RideResponse(t, states[:, 0], states[:, 1], states[:, 2], states[:, 3],
-                        acc[:, 2], acc[:, 3], zg[:, 0], zg[:, 1], mdl.a1, mdl.a2, method)
+        acc[:, 3] -= (
+            (
+                (mdl.K_f * zg[:, 0] + mdl.C_f * zg_dot[:, 0]) * mdl.b2
+                + (mdl.K_r * zg[:, 1] + mdl.C_r * zg_dot[:, 1]) * mdl.b1
+            )
+            / mdl.pitch_inertia
+            * states[:, 1]
+        )
+    return RideResponse(
+        t,
+        states[:, 0],
+        states[:, 1],
+        states[:, 2],
+        states[:, 3],
+        acc[:, 2],
+        acc[:, 3],
+        zg[:, 0],
+        zg[:, 1],
+        mdl.a1,
+        mdl.a2,
+        method,
+    )

@@ -52,6 +52,7 @@ Problem 14.11 (R = 7 m; without and with the loaded front-end loader):
 >>> round(overturn_speed(t, 7.0, FrontLoader(9000.0, 2.0, 1.75)), 2)
 6.05
 """
+
 from __future__ import annotations
 
 import math
@@ -64,11 +65,25 @@ from . import _validate as v
 from .errors import InputError
 from .measurement import Part, combine_parts
 
-__all__ = ["ChassisPivot", "chassis_pivot", "chassis_pitch_acceleration",
-           "static_instability_angle", "critical_pitch_rate", "RearwardPitchResult",
-           "simulate_rearward_pitch", "TippingAxis", "tipping_axis", "FrontLoader",
-           "LateralCG", "lateral_cg", "overturn_speed_from_geometry", "overturn_speed",
-           "tipping_moment", "LateralOverturnResult", "lateral_overturn"]
+__all__ = [
+    "ChassisPivot",
+    "chassis_pivot",
+    "chassis_pitch_acceleration",
+    "static_instability_angle",
+    "critical_pitch_rate",
+    "RearwardPitchResult",
+    "simulate_rearward_pitch",
+    "TippingAxis",
+    "tipping_axis",
+    "FrontLoader",
+    "LateralCG",
+    "lateral_cg",
+    "overturn_speed_from_geometry",
+    "overturn_speed",
+    "tipping_moment",
+    "LateralOverturnResult",
+    "lateral_overturn",
+]
 
 _HALF_PI = math.pi / 2
 
@@ -111,8 +126,10 @@ class ChassisPivot:
         constant along a free rotation (eq. 14.28), which is how eq. 14.29 follows.
         """
         th = np.asarray(theta, dtype=float)
-        return _out(0.5 * self.inertia_axle * np.asarray(theta_dot, dtype=float) ** 2
-                    + self.weight * self.h1c * np.sin(self.theta1c + slope + th))
+        return _out(
+            0.5 * self.inertia_axle * np.asarray(theta_dot, dtype=float) ** 2
+            + self.weight * self.h1c * np.sin(self.theta1c + slope + th)
+        )
 
 
 def chassis_pivot(tractor):
@@ -137,13 +154,26 @@ def chassis_pivot(tractor):
     h1c = math.hypot(c.x, c.z)
     if h1c <= 0:
         raise InputError("chassis CG distance from the rear axle", h1c, "> 0 m", "m")
-    return ChassisPivot(mass=c.mass, weight=c.mass * tractor.gravity, h1c=h1c,
-                        theta1c=math.atan2(c.z, c.x), inertia_cg=c.inertia,
-                        inertia_axle=c.inertia + c.mass * h1c ** 2)
+    return ChassisPivot(
+        mass=c.mass,
+        weight=c.mass * tractor.gravity,
+        h1c=h1c,
+        theta1c=math.atan2(c.z, c.x),
+        inertia_cg=c.inertia,
+        inertia_axle=c.inertia + c.mass * h1c**2,
+    )
 
 
-def chassis_pitch_acceleration(tractor, theta, slope=0.0, drawbar_force=0.0, drawbar_angle=0.0,
-                               axle_torque=0.0, x_acc=0.0, z_acc=0.0):
+def chassis_pitch_acceleration(
+    tractor,
+    theta,
+    slope=0.0,
+    drawbar_force=0.0,
+    drawbar_angle=0.0,
+    axle_torque=0.0,
+    x_acc=0.0,
+    z_acc=0.0,
+):
     """Pitch acceleration of the chassis about the rear axle, front wheels off (eq. 14.26).
 
     ``(I_yyc + m_c h1c^2) theta'' = T_r - W_c h1c cos(theta1c + beta + theta)
@@ -181,19 +211,23 @@ def chassis_pitch_acceleration(tractor, theta, slope=0.0, drawbar_force=0.0, dra
     th = v.in_range("theta", theta, 0.0, math.pi, "rad")
     beta = _slope(slope)
     p = v.nonnegative("drawbar_force", drawbar_force, "N")
-    alpha = v.in_range("drawbar_angle", drawbar_angle, -_HALF_PI, _HALF_PI, "rad",
-                       lo_open=True, hi_open=True)
+    alpha = v.in_range(
+        "drawbar_angle", drawbar_angle, -_HALF_PI, _HALF_PI, "rad", lo_open=True, hi_open=True
+    )
     tr = v.finite("axle_torque", axle_torque, "N m")
     xa = v.finite("x_acc", x_acc, "m/s^2")
     za = v.finite("z_acc", z_acc, "m/s^2")
     c = chassis_pivot(tractor)
     h3, phi0 = tractor.hitch.h3, tractor.hitch.phi0
     th = np.asarray(th)
-    moment = (tr - c.weight * c.h1c * np.cos(c.theta1c + beta + th)
-              - p * np.cos(alpha) * h3 * np.cos(phi0 - th)
-              + p * np.sin(alpha) * h3 * np.sin(phi0 - th)
-              + c.mass * za * c.h1c * np.cos(c.theta1c + th)
-              + c.mass * xa * c.h1c * np.sin(c.theta1c + th))
+    moment = (
+        tr
+        - c.weight * c.h1c * np.cos(c.theta1c + beta + th)
+        - p * np.cos(alpha) * h3 * np.cos(phi0 - th)
+        + p * np.sin(alpha) * h3 * np.sin(phi0 - th)
+        + c.mass * za * c.h1c * np.cos(c.theta1c + th)
+        + c.mass * xa * c.h1c * np.sin(c.theta1c + th)
+    )
     return _out(moment / c.inertia_axle)
 
 
@@ -276,15 +310,23 @@ def _check_below_static(c, th, beta, name, strict=False):
     limit = _HALF_PI - c.theta1c - beta
     steep = np.broadcast_to(limit < 0, _bshape(th, beta))
     if np.any(steep):
-        raise InputError("slope", _first(beta, steep),
-                         f"< pi/2 - theta1c = {_HALF_PI - c.theta1c:.6g} rad (on a steeper slope the "
-                         "chassis CG is behind the rear axle: no stable attitude)", "rad")
+        raise InputError(
+            "slope",
+            _first(beta, steep),
+            f"< pi/2 - theta1c = {_HALF_PI - c.theta1c:.6g} rad (on a steeper slope the "
+            "chassis CG is behind the rear axle: no stable attitude)",
+            "rad",
+        )
     bad = th >= limit if strict else th > limit + 1e-12
     if np.any(bad):
         rel = "<" if strict else "<="
-        raise InputError(name, _first(th, bad),
-                         f"0 <= {name} {rel} {_first(limit, bad):.6g} rad, the static-instability "
-                         "angle pi/2 - theta1c - slope", "rad")
+        raise InputError(
+            name,
+            _first(th, bad),
+            f"0 <= {name} {rel} {_first(limit, bad):.6g} rad, the static-instability "
+            "angle pi/2 - theta1c - slope",
+            "rad",
+        )
 
 
 @dataclass(frozen=True)
@@ -323,13 +365,19 @@ class RearwardPitchResult:
     def plot(self, ax=None):
         """Plot theta (deg) against time with the static-instability angle; returns the lines."""
         import matplotlib.pyplot as plt
+
         if ax is None:
             _, ax = plt.subplots()
         lines = ax.plot(self.t, np.degrees(self.theta), label="pitch angle")
-        lines.append(ax.axhline(math.degrees(self.theta_static), ls="--", color="C3",
-                                label="static instability"))
+        lines.append(
+            ax.axhline(
+                math.degrees(self.theta_static), ls="--", color="C3", label="static instability"
+            )
+        )
         if self.declutch_time is not None:
-            lines.append(ax.axvline(self.declutch_time, ls=":", color="0.5", label="clutch released"))
+            lines.append(
+                ax.axvline(self.declutch_time, ls=":", color="0.5", label="clutch released")
+            )
         ax.set_xlabel("time (s)")
         ax.set_ylabel("theta (deg)")
         ax.set_title(f"rearward pitch: {self.outcome}")
@@ -346,8 +394,18 @@ def _event_outcome(sol):
     return "undetermined", None
 
 
-def simulate_rearward_pitch(tractor, theta0, theta_dot0, slope=0.0, axle_torque=0.0,
-                            declutch_angle=None, t_max=30.0, points=200, rtol=1e-9, atol=1e-12):
+def simulate_rearward_pitch(
+    tractor,
+    theta0,
+    theta_dot0,
+    slope=0.0,
+    axle_torque=0.0,
+    declutch_angle=None,
+    t_max=30.0,
+    points=200,
+    rtol=1e-9,
+    atol=1e-12,
+):
     """Integrate the chassis pitch about a fixed rear axle (eqs 14.26 and 14.27).
 
     Phase 1 (only if ``axle_torque`` is non-zero): eq. 14.26 with the constant torque
@@ -396,7 +454,9 @@ def simulate_rearward_pitch(tractor, theta0, theta_dot0, slope=0.0, axle_torque=
     if declutch_angle is not None:
         dc = float(v.in_range("declutch_angle", declutch_angle, 0.0, math.pi, "rad"))
         if tr == 0.0:
-            raise InputError("declutch_angle", dc, "None when axle_torque = 0 (nothing to release)", "rad")
+            raise InputError(
+                "declutch_angle", dc, "None when axle_torque = 0 (nothing to release)", "rad"
+            )
         if dc <= th0:
             raise InputError("declutch_angle", dc, f"> theta0 = {th0:.6g} rad", "rad")
     else:
@@ -406,14 +466,17 @@ def simulate_rearward_pitch(tractor, theta0, theta_dot0, slope=0.0, axle_torque=
     def rhs(torque):
         def f(_t, y):
             return [y[1], (torque - wh * math.cos(c.theta1c + beta + y[0])) / c.inertia_axle]
+
         return f
 
     def over(_t, y):
         return y[0] - th_s
+
     over.terminal, over.direction = True, 1.0
 
     def back(_t, y):
         return y[0]
+
     back.terminal, back.direction = True, -1.0
 
     phases = []
@@ -422,12 +485,22 @@ def simulate_rearward_pitch(tractor, theta0, theta_dot0, slope=0.0, axle_torque=
     if tr != 0.0:
         events = [over, back]
         if dc is not None:
+
             def release(_t, y):
                 return y[0] - dc
+
             release.terminal, release.direction = True, 1.0
             events.append(release)
-        sol = solve_ivp(rhs(tr), (t0, t_end), state, method="DOP853", events=events,
-                        dense_output=True, rtol=rtol, atol=atol)
+        sol = solve_ivp(
+            rhs(tr),
+            (t0, t_end),
+            state,
+            method="DOP853",
+            events=events,
+            dense_output=True,
+            rtol=rtol,
+            atol=atol,
+        )
         phases.append(sol)
         outcome, event_time = _event_outcome(sol)
         if outcome == "undetermined":
@@ -437,8 +510,16 @@ def simulate_rearward_pitch(tractor, theta0, theta_dot0, slope=0.0, axle_torque=
             else:
                 t0 = None
     if outcome == "undetermined" and t0 is not None and (tr == 0.0 or declutch_time is not None):
-        sol = solve_ivp(rhs(0.0), (t0, t_end), state, method="DOP853", events=[over, back],
-                        dense_output=True, rtol=rtol, atol=atol)
+        sol = solve_ivp(
+            rhs(0.0),
+            (t0, t_end),
+            state,
+            method="DOP853",
+            events=[over, back],
+            dense_output=True,
+            rtol=rtol,
+            atol=atol,
+        )
         phases.append(sol)
         outcome, event_time = _event_outcome(sol)
 
@@ -446,17 +527,24 @@ def simulate_rearward_pitch(tractor, theta0, theta_dot0, slope=0.0, axle_torque=
     for k, sol in enumerate(phases):
         tt = np.linspace(sol.t[0], sol.t[-1], n if sol.t[-1] > sol.t[0] else 1)
         yy = sol.sol(tt)
-        yy[:, -1] = sol.y[:, -1]          # the event state exactly
-        if k:                             # the junction is already in the previous phase
+        yy[:, -1] = sol.y[:, -1]  # the event state exactly
+        if k:  # the junction is already in the previous phase
             tt, yy = tt[1:], yy[:, 1:]
         ts.append(tt)
         ys.append(yy)
     t_all = np.concatenate(ts)
     y_all = np.concatenate(ys, axis=1)
-    return RearwardPitchResult(t=t_all, theta=y_all[0], theta_dot=y_all[1], outcome=outcome,
-                               event_time=event_time, theta_static=th_s,
-                               declutch_time=declutch_time, theta_max=float(np.max(y_all[0])),
-                               slope=beta)
+    return RearwardPitchResult(
+        t=t_all,
+        theta=y_all[0],
+        theta_dot=y_all[1],
+        outcome=outcome,
+        event_time=event_time,
+        theta_static=th_s,
+        declutch_time=declutch_time,
+        theta_max=float(np.max(y_all[0])),
+        slope=beta,
+    )
 
 
 # ============================================================ lateral overturn (14.9)
@@ -512,7 +600,7 @@ class TippingAxis:
         e = self.foot_distance(x_cg, y_cg)
         rx = np.asarray(x_cg) - e * self.wheelbase / self.B
         ry = np.asarray(y_cg) - e * self.y1 / self.B
-        return _out(np.sqrt(rx ** 2 + ry ** 2))
+        return _out(np.sqrt(rx**2 + ry**2))
 
     def side(self, x_cg, y_cg):
         """Signed lateral offset of a ground point from the axis, m: > 0 to the right
@@ -582,7 +670,9 @@ class LateralCG:
 def _treads(tractor):
     for name in ("front_tread", "rear_tread"):
         if getattr(tractor, name) is None:
-            raise InputError(f"tractor.{name}", None, "a tread width > 0 m (set it in the data file)")
+            raise InputError(
+                f"tractor.{name}", None, "a tread width > 0 m (set it in the data file)"
+            )
     return tractor.front_tread, tractor.rear_tread
 
 
@@ -610,7 +700,9 @@ def lateral_cg(tractor, loader=None):
     if loader is not None:
         if not isinstance(loader, FrontLoader):
             raise InputError("loader", repr(loader), "a FrontLoader or None")
-        body = combine_parts(body, Part(loader.weight / tractor.gravity, loader.ahead, loader.above))
+        body = combine_parts(
+            body, Part(loader.weight / tractor.gravity, loader.ahead, loader.above)
+        )
         weight = body.mass * tractor.gravity
     return LateralCG(weight=weight, x=body.x, y=rt / 2, z=tractor.r_r + body.z)
 
@@ -622,9 +714,13 @@ def _check_cg_inside(axis, x_cg, y_cg, z_cg):
     lo = x * axis.y1 / axis.wheelbase
     bad = y <= lo
     if np.any(bad):
-        raise InputError("y_cg", _first(y, bad),
-                         f"> y1 x_cg / L = {_first(lo, bad):.6g} m (the CG must lie inside the "
-                         "support triangle, to the right of the tipping axis)", "m")
+        raise InputError(
+            "y_cg",
+            _first(y, bad),
+            f"> y1 x_cg / L = {_first(lo, bad):.6g} m (the CG must lie inside the "
+            "support triangle, to the right of the tipping axis)",
+            "m",
+        )
 
 
 def overturn_speed_from_geometry(x_cg, y_cg, z_cg, axis, radius, gravity=9.806):
@@ -717,7 +813,7 @@ def tipping_moment(tractor, speed, radius, loader=None):
     axis, cg, r = _tractor_geometry(tractor, radius, loader)
     a = axis.arm(cg.x, cg.y)
     m = cg.weight / tractor.gravity
-    return _out(m * u ** 2 / r * cg.z * math.cos(axis.gamma) - cg.weight * a)
+    return _out(m * u**2 / r * cg.z * math.cos(axis.gamma) - cg.weight * a)
 
 
 @dataclass(frozen=True)
@@ -777,6 +873,12 @@ def lateral_overturn(tractor, speed, radius, loader=None):
     status = np.where(danger, "overturn", "ok")
     if danger.ndim == 0:
         danger, status = bool(danger), str(status)
-    return LateralOverturnResult(speed=_out(u), radius=_out(radius), overturn_speed=_out(us),
-                                 moment=_out(moment), restoring_moment=float(cg.weight * axis.arm(cg.x, cg.y)),
-                                 in_danger=danger, status=status)
+    return LateralOverturnResult(
+        speed=_out(u),
+        radius=_out(radius),
+        overturn_speed=_out(us),
+        moment=_out(moment),
+        restoring_moment=float(cg.weight * axis.arm(cg.x, cg.y)),
+        in_danger=danger,
+        status=status,
+    )

@@ -69,6 +69,7 @@ Examples
 >>> op.status, round(op.R_f / 1e3, 3), round(op.s_r, 3), round(op.travel_speed, 3)
 ('ok', 34.178, 0.074, 1.977)
 """
+
 from __future__ import annotations
 
 import math
@@ -77,15 +78,34 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _validate as v
-from .errors import (EngineTorqueLimitError, InputError, PhysicalLimitError,
-                     StabilityLimitError, TractionLimitError)
+from .errors import (
+    EngineTorqueLimitError,
+    InputError,
+    PhysicalLimitError,
+    StabilityLimitError,
+    TractionLimitError,
+)
 from .traction import PowerLawDeflection
 
-__all__ = ["AxleReactions", "axle_reactions", "StabilityLimit", "stability_limited_pull",
-           "ForceSolution", "solve_forces", "OperatingPoint", "operating_point",
-           "TractionCheck", "traction_check", "DrawbarPullLimits", "max_drawbar_pull",
-           "BrakingRequiredError", "RearLiftError", "STATUS_ERRORS",
-           "SLOPE_LIMIT", "DRAWBAR_ANGLE_LIMIT"]
+__all__ = [
+    "AxleReactions",
+    "axle_reactions",
+    "StabilityLimit",
+    "stability_limited_pull",
+    "ForceSolution",
+    "solve_forces",
+    "OperatingPoint",
+    "operating_point",
+    "TractionCheck",
+    "traction_check",
+    "DrawbarPullLimits",
+    "max_drawbar_pull",
+    "BrakingRequiredError",
+    "RearLiftError",
+    "STATUS_ERRORS",
+    "SLOPE_LIMIT",
+    "DRAWBAR_ANGLE_LIMIT",
+]
 
 #: Valid slopes are ``-SLOPE_LIMIT < slope < SLOPE_LIMIT`` (45 deg), rad.
 SLOPE_LIMIT = math.pi / 4
@@ -108,9 +128,13 @@ class RearLiftError(StabilityLimitError):
 
 
 #: status word -> exception raised for a scalar result with that status
-STATUS_ERRORS = {"front_lift": StabilityLimitError, "rear_lift": RearLiftError,
-                 "traction": TractionLimitError, "torque": EngineTorqueLimitError,
-                 "braking": BrakingRequiredError}
+STATUS_ERRORS = {
+    "front_lift": StabilityLimitError,
+    "rear_lift": RearLiftError,
+    "traction": TractionLimitError,
+    "torque": EngineTorqueLimitError,
+    "braking": BrakingRequiredError,
+}
 
 
 # ----------------------------------------------------------------------------- helpers
@@ -144,20 +168,23 @@ class _Result:
         raise STATUS_ERRORS.get(word, PhysicalLimitError)(self._explain(word) + where)
 
     def _explain(self, word):
-        return {"front_lift": "the front wheels would lift (R_f < 0): the pull exceeds the "
-                              "stability limit of eq. 14.21",
-                "rear_lift": "the rear axle would be unloaded (R_r <= 0)",
-                "traction": "the tyres cannot develop the tractive force needed at any slip "
-                            "below 1 (eq. 14.22)",
-                "braking": "the drive wheels would have to brake (thrust needed below the "
-                           "zero-slip value)",
-                "torque": "the engine torque needed exceeds the full-throttle maximum "
-                          "(eq. 14.23)"}.get(word, word)
+        return {
+            "front_lift": "the front wheels would lift (R_f < 0): the pull exceeds the "
+            "stability limit of eq. 14.21",
+            "rear_lift": "the rear axle would be unloaded (R_r <= 0)",
+            "traction": "the tyres cannot develop the tractive force needed at any slip "
+            "below 1 (eq. 14.22)",
+            "braking": "the drive wheels would have to brake (thrust needed below the "
+            "zero-slip value)",
+            "torque": "the engine torque needed exceeds the full-throttle maximum (eq. 14.23)",
+        }.get(word, word)
 
 
 def _angles(slope, drawbar_angle):
     beta = v.in_range("slope", slope, -SLOPE_LIMIT, SLOPE_LIMIT, "rad", lo_open=True, hi_open=True)
-    alpha = v.in_range("drawbar_angle", drawbar_angle, -DRAWBAR_ANGLE_LIMIT, DRAWBAR_ANGLE_LIMIT, "rad")
+    alpha = v.in_range(
+        "drawbar_angle", drawbar_angle, -DRAWBAR_ANGLE_LIMIT, DRAWBAR_ANGLE_LIMIT, "rad"
+    )
     return np.asarray(beta, dtype=float), np.asarray(alpha, dtype=float)
 
 
@@ -198,8 +225,14 @@ class AxleReactions(_Result):
     status: object
 
 
-def axle_reactions(tractor, drawbar_pull, slope=0.0, drawbar_angle=0.0,
-                   rear_resistance_ratio=0.0, front_resistance_ratio=0.0):
+def axle_reactions(
+    tractor,
+    drawbar_pull,
+    slope=0.0,
+    drawbar_angle=0.0,
+    rear_resistance_ratio=0.0,
+    front_resistance_ratio=0.0,
+):
     """Axle reactions for given motion-resistance ratios (eqs 14.15--14.19).
 
     Parameters
@@ -247,25 +280,37 @@ def axle_reactions(tractor, drawbar_pull, slope=0.0, drawbar_angle=0.0,
     e_r, e_f = rho_r * rr, rho_f * rf
     ca, sa, cb, sb = np.cos(alpha), np.sin(alpha), np.cos(beta), np.sin(beta)
     P = pull / ca
-    L1 = L + e_f - e_r                                            # arm of R_f about C
-    L2 = (l - e_r) * cb - (rr + h) * sb                           # arm of W_t about C
-    y_r = (rr - below) * ca + (behind + e_r) * sa                 # arm of P about C
-    y_f = y_r + L1 * sa                                           # arm of P about R_f's point
-    R_f = (W * L2 - P * y_r) / L1                                 # 14.18
-    R_r = W * cb - W * L2 / L1 + P * y_f / L1                     # 14.19
+    L1 = L + e_f - e_r  # arm of R_f about C
+    L2 = (l - e_r) * cb - (rr + h) * sb  # arm of W_t about C
+    y_r = (rr - below) * ca + (behind + e_r) * sa  # arm of P about C
+    y_f = y_r + L1 * sa  # arm of P about R_f's point
+    R_f = (W * L2 - P * y_r) / L1  # 14.18
+    R_r = W * cb - W * L2 / L1 + P * y_f / L1  # 14.19
     R_f, R_r, L1, L2, y_r, y_f, P = np.broadcast_arrays(R_f, R_r, L1, L2, y_r, y_f, P)
-    status = np.where(R_f < -_LIFT_TOL * W, "front_lift",
-                      np.where(R_r <= 0, "rear_lift", "ok")).astype("<U10")
+    status = np.where(
+        R_f < -_LIFT_TOL * W, "front_lift", np.where(R_r <= 0, "rear_lift", "ok")
+    ).astype("<U10")
     bad = status != "ok"
     if bad.ndim == 0 and bad:
-        res = AxleReactions(*(_out(x) for x in (R_f, R_r, P * y_r / L1, P * y_f / L1,
-                                                 L1, L2, y_r, y_f, P)), str(status))
+        res = AxleReactions(
+            *(_out(x) for x in (R_f, R_r, P * y_r / L1, P * y_f / L1, L1, L2, y_r, y_f, P)),
+            str(status),
+        )
         res.raise_for_status()
     R_f = np.where(bad, np.nan, np.maximum(R_f, 0.0))
     R_r = np.where(bad, np.nan, R_r)
-    return AxleReactions(_out(R_f), _out(R_r), _out(P * y_r / L1), _out(P * y_f / L1),
-                         _out(L1), _out(L2), _out(y_r), _out(y_f), _out(P),
-                         str(status) if status.ndim == 0 else status)
+    return AxleReactions(
+        _out(R_f),
+        _out(R_r),
+        _out(P * y_r / L1),
+        _out(P * y_f / L1),
+        _out(L1),
+        _out(L2),
+        _out(y_r),
+        _out(y_f),
+        _out(P),
+        str(status) if status.ndim == 0 else status,
+    )
 
 
 @dataclass(frozen=True)
@@ -289,8 +334,9 @@ class StabilityLimit(_Result):
     status: object
 
 
-def stability_limited_pull(tractor, slope=0.0, drawbar_angle=0.0,
-                           rear_resistance_ratio=0.0, front_resistance_ratio=0.0):
+def stability_limited_pull(
+    tractor, slope=0.0, drawbar_angle=0.0, rear_resistance_ratio=0.0, front_resistance_ratio=0.0
+):
     """Drawbar pull at which the front wheels just lift, ``P_s cos(alpha)`` (eq. 14.21).
 
     ``P_s = W_t L2 / y_r`` with the arms of :func:`axle_reactions`. The front ratio does
@@ -351,21 +397,23 @@ class _Tyre:
         self.co = tire.coefficients
         self.r = radius
         law = tire.deflection_law
-        if type(law) is PowerLawDeflection:   # analytic fast path, same law as tire.deflection
+        if type(law) is PowerLawDeflection:  # analytic fast path, same law as tire.deflection
             self.law_k = law.exponent
-            self.law_c = law.reference_deflection / law.reference_load ** law.exponent
-        else:                                   # any other law: through tire.deflection
+            self.law_c = law.reference_deflection / law.reference_load**law.exponent
+        else:  # any other law: through tire.deflection
             self.law_k = None
             self.law_c = None
 
     def deflect(self, W):
         """Deflection (m) and d(delta)/dW (m/N) of one tyre at loads W > 0 (N)."""
         if self.law_k is not None:
-            d = self.law_c * W ** self.law_k
+            d = self.law_c * W**self.law_k
             return d, self.law_k * d / W
         step = 1e-6 * W
         d = np.asarray(self.tire.deflection(W), dtype=float)
-        dd = (np.asarray(self.tire.deflection(W + step)) - np.asarray(self.tire.deflection(W - step))) / (2 * step)
+        dd = (
+            np.asarray(self.tire.deflection(W + step)) - np.asarray(self.tire.deflection(W - step))
+        ) / (2 * step)
         return d, dd
 
     def forces(self, R, s, ci, rho_fixed=None):
@@ -379,10 +427,10 @@ class _Tyre:
         all_on = bool(np.all(on))
         W = (R if all_on else np.where(on, R, self.n)) / self.n
         d, dd = self.deflect(W)
-        q = ci * self.bd * (1.0 + self.five_h * d)          # Bn = q / W
+        q = ci * self.bd * (1.0 + self.five_h * d)  # Bn = q / W
         dq = ci * self.bd * self.five_h * dd
         Bn = q / W
-        dBn = (dq * W - q) / (W * W)                         # dBn/dW
+        dBn = (dq * W - q) / (W * W)  # dBn/dW
         E = np.exp(-co.k * Bn)
         A = co.a * (1.0 - E)
         es = np.exp(-co.c * s)
@@ -400,8 +448,16 @@ class _Tyre:
             rho, drho_W, drho_s = rho_fixed, 0.0, 0.0
         mu_max = A + co.mu0
         if all_on:
-            return (mu * R, rho * R, mu + W * dmu_W, R * dmu_s, rho + W * drho_W, R * drho_s,
-                    Bn, mu_max)
+            return (
+                mu * R,
+                rho * R,
+                mu + W * dmu_W,
+                R * dmu_s,
+                rho + W * drho_W,
+                R * drho_s,
+                Bn,
+                mu_max,
+            )
         Rp = np.where(on, R, 0.0)
         F = mu * Rp
         TF = rho * Rp
@@ -428,9 +484,9 @@ class _System:
         self.tan_a = sa / ca
         self.cos_a = ca
         self._Wcb = W * cb
-        self._Mw = W * l * cb - W * sb * (rr + h)                 # moment of W_t about C'
+        self._Mw = W * l * cb - W * sb * (rr + h)  # moment of W_t about C'
         self._Xw = W * sb
-        self._arm_pull = (rr - t.hitch.below) + self.tan_a * t.hitch.behind   # -dM0/d(pull)
+        self._arm_pull = (rr - t.hitch.below) + self.tan_a * t.hitch.behind  # -dM0/d(pull)
         self.ci_r, self.ci_f = ci_r, ci_f
         self.rho_r, self.rho_f = rho_r, rho_f
         self.four_wd = four_wd
@@ -445,11 +501,12 @@ class _System:
         W_t and P about the ground point below the rear-axle centre, and the thrust X0."""
         self.pull = pull
         self.P = pull / self.cos_a
-        self.N = self._Wcb + pull * self.tan_a                     # 14.15
+        self.N = self._Wcb + pull * self.tan_a  # 14.15
         self.M0 = self._Mw - pull * self._arm_pull
         self.X0 = self._Xw + pull
-        self.shape = np.broadcast(self.N, self.M0, self.X0, self.ci_r, self.ci_f,
-                                  self.rho_r, self.rho_f).shape
+        self.shape = np.broadcast(
+            self.N, self.M0, self.X0, self.ci_r, self.ci_f, self.rho_r, self.rho_f
+        ).shape
 
     def slip_front(self, s_r):
         if self.four_wd:
@@ -458,8 +515,11 @@ class _System:
 
     def evaluate(self, R_f, s_r, idx=None):
         """Residuals (g, h), Jacobian and the axle quantities at (R_f, s_r)."""
-        take = (lambda a: a if np.ndim(a) == 0 else np.broadcast_to(a, self.shape).reshape(-1)[idx]) \
-            if idx is not None else (lambda a: a)
+        take = (
+            (lambda a: a if np.ndim(a) == 0 else np.broadcast_to(a, self.shape).reshape(-1)[idx])
+            if idx is not None
+            else (lambda a: a)
+        )
         N, M0, X0 = take(self.N), take(self.M0), take(self.X0)
         rho_f = None if self.rho_f is None else take(self.rho_f)
         rho_r = None if self.rho_r is None else take(self.rho_r)
@@ -469,7 +529,7 @@ class _System:
         ff = self.front.forces(R_f, s_f, take(self.ci_f), rho_f)
         F_r, TF_r, dFr_R, dFr_s, dTFr_R, dTFr_s = fr[:6]
         F_f, TF_f, dFf_R, dFf_s, dTFf_R, dTFf_s = ff[:6]
-        if not self.four_wd:                        # towed front: no gross traction
+        if not self.four_wd:  # towed front: no gross traction
             F_f = dFf_R = dFf_s = 0.0
         k = self.k
         g = R_f * self.L + TF_f * self.rf + TF_r * self.rr - M0
@@ -478,10 +538,26 @@ class _System:
         g_y = self.rf * dTFf_s * k + self.rr * dTFr_s
         h_x = (dFf_R - dTFf_R) - (dFr_R - dTFr_R)
         h_y = (dFf_s - dTFf_s) * k + (dFr_s - dTFr_s)
-        return dict(g=g, h=h, g_x=g_x, g_y=g_y, h_x=h_x, h_y=h_y, R_r=R_r, s_f=s_f,
-                    dTFr_R=dTFr_R, dnet_r_R=dFr_R - dTFr_R,
-                    F_f=F_f + 0.0 * R_f, F_r=F_r, TF_f=TF_f, TF_r=TF_r,
-                    Bn_f=ff[6], Bn_r=fr[6], mu_max_f=ff[7], mu_max_r=fr[7])
+        return dict(
+            g=g,
+            h=h,
+            g_x=g_x,
+            g_y=g_y,
+            h_x=h_x,
+            h_y=h_y,
+            R_r=R_r,
+            s_f=s_f,
+            dTFr_R=dTFr_R,
+            dnet_r_R=dFr_R - dTFr_R,
+            F_f=F_f + 0.0 * R_f,
+            F_r=F_r,
+            TF_f=TF_f,
+            TF_r=TF_r,
+            Bn_f=ff[6],
+            Bn_r=fr[6],
+            mu_max_f=ff[7],
+            mu_max_r=fr[7],
+        )
 
     # -- Newton on (R_f, s_r), all points at once --
     def newton(self, R_f, s_r, iters=40):
@@ -553,10 +629,10 @@ class _System:
         s_pk = np.where(fa <= 0, lo, hi)
         h_pk = np.where(fa <= 0, h_lo, e_hi["h"])
         R_pk = np.where(fa <= 0, R_lo, R_hi)
-        feasible = (h_lo < 0) & (e_hi["h"] >= 0)      # demand met below s_hi: bracket known
-        s_top = np.where(feasible, hi, s_pk)           # upper end of the Newton bracket
+        feasible = (h_lo < 0) & (e_hi["h"] >= 0)  # demand met below s_hi: bracket known
+        s_top = np.where(feasible, hi, s_pk)  # upper end of the Newton bracket
         active = (fa > 0) & (fb < 0) & (h_lo < 0) & ~feasible
-        side = np.zeros(n, dtype=int)                  # Illinois: which end was kept last
+        side = np.zeros(n, dtype=int)  # Illinois: which end was kept last
         R = 0.5 * (R_lo + R_hi)
         s_prev = np.full(n, np.inf)
         for it in range(80):
@@ -571,11 +647,11 @@ class _System:
             s = np.where(active, s, s_pk)
             R, e = self._balance(s, idx, np.where(active, R, R_pk))
             fs, hs = self._slope(e), e["h"]
-            met = active & (hs >= 0)                   # demand met: settle here
+            met = active & (hs >= 0)  # demand met: settle here
             s_top = np.where(met, s, s_top)
             feasible |= met
             act = active & ~met
-            right = act & (fs > 0)                     # peak lies right of s
+            right = act & (fs > 0)  # peak lies right of s
             left = act & (fs <= 0)
             fb = np.where(right & (side == 1), 0.5 * fb, fb)
             fa = np.where(left & (side == -1), 0.5 * fa, fa)
@@ -590,8 +666,9 @@ class _System:
             s_prev = s
             active = act & ~done
         s_top = np.where(feasible, s_top, s_pk)
-        status = np.where(h_lo > 0, "braking",
-                          np.where(feasible | (h_pk >= 0), "ok", "traction")).astype("<U10")
+        status = np.where(
+            h_lo > 0, "braking", np.where(feasible | (h_pk >= 0), "ok", "traction")
+        ).astype("<U10")
         s_pk = s_top
         # Newton from the left inside [a, b] = [s_lo, s_peak]
         a, b = lo.copy(), s_pk.copy()
@@ -676,15 +753,34 @@ def _front_ratio(tractor):
     return dt.front_to_rear_ratio
 
 
-def _system(tractor, pull, slope, drawbar_angle, cone_index, cone_index_front,
-            rear_resistance_ratio, front_resistance_ratio):
+def _system(
+    tractor,
+    pull,
+    slope,
+    drawbar_angle,
+    cone_index,
+    cone_index_front,
+    rear_resistance_ratio,
+    front_resistance_ratio,
+):
     """Validate the inputs and set up the reduced system of eq. 14.20."""
     beta, alpha = _angles(slope, drawbar_angle)
     ci_r = np.asarray(v.positive("cone_index", cone_index, "Pa"), dtype=float)
-    ci_f = ci_r if cone_index_front is None else np.asarray(
-        v.positive("cone_index_front", cone_index_front, "Pa"), dtype=float)
-    rho_r = None if rear_resistance_ratio is None else _ratio("rear_resistance_ratio", rear_resistance_ratio)
-    rho_f = None if front_resistance_ratio is None else _ratio("front_resistance_ratio", front_resistance_ratio)
+    ci_f = (
+        ci_r
+        if cone_index_front is None
+        else np.asarray(v.positive("cone_index_front", cone_index_front, "Pa"), dtype=float)
+    )
+    rho_r = (
+        None
+        if rear_resistance_ratio is None
+        else _ratio("rear_resistance_ratio", rear_resistance_ratio)
+    )
+    rho_f = (
+        None
+        if front_resistance_ratio is None
+        else _ratio("front_resistance_ratio", front_resistance_ratio)
+    )
     four = bool(tractor.front.driven)
     if four and not tractor.rear.driven:
         raise InputError("rear.driven", False, "True (front-only drive is not modelled)")
@@ -692,16 +788,33 @@ def _system(tractor, pull, slope, drawbar_angle, cone_index, cone_index_front,
     return _System(tractor, pull, beta, alpha, ci_r, ci_f, rho_r, rho_f, four, ratio)
 
 
-def _solve(tractor, drawbar_pull, slope, drawbar_angle, cone_index, cone_index_front,
-           rear_resistance_ratio, front_resistance_ratio):
+def _solve(
+    tractor,
+    drawbar_pull,
+    slope,
+    drawbar_angle,
+    cone_index,
+    cone_index_front,
+    rear_resistance_ratio,
+    front_resistance_ratio,
+):
     pull = np.asarray(v.nonnegative("drawbar_pull", drawbar_pull, "N"), dtype=float)
-    sysm = _system(tractor, pull, slope, drawbar_angle, cone_index, cone_index_front,
-                   rear_resistance_ratio, front_resistance_ratio)
+    sysm = _system(
+        tractor,
+        pull,
+        slope,
+        drawbar_angle,
+        cone_index,
+        cone_index_front,
+        rear_resistance_ratio,
+        front_resistance_ratio,
+    )
     shape = sysm.shape
     # initial guess: the closed form with rho ~ 0.05 on both axles and a small slip
     W = sysm.W
-    R_f = np.broadcast_to((sysm.M0 - 0.05 * sysm.N * sysm.rr) / (sysm.L + 0.05 * (sysm.rf - sysm.rr)),
-                          shape).astype(float)
+    R_f = np.broadcast_to(
+        (sysm.M0 - 0.05 * sysm.N * sysm.rr) / (sysm.L + 0.05 * (sysm.rf - sysm.rr)), shape
+    ).astype(float)
     R_f = np.clip(R_f, -W, 2 * W)
     s_r = np.full(shape, max(sysm.s_lo, 0.02))
     R_f, s_r, e = sysm.newton(R_f, s_r)
@@ -728,18 +841,33 @@ def _solve(tractor, drawbar_pull, slope, drawbar_angle, cone_index, cone_index_f
     with np.errstate(divide="ignore", invalid="ignore"):
         mu_g_f = np.where(R_fp > 0, e["F_f"] / R_fp, 0.0)
         mu_g_r = e["F_r"] / R_r
-        rho_f_used = np.where(R_fp > 0, e["TF_f"] / R_fp,
-                              sysm.front.co.rho0 if sysm.rho_f is None else sysm.rho_f)
+        rho_f_used = np.where(
+            R_fp > 0, e["TF_f"] / R_fp, sysm.front.co.rho0 if sysm.rho_f is None else sysm.rho_f
+        )
         rho_r_used = e["TF_r"] / R_r
         # residuals of the three balances, relative to the weight (moment: weight x wheelbase)
         res_v = np.abs(sysm.N - R_fp - R_r) / W
         res_h = np.abs(e["h"]) / W
         res_m = np.abs(e["g"]) / (W * sysm.L)
     residual = np.maximum(np.maximum(res_v, res_h), res_m)
-    vals = dict(R_f=R_fp, R_r=R_r, TF_f=e["TF_f"], TF_r=e["TF_r"], F_f=e["F_f"], F_r=e["F_r"],
-                s_f=e["s_f"], s_r=s_r, Bn_f=e["Bn_f"], Bn_r=e["Bn_r"], mu_max_f=e["mu_max_f"],
-                mu_max_r=e["mu_max_r"], mu_g_f=mu_g_f, mu_g_r=mu_g_r, rho_f=rho_f_used,
-                rho_r=rho_r_used)
+    vals = dict(
+        R_f=R_fp,
+        R_r=R_r,
+        TF_f=e["TF_f"],
+        TF_r=e["TF_r"],
+        F_f=e["F_f"],
+        F_r=e["F_r"],
+        s_f=e["s_f"],
+        s_r=s_r,
+        Bn_f=e["Bn_f"],
+        Bn_r=e["Bn_r"],
+        mu_max_f=e["mu_max_f"],
+        mu_max_r=e["mu_max_r"],
+        mu_g_f=mu_g_f,
+        mu_g_r=mu_g_r,
+        rho_f=rho_f_used,
+        rho_r=rho_r_used,
+    )
     bad = status != "ok"
     out = {}
     for key, val in vals.items():
@@ -748,8 +876,16 @@ def _solve(tractor, drawbar_pull, slope, drawbar_angle, cone_index, cone_index_f
     return sysm, out, status, np.where(bad, np.nan, np.broadcast_to(residual, shape))
 
 
-def solve_forces(tractor, drawbar_pull, slope=0.0, drawbar_angle=0.0, cone_index=1750e3,
-                 cone_index_front=None, rear_resistance_ratio=None, front_resistance_ratio=None):
+def solve_forces(
+    tractor,
+    drawbar_pull,
+    slope=0.0,
+    drawbar_angle=0.0,
+    cone_index=1750e3,
+    cone_index_front=None,
+    rear_resistance_ratio=None,
+    front_resistance_ratio=None,
+):
     """Forces, slips and mobility numbers of the steady state: eq. 14.20.
 
     Solves the moment balance (about the ground point below the rear-axle centre, with
@@ -788,14 +924,24 @@ def solve_forces(tractor, drawbar_pull, slope=0.0, drawbar_angle=0.0, cone_index
     >>> round(f.F_f / 1e3, 3), round(f.F_r / 1e3, 3), round(f.s_f, 4), round(f.s_r, 4)
     (11.088, 23.955, 0.0425, 0.0425)
     """
-    sysm, out, status, residual = _solve(tractor, drawbar_pull, slope, drawbar_angle,
-                                         cone_index, cone_index_front,
-                                         rear_resistance_ratio, front_resistance_ratio)
-    return ForceSolution(**{k: _out(a) for k, a in out.items()}, P=_out(np.broadcast_to(sysm.P, status.shape)),
-                         drawbar_pull=_out(np.broadcast_to(sysm.pull, status.shape)),
-                         four_wheel_drive=sysm.four_wd,
-                         status=str(status) if status.ndim == 0 else status,
-                         residual=_out(residual))
+    sysm, out, status, residual = _solve(
+        tractor,
+        drawbar_pull,
+        slope,
+        drawbar_angle,
+        cone_index,
+        cone_index_front,
+        rear_resistance_ratio,
+        front_resistance_ratio,
+    )
+    return ForceSolution(
+        **{k: _out(a) for k, a in out.items()},
+        P=_out(np.broadcast_to(sysm.P, status.shape)),
+        drawbar_pull=_out(np.broadcast_to(sysm.pull, status.shape)),
+        four_wheel_drive=sysm.four_wd,
+        status=str(status) if status.ndim == 0 else status,
+        residual=_out(residual),
+    )
 
 
 # ------------------------------------------------------------------------ operating point
@@ -852,9 +998,17 @@ def _engine_speed(engine, torque):
     return np.interp(torque, tq[k:][::-1], np.asarray(engine.speeds)[k:][::-1])
 
 
-def operating_point(tractor, drawbar_pull, gear, slope=0.0, drawbar_angle=0.0,
-                    cone_index=1750e3, cone_index_front=None, rear_resistance_ratio=None,
-                    front_resistance_ratio=None):
+def operating_point(
+    tractor,
+    drawbar_pull,
+    gear,
+    slope=0.0,
+    drawbar_angle=0.0,
+    cone_index=1750e3,
+    cone_index_front=None,
+    rear_resistance_ratio=None,
+    front_resistance_ratio=None,
+):
     """Steady operating point at full throttle (sections 14.4--14.5, eqs 14.20--14.25).
 
     The force solution of :func:`solve_forces` (2WD or 4WD from
@@ -896,21 +1050,28 @@ def operating_point(tractor, drawbar_pull, gear, slope=0.0, drawbar_angle=0.0,
     """
     dt = tractor.drivetrain
     G_r = dt.ratio(gear)
-    sysm, out, status, residual = _solve(tractor, drawbar_pull, slope, drawbar_angle,
-                                         cone_index, cone_index_front,
-                                         rear_resistance_ratio, front_resistance_ratio)
+    sysm, out, status, residual = _solve(
+        tractor,
+        drawbar_pull,
+        slope,
+        drawbar_angle,
+        cone_index,
+        cone_index_front,
+        rear_resistance_ratio,
+        front_resistance_ratio,
+    )
     four = sysm.four_wd
     G_f = G_r * dt.front_to_rear_ratio if four else math.nan
     eta = dt.efficiency
     F_f, F_r = out["F_f"], out["F_r"]
-    Te = (F_r * sysm.rr / G_r + (F_f * sysm.rf / G_f if four else 0.0)) / eta   # 14.23
+    Te = (F_r * sysm.rr / G_r + (F_f * sysm.rf / G_f if four else 0.0)) / eta  # 14.23
     engine = dt.engine
     status = np.where((status == "ok") & (Te > engine.max_torque * (1 + 1e-12)), "torque", status)
     good = status == "ok"
     Tq = np.where(good, Te, 0.0)
     we = np.where(good, _engine_speed(engine, Tq), np.nan)
-    wr = we / G_r                                                                # 14.24
-    vel = sysm.rr * wr * (1.0 - out["s_r"])                                      # 14.25
+    wr = we / G_r  # 14.24
+    vel = sysm.rr * wr * (1.0 - out["s_r"])  # 14.25
     wf = we / G_f if four else vel / sysm.rf
     Pe = Te * we
     Pa = eta * Pe
@@ -918,17 +1079,27 @@ def operating_point(tractor, drawbar_pull, gear, slope=0.0, drawbar_angle=0.0,
     with np.errstate(divide="ignore", invalid="ignore"):
         te = np.where(Pa > 0, Pd / Pa, np.where(good, 0.0, np.nan))
         pde = np.where(Pe > 0, Pd / Pe, np.where(good, 0.0, np.nan))
-    return OperatingPoint(**{k: _out(a) for k, a in out.items()},
-                          P=_out(np.broadcast_to(sysm.P, status.shape)),
-                          drawbar_pull=_out(np.broadcast_to(sysm.pull, status.shape)),
-                          four_wheel_drive=four,
-                          status=str(status) if status.ndim == 0 else status,
-                          residual=_out(residual), gear=int(gear), G_r=G_r, G_f=G_f,
-                          engine_torque=_out(Te), engine_speed=_out(we),
-                          axle_speed_r=_out(wr), axle_speed_f=_out(wf),
-                          travel_speed=_out(vel), engine_power=_out(Pe), axle_power=_out(Pa),
-                          drawbar_power=_out(Pd), tractive_efficiency=_out(te),
-                          power_delivery_efficiency=_out(pde))
+    return OperatingPoint(
+        **{k: _out(a) for k, a in out.items()},
+        P=_out(np.broadcast_to(sysm.P, status.shape)),
+        drawbar_pull=_out(np.broadcast_to(sysm.pull, status.shape)),
+        four_wheel_drive=four,
+        status=str(status) if status.ndim == 0 else status,
+        residual=_out(residual),
+        gear=int(gear),
+        G_r=G_r,
+        G_f=G_f,
+        engine_torque=_out(Te),
+        engine_speed=_out(we),
+        axle_speed_r=_out(wr),
+        axle_speed_f=_out(wf),
+        travel_speed=_out(vel),
+        engine_power=_out(Pe),
+        axle_power=_out(Pa),
+        drawbar_power=_out(Pd),
+        tractive_efficiency=_out(te),
+        power_delivery_efficiency=_out(pde),
+    )
 
 
 # ------------------------------------------------------------------ simple traction check
@@ -967,8 +1138,15 @@ class TractionCheck(_Result):
     status: object
 
 
-def traction_check(tractor, drawbar_pull, slope=0.0, drawbar_angle=0.0, cone_index=1750e3,
-                   rear_resistance_ratio=0.0325, front_resistance_ratio=0.0):
+def traction_check(
+    tractor,
+    drawbar_pull,
+    slope=0.0,
+    drawbar_angle=0.0,
+    cone_index=1750e3,
+    rear_resistance_ratio=0.0325,
+    front_resistance_ratio=0.0,
+):
     """Is the rear-wheel traction sufficient for a pull? (problems 14.4(b), 14.5(b)).
 
     Reactions from the closed form 14.18--14.19 with the given resistance ratios; the
@@ -1023,8 +1201,17 @@ def traction_check(tractor, drawbar_pull, slope=0.0, drawbar_angle=0.0, cone_ind
         frac = np.clip((mu_req - co.mu0) / (mu_max - co.mu0), 0.0, None)
         slip = np.where(sufficient, -np.log1p(-np.where(sufficient, frac, 0.0)) / co.c, np.nan)
     status = np.where(sufficient, "ok", "traction").astype("<U10")
-    return TractionCheck(_out(R_f), _out(R_r), _out(F_r), _out(mu_req), _out(Bn), _out(mu_max),
-                         _out(sufficient), _out(slip), str(status) if status.ndim == 0 else status)
+    return TractionCheck(
+        _out(R_f),
+        _out(R_r),
+        _out(F_r),
+        _out(mu_req),
+        _out(Bn),
+        _out(mu_max),
+        _out(sufficient),
+        _out(slip),
+        str(status) if status.ndim == 0 else status,
+    )
 
 
 # ------------------------------------------------------------------------ maximum pull
@@ -1103,9 +1290,16 @@ def _first_crossing(fun, a, b, n=41, rounds=8):
     return float(s[k] - f[k] * (s[k + 1] - s[k]) / (f[k + 1] - f[k]))
 
 
-def max_drawbar_pull(tractor, gear, slope=0.0, drawbar_angle=0.0, cone_index=1750e3,
-                     cone_index_front=None, rear_resistance_ratio=None,
-                     front_resistance_ratio=None):
+def max_drawbar_pull(
+    tractor,
+    gear,
+    slope=0.0,
+    drawbar_angle=0.0,
+    cone_index=1750e3,
+    cone_index_front=None,
+    rear_resistance_ratio=None,
+    front_resistance_ratio=None,
+):
     """The stability, traction and power limits of the drawbar pull and which governs.
 
     Along the physical branch of steady states (rear slip rising from its lower bound
@@ -1147,14 +1341,26 @@ def max_drawbar_pull(tractor, gear, slope=0.0, drawbar_angle=0.0, cone_index=175
     """
     dt = tractor.drivetrain
     G_r = dt.ratio(gear)
-    for name, val in (("slope", slope), ("drawbar_angle", drawbar_angle), ("cone_index", cone_index),
-                      ("cone_index_front", cone_index_front),
-                      ("rear_resistance_ratio", rear_resistance_ratio),
-                      ("front_resistance_ratio", front_resistance_ratio)):
+    for name, val in (
+        ("slope", slope),
+        ("drawbar_angle", drawbar_angle),
+        ("cone_index", cone_index),
+        ("cone_index_front", cone_index_front),
+        ("rear_resistance_ratio", rear_resistance_ratio),
+        ("front_resistance_ratio", front_resistance_ratio),
+    ):
         if val is not None and np.ndim(val) != 0:
             raise InputError(name, val, "a scalar (max_drawbar_pull is not vectorised)")
-    sysm = _system(tractor, 0.0, slope, drawbar_angle, cone_index, cone_index_front,
-                   rear_resistance_ratio, front_resistance_ratio)
+    sysm = _system(
+        tractor,
+        0.0,
+        slope,
+        drawbar_angle,
+        cone_index,
+        cone_index_front,
+        rear_resistance_ratio,
+        front_resistance_ratio,
+    )
     s_lo, s_hi = sysm.s_lo, sysm.s_hi
 
     # traction limit: the peak of pull(s), by repeated grids around the best point
@@ -1174,7 +1380,11 @@ def max_drawbar_pull(tractor, gear, slope=0.0, drawbar_angle=0.0, cone_index=175
         return float(_pull_at_slip(sysm, np.array([x]))[0][0])
 
     # where the pull becomes >= 0 on the branch (below it the tractor needs no pull)
-    s0 = s_lo if pull_of(s_lo) >= 0 else _first_crossing(lambda x: _pull_at_slip(sysm, x)[0], s_lo, s_tr)
+    s0 = (
+        s_lo
+        if pull_of(s_lo) >= 0
+        else _first_crossing(lambda x: _pull_at_slip(sysm, x)[0], s_lo, s_tr)
+    )
     if s0 is None:
         s0 = s_tr
 
@@ -1190,9 +1400,10 @@ def max_drawbar_pull(tractor, gear, slope=0.0, drawbar_angle=0.0, cone_index=175
 
     def torque_excess(x):
         _, _, e = _pull_at_slip(sysm, x)
-        Te = (e["F_r"] * tractor.r_r / G_r
-              + (e["F_f"] * tractor.r_f / (G_r * _front_ratio(tractor)) if sysm.four_wd else 0.0)
-              ) / dt.efficiency
+        Te = (
+            e["F_r"] * tractor.r_r / G_r
+            + (e["F_f"] * tractor.r_f / (G_r * _front_ratio(tractor)) if sysm.four_wd else 0.0)
+        ) / dt.efficiency
         return Te - Tmax
 
     if torque_excess(np.array([s0]))[0] >= 0:
@@ -1204,6 +1415,9 @@ def max_drawbar_pull(tractor, gear, slope=0.0, drawbar_angle=0.0, cone_index=175
     gov = min(limits, key=limits.get)
     pmax = limits[gov]
     sysm.set_pull(np.array([pmax]))
-    x = _first_crossing(lambda z: _pull_at_slip(sysm, z)[0] - pmax, s_lo, s_tr) \
-        if gov != "traction" else s_tr
+    x = (
+        _first_crossing(lambda z: _pull_at_slip(sysm, z)[0] - pmax, s_lo, s_tr)
+        if gov != "traction"
+        else s_tr
+    )
     return DrawbarPullLimits(p_st, p_tr, p_pw, gov, pmax, s_tr if x is None else x)

@@ -27,6 +27,7 @@ Examples
 >>> round(float(traction.gross_traction_ratio(bn, 0.074)), 4)
 0.4767
 """
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -34,10 +35,20 @@ import numpy as np
 from . import _validate as v
 from .errors import InputError
 
-__all__ = ["TractionCoefficients", "RADIAL", "BIAS", "coefficients_for",
-           "mobility_number", "gross_traction_ratio", "motion_resistance_ratio",
-           "net_traction_ratio", "max_traction_ratio", "slip_for_gross_traction",
-           "tractive_efficiency", "PowerLawDeflection"]
+__all__ = [
+    "TractionCoefficients",
+    "RADIAL",
+    "BIAS",
+    "coefficients_for",
+    "mobility_number",
+    "gross_traction_ratio",
+    "motion_resistance_ratio",
+    "net_traction_ratio",
+    "max_traction_ratio",
+    "slip_for_gross_traction",
+    "tractive_efficiency",
+    "PowerLawDeflection",
+]
 
 
 @dataclass(frozen=True)
@@ -156,8 +167,10 @@ def net_traction_ratio(mobility, slip, coeffs=RADIAL):
     >>> round(net_traction_ratio(40.0, 0.2), 4)
     0.6964
     """
-    return _ret(np.asarray(gross_traction_ratio(mobility, slip, coeffs))
-                - np.asarray(motion_resistance_ratio(mobility, slip, coeffs)))
+    return _ret(
+        np.asarray(gross_traction_ratio(mobility, slip, coeffs))
+        - np.asarray(motion_resistance_ratio(mobility, slip, coeffs))
+    )
 
 
 def max_traction_ratio(mobility, coeffs=RADIAL):
@@ -185,6 +198,7 @@ def slip_for_gross_traction(mobility, mu_g, coeffs=RADIAL):
     0.2
     """
     from .errors import TractionLimitError
+
     bn = _bn(mobility)
     mu = np.asarray(v.finite("mu_g", mu_g), dtype=float)
     span = coeffs.a * (1 - np.exp(-coeffs.k * bn))
@@ -192,7 +206,8 @@ def slip_for_gross_traction(mobility, mu_g, coeffs=RADIAL):
     if np.any(frac >= 1):
         raise TractionLimitError(
             f"required gross traction ratio {np.max(mu):.4f} >= mu_max "
-            f"{float(np.min(span + coeffs.mu0)):.4f}: the tyre cannot develop it")
+            f"{float(np.min(span + coeffs.mu0)):.4f}: the tyre cannot develop it"
+        )
     frac = np.maximum(frac, 0.0)
     return _ret(-np.log1p(-frac) / coeffs.c)
 
@@ -244,8 +259,9 @@ class PowerLawDeflection:
         v.in_range("exponent", self.exponent, 0.0, 2.0, lo_open=True)
 
     @classmethod
-    def from_handbook(cls, overall_diameter, static_loaded_radius, rated_load,
-                      exponent=0.75, provenance=None):
+    def from_handbook(
+        cls, overall_diameter, static_loaded_radius, rated_load, exponent=0.75, provenance=None
+    ):
         """Build the law from handbook data alone: deflection at rated load is
         ``d/2 - static_loaded_radius``.
 
@@ -257,9 +273,14 @@ class PowerLawDeflection:
         r = v.positive("static_loaded_radius", static_loaded_radius, "m")
         if r >= d / 2:
             raise InputError("static_loaded_radius", r, f"< overall_diameter/2 = {d / 2:g} m", "m")
-        return cls(d / 2 - r, v.positive("rated_load", rated_load, "N"), exponent,
-                   provenance or "handbook rated-point law: deflection at rated load = "
-                                 "d/2 - static loaded radius, exponent 3/4")
+        return cls(
+            d / 2 - r,
+            v.positive("rated_load", rated_load, "N"),
+            exponent,
+            provenance
+            or "handbook rated-point law: deflection at rated load = "
+            "d/2 - static loaded radius, exponent 3/4",
+        )
 
     def deflection(self, load):
         """Deflection (m) under a vertical load (N) on one tyre."""

@@ -23,13 +23,13 @@ Examples
 >>> round(t.weight / 1e3, 4)                # kN
 99.9035
 """
+
 from __future__ import annotations
 
 import dataclasses
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Optional
 
 import numpy as np
 
@@ -44,8 +44,18 @@ try:  # Python 3.11+
 except ModuleNotFoundError:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
-__all__ = ["Tire", "Axle", "Hitch", "EngineCurve", "Drivetrain", "Tractor",
-           "load_tractor", "load_tires", "DATA_DIR", "HOMEWORK_TRACTOR"]
+__all__ = [
+    "Tire",
+    "Axle",
+    "Hitch",
+    "EngineCurve",
+    "Drivetrain",
+    "Tractor",
+    "load_tractor",
+    "load_tires",
+    "DATA_DIR",
+    "HOMEWORK_TRACTOR",
+]
 
 #: Folder of the data files shipped with the repository.
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
@@ -80,7 +90,7 @@ class Tire:
     rated_load: float
     inflation_pressure: float
     deflection_law: PowerLawDeflection
-    cornering_stiffness: Optional[float] = None
+    cornering_stiffness: float | None = None
 
     def __post_init__(self):
         coefficients_for(self.construction)
@@ -88,13 +98,29 @@ class Tire:
         v.positive("overall_diameter", self.overall_diameter, "m")
         v.positive("rim_diameter", self.rim_diameter, "m")
         if self.rim_diameter >= self.overall_diameter:
-            raise InputError("rim_diameter", self.rim_diameter,
-                             f"< overall_diameter = {self.overall_diameter:g} m", "m")
-        v.in_range("static_loaded_radius", self.static_loaded_radius,
-                   self.rim_diameter / 2, self.overall_diameter / 2, "m", lo_open=True, hi_open=True)
-        v.in_range("rolling_circumference", self.rolling_circumference,
-                   2 * math.pi * self.rim_diameter / 2, math.pi * self.overall_diameter * 1.05, "m",
-                   lo_open=True)
+            raise InputError(
+                "rim_diameter",
+                self.rim_diameter,
+                f"< overall_diameter = {self.overall_diameter:g} m",
+                "m",
+            )
+        v.in_range(
+            "static_loaded_radius",
+            self.static_loaded_radius,
+            self.rim_diameter / 2,
+            self.overall_diameter / 2,
+            "m",
+            lo_open=True,
+            hi_open=True,
+        )
+        v.in_range(
+            "rolling_circumference",
+            self.rolling_circumference,
+            2 * math.pi * self.rim_diameter / 2,
+            math.pi * self.overall_diameter * 1.05,
+            "m",
+            lo_open=True,
+        )
         v.positive("rated_load", self.rated_load, "N")
         v.positive("inflation_pressure", self.inflation_pressure, "Pa")
         if self.cornering_stiffness is not None:
@@ -125,8 +151,9 @@ class Tire:
 
     def with_handbook_deflection(self, exponent=0.75):
         """A copy whose deflection law is the handbook rated-point law (no fitted constants)."""
-        law = PowerLawDeflection.from_handbook(self.overall_diameter, self.static_loaded_radius,
-                                               self.rated_load, exponent)
+        law = PowerLawDeflection.from_handbook(
+            self.overall_diameter, self.static_loaded_radius, self.rated_load, exponent
+        )
         return dataclasses.replace(self, deflection_law=law)
 
 
@@ -199,15 +226,20 @@ class EngineCurve:
         s = np.asarray(self.speeds, dtype=float)
         t = np.asarray(self.torques, dtype=float)
         if s.ndim != 1 or s.size < 2 or s.shape != t.shape:
-            raise InputError("engine curve", f"{s.size} speeds, {t.size} torques",
-                             "two equal-length lists of at least 2 points")
+            raise InputError(
+                "engine curve",
+                f"{s.size} speeds, {t.size} torques",
+                "two equal-length lists of at least 2 points",
+            )
         v.nonnegative("engine speeds", s, "rad/s")
         v.nonnegative("engine torques", t, "N m")
         if np.any(np.diff(s) <= 0):
             raise InputError("engine speeds", list(np.round(s, 3)), "strictly increasing", "rad/s")
         k = int(np.argmax(t))
         if np.any(np.diff(t[k:]) > 0):
-            raise InputError("engine torques", list(t), "non-increasing above the peak-torque speed", "N m")
+            raise InputError(
+                "engine torques", list(t), "non-increasing above the peak-torque speed", "N m"
+            )
         object.__setattr__(self, "speeds", tuple(s.tolist()))
         object.__setattr__(self, "torques", tuple(t.tolist()))
 
@@ -243,7 +275,8 @@ class EngineCurve:
         if np.any(t > self.max_torque * (1 + 1e-12)):
             raise EngineTorqueLimitError(
                 f"engine torque needed {float(np.max(t)):.1f} N m exceeds the maximum "
-                f"{self.max_torque:.1f} N m")
+                f"{self.max_torque:.1f} N m"
+            )
         k = int(np.argmax(self.torques))
         ts = np.asarray(self.torques[k:])[::-1]
         ss = np.asarray(self.speeds[k:])[::-1]
@@ -262,8 +295,8 @@ class Drivetrain:
     engine: EngineCurve
     gear_ratios: tuple
     efficiency: float
-    front_to_rear_ratio: Optional[float] = None
-    rated_power: Optional[float] = None
+    front_to_rear_ratio: float | None = None
+    rated_power: float | None = None
 
     def __post_init__(self):
         g = np.asarray(self.gear_ratios, dtype=float)
@@ -321,9 +354,9 @@ class Tractor:
     hitch: Hitch
     drivetrain: Drivetrain
     gravity: float = 9.806
-    front_tread: Optional[float] = None
-    rear_tread: Optional[float] = None
-    yaw_inertia: Optional[float] = None
+    front_tread: float | None = None
+    rear_tread: float | None = None
+    yaw_inertia: float | None = None
     hitches: tuple = ()
     derivation: tuple = field(default=(), compare=False)
 
@@ -331,7 +364,9 @@ class Tractor:
         v.positive("wheelbase", self.wheelbase, "m")
         v.positive("mass", self.mass, "kg")
         v.in_range("cg_ahead", self.cg_ahead, 0.0, self.wheelbase, "m", lo_open=True, hi_open=True)
-        v.in_range("cg_height", self.cg_height, -self.rear.tire.rolling_radius, 5.0, "m", lo_open=True)
+        v.in_range(
+            "cg_height", self.cg_height, -self.rear.tire.rolling_radius, 5.0, "m", lo_open=True
+        )
         v.positive("pitch_inertia", self.pitch_inertia, "kg m^2")
         v.in_range("rear_wheel_mass", self.rear_wheel_mass, 0.0, self.mass, "kg", hi_open=True)
         v.nonnegative("rear_wheel_inertia", self.rear_wheel_inertia, "kg m^2")
@@ -340,18 +375,30 @@ class Tractor:
             if getattr(self, name) is not None:
                 v.positive(name, getattr(self, name))
         if self.hitch.below >= self.rear.tire.rolling_radius:
-            raise InputError("hitch.below", self.hitch.below,
-                             f"< rear rolling radius = {self.rear.tire.rolling_radius:.4f} m "
-                             "(the hitch must be above the ground)", "m")
+            raise InputError(
+                "hitch.below",
+                self.hitch.below,
+                f"< rear rolling radius = {self.rear.tire.rolling_radius:.4f} m "
+                "(the hitch must be above the ground)",
+                "m",
+            )
         if self.hitch.behind >= self.wheelbase:
-            raise InputError("hitch.behind", self.hitch.behind,
-                             f"< wheelbase = {self.wheelbase:g} m (within the tractor's reach)", "m")
+            raise InputError(
+                "hitch.behind",
+                self.hitch.behind,
+                f"< wheelbase = {self.wheelbase:g} m (within the tractor's reach)",
+                "m",
+            )
         try:
-            self.chassis
+            _ = self.chassis  # validates the derived chassis inertia
         except InputError:
-            raise InputError("pitch_inertia", self.pitch_inertia,
-                             "large enough that the chassis inertia (I_yyt less the rear wheels' "
-                             "own and parallel-axis terms, problem 14.3) is >= 0", "kg m^2") from None
+            raise InputError(
+                "pitch_inertia",
+                self.pitch_inertia,
+                "large enough that the chassis inertia (I_yyt less the rear wheels' "
+                "own and parallel-axis terms, problem 14.3) is >= 0",
+                "kg m^2",
+            ) from None
 
     # -- derived quantities (properties, never stored) --
     @property
@@ -412,8 +459,11 @@ class Tractor:
     @property
     def rear_wheels(self):
         """All rear wheels as a Part at the axle centre."""
-        return measurement.Part(self.rear_wheel_mass, 0.0, 0.0, self.rear_wheel_inertia) \
-            if self.rear_wheel_mass > 0 else None
+        return (
+            measurement.Part(self.rear_wheel_mass, 0.0, 0.0, self.rear_wheel_inertia)
+            if self.rear_wheel_mass > 0
+            else None
+        )
 
     @property
     def chassis(self):
@@ -462,8 +512,13 @@ class Tractor:
     def with_handbook_deflection(self, exponent=0.75):
         """A copy whose tyres use the handbook rated-point deflection law."""
         return self.replace(
-            front=dataclasses.replace(self.front, tire=self.front.tire.with_handbook_deflection(exponent)),
-            rear=dataclasses.replace(self.rear, tire=self.rear.tire.with_handbook_deflection(exponent)))
+            front=dataclasses.replace(
+                self.front, tire=self.front.tire.with_handbook_deflection(exponent)
+            ),
+            rear=dataclasses.replace(
+                self.rear, tire=self.rear.tire.with_handbook_deflection(exponent)
+            ),
+        )
 
 
 # --------------------------------------------------------------------------- loading
@@ -486,27 +541,35 @@ class _Reader:
     def qty(self, data, name, kind, where, required=True, array=False):
         units = UNITS[kind]
         full = lambda k: f"{where}.{k}" if where else k  # noqa: E731
-        hits = [(k, u) for u, _ in units.items() for k in [f"{name}_{u}" if u else name] if k in data]
+        hits = [
+            (k, u) for u, _ in units.items() for k in [f"{name}_{u}" if u else name] if k in data
+        ]
         if not hits:
             others = [k for k in data if k == name or k.startswith(name + "_")]
             if others:
                 allowed = ", ".join(f"{name}_{u}" if u else name for u in units)
-                raise DataFileError(self.path, full(others[0]),
-                                    f"a {kind.replace('_', ' ')} with a unit suffix: one of {allowed}")
+                raise DataFileError(
+                    self.path,
+                    full(others[0]),
+                    f"a {kind.replace('_', ' ')} with a unit suffix: one of {allowed}",
+                )
             if required:
                 allowed = ", ".join(f"{name}_{u}" if u else name for u in units)
-                raise DataFileError(self.path, full(name),
-                                    f"a {kind.replace('_', ' ')} value as one of {allowed}")
+                raise DataFileError(
+                    self.path, full(name), f"a {kind.replace('_', ' ')} value as one of {allowed}"
+                )
             return None
         if len(hits) > 1:
-            raise DataFileError(self.path, full(hits[0][0]), "one unit only",
-                                [k for k, _ in hits])
+            raise DataFileError(self.path, full(hits[0][0]), "one unit only", [k for k, _ in hits])
         key, unit = hits[0]
         raw = data[key]
         factor = units[unit]
         if array:
-            if not isinstance(raw, list) or not raw or not all(
-                    isinstance(x, (int, float)) and not isinstance(x, bool) for x in raw):
+            if (
+                not isinstance(raw, list)
+                or not raw
+                or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in raw)
+            ):
                 raise DataFileError(self.path, full(key), "a non-empty list of numbers", raw)
             vals = [float(x) * factor for x in raw]
             if not all(math.isfinite(x) for x in vals):
@@ -554,19 +617,33 @@ def _deflection_law(rd, d, tire_name, size, where):
     table = rd.table(d, "deflection", where, required=False)
     w = f"{where}.deflection"
     if table is None:
-        return rd.wrap(where, PowerLawDeflection.from_handbook, size["overall_diameter"],
-                       size["static_loaded_radius"], size["rated_load"])
+        return rd.wrap(
+            where,
+            PowerLawDeflection.from_handbook,
+            size["overall_diameter"],
+            size["static_loaded_radius"],
+            size["rated_load"],
+        )
     model = rd.value(table, "model", (str,), w)
     if model == "power_law":
-        return rd.wrap(w, PowerLawDeflection,
-                       rd.qty(table, "reference_deflection", "length", w),
-                       rd.qty(table, "reference_load", "force", w),
-                       float(rd.value(table, "exponent", (float, int), w)),
-                       rd.value(table, "provenance", (str,), w, required=False, default=""))
+        return rd.wrap(
+            w,
+            PowerLawDeflection,
+            rd.qty(table, "reference_deflection", "length", w),
+            rd.qty(table, "reference_load", "force", w),
+            float(rd.value(table, "exponent", (float, int), w)),
+            rd.value(table, "provenance", (str,), w, required=False, default=""),
+        )
     if model == "handbook":
         exponent = float(rd.value(table, "exponent", (float, int), w, required=False, default=0.75))
-        return rd.wrap(w, PowerLawDeflection.from_handbook, size["overall_diameter"],
-                       size["static_loaded_radius"], size["rated_load"], exponent)
+        return rd.wrap(
+            w,
+            PowerLawDeflection.from_handbook,
+            size["overall_diameter"],
+            size["static_loaded_radius"],
+            size["rated_load"],
+            exponent,
+        )
     raise DataFileError(rd.path, f"{w}.model", "'power_law' or 'handbook'", model)
 
 
@@ -602,10 +679,17 @@ def load_tires(path=DATA_DIR / "tires.toml", deflection=None):
         }
         law = _deflection_law(rd, d, name, size, name)
         construction = rd.value(d, "construction", (str,), name)
-        tire = rd.wrap(name, Tire, name=name, construction=construction, deflection_law=law,
-                       cornering_stiffness=rd.qty(d, "cornering_stiffness", "stiffness_per_rad",
-                                                  name, required=False),
-                       **size)
+        tire = rd.wrap(
+            name,
+            Tire,
+            name=name,
+            construction=construction,
+            deflection_law=law,
+            cornering_stiffness=rd.qty(
+                d, "cornering_stiffness", "stiffness_per_rad", name, required=False
+            ),
+            **size,
+        )
         if deflection == "handbook":
             tire = tire.with_handbook_deflection()
         elif deflection is not None:
@@ -627,11 +711,16 @@ def _mass_properties(rd, data, weight_g, wheelbase, front, rear):
             cg_height=rd.qty(given, "cg_above_rear_axle", "length", where),
             pitch_inertia=rd.qty(given, "pitch_inertia", "inertia", where),
             rear_wheel_mass=rd.qty(given, "rear_wheels_mass", "mass", where, required=False) or 0.0,
-            rear_wheel_inertia=rd.qty(given, "rear_wheels_inertia", "inertia", where, required=False) or 0.0,
+            rear_wheel_inertia=rd.qty(
+                given, "rear_wheels_inertia", "inertia", where, required=False
+            )
+            or 0.0,
             yaw_inertia=rd.qty(given, "yaw_inertia", "inertia", where, required=False),
         ), ()
     if meas is None:
-        raise DataFileError(rd.path, "mass_properties", "a [mass_properties] table or a [measurements] table")
+        raise DataFileError(
+            rd.path, "mass_properties", "a [mass_properties] table or a [measurements] table"
+        )
     w = "measurements.level_weighing"
     lvl = rd.table(meas, "level_weighing", "measurements")
     rf = rd.qty(lvl, "front_axle_load", "force", w)
@@ -644,8 +733,17 @@ def _mass_properties(rd, data, weight_g, wheelbase, front, rear):
     rr_raised = rd.qty(rsd, "rear_axle_load", "force", w2)
     rf_raised = weight - rr_raised
     slr_f, slr_r = front.tire.static_loaded_radius, rear.tire.static_loaded_radius
-    h = rd.wrap(w2, measurement.cg_height_from_raised_weighing, l, weight, rf_raised, wheelbase,
-                slr_f, slr_r, n)
+    h = rd.wrap(
+        w2,
+        measurement.cg_height_from_raised_weighing,
+        l,
+        weight,
+        rf_raised,
+        wheelbase,
+        slr_f,
+        slr_r,
+        n,
+    )
     mass = weight / weight_g
     w3 = "measurements.pendulum"
     pend = rd.table(meas, "pendulum", "measurements")
@@ -653,21 +751,37 @@ def _mass_properties(rd, data, weight_g, wheelbase, front, rear):
     period = rd.qty(pend, "period", "time", w3)
     ro = pivot - h
     if ro <= 0:
-        raise DataFileError(rd.path, f"{w3}.pivot_above_rear_axle_mm",
-                            f"a pivot above the CG (> {h * 1e3:.1f} mm)", pivot * 1e3)
+        raise DataFileError(
+            rd.path,
+            f"{w3}.pivot_above_rear_axle_mm",
+            f"a pivot above the CG (> {h * 1e3:.1f} mm)",
+            pivot * 1e3,
+        )
     iyyt = rd.wrap(w3, measurement.pendulum_inertia, period, mass, ro, weight_g)
     w4 = "measurements.rear_wheel"
     wheel = rd.table(meas, "rear_wheel", "measurements")
     wheel_weight = rd.qty(wheel, "weight", "force", w4)
     wheel_inertia = rd.qty(wheel, "inertia", "inertia", w4)
     mw = rear.tires * wheel_weight / weight_g
-    derivation = (("weight", weight), ("cg_ahead", l), ("raised_front_load", rf_raised),
-                  ("tilt_angle", measurement.raised_tilt_angle(wheelbase, slr_f, slr_r, n)),
-                  ("cg_height", h), ("pivot_to_cg", ro), ("pitch_inertia", iyyt),
-                  ("rear_wheel_weight_each", wheel_weight))
-    return dict(mass=mass, cg_ahead=l, cg_height=h, pitch_inertia=iyyt,
-                rear_wheel_mass=mw, rear_wheel_inertia=rear.tires * wheel_inertia,
-                yaw_inertia=None), derivation
+    derivation = (
+        ("weight", weight),
+        ("cg_ahead", l),
+        ("raised_front_load", rf_raised),
+        ("tilt_angle", measurement.raised_tilt_angle(wheelbase, slr_f, slr_r, n)),
+        ("cg_height", h),
+        ("pivot_to_cg", ro),
+        ("pitch_inertia", iyyt),
+        ("rear_wheel_weight_each", wheel_weight),
+    )
+    return dict(
+        mass=mass,
+        cg_ahead=l,
+        cg_height=h,
+        pitch_inertia=iyyt,
+        rear_wheel_mass=mw,
+        rear_wheel_inertia=rear.tires * wheel_inertia,
+        yaw_inertia=None,
+    ), derivation
 
 
 def load_tractor(path=HOMEWORK_TRACTOR, tires=None, deflection=None, hitch="standard"):
@@ -709,10 +823,20 @@ def load_tractor(path=HOMEWORK_TRACTOR, tires=None, deflection=None, hitch="stan
         a = rd.table(ax, side, "axles")
         tname = rd.value(a, "tire", (str,), where)
         if tname not in tire_table:
-            raise DataFileError(path, f"{where}.tire", f"a tyre named in {tire_path.name}: {sorted(tire_table)}", tname)
+            raise DataFileError(
+                path,
+                f"{where}.tire",
+                f"a tyre named in {tire_path.name}: {sorted(tire_table)}",
+                tname,
+            )
         count = rd.value(a, "tires", (int,), where)
-        axles[side] = rd.wrap(where, Axle, tire_table[tname], count,
-                              rd.value(a, "driven", (bool,), where, required=False, default=side == "rear"))
+        axles[side] = rd.wrap(
+            where,
+            Axle,
+            tire_table[tname],
+            count,
+            rd.value(a, "driven", (bool,), where, required=False, default=side == "rear"),
+        )
 
     props, derivation = _mass_properties(rd, data, g, wheelbase, axles["front"], axles["rear"])
 
@@ -721,9 +845,20 @@ def load_tractor(path=HOMEWORK_TRACTOR, tires=None, deflection=None, hitch="stan
     for hname, hd in htab.items():
         where = f"hitch.{hname}"
         if not isinstance(hd, dict):
-            raise DataFileError(path, where, "a table with behind_rear_axle_* and below_rear_axle_*", hd)
-        hitches.append((hname, rd.wrap(where, Hitch, rd.qty(hd, "behind_rear_axle", "length", where),
-                                       rd.qty(hd, "below_rear_axle", "length", where))))
+            raise DataFileError(
+                path, where, "a table with behind_rear_axle_* and below_rear_axle_*", hd
+            )
+        hitches.append(
+            (
+                hname,
+                rd.wrap(
+                    where,
+                    Hitch,
+                    rd.qty(hd, "behind_rear_axle", "length", where),
+                    rd.qty(hd, "below_rear_axle", "length", where),
+                ),
+            )
+        )
     named = dict(hitches)
     if hitch not in named:
         raise InputError("hitch", repr(hitch), f"one of {sorted(named)}")
@@ -732,22 +867,40 @@ def load_tractor(path=HOMEWORK_TRACTOR, tires=None, deflection=None, hitch="stan
     speeds = rd.qty(et, "speed", "angular_speed", "engine", array=True)
     torques = rd.qty(et, "torque", "torque", "engine", array=True)
     if len(speeds) != len(torques):
-        raise DataFileError(path, "engine.torque_Nm", f"{len(speeds)} values, one per speed", len(torques))
+        raise DataFileError(
+            path, "engine.torque_Nm", f"{len(speeds)} values, one per speed", len(torques)
+        )
     engine = rd.wrap("engine", EngineCurve, tuple(speeds), tuple(torques))
     dtt = rd.table(data, "drivetrain")
     ratios = rd.value(dtt, "gear_ratios", (list,), "drivetrain")
-    if not ratios or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in ratios):
+    if not ratios or not all(
+        isinstance(x, (int, float)) and not isinstance(x, bool) for x in ratios
+    ):
         raise DataFileError(path, "drivetrain.gear_ratios", "a non-empty list of numbers", ratios)
     ftr = rd.value(dtt, "front_to_rear_ratio", (float, int), "drivetrain", required=False)
-    drivetrain = rd.wrap("drivetrain", Drivetrain, engine, tuple(float(x) for x in ratios),
-                         float(rd.value(dtt, "efficiency", (float, int), "drivetrain")),
-                         None if ftr is None else float(ftr),
-                         rd.qty(et, "rated_power", "power", "engine", required=False))
+    drivetrain = rd.wrap(
+        "drivetrain",
+        Drivetrain,
+        engine,
+        tuple(float(x) for x in ratios),
+        float(rd.value(dtt, "efficiency", (float, int), "drivetrain")),
+        None if ftr is None else float(ftr),
+        rd.qty(et, "rated_power", "power", "engine", required=False),
+    )
 
-    return rd.wrap("tractor", Tractor,
-                   name=rd.value(top, "name", (str,), "tractor"),
-                   wheelbase=wheelbase, front=axles["front"], rear=axles["rear"],
-                   hitch=named[hitch], drivetrain=drivetrain, gravity=g,
-                   front_tread=rd.qty(top, "front_tread", "length", "tractor", required=False),
-                   rear_tread=rd.qty(top, "rear_tread", "length", "tractor", required=False),
-                   hitches=tuple(hitches), derivation=derivation, **props)
+    return rd.wrap(
+        "tractor",
+        Tractor,
+        name=rd.value(top, "name", (str,), "tractor"),
+        wheelbase=wheelbase,
+        front=axles["front"],
+        rear=axles["rear"],
+        hitch=named[hitch],
+        drivetrain=drivetrain,
+        gravity=g,
+        front_tread=rd.qty(top, "front_tread", "length", "tractor", required=False),
+        rear_tread=rd.qty(top, "rear_tread", "length", "tractor", required=False),
+        hitches=tuple(hitches),
+        derivation=derivation,
+        **props,
+    )

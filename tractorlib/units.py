@@ -15,10 +15,31 @@ Examples
 >>> 891.4 * mm
 0.8914
 """
+
 import math
 
-__all__ = ["N", "kN", "m", "mm", "cm", "inch", "kg", "s", "Pa", "kPa", "W", "kW",
-           "Nm", "kg_m2", "rad", "deg", "rpm", "g_book", "g_standard", "UNITS"]
+__all__ = [
+    "N",
+    "kN",
+    "m",
+    "mm",
+    "cm",
+    "inch",
+    "kg",
+    "s",
+    "Pa",
+    "kPa",
+    "W",
+    "kW",
+    "Nm",
+    "kg_m2",
+    "rad",
+    "deg",
+    "rpm",
+    "g_book",
+    "g_standard",
+    "UNITS",
+]
 
 N = 1.0
 kN = 1.0e3

@@ -46,6 +46,7 @@ Examples
 >>> app.result["status"]
 'ok'
 """
+
 from __future__ import annotations
 
 import functools
@@ -54,15 +55,15 @@ import io
 import math
 import time
 
-import numpy as np
 import matplotlib
-from matplotlib.figure import Figure
+import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 
 from . import drawing
+from . import ride as _ride
 from . import stability as _stab
 from . import statics as _statics
-from . import ride as _ride
 from .errors import InputError, PhysicalLimitError
 from .tractor import Hitch, load_tractor
 
@@ -71,14 +72,30 @@ try:
 except ImportError:  # pragma: no cover - the notebooks extra installs it
     _w = None
 
-__all__ = ["App", "APPS",
-           "compute_drawbar", "drawbar_app", "static_drawbar",
-           "compute_operating_point", "operating_point_app", "static_operating_point",
-           "compute_rearward_overturn", "rearward_overturn_app", "static_rearward_overturn",
-           "compute_ride", "ride_app", "static_ride",
-           "compute_handling", "handling_app", "static_handling",
-           "compute_lateral_overturn", "lateral_overturn_app", "static_lateral_overturn",
-           "DEFAULT_DRAWBAR_ANGLE", "DEFAULT_LOADER"]
+__all__ = [
+    "App",
+    "APPS",
+    "compute_drawbar",
+    "drawbar_app",
+    "static_drawbar",
+    "compute_operating_point",
+    "operating_point_app",
+    "static_operating_point",
+    "compute_rearward_overturn",
+    "rearward_overturn_app",
+    "static_rearward_overturn",
+    "compute_ride",
+    "ride_app",
+    "static_ride",
+    "compute_handling",
+    "handling_app",
+    "static_handling",
+    "compute_lateral_overturn",
+    "lateral_overturn_app",
+    "static_lateral_overturn",
+    "DEFAULT_DRAWBAR_ANGLE",
+    "DEFAULT_LOADER",
+]
 
 #: Drawbar angle alpha used by the homework (problems 14.4-14.6), rad.
 DEFAULT_DRAWBAR_ANGLE = math.radians(15.0)
@@ -87,8 +104,15 @@ DEFAULT_DRAWBAR_ANGLE = math.radians(15.0)
 DEFAULT_LOADER = _stab.FrontLoader(9000.0, 2.0, 1.75)
 
 _DPI = 72
-_MSG_KW = dict(color="#b00000", fontsize=11, fontweight="bold", ha="center", va="top",
-               bbox=dict(boxstyle="round", fc="#fff0f0", ec="#b00000"), zorder=20)
+_MSG_KW = dict(
+    color="#b00000",
+    fontsize=11,
+    fontweight="bold",
+    ha="center",
+    va="top",
+    bbox=dict(boxstyle="round", fc="#fff0f0", ec="#b00000"),
+    zorder=20,
+)
 
 kN, deg = 1e3, math.pi / 180
 
@@ -151,7 +175,7 @@ class App(_w.VBox if _w is not None else object):
         self.figure = Figure(figsize=figsize, dpi=_DPI, layout="constrained")
         self.canvas = FigureCanvasAgg(self.figure)
         painter.setup(self.figure)
-        self.figure.canvas.draw()                       # fix the constrained layout once
+        self.figure.canvas.draw()  # fix the constrained layout once
         self.figure.set_layout_engine("none")
         self.message_text = self.figure.text(0.5, 0.985, "", **_MSG_KW)
         self._background = None
@@ -164,8 +188,9 @@ class App(_w.VBox if _w is not None else object):
         self._hold = False
         for c in controls.values():
             c.observe(self._on_change, names="value")
-        box = _w.Box(list(controls.values()),
-                     layout=_w.Layout(display="flex", flex_flow="row wrap"))
+        box = _w.Box(
+            list(controls.values()), layout=_w.Layout(display="flex", flex_flow="row wrap")
+        )
         super().__init__([box, self.image, self.readout])
         self.add_class(f"tractorlib-app-{name}")
         self.update()
@@ -197,7 +222,7 @@ class App(_w.VBox if _w is not None else object):
         t0 = time.perf_counter()
         try:
             res = self._compute(**self.values(), tractor=self._tractor, **self._extra)
-        except (InputError, PhysicalLimitError) as err:       # defensive: never a traceback
+        except (InputError, PhysicalLimitError) as err:  # defensive: never a traceback
             res = {"status": "error", "message": str(err)}
         self.result = res
         try:
@@ -208,13 +233,18 @@ class App(_w.VBox if _w is not None else object):
         self.image.value = self._render()
         info = getattr(self._painter, "info", None)
         text = info.get_text() if info is not None else ""
-        self.readout.value = (f"<pre style='margin:0 0 0 8px; font-size:12px'>"
-                              f"{html.escape(text)}</pre>" if text else "")
+        self.readout.value = (
+            f"<pre style='margin:0 0 0 8px; font-size:12px'>{html.escape(text)}</pre>"
+            if text
+            else ""
+        )
         self.timings.append(time.perf_counter() - t0)
         return res
 
     def _dynamic(self):
-        arts = [a for a in self._painter.dynamic_artists() if isinstance(a, matplotlib.artist.Artist)]
+        arts = [
+            a for a in self._painter.dynamic_artists() if isinstance(a, matplotlib.artist.Artist)
+        ]
         arts.append(self.message_text)
         for a in arts:
             a.set_animated(True)
@@ -223,9 +253,10 @@ class App(_w.VBox if _w is not None else object):
     def _render(self):
         """PNG bytes of the figure: a cached background plus the moving artists (blitting)."""
         from PIL import Image
+
         arts = self._dynamic()
         if self._background is None:
-            self.canvas.draw()                        # animated artists are left out
+            self.canvas.draw()  # animated artists are left out
             self._background = self.canvas.copy_from_bbox(self.figure.bbox)
         else:
             self.canvas.restore_region(self._background)
@@ -235,7 +266,7 @@ class App(_w.VBox if _w is not None else object):
                 a.draw(renderer)
         w, h = self.canvas.get_width_height()
         img = Image.frombuffer("RGBA", (w, h), self.canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
-        img = img.convert("RGB")                       # opaque figure: a quarter less to encode
+        img = img.convert("RGB")  # opaque figure: a quarter less to encode
         buf = io.BytesIO()
         img.save(buf, format="png", compress_level=1)
         return buf.getvalue()
@@ -264,14 +295,22 @@ class _Readout:
 
 def _wrap(msg, width=90):
     import textwrap
+
     return "\n".join(textwrap.wrap(msg, width)) if msg else ""
 
 
 def _slider(kind, value, lo, hi, step, label, unit, fmt=None, continuous=False):
     cls = {"float": _w.FloatSlider, "int": _w.IntSlider}[kind]
-    kw = dict(value=value, min=lo, max=hi, step=step, description=label,
-              continuous_update=continuous, style={"description_width": "initial"},
-              layout=_w.Layout(width="330px"))
+    kw = dict(
+        value=value,
+        min=lo,
+        max=hi,
+        step=step,
+        description=label,
+        continuous_update=continuous,
+        style={"description_width": "initial"},
+        layout=_w.Layout(width="330px"),
+    )
     if fmt:
         kw["readout_format"] = fmt
     s = cls(**kw)
@@ -286,15 +325,23 @@ def _need_widgets():
 
 def _static_fig(figsize=(9, 3.6), ncols=2):
     import matplotlib.pyplot as plt
+
     fig, axes = plt.subplots(1, ncols, figsize=figsize, layout="constrained")
     plt.close(fig)
     return fig, axes
 
 
 # ======================================================== 1. drawbar (14.4-14.5)
-def compute_drawbar(drawbar_pull=20e3, hitch_height=None, slope=0.0, gear=3,
-                    drawbar_angle=DEFAULT_DRAWBAR_ANGLE, cone_index=1750e3, tractor=None,
-                    sweep=True):
+def compute_drawbar(
+    drawbar_pull=20e3,
+    hitch_height=None,
+    slope=0.0,
+    gear=3,
+    drawbar_angle=DEFAULT_DRAWBAR_ANGLE,
+    cone_index=1750e3,
+    tractor=None,
+    sweep=True,
+):
     """Axle reactions, weight transfer and the limit on the pull (secs 14.4-14.5).
 
     Parameters
@@ -337,8 +384,13 @@ def compute_drawbar(drawbar_pull=20e3, hitch_height=None, slope=0.0, gear=3,
     """
     t = _hitch_tractor(_tractor(tractor), hitch_height)
     pull = float(drawbar_pull)
-    res = {"drawbar_pull": pull, "slope": float(slope), "drawbar_angle": float(drawbar_angle),
-           "hitch_height": t.r_r - t.hitch.below, "gear": int(gear)}
+    res = {
+        "drawbar_pull": pull,
+        "slope": float(slope),
+        "drawbar_angle": float(drawbar_angle),
+        "hitch_height": t.r_r - t.hitch.below,
+        "gear": int(gear),
+    }
     args = dict(slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index)
     if sweep:
         sw = _drawbar_sweep(t, float(slope), int(gear), float(drawbar_angle), float(cone_index))
@@ -349,23 +401,40 @@ def compute_drawbar(drawbar_pull=20e3, hitch_height=None, slope=0.0, gear=3,
         else:
             # beyond the first limit met as the pull rises (the sweep found it): the solver
             # fails there; report that first limit rather than whichever one it names
-            cur = dict(R_f=math.nan, R_r=math.nan, slip=math.nan, rho_r=math.nan,
-                       status=_STATUS_OF.get(sw["limited_by"], sw["_status_first_bad"]))
+            cur = dict(
+                R_f=math.nan,
+                R_r=math.nan,
+                slip=math.nan,
+                rho_r=math.nan,
+                status=_STATUS_OF.get(sw["limited_by"], sw["_status_first_bad"]),
+            )
         zero = sw["_zero"]
     else:
         op = _statics.operating_point(t, np.array([0.0, pull]), gear, **args)
         pick = lambda f, i: float(np.asarray(getattr(op, f))[i])  # noqa: E731
         zero = dict(R_f=pick("R_f", 0), R_r=pick("R_r", 0), rho_r=pick("rho_r", 0))
-        cur = dict(R_f=pick("R_f", 1), R_r=pick("R_r", 1), slip=pick("s_r", 1),
-                   rho_r=pick("rho_r", 1), status=str(np.asarray(op.status)[1]))
-    res.update(R_f=float(cur["R_f"]), R_r=float(cur["R_r"]), R_f0=zero["R_f"], R_r0=zero["R_r"],
-               slip=float(cur["slip"]), status=str(cur["status"]))
+        cur = dict(
+            R_f=pick("R_f", 1),
+            R_r=pick("R_r", 1),
+            slip=pick("s_r", 1),
+            rho_r=pick("rho_r", 1),
+            status=str(np.asarray(op.status)[1]),
+        )
+    res.update(
+        R_f=float(cur["R_f"]),
+        R_r=float(cur["R_r"]),
+        R_f0=zero["R_f"],
+        R_r0=zero["R_r"],
+        slip=float(cur["slip"]),
+        status=str(cur["status"]),
+    )
     res["transfer"] = res["R_f0"] - res["R_f"]
     res["front_share"] = res["R_f"] / res["R_f0"] if res["R_f0"] > 0 else math.nan
     rho = next((float(x) for x in (cur["rho_r"], zero["rho_r"]) if math.isfinite(x)), 0.0325)
     try:
-        sl = _statics.stability_limited_pull(t, slope=slope, drawbar_angle=drawbar_angle,
-                                             rear_resistance_ratio=rho)
+        sl = _statics.stability_limited_pull(
+            t, slope=slope, drawbar_angle=drawbar_angle, rear_resistance_ratio=rho
+        )
         res["stability_pull"] = float(sl.pull)
     except PhysicalLimitError:
         res["stability_pull"] = 0.0
@@ -381,32 +450,46 @@ _DRAWBAR_FINE = np.linspace(0.0, 160e3, 641)
 @functools.lru_cache(maxsize=256)
 def _drawbar_sweep(t, slope, gear, drawbar_angle, cone_index):
     """Reactions over the pull sweep and the first limit met (cached: pull-independent)."""
-    op = _statics.operating_point(t, _DRAWBAR_FINE, gear, slope=slope,
-                                  drawbar_angle=drawbar_angle, cone_index=cone_index)
+    op = _statics.operating_point(
+        t, _DRAWBAR_FINE, gear, slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index
+    )
     s = np.asarray(op.status)
     R_f, R_r, rho = (np.asarray(x, dtype=float) for x in (op.R_f, op.R_r, op.rho_r))
     bad = np.flatnonzero(s != "ok")
     if bad.size == 0:
-        k, out = s.size, {"max_pull": math.inf, "limited_by": "none in range",
-                          "_status_first_bad": "ok"}
+        k, out = (
+            s.size,
+            {"max_pull": math.inf, "limited_by": "none in range", "_status_first_bad": "ok"},
+        )
     else:
         k = int(bad[0])
-        out = {"max_pull": float(_DRAWBAR_FINE[k - 1]) if k > 0 else 0.0,
-               "limited_by": _LIMIT_OF.get(str(s[k]), str(s[k])),
-               "_status_first_bad": str(s[k])}
+        out = {
+            "max_pull": float(_DRAWBAR_FINE[k - 1]) if k > 0 else 0.0,
+            "limited_by": _LIMIT_OF.get(str(s[k]), str(s[k])),
+            "_status_first_bad": str(s[k]),
+        }
     # the plotted curves: every 8th point (2 kN) of the solvable range plus its last point
     idx = np.unique(np.concatenate([np.arange(0, k, 8), [k - 1] if k > 0 else []]).astype(int))
-    out.update(pulls=_DRAWBAR_FINE[idx], R_f_sweep=R_f[idx], R_r_sweep=R_r[idx],
-               status_sweep=s[idx],
-               _zero=dict(R_f=float(R_f[0]), R_r=float(R_r[0]), rho_r=float(rho[0])))
+    out.update(
+        pulls=_DRAWBAR_FINE[idx],
+        R_f_sweep=R_f[idx],
+        R_r_sweep=R_r[idx],
+        status_sweep=s[idx],
+        _zero=dict(R_f=float(R_f[0]), R_r=float(R_r[0]), rho_r=float(rho[0])),
+    )
     for a in out.values():
         if isinstance(a, np.ndarray):
             a.setflags(write=False)
     return out
 
 
-_LIMIT_OF = {"front_lift": "stability", "traction": "traction", "torque": "power",
-             "rear_lift": "stability", "braking": "braking"}
+_LIMIT_OF = {
+    "front_lift": "stability",
+    "traction": "traction",
+    "torque": "power",
+    "rear_lift": "stability",
+    "braking": "braking",
+}
 
 
 _STATUS_OF = {"stability": "front_lift", "traction": "traction", "power": "torque"}
@@ -418,14 +501,16 @@ def _drawbar_message(res, t):
         return None
     if st == "front_lift":
         ps = res["max_pull"] if res.get("limited_by") == "stability" else res["stability_pull"]
-        return (f"front wheels lift: pull above P_s cos(alpha) = {ps / kN:.1f} kN "
-                "(eq. 14.21)")
+        return f"front wheels lift: pull above P_s cos(alpha) = {ps / kN:.1f} kN (eq. 14.21)"
     if st == "traction":
-        return ("traction insufficient: the rear tyres cannot develop the thrust for "
-                f"{res['drawbar_pull'] / kN:.1f} kN at any slip (eq. 14.22)")
+        return (
+            "traction insufficient: the rear tyres cannot develop the thrust for "
+            f"{res['drawbar_pull'] / kN:.1f} kN at any slip (eq. 14.22)"
+        )
     if st == "torque":
-        return (f"engine torque insufficient in gear {res['gear']}: power limits the pull "
-                "(eq. 14.23)")
+        return (
+            f"engine torque insufficient in gear {res['gear']}: power limits the pull (eq. 14.23)"
+        )
     if st == "braking":
         return "downhill: the drive wheels would have to brake (outside this driving model)"
     if st == "rear_lift":
@@ -444,11 +529,11 @@ class _DrawbarPainter:
     def setup(self, fig):
         self.ax, self.ax2 = fig.subplots(1, 2, gridspec_kw=dict(width_ratios=[1, 1.25]))
         ax = self.ax
-        self.lf, = ax.plot([], [], "C2-", label="R_f front")
-        self.lr, = ax.plot([], [], "C0-", label="R_r rear")
+        (self.lf,) = ax.plot([], [], "C2-", label="R_f front")
+        (self.lr,) = ax.plot([], [], "C0-", label="R_r rear")
         self.now = ax.axvline(0, color="k", lw=1)
-        self.pf, = ax.plot([], [], "C2o")
-        self.pr, = ax.plot([], [], "C0o")
+        (self.pf,) = ax.plot([], [], "C2o")
+        (self.pr,) = ax.plot([], [], "C0o")
         self.span = ax.axvspan(160, 170, color="C3", alpha=0.12)
         self.lim = ax.text(0.98, 0.97, "", transform=ax.transAxes, ha="right", va="top", fontsize=9)
         ax.set_xlim(0, _DRAWBAR_FINE[-1] / kN)
@@ -473,11 +558,15 @@ class _DrawbarPainter:
         xm = min(mp, _DRAWBAR_FINE[-1]) / kN
         self.span.set_x(xm)
         self.span.set_width(_DRAWBAR_FINE[-1] / kN - xm + 1)
-        self.lim.set_text(f"max pull {mp / kN:.1f} kN\nlimited by {r.get('limited_by', '?')}"
-                          if math.isfinite(mp) else "no limit in range")
+        self.lim.set_text(
+            f"max pull {mp / kN:.1f} kN\nlimited by {r.get('limited_by', '?')}"
+            if math.isfinite(mp)
+            else "no limit in range"
+        )
         ax2 = self.ax2
-        t = _hitch_tractor(_homework_tractor() if self.tractor is None else self.tractor,
-                           r["hitch_height"])
+        t = _hitch_tractor(
+            _homework_tractor() if self.tractor is None else self.tractor, r["hitch_height"]
+        )
         if self.sketch is None or self.sketch.tractor is not t:
             for a in list(ax2.patches) + list(ax2.lines):
                 a.remove()
@@ -493,17 +582,31 @@ class _DrawbarPainter:
         for arr, txt in self.arrows.values():
             arr.remove()
             txt.remove()
-        forces = {"R_f": r["R_f"], "R_r": r["R_r"], "P": r["drawbar_pull"] / math.cos(r["drawbar_angle"])}
+        forces = {
+            "R_f": r["R_f"],
+            "R_r": r["R_r"],
+            "P": r["drawbar_pull"] / math.cos(r["drawbar_angle"]),
+        }
         forces = {k: (0.0 if not math.isfinite(val) else val) for k, val in forces.items()}
-        self.arrows = drawing.draw_forces(ax2, t, forces, drawbar_angle=r["drawbar_angle"],
-                                          slope=r["slope"], scale=1.2 / 100e3,
-                                          sketch=self.sketch, fontsize=9, math_labels=False,
-                                          values=False)
-        lines = [f"R_f  {r['R_f'] / kN:7.1f} kN   (no pull {r['R_f0'] / kN:.1f})",
-                 f"R_r  {r['R_r'] / kN:7.1f} kN   (no pull {r['R_r0'] / kN:.1f})",
-                 f"transfer off front {r['transfer'] / kN:6.1f} kN",
-                 f"front-lift margin {r['lift_margin'] / kN:6.1f} kN",
-                 f"(P_s cos a = {r['stability_pull'] / kN:.1f} kN)"]
+        self.arrows = drawing.draw_forces(
+            ax2,
+            t,
+            forces,
+            drawbar_angle=r["drawbar_angle"],
+            slope=r["slope"],
+            scale=1.2 / 100e3,
+            sketch=self.sketch,
+            fontsize=9,
+            math_labels=False,
+            values=False,
+        )
+        lines = [
+            f"R_f  {r['R_f'] / kN:7.1f} kN   (no pull {r['R_f0'] / kN:.1f})",
+            f"R_r  {r['R_r'] / kN:7.1f} kN   (no pull {r['R_r0'] / kN:.1f})",
+            f"transfer off front {r['transfer'] / kN:6.1f} kN",
+            f"front-lift margin {r['lift_margin'] / kN:6.1f} kN",
+            f"(P_s cos a = {r['stability_pull'] / kN:.1f} kN)",
+        ]
         self.info.set_text("\n".join(lines))
 
 
@@ -534,13 +637,24 @@ def drawbar_app(tractor=None, gear=3, drawbar_angle=DEFAULT_DRAWBAR_ANGLE, cone_
     }
 
     def to_si(r):
-        return dict(drawbar_pull=r["drawbar_pull"] * kN, hitch_height=r["hitch_height"],
-                    slope=r["slope"] * deg)
+        return dict(
+            drawbar_pull=r["drawbar_pull"] * kN,
+            hitch_height=r["hitch_height"],
+            slope=r["slope"] * deg,
+        )
 
     p = _DrawbarPainter()
     p.tractor = tractor
-    return App("drawbar", compute_drawbar, controls, to_si, p, (10.5, 4.0), tractor,
-               dict(gear=gear, drawbar_angle=drawbar_angle, cone_index=cone_index))
+    return App(
+        "drawbar",
+        compute_drawbar,
+        controls,
+        to_si,
+        p,
+        (10.5, 4.0),
+        tractor,
+        dict(gear=gear, drawbar_angle=drawbar_angle, cone_index=cone_index),
+    )
 
 
 def static_drawbar(tractor=None, hitch_heights=(0.55, 0.85), slopes_deg=(0.0, 10.0), gear=3):
@@ -565,8 +679,9 @@ def static_drawbar(tractor=None, hitch_heights=(0.55, 0.85), slopes_deg=(0.0, 10
             ax.plot(x, r["R_r_sweep"][ok] / kN, f"C{k}--", label=f"R_r, hitch {hh:.2f} m")
             if math.isfinite(r["max_pull"]):
                 ax.axvline(r["max_pull"] / kN, color=f"C{k}", lw=0.8, ls=":")
-                ax.text(r["max_pull"] / kN, 5 + 12 * k, f" {r['limited_by']}", color=f"C{k}",
-                        fontsize=8)
+                ax.text(
+                    r["max_pull"] / kN, 5 + 12 * k, f" {r['limited_by']}", color=f"C{k}", fontsize=8
+                )
         ax.set_title(f"slope {sd:g} deg, gear {gear}", fontsize=10)
         ax.set_xlabel("drawbar pull (kN)")
         ax.set_ylabel("axle reaction (kN)")
@@ -579,9 +694,15 @@ def static_drawbar(tractor=None, hitch_heights=(0.55, 0.85), slopes_deg=(0.0, 10
 _OP_SWEEP = np.linspace(0.0, 100e3, 101)
 
 
-def compute_operating_point(gear=7, drawbar_pull=30e3, slope=0.0,
-                            drawbar_angle=DEFAULT_DRAWBAR_ANGLE, cone_index=1750e3,
-                            tractor=None, sweep=True):
+def compute_operating_point(
+    gear=7,
+    drawbar_pull=30e3,
+    slope=0.0,
+    drawbar_angle=DEFAULT_DRAWBAR_ANGLE,
+    cone_index=1750e3,
+    tractor=None,
+    sweep=True,
+):
     """Slip, travel speed, powers and efficiencies at a gear and pull (sec. 14.5).
 
     Parameters
@@ -613,41 +734,64 @@ def compute_operating_point(gear=7, drawbar_pull=30e3, slope=0.0,
     """
     t = _tractor(tractor)
     pull = float(drawbar_pull)
-    op = _statics.operating_point(t, pull, int(gear), slope=slope, drawbar_angle=drawbar_angle,
-                                  cone_index=cone_index)
+    op = _statics.operating_point(
+        t, pull, int(gear), slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index
+    )
     res = {"gear": int(gear), "drawbar_pull": pull}
     for n in _OP_FIELDS:
         res[n] = float(getattr(op, _OP_SRC.get(n, n)))
     res["status"] = str(op.status)
     if sweep:
         res.update(_op_sweep(t, int(gear), float(slope), float(drawbar_angle), float(cone_index)))
-    msg = {"ok": None,
-           "front_lift": "front wheels lift: pull above the stability limit P_s (eq. 14.21)",
-           "traction": (f"traction insufficient for {pull / kN:.1f} kN: the tyres cannot "
-                        "develop the thrust at any slip (eq. 14.22)"),
-           "torque": (f"engine torque insufficient in gear {int(gear)}: "
-                      f"{res['engine_torque']:.0f} N m needed, "
-                      f"{t.drivetrain.engine.max_torque:.0f} N m available (eq. 14.23)"),
-           "braking": "downhill: the drive wheels would have to brake",
-           "rear_lift": "rear axle unloaded: the tractor would tip forward"}
+    msg = {
+        "ok": None,
+        "front_lift": "front wheels lift: pull above the stability limit P_s (eq. 14.21)",
+        "traction": (
+            f"traction insufficient for {pull / kN:.1f} kN: the tyres cannot "
+            "develop the thrust at any slip (eq. 14.22)"
+        ),
+        "torque": (
+            f"engine torque insufficient in gear {int(gear)}: "
+            f"{res['engine_torque']:.0f} N m needed, "
+            f"{t.drivetrain.engine.max_torque:.0f} N m available (eq. 14.23)"
+        ),
+        "braking": "downhill: the drive wheels would have to brake",
+        "rear_lift": "rear axle unloaded: the tractor would tip forward",
+    }
     res["message"] = msg.get(res["status"], res["status"])
     return res
 
 
-_OP_FIELDS = ("slip", "travel_speed", "engine_speed", "engine_torque", "engine_power",
-              "axle_power", "drawbar_power", "tractive_efficiency", "power_delivery_efficiency",
-              "R_f", "R_r")
+_OP_FIELDS = (
+    "slip",
+    "travel_speed",
+    "engine_speed",
+    "engine_torque",
+    "engine_power",
+    "axle_power",
+    "drawbar_power",
+    "tractive_efficiency",
+    "power_delivery_efficiency",
+    "R_f",
+    "R_r",
+)
 _OP_SRC = {"slip": "s_r"}
 
 
 @functools.lru_cache(maxsize=64)
 def _op_sweep(t, gear, slope, drawbar_angle, cone_index):
     """Operating points over the pull sweep (cached: independent of the pull slider)."""
-    op = _statics.operating_point(t, _OP_SWEEP, gear, slope=slope, drawbar_angle=drawbar_angle,
-                                  cone_index=cone_index)
+    op = _statics.operating_point(
+        t, _OP_SWEEP, gear, slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index
+    )
     out = {"pulls": _OP_SWEEP, "status_sweep": np.asarray(op.status)}
-    for n in ("slip", "travel_speed", "drawbar_power", "tractive_efficiency",
-              "power_delivery_efficiency"):
+    for n in (
+        "slip",
+        "travel_speed",
+        "drawbar_power",
+        "tractive_efficiency",
+        "power_delivery_efficiency",
+    ):
         out[n + "_sweep"] = np.asarray(getattr(op, _OP_SRC.get(n, n)), dtype=float)
     for a in out.values():
         if isinstance(a, np.ndarray):
@@ -657,25 +801,35 @@ def _op_sweep(t, gear, slope, drawbar_angle, cone_index):
 
 class _OpPainter:
     def dynamic_artists(self):
-        return [self.v, self.s, self.pv, self.ps, self.te, self.pde, self.pte, self.ppde,
-                self.title, self.info]
+        return [
+            self.v,
+            self.s,
+            self.pv,
+            self.ps,
+            self.te,
+            self.pde,
+            self.pte,
+            self.ppde,
+            self.title,
+            self.info,
+        ]
 
     def setup(self, fig):
         self.ax, self.ax2 = fig.subplots(1, 2)
         ax, ax2 = self.ax, self.ax2
-        self.v, = ax.plot([], [], "C0-", label="travel speed (km/h)")
-        self.s, = ax.plot([], [], "C3-", label="slip (%)")
-        self.pv, = ax.plot([], [], "C0o")
-        self.ps, = ax.plot([], [], "C3o")
+        (self.v,) = ax.plot([], [], "C0-", label="travel speed (km/h)")
+        (self.s,) = ax.plot([], [], "C3-", label="slip (%)")
+        (self.pv,) = ax.plot([], [], "C0o")
+        (self.ps,) = ax.plot([], [], "C3o")
         ax.set_xlim(0, _OP_SWEEP[-1] / kN)
         ax.set_ylim(0, 40)
         ax.set_xlabel("drawbar pull (kN)")
         ax.legend(loc="upper right", fontsize=8)
         ax.grid(alpha=0.3)
-        self.te, = ax2.plot([], [], "C2-", label="tractive efficiency")
-        self.pde, = ax2.plot([], [], "C1-", label="power delivery efficiency")
-        self.pte, = ax2.plot([], [], "C2o")
-        self.ppde, = ax2.plot([], [], "C1o")
+        (self.te,) = ax2.plot([], [], "C2-", label="tractive efficiency")
+        (self.pde,) = ax2.plot([], [], "C1-", label="power delivery efficiency")
+        (self.pte,) = ax2.plot([], [], "C2o")
+        (self.ppde,) = ax2.plot([], [], "C1o")
         ax2.set_xlim(0, _OP_SWEEP[-1] / kN)
         ax2.set_ylim(0, 1)
         ax2.set_xlabel("drawbar pull (kN)")
@@ -702,13 +856,15 @@ class _OpPainter:
                 f"slip {r['slip'] * 100:5.1f} %   speed {r['travel_speed'] * 3.6:5.2f} km/h\n"
                 f"engine {r['engine_power'] / 1e3:5.1f} kW  axle {r['axle_power'] / 1e3:5.1f} kW\n"
                 f"drawbar {r['drawbar_power'] / 1e3:5.1f} kW\n"
-                f"TE {r['tractive_efficiency']:.3f}  PDE {r['power_delivery_efficiency']:.3f}")
+                f"TE {r['tractive_efficiency']:.3f}  PDE {r['power_delivery_efficiency']:.3f}"
+            )
         else:
             self.info.set_text("")
 
 
-def operating_point_app(tractor=None, slope=0.0, drawbar_angle=DEFAULT_DRAWBAR_ANGLE,
-                        cone_index=1750e3):
+def operating_point_app(
+    tractor=None, slope=0.0, drawbar_angle=DEFAULT_DRAWBAR_ANGLE, cone_index=1750e3
+):
     """App (sec. 14.5): gear and drawbar pull -> slip, travel speed, powers, efficiencies.
 
     Sliders: gear (1...n), drawbar pull (kN). Curves over the pull in the chosen gear with
@@ -729,9 +885,16 @@ def operating_point_app(tractor=None, slope=0.0, drawbar_angle=DEFAULT_DRAWBAR_A
     def to_si(r):
         return dict(gear=int(r["gear"]), drawbar_pull=r["drawbar_pull"] * kN)
 
-    return App("operating_point", compute_operating_point, controls, to_si, _OpPainter(),
-               (10.5, 3.8), tractor, dict(slope=slope, drawbar_angle=drawbar_angle,
-                                          cone_index=cone_index))
+    return App(
+        "operating_point",
+        compute_operating_point,
+        controls,
+        to_si,
+        _OpPainter(),
+        (10.5, 3.8),
+        tractor,
+        dict(slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index),
+    )
 
 
 def static_operating_point(tractor=None, gears=(3, 5, 7, 9, 11)):
@@ -763,8 +926,13 @@ def static_operating_point(tractor=None, gears=(3, 5, 7, 9, 11)):
 
 
 # ============================================ 3. rearward overturn (14.6)
-def compute_rearward_overturn(slope=0.0, hitch_height=None, drawbar_angle=DEFAULT_DRAWBAR_ANGLE,
-                              rotation_angle=0.0, tractor=None):
+def compute_rearward_overturn(
+    slope=0.0,
+    hitch_height=None,
+    drawbar_angle=DEFAULT_DRAWBAR_ANGLE,
+    rotation_angle=0.0,
+    tractor=None,
+):
     """Rearward-overturn margin and critical pitch rate (sec. 14.6, eqs 14.21, 14.27-14.29).
 
     Parameters
@@ -797,29 +965,41 @@ def compute_rearward_overturn(slope=0.0, hitch_height=None, drawbar_angle=DEFAUL
     """
     t = _hitch_tractor(_tractor(tractor), hitch_height)
     th = float(rotation_angle)
-    res = {"slope": float(slope), "rotation_angle": th, "drawbar_angle": float(drawbar_angle),
-           "hitch_height": t.r_r - t.hitch.below}
+    res = {
+        "slope": float(slope),
+        "rotation_angle": th,
+        "drawbar_angle": float(drawbar_angle),
+        "hitch_height": t.r_r - t.hitch.below,
+    }
     ts = float(_stab.static_instability_angle(t, slope))
     res["theta_static"] = ts
     res["margin"] = ts - th
     try:
-        sl = _statics.stability_limited_pull(t, slope=slope, drawbar_angle=drawbar_angle,
-                                             rear_resistance_ratio=0.0325)
+        sl = _statics.stability_limited_pull(
+            t, slope=slope, drawbar_angle=drawbar_angle, rear_resistance_ratio=0.0325
+        )
         res["stability_pull"] = float(sl.pull)
     except PhysicalLimitError:
         res["stability_pull"] = 0.0
     if ts <= 0:
         res.update(critical_rate=math.nan, curve_theta=np.array([]), curve_rate=np.array([]))
-        return _fail(res, "overturn", "the slope alone overturns the tractor: the chassis CG is "
-                                      "behind the rear axle (no stable attitude)")
+        return _fail(
+            res,
+            "overturn",
+            "the slope alone overturns the tractor: the chassis CG is "
+            "behind the rear axle (no stable attitude)",
+        )
     grid = np.linspace(0.0, ts, 60)
     res["curve_theta"] = grid
     res["curve_rate"] = np.asarray(_stab.critical_pitch_rate(t, grid, slope))
     if th > ts:
         res["critical_rate"] = math.nan
-        return _fail(res, "overturn",
-                     f"overturns: rotation {math.degrees(th):.1f} deg is past the static-instability "
-                     f"angle {math.degrees(ts):.1f} deg (CG behind the rear axle)")
+        return _fail(
+            res,
+            "overturn",
+            f"overturns: rotation {math.degrees(th):.1f} deg is past the static-instability "
+            f"angle {math.degrees(ts):.1f} deg (CG behind the rear axle)",
+        )
     res["critical_rate"] = float(_stab.critical_pitch_rate(t, th, slope))
     res["status"], res["message"] = "ok", None
     return res
@@ -827,9 +1007,20 @@ def compute_rearward_overturn(slope=0.0, hitch_height=None, drawbar_angle=DEFAUL
 
 class _OverturnPainter:
     def dynamic_artists(self):
-        return self.ref.artists + self.sk.artists + [self.vert, self.ax.title, self.curve,
-                                                     self.pt, self.stat, self.info,
-                                                     self.parrow, self.plabel]
+        return (
+            self.ref.artists
+            + self.sk.artists
+            + [
+                self.vert,
+                self.ax.title,
+                self.curve,
+                self.pt,
+                self.stat,
+                self.info,
+                self.parrow,
+                self.plabel,
+            ]
+        )
 
     def setup(self, fig):
         self.ax, self.ax2 = fig.subplots(1, 2, gridspec_kw=dict(width_ratios=[1.2, 1]))
@@ -837,17 +1028,23 @@ class _OverturnPainter:
         self.ref = drawing.draw_tractor(self.ax, t, color="0.5", linestyle="--", alpha=0.8)
         self.sk = drawing.draw_tractor(self.ax, t)
         self.vert = self.ax.axvline(0.0, color="C3", ls=":", lw=1)
-        self.parrow = self.ax.annotate("", xy=(0, 0), xytext=(0, 0), zorder=8,
-                                       arrowprops=dict(arrowstyle="-|>", lw=2, color="C1"))
-        self.plabel = self.ax.text(0.02, 0.97, "", color="C1", fontsize=8.5, va="top",
-                                   transform=self.ax.transAxes)
+        self.parrow = self.ax.annotate(
+            "",
+            xy=(0, 0),
+            xytext=(0, 0),
+            zorder=8,
+            arrowprops=dict(arrowstyle="-|>", lw=2, color="C1"),
+        )
+        self.plabel = self.ax.text(
+            0.02, 0.97, "", color="C1", fontsize=8.5, va="top", transform=self.ax.transAxes
+        )
         self.ax.set_xlim(-2.4, t.wheelbase + 1.4)
         self.ax.set_ylim(-1.2, 4.2)
         self.ax.set_title("slope 0.0 deg, rotation 0.0 deg", fontsize=10)
         self._hh = None
         ax2 = self.ax2
-        self.curve, = ax2.plot([], [], "C0-", label="critical pitch rate (14.29)")
-        self.pt, = ax2.plot([], [], "C1o")
+        (self.curve,) = ax2.plot([], [], "C0-", label="critical pitch rate (14.29)")
+        (self.pt,) = ax2.plot([], [], "C1o")
         self.stat = ax2.axvline(90, color="C3", ls="--", lw=1, label="static instability")
         ax2.set_xlim(0, 90)
         ax2.set_ylim(0, 2.5)
@@ -870,14 +1067,20 @@ class _OverturnPainter:
         self.vert.set_xdata([ax, ax])
         # the drawbar force at the hitch, at alpha below the ground direction
         hitch, b, a = self.sk.points["hitch"], r["slope"], r["drawbar_angle"]
-        d = -math.cos(a) * np.array([math.cos(b), math.sin(b)]) \
-            - math.sin(a) * np.array([-math.sin(b), math.cos(b)])
+        d = -math.cos(a) * np.array([math.cos(b), math.sin(b)]) - math.sin(a) * np.array(
+            [-math.sin(b), math.cos(b)]
+        )
         self.parrow.set_position(tuple(hitch))
         self.parrow.xy = tuple(hitch + 1.0 * d)
-        self.plabel.set_text(f"drawbar force P (orange): the front wheels lift\n"
-                             f"at a pull of {r['stability_pull'] / kN:.1f} kN (eq. 14.21)")
-        self.ax.set_title(f"slope {math.degrees(r['slope']):.1f} deg, "
-                          f"rotation {math.degrees(r['rotation_angle']):.1f} deg", fontsize=10)
+        self.plabel.set_text(
+            f"drawbar force P (orange): the front wheels lift\n"
+            f"at a pull of {r['stability_pull'] / kN:.1f} kN (eq. 14.21)"
+        )
+        self.ax.set_title(
+            f"slope {math.degrees(r['slope']):.1f} deg, "
+            f"rotation {math.degrees(r['rotation_angle']):.1f} deg",
+            fontsize=10,
+        )
         self.curve.set_data(np.degrees(r["curve_theta"]), r["curve_rate"])
         ts = math.degrees(r["theta_static"])
         self.stat.set_xdata([ts, ts])
@@ -908,20 +1111,28 @@ def rearward_overturn_app(tractor=None):
     t = _tractor(tractor)
     controls = {
         "slope": _slider("float", 0.0, -10.0, 30.0, 0.5, "slope (deg)", "deg", ".1f"),
-        "hitch_height": _slider("float", round(t.r_r - t.hitch.below, 3), 0.2, 1.2, 0.01,
-                                "hitch height (m)", "m", ".2f"),
-        "drawbar_angle": _slider("float", 15.0, -30.0, 45.0, 1.0, "drawbar angle (deg)", "deg", ".0f"),
+        "hitch_height": _slider(
+            "float", round(t.r_r - t.hitch.below, 3), 0.2, 1.2, 0.01, "hitch height (m)", "m", ".2f"
+        ),
+        "drawbar_angle": _slider(
+            "float", 15.0, -30.0, 45.0, 1.0, "drawbar angle (deg)", "deg", ".0f"
+        ),
         "rotation_angle": _slider("float", 10.0, 0.0, 90.0, 0.5, "rotation (deg)", "deg", ".1f"),
     }
 
     def to_si(r):
-        return dict(slope=r["slope"] * deg, hitch_height=r["hitch_height"],
-                    drawbar_angle=r["drawbar_angle"] * deg, rotation_angle=r["rotation_angle"] * deg)
+        return dict(
+            slope=r["slope"] * deg,
+            hitch_height=r["hitch_height"],
+            drawbar_angle=r["drawbar_angle"] * deg,
+            rotation_angle=r["rotation_angle"] * deg,
+        )
 
     p = _OverturnPainter()
     p.tractor = tractor
-    return App("rearward_overturn", compute_rearward_overturn, controls, to_si, p,
-               (10.5, 4.0), tractor, {})
+    return App(
+        "rearward_overturn", compute_rearward_overturn, controls, to_si, p, (10.5, 4.0), tractor, {}
+    )
 
 
 def static_rearward_overturn(tractor=None, slopes_deg=(0.0, 10.0, 15.0, 20.0)):
@@ -935,8 +1146,9 @@ def static_rearward_overturn(tractor=None, slopes_deg=(0.0, 10.0, 15.0, 20.0)):
     """
     t = _tractor(tractor)
     fig, (ax0, ax) = _static_fig(figsize=(10, 3.8))
-    drawing.double_exposure(t, pitch=math.radians(20), ax=ax0,
-                            title="20 deg rotation about the rear axle")
+    drawing.double_exposure(
+        t, pitch=math.radians(20), ax=ax0, title="20 deg rotation about the rear axle"
+    )
     ax0.set_ylim(-0.4, 3.8)
     for k, sd in enumerate(slopes_deg):
         r = compute_rearward_overturn(slope=sd * deg, tractor=t)
@@ -991,19 +1203,34 @@ def compute_ride(travel_speed=5.0, stiffness_scale=1.0, damping=4e3, tractor=Non
     if u <= 0:
         raise InputError("travel_speed", u, "> 0 m/s", "m/s")
     k0 = _ride.tire_spring_rates(t)
-    mdl = _ride.ride_model(t, K_f=stiffness_scale * k0.K_f, K_r=stiffness_scale * k0.K_r,
-                           C_f=damping, C_r=damping)
+    mdl = _ride.ride_model(
+        t, K_f=stiffness_scale * k0.K_f, K_r=stiffness_scale * k0.K_r, C_f=damping, C_r=damping
+    )
     modes = _ride.natural_frequencies(mdl)
-    res = {"travel_speed": u, "stiffness_scale": float(stiffness_scale), "damping": float(damping),
-           "frequencies": np.asarray(modes.frequency, float), "nodes": np.asarray(modes.node, float),
-           "excitation_front": u / t.front.tire.rolling_circumference,
-           "excitation_rear": u / t.rear.tire.rolling_circumference, "freq": _RIDE_FREQ}
+    res = {
+        "travel_speed": u,
+        "stiffness_scale": float(stiffness_scale),
+        "damping": float(damping),
+        "frequencies": np.asarray(modes.frequency, float),
+        "nodes": np.asarray(modes.node, float),
+        "excitation_front": u / t.front.tire.rolling_circumference,
+        "excitation_rear": u / t.rear.tire.rolling_circumference,
+        "freq": _RIDE_FREQ,
+    }
     if not np.all(modes.stable):
-        res.update(lope_front=np.full(2, np.nan), lope_rear=np.full(2, np.nan),
-                   bounce_gain=np.full_like(_RIDE_FREQ, np.nan),
-                   pitch_gain=np.full_like(_RIDE_FREQ, np.nan), nearest_lope=math.nan)
-        return _fail(res, "unstable", "pitch mode unstable: the tyres are too soft to hold the "
-                                      "tractor up against its CG height (omega^2 <= 0)")
+        res.update(
+            lope_front=np.full(2, np.nan),
+            lope_rear=np.full(2, np.nan),
+            bounce_gain=np.full_like(_RIDE_FREQ, np.nan),
+            pitch_gain=np.full_like(_RIDE_FREQ, np.nan),
+            nearest_lope=math.nan,
+        )
+        return _fail(
+            res,
+            "unstable",
+            "pitch mode unstable: the tyres are too soft to hold the "
+            "tractor up against its CG height (omega^2 <= 0)",
+        )
     lope = _ride.road_lope_speeds(t, res["frequencies"])
     res["lope_front"], res["lope_rear"] = np.asarray(lope.front), np.asarray(lope.rear)
     fr = _ride.frequency_response(mdl, _RIDE_FREQ, u)
@@ -1014,9 +1241,12 @@ def compute_ride(travel_speed=5.0, stiffness_scale=1.0, damping=4e3, tractor=Non
     res["nearest_lope"] = float(allv[k])
     if abs(allv[k] - u) <= 0.05 * allv[k]:
         which = "front" if k < 2 else "rear"
-        return _fail(res, "resonance",
-                     f"road lope: {u:.2f} m/s is near {allv[k]:.2f} m/s, where an out-of-round "
-                     f"{which} tyre excites mode {k % 2 + 1} ({res['frequencies'][k % 2]:.2f} Hz)")
+        return _fail(
+            res,
+            "resonance",
+            f"road lope: {u:.2f} m/s is near {allv[k]:.2f} m/s, where an out-of-round "
+            f"{which} tyre excites mode {k % 2 + 1} ({res['frequencies'][k % 2]:.2f} Hz)",
+        )
     res["status"], res["message"] = "ok", None
     return res
 
@@ -1028,8 +1258,8 @@ class _RidePainter:
     def setup(self, fig):
         self.ax, self.ax2 = fig.subplots(1, 2, gridspec_kw=dict(width_ratios=[1.2, 1]))
         ax = self.ax
-        self.b, = ax.plot([], [], "C0-", label="bounce |Z| per m of ground wave")
-        self.p, = ax.plot([], [], "C1-", label="pitch |Theta| L per m")
+        (self.b,) = ax.plot([], [], "C0-", label="bounce |Z| per m of ground wave")
+        (self.p,) = ax.plot([], [], "C1-", label="pitch |Theta| L per m")
         self.nat = [ax.axvline(0, color="0.4", ls="--", lw=1) for _ in range(2)]
         self.exf = ax.axvline(0, color="C2", lw=2, alpha=0.6, label="front wheel rotation")
         self.exr = ax.axvline(0, color="C3", lw=2, alpha=0.6, label="rear wheel rotation")
@@ -1043,8 +1273,11 @@ class _RidePainter:
         ax2 = self.ax2
         self.lopes = ax2.barh([0, 1, 2, 3], [0, 0, 0, 0], color=["C2", "C2", "C3", "C3"], alpha=0.7)
         self.speed = ax2.axvline(0, color="k", lw=2)
-        ax2.set_yticks([0, 1, 2, 3], ["front, mode 1", "front, mode 2", "rear, mode 1",
-                                      "rear, mode 2"], fontsize=8)
+        ax2.set_yticks(
+            [0, 1, 2, 3],
+            ["front, mode 1", "front, mode 2", "rear, mode 1", "rear, mode 2"],
+            fontsize=8,
+        )
         ax2.set_xlim(0, 16)
         ax2.set_xlabel("road-lope speed (m/s); black: travel speed")
         self.info = _Readout()
@@ -1063,8 +1296,9 @@ class _RidePainter:
             bar.set_width(val if math.isfinite(val) else 0.0)
         self.speed.set_xdata([r["travel_speed"]] * 2)
         fr = r["frequencies"]
-        self.info.set_text(f"f1 {fr[0]:.2f} Hz  f2 {fr[1]:.2f} Hz\n"
-                           f"speed {r['travel_speed']:.2f} m/s")
+        self.info.set_text(
+            f"f1 {fr[0]:.2f} Hz  f2 {fr[1]:.2f} Hz\nspeed {r['travel_speed']:.2f} m/s"
+        )
 
 
 def ride_app(tractor=None):
@@ -1083,18 +1317,25 @@ def ride_app(tractor=None):
     _need_widgets()
     controls = {
         "travel_speed": _slider("float", 5.0, 0.5, 15.0, 0.05, "travel speed (m/s)", "m/s", ".2f"),
-        "stiffness_scale": _slider("float", 1.0, 0.05, 3.0, 0.05, "tyre stiffness factor", "", ".2f"),
-        "damping": _slider("float", 4.0, 0.0, 40.0, 0.5, "damping per axle (kN s/m)", "kN s/m", ".1f"),
+        "stiffness_scale": _slider(
+            "float", 1.0, 0.05, 3.0, 0.05, "tyre stiffness factor", "", ".2f"
+        ),
+        "damping": _slider(
+            "float", 4.0, 0.0, 40.0, 0.5, "damping per axle (kN s/m)", "kN s/m", ".1f"
+        ),
     }
 
     def to_si(r):
-        return dict(travel_speed=r["travel_speed"], stiffness_scale=r["stiffness_scale"],
-                    damping=r["damping"] * kN)
+        return dict(
+            travel_speed=r["travel_speed"],
+            stiffness_scale=r["stiffness_scale"],
+            damping=r["damping"] * kN,
+        )
 
     return App("ride", compute_ride, controls, to_si, _RidePainter(), (10.5, 3.8), tractor, {})
 
 
-def static_ride(tractor=None, scales=np.linspace(0.4, 3.0, 27)):
+def static_ride(tractor=None, scales=None):
     """Static twin of :func:`ride_app`: the modes (double exposure) and the natural
     frequencies and road-lope speeds against the tyre stiffness factor.
 
@@ -1103,16 +1344,23 @@ def static_ride(tractor=None, scales=np.linspace(0.4, 3.0, 27)):
     3
     """
     t = _tractor(tractor)
+    scales = np.linspace(0.4, 3.0, 27) if scales is None else scales
     import matplotlib.pyplot as plt
+
     fig = plt.figure(figsize=(10, 5.6), layout="constrained")
     plt.close(fig)
     gs = fig.add_gridspec(2, 2)
     modes = _ride.natural_frequencies(t)
     for j in range(2):
         ax = fig.add_subplot(gs[j, 0])
-        drawing.draw_mode_shape(ax, t, modes.ratio[j], 1.0, amplitude=0.2,
-                                label=f"mode {j + 1}: {modes.frequency[j]:.2f} Hz, node "
-                                      f"{modes.node[j]:+.2f} m from CG")
+        drawing.draw_mode_shape(
+            ax,
+            t,
+            modes.ratio[j],
+            1.0,
+            amplitude=0.2,
+            label=f"mode {j + 1}: {modes.frequency[j]:.2f} Hz, node {modes.node[j]:+.2f} m from CG",
+        )
     ax = fig.add_subplot(gs[:, 1])
     k0 = _ride.tire_spring_rates(t)
     m = _ride.natural_frequencies(t, K_f=scales * k0.K_f, K_r=scales * k0.K_r)
@@ -1132,14 +1380,21 @@ def static_ride(tractor=None, scales=np.linspace(0.4, 3.0, 27)):
 # ======================================================= 5. handling (14.8)
 def _handling():
     from . import handling
+
     return handling
 
 
 _HANDLING_SPEEDS = np.linspace(0.25, 20.0, 80)
 
 
-def compute_handling(speed=5.0, steer_angle=0.05, rear_stiffness_scale=1.0, tractor=None,
-                     yaw_inertia="pitch", duration=4.0):
+def compute_handling(
+    speed=5.0,
+    steer_angle=0.05,
+    rear_stiffness_scale=1.0,
+    tractor=None,
+    yaw_inertia="pitch",
+    duration=4.0,
+):
     """Understeer, steady yaw-rate gain and directional stability (sec. 14.8, eqs 14.46-14.52).
 
     Parameters
@@ -1177,9 +1432,15 @@ def compute_handling(speed=5.0, steer_angle=0.05, rear_stiffness_scale=1.0, trac
     u, d = float(speed), float(steer_angle)
     cf, cr = h.axle_cornering_stiffness(t)
     m = h.bicycle_model(t, C_af=cf, C_ar=cr * rear_stiffness_scale, yaw_inertia=yaw_inertia)
-    res = {"speed": u, "steer_angle": d, "rear_stiffness_scale": float(rear_stiffness_scale),
-           "understeer": float(h.understeer_coefficient(m)), "character": h.steer_behaviour(m),
-           "critical_speed": float(h.critical_speed(m)), "speeds": _HANDLING_SPEEDS}
+    res = {
+        "speed": u,
+        "steer_angle": d,
+        "rear_stiffness_scale": float(rear_stiffness_scale),
+        "understeer": float(h.understeer_coefficient(m)),
+        "character": h.steer_behaviour(m),
+        "critical_speed": float(h.critical_speed(m)),
+        "speeds": _HANDLING_SPEEDS,
+    }
     res["gain_curve"] = np.asarray(h.yaw_rate_gain(m, _HANDLING_SPEEDS))
     res["yaw_rate_gain"] = float(h.yaw_rate_gain(m, u))
     lam = np.asarray(h.eigenvalues(m, u))
@@ -1188,7 +1449,7 @@ def compute_handling(speed=5.0, steer_angle=0.05, rear_stiffness_scale=1.0, trac
     step = h.step_steer(m, u, d, duration=duration, sample_rate=50.0)
     res["t"], res["r_step"] = np.asarray(step.t), np.asarray(step.r)
     res["yaw_rate"] = res["yaw_rate_gain"] * d
-    below = _HANDLING_SPEEDS < res["critical_speed"]       # a steady turn exists
+    below = _HANDLING_SPEEDS < res["critical_speed"]  # a steady turn exists
     res["radius_curve"] = np.full(_HANDLING_SPEEDS.shape, np.nan)
     if np.any(below):
         res["radius_curve"][below] = h.turn_radius(m, _HANDLING_SPEEDS[below], d)
@@ -1198,23 +1459,25 @@ def compute_handling(speed=5.0, steer_angle=0.05, rear_stiffness_scale=1.0, trac
     except PhysicalLimitError:
         res["radius"] = math.nan
     if not res["stable"]:
-        return _fail(res, "unstable",
-                     f"directionally unstable: {u:.1f} m/s is above the critical speed "
-                     f"u_c = {res['critical_speed']:.2f} m/s of this oversteering tractor")
+        return _fail(
+            res,
+            "unstable",
+            f"directionally unstable: {u:.1f} m/s is above the critical speed "
+            f"u_c = {res['critical_speed']:.2f} m/s of this oversteering tractor",
+        )
     res["status"], res["message"] = "ok", None
     return res
 
 
 class _HandlingPainter:
     def dynamic_artists(self):
-        return [self.g, self.pt, self.uc, self.r, self.rss, self.info, self.rad, self.rpt,
-                self.uc3]
+        return [self.g, self.pt, self.uc, self.r, self.rss, self.info, self.rad, self.rpt, self.uc3]
 
     def setup(self, fig):
         self.ax, self.ax3, self.ax2 = fig.subplots(1, 3)
         ax3 = self.ax3
-        self.rad, = ax3.plot([], [], "C2-", label="steady turn radius")
-        self.rpt, = ax3.plot([], [], "ko")
+        (self.rad,) = ax3.plot([], [], "C2-", label="steady turn radius")
+        (self.rpt,) = ax3.plot([], [], "ko")
         self.uc3 = ax3.axvline(-1, color="C3", ls="--")
         ax3.set_xlim(0, _HANDLING_SPEEDS[-1])
         ax3.set_yscale("log")
@@ -1224,8 +1487,8 @@ class _HandlingPainter:
         ax3.legend(fontsize=8, loc="upper left")
         ax3.grid(alpha=0.3, which="both")
         ax = self.ax
-        self.g, = ax.plot([], [], "C0-", label="steady yaw-rate gain r/delta")
-        self.pt, = ax.plot([], [], "ko")
+        (self.g,) = ax.plot([], [], "C0-", label="steady yaw-rate gain r/delta")
+        (self.pt,) = ax.plot([], [], "ko")
         self.uc = ax.axvline(-1, color="C3", ls="--", label="critical speed")
         ax.set_xlim(0, _HANDLING_SPEEDS[-1])
         ax.set_ylim(-2, 8)
@@ -1234,7 +1497,7 @@ class _HandlingPainter:
         ax.legend(fontsize=8, loc="upper left")
         ax.grid(alpha=0.3)
         ax2 = self.ax2
-        self.r, = ax2.plot([], [], "C1-", label="after a step steer")
+        (self.r,) = ax2.plot([], [], "C1-", label="after a step steer")
         self.rss = ax2.axhline(0, color="0.5", ls=":", label="steady state")
         ax2.set_xlim(0, 4)
         ax2.set_ylim(-2, 8)
@@ -1256,10 +1519,12 @@ class _HandlingPainter:
         self.r.set_data(r["t"], np.clip(r["r_step"] / r["steer_angle"], -20, 20))
         self.rss.set_ydata([r["yaw_rate_gain"]] * 2)
         rad = r["radius"]
-        self.info.set_text(f"K_us {r['understeer']:+.4f} rad ({r['character']})\n"
-                           f"radius {rad:6.1f} m   a_y {r['lateral_acceleration']:5.2f} m/s2"
-                           if math.isfinite(rad) else
-                           f"K_us {r['understeer']:+.4f} rad ({r['character']})\nno steady turn")
+        self.info.set_text(
+            f"K_us {r['understeer']:+.4f} rad ({r['character']})\n"
+            f"radius {rad:6.1f} m   a_y {r['lateral_acceleration']:5.2f} m/s2"
+            if math.isfinite(rad)
+            else f"K_us {r['understeer']:+.4f} rad ({r['character']})\nno steady turn"
+        )
 
 
 def handling_app(tractor=None):
@@ -1280,16 +1545,21 @@ def handling_app(tractor=None):
     controls = {
         "speed": _slider("float", 5.0, 0.5, 20.0, 0.1, "speed (m/s)", "m/s", ".1f"),
         "steer_angle": _slider("float", 3.0, 0.5, 30.0, 0.5, "steer angle (deg)", "deg", ".1f"),
-        "rear_stiffness_scale": _slider("float", 1.0, 0.2, 2.0, 0.05, "rear cornering stiffness factor",
-                                        "", ".2f"),
+        "rear_stiffness_scale": _slider(
+            "float", 1.0, 0.2, 2.0, 0.05, "rear cornering stiffness factor", "", ".2f"
+        ),
     }
 
     def to_si(r):
-        return dict(speed=r["speed"], steer_angle=r["steer_angle"] * deg,
-                    rear_stiffness_scale=r["rear_stiffness_scale"])
+        return dict(
+            speed=r["speed"],
+            steer_angle=r["steer_angle"] * deg,
+            rear_stiffness_scale=r["rear_stiffness_scale"],
+        )
 
-    return App("handling", compute_handling, controls, to_si, _HandlingPainter(), (10.5, 3.8),
-               tractor, {})
+    return App(
+        "handling", compute_handling, controls, to_si, _HandlingPainter(), (10.5, 3.8), tractor, {}
+    )
 
 
 def static_handling(tractor=None, scales=(1.0, 0.6, 0.45, 0.3)):
@@ -1326,8 +1596,9 @@ def static_handling(tractor=None, scales=(1.0, 0.6, 0.45, 0.3)):
 _LAT_R = np.linspace(2.0, 20.0, 91)
 
 
-def compute_lateral_overturn(speed=4.0, turn_radius=7.0, loader=False, tractor=None,
-                             loader_spec=DEFAULT_LOADER):
+def compute_lateral_overturn(
+    speed=4.0, turn_radius=7.0, loader=False, tractor=None, loader_spec=DEFAULT_LOADER
+):
     """Lateral overturn of a tricycle tractor in a steady turn (sec. 14.9, eqs 14.53-14.56).
 
     Parameters
@@ -1365,18 +1636,33 @@ def compute_lateral_overturn(speed=4.0, turn_radius=7.0, loader=False, tractor=N
     res["curve"] = np.asarray(_stab.overturn_speed(t, radii, ld))
     res["curve_other"] = np.asarray(_stab.overturn_speed(t, radii, other))
     if turn_radius <= rmin:
-        res.update(overturn_speed=math.nan, speed_margin=math.nan, moment=math.nan,
-                   restoring_moment=math.nan)
-        return _fail(res, "radius", f"turn radius {turn_radius:.2f} m is inside the rear track: "
-                                    f"must exceed rear tread / 2 = {rmin:.2f} m")
+        res.update(
+            overturn_speed=math.nan,
+            speed_margin=math.nan,
+            moment=math.nan,
+            restoring_moment=math.nan,
+        )
+        return _fail(
+            res,
+            "radius",
+            f"turn radius {turn_radius:.2f} m is inside the rear track: "
+            f"must exceed rear tread / 2 = {rmin:.2f} m",
+        )
     r = _stab.lateral_overturn(t, speed, turn_radius, ld)
-    res.update(overturn_speed=float(r.overturn_speed), moment=float(r.moment),
-               restoring_moment=float(r.restoring_moment))
+    res.update(
+        overturn_speed=float(r.overturn_speed),
+        moment=float(r.moment),
+        restoring_moment=float(r.restoring_moment),
+    )
     res["speed_margin"] = res["overturn_speed"] - res["speed"]
     if r.status != "ok":
-        return _fail(res, "overturn", f"overturns: speed {speed:.2f} m/s is above u_s = "
-                                      f"{res['overturn_speed']:.2f} m/s for R = {turn_radius:.1f} m"
-                                      + (" with the loader raised" if loader else ""))
+        return _fail(
+            res,
+            "overturn",
+            f"overturns: speed {speed:.2f} m/s is above u_s = "
+            f"{res['overturn_speed']:.2f} m/s for R = {turn_radius:.1f} m"
+            + (" with the loader raised" if loader else ""),
+        )
     res["status"], res["message"] = "ok", None
     return res
 
@@ -1388,9 +1674,9 @@ class _LateralPainter:
     def setup(self, fig):
         self.ax, self.ax2 = fig.subplots(1, 2, gridspec_kw=dict(width_ratios=[1, 1.1]))
         ax = self.ax
-        self.c, = ax.plot([], [], "C0-", lw=2, label="u_s, this setting")
-        self.o, = ax.plot([], [], "0.6", ls="--", label="u_s, other loader state")
-        self.pt, = ax.plot([], [], "ko", ms=7)
+        (self.c,) = ax.plot([], [], "C0-", lw=2, label="u_s, this setting")
+        (self.o,) = ax.plot([], [], "0.6", ls="--", label="u_s, other loader state")
+        (self.pt,) = ax.plot([], [], "ko", ms=7)
         ax.set_xlim(0, _LAT_R[-1])
         ax.set_ylim(0, 14)
         ax.set_xlabel("turn radius R (m)")
@@ -1410,8 +1696,10 @@ class _LateralPainter:
         self.pt.set_data([r["turn_radius"]], [r["speed"]])
         self.pt.set_color("C3" if r["status"] != "ok" else "k")
         us = r["overturn_speed"]
-        self.info.set_text(f"u_s {us:5.2f} m/s  margin {r['speed_margin']:+5.2f} m/s\n"
-                           f"loader {'raised' if r['loader'] else 'off'}")
+        self.info.set_text(
+            f"u_s {us:5.2f} m/s  margin {r['speed_margin']:+5.2f} m/s\n"
+            f"loader {'raised' if r['loader'] else 'off'}"
+        )
 
 
 def lateral_overturn_app(tractor=None):
@@ -1438,8 +1726,9 @@ def lateral_overturn_app(tractor=None):
 
     p = _LateralPainter()
     p.tractor = tractor
-    return App("lateral_overturn", compute_lateral_overturn, controls, to_si, p, (10.5, 3.8),
-               tractor, {})
+    return App(
+        "lateral_overturn", compute_lateral_overturn, controls, to_si, p, (10.5, 3.8), tractor, {}
+    )
 
 
 def static_lateral_overturn(tractor=None):
@@ -1471,7 +1760,11 @@ def static_lateral_overturn(tractor=None):
 APPS = {
     "drawbar": (compute_drawbar, drawbar_app, static_drawbar),
     "operating_point": (compute_operating_point, operating_point_app, static_operating_point),
-    "rearward_overturn": (compute_rearward_overturn, rearward_overturn_app, static_rearward_overturn),
+    "rearward_overturn": (
+        compute_rearward_overturn,
+        rearward_overturn_app,
+        static_rearward_overturn,
+    ),
     "ride": (compute_ride, ride_app, static_ride),
     "handling": (compute_handling, handling_app, static_handling),
     "lateral_overturn": (compute_lateral_overturn, lateral_overturn_app, static_lateral_overturn),

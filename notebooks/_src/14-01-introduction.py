@@ -10,9 +10,10 @@
 
 # %%
 import matplotlib.pyplot as plt
+
 import tractorlib as tl
 from tractorlib import drawing
-from tractorlib.units import kN, mm, deg
+from tractorlib.units import deg, kN, mm
 
 t = tl.load_tractor()
 print(t.name)
@@ -29,7 +30,9 @@ print(t.name)
 # NBVAL_CHECK_OUTPUT
 print(f"mass {t.mass:.1f} kg, weight {t.weight / kN:.4f} kN, wheelbase {t.wheelbase / mm:.1f} mm")
 print(f"rolling radii r_f = {t.r_f / mm:.1f} mm, r_r = {t.r_r / mm:.1f} mm")
-print(f"CG {t.cg_ahead / mm:.1f} mm ahead of and {t.cg_height / mm:.1f} mm above the rear-axle centre")
+print(
+    f"CG {t.cg_ahead / mm:.1f} mm ahead of and {t.cg_height / mm:.1f} mm above the rear-axle centre"
+)
 print(f"pitch inertia about the CG {t.pitch_inertia:.0f} kg m^2")
 
 # %% [markdown]
@@ -41,8 +44,8 @@ print(f"pitch inertia about the CG {t.pitch_inertia:.0f} kg m^2")
 # %%
 fig, ax = plt.subplots(figsize=(6, 3))
 drawing.draw_tractor(ax, t)
-ax.set_aspect("equal"); ax.set_title("Homework tractor, side view (CG and hitch marked)");
-
+ax.set_aspect("equal")
+ax.set_title("Homework tractor, side view (CG and hitch marked)")
 # %% [markdown]
 # The chapter describes the CG position from the rear-axle centre by a length and an angle,
 # $h_{1t}$ at $\theta_{1t}$ above the ground direction, and the front axle from the CG by $h_{2t}$
@@ -89,6 +92,7 @@ print(f"h2t = {t.h2t / mm:.1f} mm at theta2t = {t.theta2t / deg:.2f} deg")
 
 # %%
 from tractorlib import statics
+
 forces = statics.solve_forces(t, 30 * kN, drawbar_angle=15 * deg)
 drawing.free_body_diagram(t, forces, drawbar_angle=15 * deg, title="Whole tractor, steady pull")
 

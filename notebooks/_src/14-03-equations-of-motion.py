@@ -10,15 +10,15 @@
 # we watch three scenarios: a steady pull settling, a front lift, and a rearward overturn.
 
 # %%
-import numpy as np
 import matplotlib.pyplot as plt
 from IPython.display import HTML
+
 import tractorlib as tl
-from tractorlib import dynamics, statics, drawing
-from tractorlib.units import kN, deg
+from tractorlib import drawing, dynamics, statics
+from tractorlib.units import deg, kN
 
 t = tl.load_tractor()
-plt.rcParams.update({"savefig.dpi": 60, "animation.frame_format": "jpeg"})   # small animation frames
+plt.rcParams.update({"savefig.dpi": 60, "animation.frame_format": "jpeg"})  # small animation frames
 
 # %% [markdown]
 # ## Two bodies, four coordinates
@@ -76,12 +76,13 @@ plt.rcParams.update({"savefig.dpi": 60, "animation.frame_format": "jpeg"})   # s
 # NBVAL_CHECK_OUTPUT
 sim = dynamics.constant_pull(t, 30 * kN, 7, drawbar_angle=15 * deg)
 op = statics.operating_point(t, 30 * kN, 7, drawbar_angle=15 * deg)
-print(f"simulated after {sim.t[-1]:.0f} s: speed {sim.final('travel_speed'):.3f} m/s, R_f {sim.final('R_f') / kN:.2f} kN")
+print(
+    f"simulated after {sim.t[-1]:.0f} s: speed {sim.final('travel_speed'):.3f} m/s, R_f {sim.final('R_f') / kN:.2f} kN"
+)
 print(f"static solution:        speed {op.travel_speed:.3f} m/s, R_f {op.R_f / kN:.2f} kN")
 
 # %%
-sim.plot(("travel_speed", "s_r", "R_f", "R_r"));
-
+sim.plot(("travel_speed", "s_r", "R_f", "R_r"))
 # %% [markdown]
 # ## Scenario 2: pulling too hard lifts the front
 #
@@ -91,7 +92,9 @@ sim.plot(("travel_speed", "s_r", "R_f", "R_r"));
 
 # %%
 lift = dynamics.front_lift(t, 120 * kN, 1, hitch="raised", drawbar_angle=15 * deg)
-print(f"largest pitch {lift['theta'].max() / deg:.1f} deg, final rear slip {lift.final('s_r'):.2f}, status {lift.status}")
+print(
+    f"largest pitch {lift['theta'].max() / deg:.1f} deg, final rear slip {lift.final('s_r'):.2f}, status {lift.status}"
+)
 
 # %% tags=["animation", "nbval-ignore-output"]
 HTML(drawing.animate_overturn(t, lift.t, lift["theta"], frames=20).to_jshtml())
@@ -121,7 +124,7 @@ HTML(drawing.animate_overturn(t, over.t, over["theta"], slope=15 * deg, frames=2
 
 # %%
 bump = dynamics.terrain(t, 5.0, dynamics.Bump(start=2.0, length=0.5, height=0.05), duration=5.0)
-bump.plot(("z_w", "theta", "R_f"));
+bump.plot(("z_w", "theta", "R_f"))
 
 # %% [markdown]
 # ## Exercises

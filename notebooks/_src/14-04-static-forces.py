@@ -11,14 +11,15 @@
 # The slider app lets you move the pull, hitch height and slope.
 
 # %%
-import numpy as np
 import matplotlib.pyplot as plt
+import numpy as np
+
 import tractorlib as tl
-from tractorlib import statics, drawing, widgets
-from tractorlib.units import kN, mm, deg
+from tractorlib import drawing, statics, widgets
+from tractorlib.units import deg, kN, mm
 
 t = tl.load_tractor()
-alpha = 15 * deg                 # drawbar force inclined 15 deg toward the ground
+alpha = 15 * deg  # drawbar force inclined 15 deg toward the ground
 
 # %% [markdown]
 # ## The free body in steady state
@@ -52,9 +53,13 @@ drawing.free_body_diagram(t, fs, drawbar_angle=alpha)
 # %%
 # NBVAL_CHECK_OUTPUT
 r = statics.axle_reactions(t, 30 * kN, drawbar_angle=alpha, rear_resistance_ratio=0.0325)
-print(f"L1 = {r.L1 / mm:.1f} mm, L2 = {r.L2 / mm:.1f} mm, y_r = {r.y_r / mm:.1f} mm, y_f = {r.y_f / mm:.1f} mm")
-print(f"R_f = {r.R_f / kN:.3f} kN, R_r = {r.R_r / kN:.3f} kN; "
-      f"transfer off the front {r.transfer_front / kN:.3f} kN, onto the rear {r.transfer_rear / kN:.3f} kN")
+print(
+    f"L1 = {r.L1 / mm:.1f} mm, L2 = {r.L2 / mm:.1f} mm, y_r = {r.y_r / mm:.1f} mm, y_f = {r.y_f / mm:.1f} mm"
+)
+print(
+    f"R_f = {r.R_f / kN:.3f} kN, R_r = {r.R_r / kN:.3f} kN; "
+    f"transfer off the front {r.transfer_front / kN:.3f} kN, onto the rear {r.transfer_rear / kN:.3f} kN"
+)
 
 # %% [markdown]
 # The solvers take arrays, so a whole sweep of pulls is one call. The front reaction falls
@@ -68,10 +73,13 @@ limit = statics.stability_limited_pull(t, drawbar_angle=alpha, rear_resistance_r
 
 # %%
 fig, ax = plt.subplots(figsize=(6, 3.2))
-ax.plot(pulls / kN, sweep.R_f / kN, label="$R_f$"); ax.plot(pulls / kN, sweep.R_r / kN, label="$R_r$")
-ax.axvline(limit.pull / kN, color="k", ls="--", lw=0.8, label=f"$R_f=0$ at {limit.pull / kN:.1f} kN")
-ax.set(xlabel=r"drawbar pull $P\cos\alpha$ (kN)", ylabel="axle load (kN)"); ax.legend();
-
+ax.plot(pulls / kN, sweep.R_f / kN, label="$R_f$")
+ax.plot(pulls / kN, sweep.R_r / kN, label="$R_r$")
+ax.axvline(
+    limit.pull / kN, color="k", ls="--", lw=0.8, label=f"$R_f=0$ at {limit.pull / kN:.1f} kN"
+)
+ax.set(xlabel=r"drawbar pull $P\cos\alpha$ (kN)", ylabel="axle load (kN)")
+ax.legend()
 # %% [markdown]
 # ## The simultaneous solution (eq. 14.20)
 #
@@ -91,8 +99,10 @@ ax.set(xlabel=r"drawbar pull $P\cos\alpha$ (kN)", ylabel="axle load (kN)"); ax.l
 # NBVAL_CHECK_OUTPUT
 f4 = statics.solve_forces(t.four_wheel_drive(), 30 * kN, drawbar_angle=alpha)
 for name, f in [("2WD", fs), ("4WD", f4)]:
-    print(f"{name}: R_f {f.R_f / kN:.3f}  R_r {f.R_r / kN:.3f}  TF_f {f.TF_f / kN:.3f}  TF_r {f.TF_r / kN:.3f}"
-          f"  F_f {f.F_f / kN:.3f}  F_r {f.F_r / kN:.3f} kN   s_f {f.s_f:.4f}  s_r {f.s_r:.4f}")
+    print(
+        f"{name}: R_f {f.R_f / kN:.3f}  R_r {f.R_r / kN:.3f}  TF_f {f.TF_f / kN:.3f}  TF_r {f.TF_r / kN:.3f}"
+        f"  F_f {f.F_f / kN:.3f}  F_r {f.F_r / kN:.3f} kN   s_f {f.s_f:.4f}  s_r {f.s_r:.4f}"
+    )
 
 # %% [markdown]
 # In 4WD the same net thrust is shared by both axles, so each tyre works at a lower traction

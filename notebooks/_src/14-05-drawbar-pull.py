@@ -9,11 +9,12 @@
 # first, and find the operating point (slip, speed, powers, efficiencies) at a given pull.
 
 # %%
-import numpy as np
 import matplotlib.pyplot as plt
+import numpy as np
+
 import tractorlib as tl
 from tractorlib import statics, traction, widgets
-from tractorlib.units import kN, mm, deg, kW, rpm
+from tractorlib.units import deg, kN, kW, mm
 
 t = tl.load_tractor()
 alpha = 15 * deg
@@ -31,20 +32,29 @@ alpha = 15 * deg
 # %%
 # NBVAL_CHECK_OUTPUT
 for name in ("standard", "raised"):
-    s = statics.stability_limited_pull(t.with_hitch(name), drawbar_angle=alpha, rear_resistance_ratio=0.0325)
-    print(f"{name:8s} hitch ({t.with_hitch(name).hitch.below / mm:.0f} mm below the axle): "
-          f"P_s cos(alpha) = {s.pull / kN:.3f} kN")
+    s = statics.stability_limited_pull(
+        t.with_hitch(name), drawbar_angle=alpha, rear_resistance_ratio=0.0325
+    )
+    print(
+        f"{name:8s} hitch ({t.with_hitch(name).hitch.below / mm:.0f} mm below the axle): "
+        f"P_s cos(alpha) = {s.pull / kN:.3f} kN"
+    )
 
 # %% [markdown]
 # The slope matters as much: uphill, the weight's arm $L_2$ shrinks.
 
 # %%
 slopes = np.linspace(0, 20, 41) * deg
-ps = statics.stability_limited_pull(t, slope=slopes, drawbar_angle=alpha, rear_resistance_ratio=0.0325)
+ps = statics.stability_limited_pull(
+    t, slope=slopes, drawbar_angle=alpha, rear_resistance_ratio=0.0325
+)
 fig, ax = plt.subplots(figsize=(5, 3))
 ax.plot(slopes / deg, ps.pull / kN)
-ax.set(xlabel=r"slope $\beta$ (deg, uphill)", ylabel=r"$P_s\cos\alpha$ (kN)", title="Stability-limited pull");
-
+ax.set(
+    xlabel=r"slope $\beta$ (deg, uphill)",
+    ylabel=r"$P_s\cos\alpha$ (kN)",
+    title="Stability-limited pull",
+)
 # %% [markdown]
 # ## Limit 2: traction
 #
@@ -60,8 +70,8 @@ slip = np.linspace(0, 0.6, 61)
 fig, ax = plt.subplots(figsize=(5, 3))
 for bn in (20, 50, 84):
     ax.plot(slip, traction.gross_traction_ratio(bn, slip), label=f"$B_n$ = {bn}")
-ax.set(xlabel="slip s", ylabel=r"$\mu_g$"); ax.legend();
-
+ax.set(xlabel="slip s", ylabel=r"$\mu_g$")
+ax.legend()
 # %% [markdown]
 # Problem 14.4(b): at the stability-limited pull of the standard hitch the rear tyres would need
 # a traction ratio above 1, more than they can give. With the raised hitch (14.5b) the smaller
@@ -71,8 +81,11 @@ ax.set(xlabel="slip s", ylabel=r"$\mu_g$"); ax.legend();
 # NBVAL_CHECK_OUTPUT
 for name, pull in (("standard", 144.855 * kN), ("raised", 105.536 * kN)):
     c = statics.traction_check(t.with_hitch(name), pull, drawbar_angle=alpha)
-    print(f"{name:8s}: mu needed {c.mu_required:.3f}, mu_max {c.mu_max:.3f} -> "
-          f"{'enough, slip %.3f' % c.slip if c.sufficient else 'NOT enough traction'}")
+    print(
+        f"{name:8s}: mu needed {c.mu_required:.3f}, mu_max {c.mu_max:.3f} -> "(
+            f"enough, slip {c.slip:.3f}" if c.sufficient else "NOT enough traction"
+        )
+    )
 
 # %% [markdown]
 # ## Limit 3: engine torque
@@ -108,10 +121,13 @@ print("all points solved:", bool(np.all(op.status == "ok")))
 
 # %%
 fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.2))
-a1.plot(pulls / kN, op.travel_speed); a1.set(xlabel="drawbar pull (kN)", ylabel="speed (m/s)")
+a1.plot(pulls / kN, op.travel_speed)
+a1.set(xlabel="drawbar pull (kN)", ylabel="speed (m/s)")
 a2.plot(pulls / kN, op.drawbar_power / kW, label="drawbar power (kW)")
-a2.plot(pulls / kN, 100 * op.tractive_efficiency, label="tractive efficiency (%)"); a2.legend()
-a2.set(xlabel="drawbar pull (kN)"); fig.tight_layout()
+a2.plot(pulls / kN, 100 * op.tractive_efficiency, label="tractive efficiency (%)")
+a2.legend()
+a2.set(xlabel="drawbar pull (kN)")
+fig.tight_layout()
 
 # %% [markdown]
 # ## Try it: the operating-point app

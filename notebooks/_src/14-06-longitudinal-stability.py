@@ -9,15 +9,16 @@
 # and the tractor goes over. We compute that rate, simulate both outcomes and animate them.
 
 # %%
-import numpy as np
 import matplotlib.pyplot as plt
+import numpy as np
 from IPython.display import HTML
+
 import tractorlib as tl
-from tractorlib import stability, drawing, widgets
-from tractorlib.units import kN, mm, deg
+from tractorlib import drawing, stability, widgets
+from tractorlib.units import deg, kN, mm
 
 t = tl.load_tractor()
-plt.rcParams.update({"savefig.dpi": 60, "animation.frame_format": "jpeg"})   # small animation frames
+plt.rcParams.update({"savefig.dpi": 60, "animation.frame_format": "jpeg"})  # small animation frames
 
 # %% [markdown]
 # ## The chassis as a hinged body
@@ -29,7 +30,9 @@ plt.rcParams.update({"savefig.dpi": 60, "animation.frame_format": "jpeg"})   # s
 # %%
 # NBVAL_CHECK_OUTPUT
 c = stability.chassis_pivot(t)
-print(f"W_c = {c.weight / kN:.4f} kN, h1c = {c.h1c / mm:.1f} mm at theta1c = {c.theta1c / deg:.2f} deg")
+print(
+    f"W_c = {c.weight / kN:.4f} kN, h1c = {c.h1c / mm:.1f} mm at theta1c = {c.theta1c / deg:.2f} deg"
+)
 print(f"I_yyc + m_c h1c^2 = {c.inertia_axle:.0f} kg m^2")
 
 # %% [markdown]
@@ -45,8 +48,10 @@ print(f"I_yyc + m_c h1c^2 = {c.inertia_axle:.0f} kg m^2")
 # %%
 # NBVAL_CHECK_OUTPUT
 for beta in (0, 15):
-    print(f"slope {beta:2d} deg: balance point at theta = "
-          f"{stability.static_instability_angle(t, beta * deg) / deg:.2f} deg")
+    print(
+        f"slope {beta:2d} deg: balance point at theta = "
+        f"{stability.static_instability_angle(t, beta * deg) / deg:.2f} deg"
+    )
 
 # %% [markdown]
 # ## The critical pitch rate
@@ -62,9 +67,13 @@ theta = np.linspace(0, 70, 141) * deg
 fig, ax = plt.subplots(figsize=(5.5, 3.2))
 for beta in (0, 10, 15, 20):
     ok = theta <= stability.static_instability_angle(t, beta * deg)
-    ax.plot(theta[ok] / deg, stability.critical_pitch_rate(t, theta[ok], beta * deg), label=f"slope {beta} deg")
-ax.set(xlabel=r"pitch $\theta$ (deg)", ylabel=r"critical rate $\dot\theta_s$ (rad/s)"); ax.legend();
-
+    ax.plot(
+        theta[ok] / deg,
+        stability.critical_pitch_rate(t, theta[ok], beta * deg),
+        label=f"slope {beta} deg",
+    )
+ax.set(xlabel=r"pitch $\theta$ (deg)", ylabel=r"critical rate $\dot\theta_s$ (rad/s)")
+ax.legend()
 # %% [markdown]
 # Problem 14.8: a stuck tractor on an effective 15° slope, clutch released at 20° with the
 # chassis pitching back at 1.6 rad/s:
@@ -72,8 +81,10 @@ ax.set(xlabel=r"pitch $\theta$ (deg)", ylabel=r"critical rate $\dot\theta_s$ (ra
 # %%
 # NBVAL_CHECK_OUTPUT
 rate = stability.critical_pitch_rate(t, 20 * deg, 15 * deg)
-print(f"critical rate at 20 deg on 15 deg: {rate:.2f} rad/s -> 1.6 rad/s "
-      f"{'overturns' if 1.6 > rate else 'recovers'}")
+print(
+    f"critical rate at 20 deg on 15 deg: {rate:.2f} rad/s -> 1.6 rad/s "
+    f"{'overturns' if 1.6 > rate else 'recovers'}"
+)
 
 # %% [markdown]
 # ## Simulating both outcomes
@@ -85,7 +96,9 @@ print(f"critical rate at 20 deg on 15 deg: {rate:.2f} rad/s -> 1.6 rad/s "
 # NBVAL_CHECK_OUTPUT
 runs = {w: stability.simulate_rearward_pitch(t, 20 * deg, w, slope=15 * deg) for w in (1.2, 1.6)}
 for w, r in runs.items():
-    print(f"{w} rad/s: {r.outcome}, largest angle {r.theta_max / deg:.1f} deg, after {r.event_time:.2f} s")
+    print(
+        f"{w} rad/s: {r.outcome}, largest angle {r.theta_max / deg:.1f} deg, after {r.event_time:.2f} s"
+    )
 
 # %% tags=["animation", "nbval-ignore-output"]
 anim = drawing.animate_overturn(t, runs[1.2].t, runs[1.2].theta, slope=15 * deg, frames=20)

@@ -9,15 +9,15 @@
 # for the natural frequencies and mode shapes (14.38-14.45).
 
 # %%
-import numpy as np
 import matplotlib.pyplot as plt
+import numpy as np
 from IPython.display import HTML
+
 import tractorlib as tl
-from tractorlib import ride, drawing, widgets
-from tractorlib.units import kN, mm
+from tractorlib import drawing, ride, widgets
 
 t = tl.load_tractor()
-plt.rcParams.update({"savefig.dpi": 60, "animation.frame_format": "jpeg"})   # small animation frames
+plt.rcParams.update({"savefig.dpi": 60, "animation.frame_format": "jpeg"})  # small animation frames
 
 # %% [markdown]
 # ## Tyre springs
@@ -31,7 +31,9 @@ plt.rcParams.update({"savefig.dpi": 60, "animation.frame_format": "jpeg"})   # s
 # NBVAL_CHECK_OUTPUT
 k = ride.tire_spring_rates(t)
 print(f"per tyre: front {k.front_per_tire / 1e3:.0f} kN/m, rear {k.rear_per_tire / 1e3:.0f} kN/m")
-print(f"axle totals: K_f = {k.K_f / 1e3:.1f} kN/m ({k.front_tires} tyres), K_r = {k.K_r / 1e3:.1f} kN/m ({k.rear_tires} tyres)")
+print(
+    f"axle totals: K_f = {k.K_f / 1e3:.1f} kN/m ({k.front_tires} tyres), K_r = {k.K_r / 1e3:.1f} kN/m ({k.rear_tires} tyres)"
+)
 
 # %% [markdown]
 # ## The linear model
@@ -118,9 +120,10 @@ print("rear tyres excite the modes at ", np.round(lope.rear, 2), "m/s")
 freq = np.linspace(0.2, 4.0, 300)
 resp = ride.frequency_response(ride.ride_model(t, C_f=4e3, C_r=8e3), freq, 5.0)
 fig, ax = plt.subplots(figsize=(5.5, 3))
-ax.plot(freq, np.abs(resp.bounce), label="bounce (m/m)"); ax.plot(freq, np.abs(resp.pitch), label="pitch (rad/m)")
-ax.set(xlabel="excitation frequency (Hz)", title="Ground wave at 5 m/s"); ax.legend();
-
+ax.plot(freq, np.abs(resp.bounce), label="bounce (m/m)")
+ax.plot(freq, np.abs(resp.pitch), label="pitch (rad/m)")
+ax.set(xlabel="excitation frequency (Hz)", title="Ground wave at 5 m/s")
+ax.legend()
 # %% [markdown]
 # ## Try it: the ride app
 #

@@ -9,11 +9,12 @@
 # understeer coefficient $K_{us}$.
 
 # %%
-import numpy as np
 import matplotlib.pyplot as plt
+import numpy as np
+
 import tractorlib as tl
 from tractorlib import handling, widgets
-from tractorlib.units import kN, deg
+from tractorlib.units import deg
 
 t = tl.load_tractor()
 
@@ -46,7 +47,9 @@ print(f"C_af = {C_af / 1e3:.0f} kN/rad (2 tyres), C_ar = {C_ar / 1e3:.0f} kN/rad
 # NBVAL_CHECK_OUTPUT
 K_us = handling.understeer_coefficient(t)
 print(f"K_us = {K_us:.4f} rad -> {handling.steer_behaviour(t)}")
-print(f"characteristic speed {handling.characteristic_speed(t):.1f} m/s; critical speed {handling.critical_speed(t)}")
+print(
+    f"characteristic speed {handling.characteristic_speed(t):.1f} m/s; critical speed {handling.critical_speed(t)}"
+)
 
 # %% [markdown]
 # Steer angle needed to hold a 20 m circle, against speed; an oversteering variant (rear tyres
@@ -58,12 +61,16 @@ soft = handling.bicycle_model(t, C_ar=0.4 * C_ar, yaw_inertia="pitch")
 fig, ax = plt.subplots(figsize=(5.5, 3.2))
 ax.plot(speed, handling.steady_state_steer(t, speed, 20.0) / deg, label="homework tractor")
 ax.plot(speed, handling.steady_state_steer(soft, speed, 20.0) / deg, label="rear $C_\\alpha$ x 0.4")
-ax.set(xlabel="speed u (m/s)", ylabel=r"steer angle $\delta_f$ (deg)", title="Holding a 20 m circle"); ax.legend();
-
+ax.set(
+    xlabel="speed u (m/s)", ylabel=r"steer angle $\delta_f$ (deg)", title="Holding a 20 m circle"
+)
+ax.legend()
 # %%
 # NBVAL_CHECK_OUTPUT
-print(f"softened rear: K_us = {handling.understeer_coefficient(soft):+.4f} rad, "
-      f"{handling.steer_behaviour(soft)}, critical speed {handling.critical_speed(soft):.2f} m/s")
+print(
+    f"softened rear: K_us = {handling.understeer_coefficient(soft):+.4f} rad, "
+    f"{handling.steer_behaviour(soft)}, critical speed {handling.critical_speed(soft):.2f} m/s"
+)
 
 # %% [markdown]
 # ## Transients: eqs 14.48-14.49
@@ -79,9 +86,11 @@ u = np.linspace(1, 25, 100)
 lam_t = handling.eigenvalues(t, u, yaw_inertia="pitch")
 lam_s = handling.eigenvalues(soft, u)
 fig, ax = plt.subplots(figsize=(5.5, 3.2))
-ax.plot(u, lam_t.real.max(axis=-1), label="homework tractor"); ax.plot(u, lam_s.real.max(axis=-1), label="softened rear")
-ax.axhline(0, color="k", lw=0.8); ax.set(xlabel="speed (m/s)", ylabel="largest real part (1/s)"); ax.legend();
-
+ax.plot(u, lam_t.real.max(axis=-1), label="homework tractor")
+ax.plot(u, lam_s.real.max(axis=-1), label="softened rear")
+ax.axhline(0, color="k", lw=0.8)
+ax.set(xlabel="speed (m/s)", ylabel="largest real part (1/s)")
+ax.legend()
 # %% [markdown]
 # A step steer of 0.05 rad at 5 m/s: the yaw rate settles on the steady value of 14.52 within
 # about half a second.
@@ -89,9 +98,10 @@ ax.axhline(0, color="k", lw=0.8); ax.set(xlabel="speed (m/s)", ylabel="largest r
 # %%
 step = handling.step_steer(t, 5.0, 0.05, duration=3.0, yaw_inertia="pitch")
 fig, ax = plt.subplots(figsize=(5.5, 3))
-ax.plot(step.t, step.r, label="yaw rate r"); ax.axhline(step.r_ss, ls="--", color="k", lw=0.8, label="steady state")
-ax.set(xlabel="time (s)", ylabel="r (rad/s)"); ax.legend();
-
+ax.plot(step.t, step.r, label="yaw rate r")
+ax.axhline(step.r_ss, ls="--", color="k", lw=0.8, label="steady state")
+ax.set(xlabel="time (s)", ylabel="r (rad/s)")
+ax.legend()
 # %% [markdown]
 # ## Try it: the handling app
 

@@ -10,14 +10,14 @@
 # the dangerous case (problem 14.11).
 
 # %%
-import numpy as np
 import matplotlib.pyplot as plt
+import numpy as np
+
 import tractorlib as tl
-from tractorlib import stability, drawing, widgets
-from tractorlib.units import mm, deg
+from tractorlib import drawing, stability, widgets
 
 t = tl.load_tractor()
-loader = stability.FrontLoader(4000.0 + 5000.0, 2.0, 1.75)   # loader + bucket load, raised (14.11b)
+loader = stability.FrontLoader(4000.0 + 5000.0, 2.0, 1.75)  # loader + bucket load, raised (14.11b)
 
 # %% [markdown]
 # ## The tipping axis
@@ -46,8 +46,10 @@ drawing.plan_view_tipping(t, cg=(cg0.x, cg0.y), cg_with_loader=(cg1.x, cg1.y))
 # NBVAL_CHECK_OUTPUT
 for name, ld in (("no loader", None), ("raised loader", loader)):
     r = stability.lateral_overturn(t, 6.2, 7.0, loader=ld)
-    print(f"{name:13s}: u_s = {float(r.overturn_speed):.2f} m/s -> "
-          f"{'IN DANGER' if r.in_danger else 'safe'} at 6.2 m/s")
+    print(
+        f"{name:13s}: u_s = {float(r.overturn_speed):.2f} m/s -> "
+        f"{'IN DANGER' if r.in_danger else 'safe'} at 6.2 m/s"
+    )
 
 # %% [markdown]
 # The loader raises the CG (larger $z_{cg}$) and moves it forward, towards the narrow front where
@@ -60,8 +62,8 @@ radius = np.linspace(3, 20, 60)
 fig, ax = plt.subplots(figsize=(5.5, 3.2))
 ax.plot(radius, stability.overturn_speed(t, radius), label="no loader")
 ax.plot(radius, stability.overturn_speed(t, radius, loader=loader), label="raised loader")
-ax.set(xlabel="turn radius R (m)", ylabel="overturn speed $u_s$ (m/s)"); ax.legend();
-
+ax.set(xlabel="turn radius R (m)", ylabel="overturn speed $u_s$ (m/s)")
+ax.legend()
 # %% [markdown]
 # ## Try it: the lateral-overturn app
 

@@ -9,11 +9,12 @@
 # and see how sensitive the height is to the scale reading.
 
 # %%
-import numpy as np
 import matplotlib.pyplot as plt
+import numpy as np
+
 import tractorlib as tl
 from tractorlib import measurement
-from tractorlib.units import kN, mm, deg
+from tractorlib.units import deg, kN, mm
 
 # %% [markdown]
 # ## Level weighing: how far forward is the CG?
@@ -49,7 +50,7 @@ print(f"tilt lambda = {lam / deg:.2f} deg")
 # %%
 # NBVAL_CHECK_OUTPUT
 W = R_f + R_r
-R_f_raised = W - 59.1881 * kN        # the scale read the rear axle: R'_r
+R_f_raised = W - 59.1881 * kN  # the scale read the rear axle: R'_r
 h = measurement.cg_height_from_raised_weighing(l, W, R_f_raised, L, r_f, r_r, n)
 print(f"R'_f = {R_f_raised / kN:.4f} kN,  h = {h / mm:.1f} mm above the rear-axle centre")
 
@@ -59,8 +60,10 @@ print(f"R'_f = {R_f_raised / kN:.4f} kN,  h = {h / mm:.1f} mm above the rear-axl
 
 # %%
 t = tl.load_tractor()
-print(f"l = {t.cg_ahead / mm:.1f} mm, h = {t.cg_height / mm:.1f} mm, "
-      f"CG {t.cg_above_ground / mm:.0f} mm above the ground (rolling radius)")
+print(
+    f"l = {t.cg_ahead / mm:.1f} mm, h = {t.cg_height / mm:.1f} mm, "
+    f"CG {t.cg_above_ground / mm:.0f} mm above the ground (rolling radius)"
+)
 
 # %% [markdown]
 # ## How good is the height estimate?
@@ -71,16 +74,21 @@ print(f"l = {t.cg_ahead / mm:.1f} mm, h = {t.cg_height / mm:.1f} mm, "
 # and the estimate less sensitive. We re-run eq. 14.60 with the rear reading 50 N too high:
 
 # %%
-heights = np.linspace(1.2, 2.0, 9)          # front wheel-centre height n, m
-err = [measurement.cg_height_from_raised_weighing(l, W, R_f_raised - 50.0, L, r_f, r_r, nn)
-       - measurement.cg_height_from_raised_weighing(l, W, R_f_raised, L, r_f, r_r, nn)
-       for nn in heights]
+heights = np.linspace(1.2, 2.0, 9)  # front wheel-centre height n, m
+err = [
+    measurement.cg_height_from_raised_weighing(l, W, R_f_raised - 50.0, L, r_f, r_r, nn)
+    - measurement.cg_height_from_raised_weighing(l, W, R_f_raised, L, r_f, r_r, nn)
+    for nn in heights
+]
 
 # %%
 fig, ax = plt.subplots(figsize=(5, 3))
 ax.plot(heights, np.array(err) / mm, "o-")
-ax.set(xlabel="front wheel-centre height n (m)", ylabel="error in h (mm)",
-       title="Effect of a 50 N scale error on the CG height");
+ax.set(
+    xlabel="front wheel-centre height n (m)",
+    ylabel="error in h (mm)",
+    title="Effect of a 50 N scale error on the CG height",
+)
 
 # %% [markdown]
 # At the homework's $n = 1.6$ m a 50 N error (0.05 % of the weight) moves $h$ by about 3.6 mm:

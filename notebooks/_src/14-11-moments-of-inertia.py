@@ -9,8 +9,9 @@
 # timed.
 
 # %%
-import numpy as np
 import matplotlib.pyplot as plt
+import numpy as np
+
 import tractorlib as tl
 from tractorlib import measurement
 from tractorlib.units import kN, mm
@@ -55,8 +56,9 @@ print(f"shortest possible period {T_min:.3f} s; measured 3.694 s")
 fig, ax = plt.subplots(figsize=(5, 3))
 ax.plot(periods, np.array(inertia) / 1e3)
 ax.axvline(3.694, color="k", lw=0.8, ls="--")
-ax.set(xlabel="period T (s)", ylabel="$I_{yyt}$ (1000 kg m$^2$)", title="Pendulum period and inertia");
-
+ax.set(
+    xlabel="period T (s)", ylabel="$I_{yyt}$ (1000 kg m$^2$)", title="Pendulum period and inertia"
+)
 # %%
 # NBVAL_CHECK_OUTPUT
 dI = measurement.pendulum_inertia(3.704, t.mass, R_o, t.gravity) - I_t
@@ -76,8 +78,10 @@ print(f"a 0.01 s longer period adds {dI:.0f} kg m^2 ({dI / I_t:.1%})")
 # NBVAL_CHECK_OUTPUT
 wheels, chassis = t.rear_wheels, t.chassis
 print(f"rear wheels: {wheels.mass * t.gravity / kN:.3f} kN, I_yyw = {wheels.inertia:.1f} kg m^2")
-print(f"chassis: W_c = {chassis.mass * t.gravity / kN:.4f} kN, x = {chassis.x / mm:.1f} mm, "
-      f"z = {chassis.z / mm:.1f} mm, I_yyc = {chassis.inertia:.1f} kg m^2")
+print(
+    f"chassis: W_c = {chassis.mass * t.gravity / kN:.4f} kN, x = {chassis.x / mm:.1f} mm, "
+    f"z = {chassis.z / mm:.1f} mm, I_yyc = {chassis.inertia:.1f} kg m^2"
+)
 
 # %% [markdown]
 # Because the wheels' CG is on the axle, taking them away slides the CG straight outward along
@@ -91,7 +95,9 @@ print(f"tractor z/x = {t.cg_height / t.cg_ahead:.6f}, chassis z/x = {chassis.z /
 
 # %%
 whole = measurement.combine_parts(chassis, wheels)
-print(f"recombined: m = {whole.mass:.1f} kg, I = {whole.inertia:.0f} kg m^2 (tractor {t.pitch_inertia:.0f})")
+print(
+    f"recombined: m = {whole.mass:.1f} kg, I = {whole.inertia:.0f} kg m^2 (tractor {t.pitch_inertia:.0f})"
+)
 
 # %% [markdown]
 # ## Exercises

@@ -24,8 +24,8 @@
 
 # %%
 import tractorlib as tl
-from tractorlib import statics, stability, ride, handling
-from tractorlib.units import kN, mm, deg
+from tractorlib import handling, ride, stability, statics
+from tractorlib.units import deg, kN, mm
 
 t = tl.load_tractor()
 
@@ -34,15 +34,20 @@ t = tl.load_tractor()
 #
 # The headline numbers for the homework tractor. Each comes from one library call:
 
+
 # %%
 # NBVAL_CHECK_OUTPUT
 def headline(tr):
     ps = statics.stability_limited_pull(tr, slope=10 * deg, drawbar_angle=15 * deg).pull
     rate = stability.critical_pitch_rate(tr, 0.0)
     f = ride.natural_frequencies(tr).frequency
-    return (f"front lifts at {ps / kN:5.1f} kN on 10 deg | critical pitch rate {rate:.2f} rad/s | "
-            f"ride {f[0]:.2f}/{f[1]:.2f} Hz | K_us {handling.understeer_coefficient(tr):+.4f} rad | "
-            f"tips at {stability.overturn_speed(tr, 7.0):.2f} m/s on R = 7 m")
+    return (
+        f"front lifts at {ps / kN:5.1f} kN on 10 deg | critical pitch rate {rate:.2f} rad/s | "
+        f"ride {f[0]:.2f}/{f[1]:.2f} Hz | K_us {handling.understeer_coefficient(tr):+.4f} rad | "
+        f"tips at {stability.overturn_speed(tr, 7.0):.2f} m/s on R = 7 m"
+    )
+
+
 print(headline(t))
 
 # %% [markdown]

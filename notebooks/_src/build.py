@@ -13,6 +13,7 @@ Usage::
 The written notebooks have no outputs; ``make notebooks`` then executes them in place.
 The sources are the truth: edit them, not the .ipynb (a rebuild overwrites the .ipynb).
 """
+
 import json
 import re
 import sys
@@ -54,12 +55,16 @@ def parse(text):
 
 def build(path):
     nb = nbformat.v4.new_notebook()
-    nb.metadata = {"kernelspec": {"display_name": "Python 3", "language": "python",
-                                  "name": "python3"},
-                   "language_info": {"name": "python"}}
+    nb.metadata = {
+        "kernelspec": {"display_name": "Python 3", "language": "python", "name": "python3"},
+        "language_info": {"name": "python"},
+    }
     for kind, body, tags in parse(path.read_text()):
-        cell = (nbformat.v4.new_markdown_cell(body) if kind == "markdown"
-                else nbformat.v4.new_code_cell(body))
+        cell = (
+            nbformat.v4.new_markdown_cell(body)
+            if kind == "markdown"
+            else nbformat.v4.new_code_cell(body)
+        )
         if tags:
             cell.metadata["tags"] = list(tags)
         nb.cells.append(cell)

@@ -13,14 +13,15 @@
 
 # %%
 import numpy as np
+
 import tractorlib as tl
-from tractorlib import measurement, statics, stability, ride, handling, drawing
+from tractorlib import drawing, handling, measurement, ride, stability, statics
 from tractorlib.homework import answers_by_id
 from tractorlib.homework.statics_problems import matched_front_ratio
-from tractorlib.units import kN, mm, deg, rpm, kW
+from tractorlib.units import deg, kN, kW, mm, rpm
 
 t = tl.load_tractor()
-alpha = 15 * deg          # drawbar force 15 deg below the horizontal (14.4-14.7)
+alpha = 15 * deg  # drawbar force 15 deg below the horizontal (14.4-14.7)
 
 # %% [markdown]
 # ## 14.1 Centre of gravity by weighing
@@ -68,7 +69,9 @@ m_t = W / t.gravity
 R_o = 2200 * mm - h
 I_o = W * R_o * (3.694 / (2 * np.pi)) ** 2
 I_yyt = measurement.pendulum_inertia(3.694, m_t, R_o, t.gravity)
-print(f"m_t = {m_t:.1f} kg, R_o = {R_o / mm:.1f} mm, I_o = {I_o:.0f} kg m^2, I_yyt = {I_yyt:.0f} kg m^2")
+print(
+    f"m_t = {m_t:.1f} kg, R_o = {R_o / mm:.1f} mm, I_o = {I_o:.0f} kg m^2, I_yyt = {I_yyt:.0f} kg m^2"
+)
 
 # %% [markdown]
 # ## 14.3 Chassis properties
@@ -85,8 +88,10 @@ print(f"m_t = {m_t:.1f} kg, R_o = {R_o / mm:.1f} mm, I_o = {I_o:.0f} kg m^2, I_y
 # %%
 # NBVAL_CHECK_OUTPUT
 c = t.chassis
-print(f"m_t/m_c = {t.mass / c.mass:.5f}; theta1t = {t.theta1t / deg:.4f} deg, "
-      f"theta1c = {np.degrees(np.arctan2(c.z, c.x)):.4f} deg")
+print(
+    f"m_t/m_c = {t.mass / c.mass:.5f}; theta1t = {t.theta1t / deg:.4f} deg, "
+    f"theta1c = {np.degrees(np.arctan2(c.z, c.x)):.4f} deg"
+)
 
 # %% [markdown]
 # **(b)** Four rear wheels of 3.510 kN and 120.1 kg m² each, at the axle. Removing them from the
@@ -97,8 +102,10 @@ print(f"m_t/m_c = {t.mass / c.mass:.5f}; theta1t = {t.theta1t / deg:.4f} deg, "
 # NBVAL_CHECK_OUTPUT
 wheels = t.rear_wheels
 print(f"wheels: m_w = {wheels.mass:.1f} kg, I_yyw = {wheels.inertia:.1f} kg m^2")
-print(f"W_c = {c.mass * t.gravity / kN:.4f} kN, h1c cos = {c.x / mm:.2f} mm, "
-      f"h1c sin = {c.z / mm:.2f} mm, I_yyc = {c.inertia:.1f} kg m^2")
+print(
+    f"W_c = {c.mass * t.gravity / kN:.4f} kN, h1c cos = {c.x / mm:.2f} mm, "
+    f"h1c sin = {c.z / mm:.2f} mm, I_yyc = {c.inertia:.1f} kg m^2"
+)
 
 # %% [markdown]
 # ## 14.4 Stability-limited pull, standard hitch
@@ -118,7 +125,9 @@ print(f"W_c = {c.mass * t.gravity / kN:.4f} kN, h1c cos = {c.x / mm:.2f} mm, "
 # NBVAL_CHECK_OUTPUT
 arms = statics.axle_reactions(t, 0.0, drawbar_angle=alpha, rear_resistance_ratio=0.0325)
 lim4 = statics.stability_limited_pull(t, drawbar_angle=alpha, rear_resistance_ratio=0.0325)
-print(f"e_r = {0.0325 * t.r_r / mm:.2f} mm, L1 = {arms.L1 / mm:.2f} mm, L2 = {arms.L2 / mm:.2f} mm, y_r = {arms.y_r / mm:.2f} mm")
+print(
+    f"e_r = {0.0325 * t.r_r / mm:.2f} mm, L1 = {arms.L1 / mm:.2f} mm, L2 = {arms.L2 / mm:.2f} mm, y_r = {arms.y_r / mm:.2f} mm"
+)
 print(f"P_s = {lim4.P_s / kN:.3f} kN, P_s cos(alpha) = {lim4.pull / kN:.3f} kN")
 
 # %% [markdown]
@@ -131,7 +140,9 @@ print(f"P_s = {lim4.P_s / kN:.3f} kN, P_s cos(alpha) = {lim4.pull / kN:.3f} kN")
 # NBVAL_CHECK_OUTPUT
 chk4 = statics.traction_check(t, lim4.pull, drawbar_angle=alpha, cone_index=1750e3)
 print(f"R_r = {chk4.R_r / kN:.3f} kN, F_r needed = {chk4.F_r / kN:.3f} kN, B_n = {chk4.Bn_r:.2f}")
-print(f"mu needed = {chk4.mu_required:.3f} > mu_max = {chk4.mu_max:.3f}: sufficient = {chk4.sufficient}")
+print(
+    f"mu needed = {chk4.mu_required:.3f} > mu_max = {chk4.mu_max:.3f}: sufficient = {chk4.sufficient}"
+)
 
 # %% [markdown]
 # The tyres would need to push about 108 % of their load forward, but even spinning flat out
@@ -173,8 +184,12 @@ print(f"mu needed = {chk5.mu_required:.4f} < mu_max = {chk5.mu_max:.4f}; slip = 
 
 # %%
 # NBVAL_CHECK_OUTPUT
-op5 = statics.operating_point(tr, lim5.pull, 3, drawbar_angle=alpha, rear_resistance_ratio=0.0325, front_resistance_ratio=0.0)
-print(f"(c) T_e needed = {op5.engine_torque:.1f} N m (engine gives up to {t.drivetrain.engine.max_torque:.0f} N m): {op5.status}")
+op5 = statics.operating_point(
+    tr, lim5.pull, 3, drawbar_angle=alpha, rear_resistance_ratio=0.0325, front_resistance_ratio=0.0
+)
+print(
+    f"(c) T_e needed = {op5.engine_torque:.1f} N m (engine gives up to {t.drivetrain.engine.max_torque:.0f} N m): {op5.status}"
+)
 print(f"    engine speed {op5.engine_speed / rpm:.1f} rpm, axle speed {op5.axle_speed_r:.4f} rad/s")
 print(f"(d) forward speed {op5.travel_speed:.4f} m/s")
 
@@ -184,7 +199,9 @@ print(f"(d) forward speed {op5.travel_speed:.4f} m/s")
 
 # %%
 # NBVAL_CHECK_OUTPUT
-print(f"(e) engine {op5.engine_power / kW:.2f} kW, axle {op5.axle_power / kW:.2f} kW, drawbar {op5.drawbar_power / kW:.2f} kW")
+print(
+    f"(e) engine {op5.engine_power / kW:.2f} kW, axle {op5.axle_power / kW:.2f} kW, drawbar {op5.drawbar_power / kW:.2f} kW"
+)
 print(f"(f) tractive efficiency {op5.tractive_efficiency:.3f}")
 print(f"(g) power delivery efficiency {op5.power_delivery_efficiency:.3f}")
 
@@ -202,8 +219,12 @@ print(f"(g) power delivery efficiency {op5.power_delivery_efficiency:.3f}")
 # %%
 # NBVAL_CHECK_OUTPUT
 op6 = statics.operating_point(t, 30 * kN, 7, drawbar_angle=alpha)
-print(f"R_f {op6.R_f / kN:.3f}  R_r {op6.R_r / kN:.3f}  TF_f {op6.TF_f / kN:.3f}  TF_r {op6.TF_r / kN:.3f}  F_r {op6.F_r / kN:.3f} kN")
-print(f"B_n front {op6.Bn_f:.2f}, rear {op6.Bn_r:.2f}; slip {op6.s_r:.4f}; speed {op6.travel_speed:.3f} m/s")
+print(
+    f"R_f {op6.R_f / kN:.3f}  R_r {op6.R_r / kN:.3f}  TF_f {op6.TF_f / kN:.3f}  TF_r {op6.TF_r / kN:.3f}  F_r {op6.F_r / kN:.3f} kN"
+)
+print(
+    f"B_n front {op6.Bn_f:.2f}, rear {op6.Bn_r:.2f}; slip {op6.s_r:.4f}; speed {op6.travel_speed:.3f} m/s"
+)
 
 # %% [markdown]
 # **(b)** The same pull up a 10° slope: the weight's component adds
@@ -228,7 +249,9 @@ print(f"slip {op6b.s_r:.4f}, speed {op6b.travel_speed:.3f} m/s")
 
 # %%
 # NBVAL_CHECK_OUTPUT
-print(f"r_f / r_r = {t.r_f / mm:.1f} / {t.r_r / mm:.1f} = {matched_front_ratio(t):.4f} (the book's 0.759)")
+print(
+    f"r_f / r_r = {t.r_f / mm:.1f} / {t.r_r / mm:.1f} = {matched_front_ratio(t):.4f} (the book's 0.759)"
+)
 
 # %% [markdown]
 # In practice manufacturers give the front axle a small lead (1-5 % faster) so that it never
@@ -239,8 +262,10 @@ print(f"r_f / r_r = {t.r_f / mm:.1f} / {t.r_r / mm:.1f} = {matched_front_ratio(t
 # %%
 # NBVAL_CHECK_OUTPUT
 op7 = statics.operating_point(t.four_wheel_drive(), 30 * kN, 7, drawbar_angle=alpha)
-print(f"R_f {op7.R_f / kN:.3f}  R_r {op7.R_r / kN:.3f}  TF_f {op7.TF_f / kN:.3f}  TF_r {op7.TF_r / kN:.3f}"
-      f"  F_f {op7.F_f / kN:.3f}  F_r {op7.F_r / kN:.3f} kN")
+print(
+    f"R_f {op7.R_f / kN:.3f}  R_r {op7.R_r / kN:.3f}  TF_f {op7.TF_f / kN:.3f}  TF_r {op7.TF_r / kN:.3f}"
+    f"  F_f {op7.F_f / kN:.3f}  F_r {op7.F_r / kN:.3f} kN"
+)
 print(f"s_f {op7.s_f:.4f}, s_r {op7.s_r:.4f}, speed {op7.travel_speed:.3f} m/s")
 
 # %% [markdown]
@@ -257,7 +282,9 @@ print(f"s_f {op7.s_f:.4f}, s_r {op7.s_r:.4f}, speed {op7.travel_speed:.3f} m/s")
 # NBVAL_CHECK_OUTPUT
 cp = stability.chassis_pivot(t)
 rate = stability.critical_pitch_rate(t, 20 * deg, 15 * deg)
-print(f"I_yyc + m_c h1c^2 = {cp.inertia_axle:.0f} kg m^2, W_c h1c = {cp.weight * cp.h1c / 1e3:.3f} kN m")
+print(
+    f"I_yyc + m_c h1c^2 = {cp.inertia_axle:.0f} kg m^2, W_c h1c = {cp.weight * cp.h1c / 1e3:.3f} kN m"
+)
 print(f"critical rate {rate:.3f} rad/s < 1.6 rad/s: the tractor is in danger of overturning")
 
 # %% [markdown]
@@ -279,7 +306,9 @@ k = ride.tire_spring_rates(t)
 modes = ride.natural_frequencies(t)
 print(f"static tyre loads: front {R_fs / 2 / kN:.3f} kN, rear {R_rs / 4 / kN:.3f} kN")
 print(f"K_f = {k.front_per_tire / kN:.1f} kN/m, K_r = {k.rear_per_tire / kN:.1f} kN/m per tyre")
-print(f"natural frequencies {modes.frequency[0]:.3f} and {modes.frequency[1]:.3f} Hz; nodes {modes.node[0]:+.2f}, {modes.node[1]:+.2f} m ahead of the CG")
+print(
+    f"natural frequencies {modes.frequency[0]:.3f} and {modes.frequency[1]:.3f} Hz; nodes {modes.node[0]:+.2f}, {modes.node[1]:+.2f} m ahead of the CG"
+)
 
 # %% [markdown]
 # The modes (compare Fig. 14.15; dashed: the undisturbed tractor). The 1.68 Hz mode rocks about a
@@ -296,8 +325,12 @@ drawing.mode_shapes_figure(t, [(f, ratio, 1.0) for f, ratio in zip(modes.frequen
 # %%
 # NBVAL_CHECK_OUTPUT
 lope = ride.road_lope_speeds(t)
-print(f"front tyres (c = {t.front.tire.rolling_circumference:.3f} m): {lope.front[0]:.2f} and {lope.front[1]:.2f} m/s")
-print(f"rear tyres  (c = {t.rear.tire.rolling_circumference:.3f} m): {lope.rear[0]:.2f} and {lope.rear[1]:.2f} m/s")
+print(
+    f"front tyres (c = {t.front.tire.rolling_circumference:.3f} m): {lope.front[0]:.2f} and {lope.front[1]:.2f} m/s"
+)
+print(
+    f"rear tyres  (c = {t.rear.tire.rolling_circumference:.3f} m): {lope.rear[0]:.2f} and {lope.rear[1]:.2f} m/s"
+)
 
 # %% [markdown]
 # ## 14.10 Understeer
@@ -337,8 +370,12 @@ print(f"characteristic speed {handling.characteristic_speed(t):.1f} m/s")
 # NBVAL_CHECK_OUTPUT
 axis = stability.tipping_axis(t.wheelbase, 0.5, 2.0)
 cg = stability.lateral_cg(t)
-print(f"B = {axis.B:.4f} m, gamma = {axis.gamma / deg:.3f} deg, CG ({cg.x:.4f}, {cg.y:.4f}, {cg.z:.4f}) m, A = {axis.arm(cg.x, cg.y):.4f} m")
-print(f"(a) u_s = {stability.overturn_speed(t, 7.0):.2f} m/s > 6.2 m/s: not in danger (margin 0.29 m/s)")
+print(
+    f"B = {axis.B:.4f} m, gamma = {axis.gamma / deg:.3f} deg, CG ({cg.x:.4f}, {cg.y:.4f}, {cg.z:.4f}) m, A = {axis.arm(cg.x, cg.y):.4f} m"
+)
+print(
+    f"(a) u_s = {stability.overturn_speed(t, 7.0):.2f} m/s > 6.2 m/s: not in danger (margin 0.29 m/s)"
+)
 
 # %% [markdown]
 # **(b)** The loader (4000 N) and its load (5000 N), raised, act together 2 m ahead of and 1.75 m
@@ -349,8 +386,12 @@ print(f"(a) u_s = {stability.overturn_speed(t, 7.0):.2f} m/s > 6.2 m/s: not in d
 # NBVAL_CHECK_OUTPUT
 loader = stability.FrontLoader(9000.0, 2.0, 1.75)
 cgl = stability.lateral_cg(t, loader)
-print(f"CG with loader ({cgl.x:.4f}, {cgl.y:.4f}, {cgl.z:.4f}) m, A = {axis.arm(cgl.x, cgl.y):.4f} m")
-print(f"(b) u_s = {stability.overturn_speed(t, 7.0, loader=loader):.2f} m/s < 6.2 m/s: in danger of overturning")
+print(
+    f"CG with loader ({cgl.x:.4f}, {cgl.y:.4f}, {cgl.z:.4f}) m, A = {axis.arm(cgl.x, cgl.y):.4f} m"
+)
+print(
+    f"(b) u_s = {stability.overturn_speed(t, 7.0, loader=loader):.2f} m/s < 6.2 m/s: in danger of overturning"
+)
 
 # %% [markdown]
 # ## Where the book's numbers and ours disagree
@@ -396,7 +437,9 @@ print(f"353 and 379 kN/m as axle totals: {wrong.frequency[0]:.2f} and {wrong.fre
 hb = t.with_handbook_deflection()
 for tire, tire_hb in ((t.front.tire, hb.front.tire), (t.rear.tire, hb.rear.tire)):
     for law in (tire.deflection_law, tire_hb.deflection_law):
-        print(f"{tire.name}: delta = {law.reference_deflection / mm:6.2f} mm x (W / {law.reference_load / kN:.3f} kN)^{law.exponent:.4f}")
+        print(
+            f"{tire.name}: delta = {law.reference_deflection / mm:6.2f} mm x (W / {law.reference_load / kN:.3f} kN)^{law.exponent:.4f}"
+        )
 
 # %% [markdown]
 # At the static loads the handbook law gives about 6 % less deflection, hence stiffer tyres.
@@ -408,7 +451,9 @@ for tire, tire_hb in ((t.front.tire, hb.front.tire), (t.rear.tire, hb.rear.tire)
 fit, hand = answers_by_id(), answers_by_id(deflection="handbook")
 for key, a in fit.items():
     if a.is_numeric and abs(hand[key].rel_diff - a.rel_diff) > 2e-4:
-        print(f"{key:32s} book {a.printed:>7s}  fitted {float(a.computed):8.5g}  handbook {float(hand[key].computed):8.5g} ({hand[key].rel_diff:+.2%})")
+        print(
+            f"{key:32s} book {a.printed:>7s}  fitted {float(a.computed):8.5g}  handbook {float(hand[key].computed):8.5g} ({hand[key].rel_diff:+.2%})"
+        )
 
 # %% [markdown]
 # The handbook-only law misses by up to 1.1 % in the motion resistances of 14.6-14.7 and by
@@ -426,6 +471,7 @@ for key, a in fit.items():
 # %%
 # NBVAL_CHECK_OUTPUT
 from tractorlib.__main__ import main
+
 status = main(["homework"])
 
 # %% [markdown]

@@ -15,18 +15,24 @@ says why (see ``data/TIRE_DEFLECTION.md``).
 >>> ans["14.1a.l"].printed, round(ans["14.1a.l"].computed, 2), ans["14.1a.l"].within
 ('1196.5', 1196.5, True)
 """
+
 from __future__ import annotations
 
 import importlib
+from collections.abc import Callable
 from dataclasses import dataclass
 from decimal import Decimal
-from typing import Callable, Optional
 
 __all__ = ["Answer", "problem", "solve_all", "answers_by_id", "PROBLEM_MODULES"]
 
 #: problem modules, imported on first use (each registers its solvers)
-PROBLEM_MODULES = ["measurement_problems", "statics_problems", "stability_problems",
-                   "ride_problems", "handling_problems"]
+PROBLEM_MODULES = [
+    "measurement_problems",
+    "statics_problems",
+    "stability_problems",
+    "ride_problems",
+    "handling_problems",
+]
 
 _REGISTRY: list[tuple[str, Callable]] = []
 
@@ -50,7 +56,7 @@ class Answer:
     printed: object
     computed: object
     unit: str = ""
-    rel_tol: Optional[float] = None
+    rel_tol: float | None = None
     note: str = ""
 
     @property
@@ -75,7 +81,7 @@ class Answer:
         if not self.is_numeric:
             return 0.0
         exp = Decimal(self.printed).as_tuple().exponent
-        return 0.5 * 10.0 ** exp
+        return 0.5 * 10.0**exp
 
     @property
     def rel_diff(self):
@@ -94,19 +100,31 @@ class Answer:
         return err <= self.abs_tol * (1 + 1e-9)
 
     def as_dict(self):
-        return {"id": self.id, "printed": self.printed_value,
-                "computed": float(self.computed) if self.is_numeric else self.computed,
-                "unit": self.unit, "rel_diff": self.rel_diff, "within": self.within,
-                "tolerance": (f"rel {self.rel_tol:g}" if self.rel_tol is not None
-                              else f"abs {self.abs_tol:g}" if self.is_numeric else "exact"),
-                "note": self.note}
+        return {
+            "id": self.id,
+            "printed": self.printed_value,
+            "computed": float(self.computed) if self.is_numeric else self.computed,
+            "unit": self.unit,
+            "rel_diff": self.rel_diff,
+            "within": self.within,
+            "tolerance": (
+                f"rel {self.rel_tol:g}"
+                if self.rel_tol is not None
+                else f"abs {self.abs_tol:g}"
+                if self.is_numeric
+                else "exact"
+            ),
+            "note": self.note,
+        }
 
 
 def problem(number):
     """Decorator: register a solver for problem ``number`` (e.g. ``"14.6"``)."""
+
     def deco(fn):
         _REGISTRY.append((number, fn))
         return fn
+
     return deco
 
 
@@ -132,11 +150,12 @@ def solve_all(tractor=None, deflection=None):
     deflection : {None, "handbook"} -- load the tractor with the handbook deflection law
     """
     from ..tractor import load_tractor
+
     _load_modules()
     if tractor is None:
         tractor = load_tractor(deflection=deflection)
     out = []
-    for number, fn in sorted(_REGISTRY, key=lambda item: _key(item[0])):
+    for _number, fn in sorted(_REGISTRY, key=lambda item: _key(item[0])):
         out.extend(fn(tractor))
     return out
 

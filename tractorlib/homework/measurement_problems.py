@@ -1,4 +1,5 @@
 """Problems 14.1-14.3: CG by weighing, pitch inertia by pendulum, chassis properties."""
+
 import math
 
 from ..units import kN, mm
@@ -9,8 +10,10 @@ from . import Answer, problem
 def p14_1(t):
     """CG from the level and raised weighings (eqs 14.57, 14.60), static loaded radii."""
     d = dict(t.derivation)
-    return [Answer("14.1a.l", "1196.5", d["cg_ahead"] / mm, "mm"),
-            Answer("14.1b.h", "191.3", d["cg_height"] / mm, "mm")]
+    return [
+        Answer("14.1a.l", "1196.5", d["cg_ahead"] / mm, "mm"),
+        Answer("14.1b.h", "191.3", d["cg_height"] / mm, "mm"),
+    ]
 
 
 @problem("14.2")
@@ -32,10 +35,18 @@ def chassis_cg_on_axle_cg_line(t):
 def p14_3(t):
     """Chassis = tractor less rear wheels (composite CG, parallel-axis theorem)."""
     c = t.chassis
-    return [Answer("14.3a.theta1c_equals_theta1t", True, chassis_cg_on_axle_cg_line(t)),
-            Answer("14.3b.Wc", "85.8635", c.mass * t.gravity / kN, "kN"),
-            Answer("14.3b.h1c_cos", "1392.2", c.x / mm, "mm", rel_tol=5e-4,
-                   note="the book's own data give 1392.146 mm (l W_t / W_c); the printed "
-                        "1392.2 differs by 4e-5, consistent with rounded intermediates"),
-            Answer("14.3b.h1c_sin", "222.6", c.z / mm, "mm"),
-            Answer("14.3b.Iyyc", "25329.7", c.inertia, "kg m^2")]
+    return [
+        Answer("14.3a.theta1c_equals_theta1t", True, chassis_cg_on_axle_cg_line(t)),
+        Answer("14.3b.Wc", "85.8635", c.mass * t.gravity / kN, "kN"),
+        Answer(
+            "14.3b.h1c_cos",
+            "1392.2",
+            c.x / mm,
+            "mm",
+            rel_tol=5e-4,
+            note="the book's own data give 1392.146 mm (l W_t / W_c); the printed "
+            "1392.2 differs by 4e-5, consistent with rounded intermediates",
+        ),
+        Answer("14.3b.h1c_sin", "222.6", c.z / mm, "mm"),
+        Answer("14.3b.Iyyc", "25329.7", c.inertia, "kg m^2"),
+    ]

@@ -1,11 +1,14 @@
 """Problem 14.9: bounce-pitch ride of the homework tractor (section 14.7)."""
+
 from .. import ride
 from ..units import kN
 from . import Answer, problem
 
-_RATES_NOTE = ("per-tyre rate dW/d(delta) at the static tyre load; the deflection law is the "
-               "power law fitted to the printed answers (Problem 13.3 is not available, see "
-               "TIRE_DEFLECTION.md)")
+_RATES_NOTE = (
+    "per-tyre rate dW/d(delta) at the static tyre load; the deflection law is the "
+    "power law fitted to the printed answers (Problem 13.3 is not available, see "
+    "TIRE_DEFLECTION.md)"
+)
 
 
 @problem("14.9")
@@ -17,14 +20,18 @@ def p14_9(t):
     f1, f2 = (float(x) for x in modes.frequency)
     n1, n2 = (float(x) for x in modes.node)
     lope = ride.road_lope_speeds(t)
-    modes_note = (f"low mode node {n1:+.3f} m ahead of the CG (between the axles, near the "
-                  f"rear axle: mostly pitch); high mode node {n2:+.3f} m ahead of the CG "
-                  "(beyond the front axle: mostly bounce)")
-    return [Answer("14.9a.Kf", "353", k.front_per_tire / kN, "kN/m", note=_RATES_NOTE),
-            Answer("14.9a.Kr", "379", k.rear_per_tire / kN, "kN/m", note=_RATES_NOTE),
-            Answer("14.9a.f1", "1.68", f1, "Hz", note=modes_note),
-            Answer("14.9a.f2", "2.45", f2, "Hz", note=modes_note),
-            Answer("14.9b.front_f1", "7.13", float(lope.front[0]), "m/s"),
-            Answer("14.9b.front_f2", "10.42", float(lope.front[1]), "m/s"),
-            Answer("14.9b.rear_f1", "9.40", float(lope.rear[0]), "m/s"),
-            Answer("14.9b.rear_f2", "13.73", float(lope.rear[1]), "m/s")]
+    modes_note = (
+        f"low mode node {n1:+.3f} m ahead of the CG (between the axles, near the "
+        f"rear axle: mostly pitch); high mode node {n2:+.3f} m ahead of the CG "
+        "(beyond the front axle: mostly bounce)"
+    )
+    return [
+        Answer("14.9a.Kf", "353", k.front_per_tire / kN, "kN/m", note=_RATES_NOTE),
+        Answer("14.9a.Kr", "379", k.rear_per_tire / kN, "kN/m", note=_RATES_NOTE),
+        Answer("14.9a.f1", "1.68", f1, "Hz", note=modes_note),
+        Answer("14.9a.f2", "2.45", f2, "Hz", note=modes_note),
+        Answer("14.9b.front_f1", "7.13", float(lope.front[0]), "m/s"),
+        Answer("14.9b.front_f2", "10.42", float(lope.front[1]), "m/s"),
+        Answer("14.9b.rear_f1", "9.40", float(lope.rear[0]), "m/s"),
+        Answer("14.9b.rear_f2", "13.73", float(lope.rear[1]), "m/s"),
+    ]

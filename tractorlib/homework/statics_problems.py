@@ -11,18 +11,23 @@ the book's printed answers.
 roll at the same speed with equal slip, ``G_f/G_r = r_f/r_r`` (0.7590 for these tyres;
 the speed relation of eq. 14.20 then gives ``s_f = s_r``), see :func:`matched_front_ratio`.
 """
+
 from .. import statics
 from ..units import deg, kN, rpm
 from . import Answer, problem
 
-ALPHA = 15 * deg          # drawbar force inclination, downward
-CI = 1750e3               # Pa, firm soil
-RHO_SIMPLE = 0.0325       # TF_r/R_r of problems 14.4-14.5
+ALPHA = 15 * deg  # drawbar force inclination, downward
+CI = 1750e3  # Pa, firm soil
+RHO_SIMPLE = 0.0325  # TF_r/R_r of problems 14.4-14.5
 
-_ROUNDED_PS = ("the book's own geometry gives {:.3f} kN; the printed value is consistent with "
-               "rounded intermediates (EQUATIONS.md sec. 14; TIRE_DEFLECTION.md)")
-_RR_NOTE = ("the printed Rf + Rr = 107.940 kN but W_t + P sin(alpha) = 107.942 kN (vertical "
-            "balance, eq. 14.15); the printed Rr is 0.002 kN low")
+_ROUNDED_PS = (
+    "the book's own geometry gives {:.3f} kN; the printed value is consistent with "
+    "rounded intermediates (EQUATIONS.md sec. 14; TIRE_DEFLECTION.md)"
+)
+_RR_NOTE = (
+    "the printed Rf + Rr = 107.940 kN but W_t + P sin(alpha) = 107.942 kN (vertical "
+    "balance, eq. 14.15); the printed Rr is 0.002 kN low"
+)
 
 
 def matched_front_ratio(tractor):
@@ -34,12 +39,25 @@ def matched_front_ratio(tractor):
 def p14_4(t):
     """Stability-limited pull (eq. 14.21) and the traction check (eq. 14.22)."""
     lim = statics.stability_limited_pull(t, drawbar_angle=ALPHA, rear_resistance_ratio=RHO_SIMPLE)
-    chk = statics.traction_check(t, lim.pull, drawbar_angle=ALPHA, cone_index=CI,
-                                 rear_resistance_ratio=RHO_SIMPLE)
-    return [Answer("14.4a.Ps_cos_alpha", "144.864", lim.pull / kN, "kN", rel_tol=5e-4,
-                   note=_ROUNDED_PS.format(lim.pull / kN)),
-            Answer("14.4b.traction_sufficient", False, bool(chk.sufficient),
-                   note=f"required mu_g = {chk.mu_required:.3f} > mu_max = {chk.mu_max:.3f}")]
+    chk = statics.traction_check(
+        t, lim.pull, drawbar_angle=ALPHA, cone_index=CI, rear_resistance_ratio=RHO_SIMPLE
+    )
+    return [
+        Answer(
+            "14.4a.Ps_cos_alpha",
+            "144.864",
+            lim.pull / kN,
+            "kN",
+            rel_tol=5e-4,
+            note=_ROUNDED_PS.format(lim.pull / kN),
+        ),
+        Answer(
+            "14.4b.traction_sufficient",
+            False,
+            bool(chk.sufficient),
+            note=f"required mu_g = {chk.mu_required:.3f} > mu_max = {chk.mu_max:.3f}",
+        ),
+    ]
 
 
 @problem("14.5")
@@ -47,30 +65,65 @@ def p14_5(t):
     """Raised hitch: stability limit, slip, engine and axle speeds, powers, efficiencies."""
     tr = t.with_hitch("raised")
     lim = statics.stability_limited_pull(tr, drawbar_angle=ALPHA, rear_resistance_ratio=RHO_SIMPLE)
-    chk = statics.traction_check(tr, lim.pull, drawbar_angle=ALPHA, cone_index=CI,
-                                 rear_resistance_ratio=RHO_SIMPLE)
-    op = statics.operating_point(tr, lim.pull, 3, drawbar_angle=ALPHA, cone_index=CI,
-                                 rear_resistance_ratio=RHO_SIMPLE, front_resistance_ratio=0.0)
+    chk = statics.traction_check(
+        tr, lim.pull, drawbar_angle=ALPHA, cone_index=CI, rear_resistance_ratio=RHO_SIMPLE
+    )
+    op = statics.operating_point(
+        tr,
+        lim.pull,
+        3,
+        drawbar_angle=ALPHA,
+        cone_index=CI,
+        rear_resistance_ratio=RHO_SIMPLE,
+        front_resistance_ratio=0.0,
+    )
     from_a = "computed at this library's 14.5(a) pull, not the printed one"
     return [
-        Answer("14.5a.Ps_cos_alpha", "105.540", lim.pull / kN, "kN", rel_tol=5e-4,
-               note=_ROUNDED_PS.format(lim.pull / kN)),
-        Answer("14.5b.traction_sufficient", True, bool(chk.sufficient),
-               note=f"required mu_g = {chk.mu_required:.4f} < mu_max = {chk.mu_max:.4f}"),
+        Answer(
+            "14.5a.Ps_cos_alpha",
+            "105.540",
+            lim.pull / kN,
+            "kN",
+            rel_tol=5e-4,
+            note=_ROUNDED_PS.format(lim.pull / kN),
+        ),
+        Answer(
+            "14.5b.traction_sufficient",
+            True,
+            bool(chk.sufficient),
+            note=f"required mu_g = {chk.mu_required:.4f} < mu_max = {chk.mu_max:.4f}",
+        ),
         Answer("14.5b.slip", "0.293", chk.slip, ""),
-        Answer("14.5c.torque_sufficient_gear3", True, op.status == "ok",
-               note=f"engine torque needed {op.engine_torque:.1f} N m, maximum "
-                    f"{t.drivetrain.engine.max_torque:.0f} N m"),
-        Answer("14.5c.engine_speed", "1827.2", op.engine_speed / rpm, "rpm", rel_tol=5e-4,
-               note="the printed speed follows from the printed 105.540 kN; " + from_a +
-                    f" ({lim.pull / kN:.3f} kN) it is {op.engine_speed / rpm:.2f} rpm"),
+        Answer(
+            "14.5c.torque_sufficient_gear3",
+            True,
+            op.status == "ok",
+            note=f"engine torque needed {op.engine_torque:.1f} N m, maximum "
+            f"{t.drivetrain.engine.max_torque:.0f} N m",
+        ),
+        Answer(
+            "14.5c.engine_speed",
+            "1827.2",
+            op.engine_speed / rpm,
+            "rpm",
+            rel_tol=5e-4,
+            note="the printed speed follows from the printed 105.540 kN; "
+            + from_a
+            + f" ({lim.pull / kN:.3f} kN) it is {op.engine_speed / rpm:.2f} rpm",
+        ),
         Answer("14.5c.axle_speed", "1.046", op.axle_speed_r, "rad/s"),
         Answer("14.5d.speed", "0.659", op.travel_speed, "m/s"),
         Answer("14.5e.engine_power", "120.38", op.engine_power / 1e3, "kW"),
         Answer("14.5e.axle_power", "102.32", op.axle_power / 1e3, "kW"),
-        Answer("14.5e.drawbar_power", "69.60", op.drawbar_power / 1e3, "kW", rel_tol=5e-4,
-               note="69.60 kW needs s = 0.29293; the printed slip 0.293 and speed 0.659 m/s "
-                    "themselves give 69.59 kW (" + from_a + ")"),
+        Answer(
+            "14.5e.drawbar_power",
+            "69.60",
+            op.drawbar_power / 1e3,
+            "kW",
+            rel_tol=5e-4,
+            note="69.60 kW needs s = 0.29293; the printed slip 0.293 and speed 0.659 m/s "
+            "themselves give 69.59 kW (" + from_a + ")",
+        ),
         Answer("14.5f.tractive_efficiency", "0.680", op.tractive_efficiency, ""),
         Answer("14.5g.power_delivery_efficiency", "0.578", op.power_delivery_efficiency, ""),
     ]
@@ -84,14 +137,16 @@ def p14_6(t):
     b = statics.operating_point(t2, 30 * kN, 7, slope=10 * deg, drawbar_angle=ALPHA, cone_index=CI)
     a.raise_for_status()
     b.raise_for_status()
-    return [Answer("14.6a.Rf", "34.178", a.R_f / kN, "kN"),
-            Answer("14.6a.Rr", "73.762", a.R_r / kN, "kN", rel_tol=5e-4, note=_RR_NOTE),
-            Answer("14.6a.TFf", "1.590", a.TF_f / kN, "kN"),
-            Answer("14.6a.TFr", "3.488", a.TF_r / kN, "kN"),
-            Answer("14.6a.Fr", "35.078", a.F_r / kN, "kN"),
-            Answer("14.6a.sr", "0.074", a.s_r, ""),
-            Answer("14.6a.speed", "1.977", a.travel_speed, "m/s"),
-            Answer("14.6b.speed", "1.657", b.travel_speed, "m/s")]
+    return [
+        Answer("14.6a.Rf", "34.178", a.R_f / kN, "kN"),
+        Answer("14.6a.Rr", "73.762", a.R_r / kN, "kN", rel_tol=5e-4, note=_RR_NOTE),
+        Answer("14.6a.TFf", "1.590", a.TF_f / kN, "kN"),
+        Answer("14.6a.TFr", "3.488", a.TF_r / kN, "kN"),
+        Answer("14.6a.Fr", "35.078", a.F_r / kN, "kN"),
+        Answer("14.6a.sr", "0.074", a.s_r, ""),
+        Answer("14.6a.speed", "1.977", a.travel_speed, "m/s"),
+        Answer("14.6b.speed", "1.657", b.travel_speed, "m/s"),
+    ]
 
 
 @problem("14.7")
@@ -100,12 +155,14 @@ def p14_7(t):
     t4 = t.four_wheel_drive()
     op = statics.operating_point(t4, 30 * kN, 7, drawbar_angle=ALPHA, cone_index=CI)
     op.raise_for_status()
-    return [Answer("14.7.Rf", "34.197", op.R_f / kN, "kN"),
-            Answer("14.7.Rr", "73.743", op.R_r / kN, "kN", rel_tol=5e-4, note=_RR_NOTE),
-            Answer("14.7.TFf", "1.682", op.TF_f / kN, "kN"),
-            Answer("14.7.TFr", "3.361", op.TF_r / kN, "kN"),
-            Answer("14.7.Ff", "11.088", op.F_f / kN, "kN"),
-            Answer("14.7.Fr", "23.955", op.F_r / kN, "kN"),
-            Answer("14.7.sf", "0.0425", op.s_f, ""),
-            Answer("14.7.sr", "0.0425", op.s_r, ""),
-            Answer("14.7.speed", "2.043", op.travel_speed, "m/s")]
+    return [
+        Answer("14.7.Rf", "34.197", op.R_f / kN, "kN"),
+        Answer("14.7.Rr", "73.743", op.R_r / kN, "kN", rel_tol=5e-4, note=_RR_NOTE),
+        Answer("14.7.TFf", "1.682", op.TF_f / kN, "kN"),
+        Answer("14.7.TFr", "3.361", op.TF_r / kN, "kN"),
+        Answer("14.7.Ff", "11.088", op.F_f / kN, "kN"),
+        Answer("14.7.Fr", "23.955", op.F_r / kN, "kN"),
+        Answer("14.7.sf", "0.0425", op.s_f, ""),
+        Answer("14.7.sr", "0.0425", op.s_r, ""),
+        Answer("14.7.speed", "2.043", op.travel_speed, "m/s"),
+    ]
