@@ -4,20 +4,20 @@ Every analysis that can fail reports a ``status``: a word from :data:`STATUS` (a
 scalar input, an array of strings for array input). Each word has one meaning, one message
 and one exception class, whichever module reports it:
 
-=================  ==========================================================  ==========================
-status             meaning                                                     scalar error
-=================  ==========================================================  ==========================
-``"ok"``           a valid result                                              --
-``"front_lift"``   the balance needs R_f < 0: pull above the stability limit   StabilityLimitError
-``"rear_lift"``    the balance needs R_r <= 0 (forward overturn)               RearLiftError
-``"traction"``     no slip below 1 develops the thrust needed (eq. 14.22)      TractionLimitError
-``"braking"``      thrust needed below the zero-slip value: wheels must brake  BrakingRequiredError
-``"torque"``       engine torque needed above the full-throttle maximum        EngineTorqueLimitError
-``"deflection"``   a tyre would deflect beyond its section height              TyreDeflectionError
-``"overturn"``     the chassis passes its point of static instability          OverturnError
-``"undetermined"`` a simulation ended before either outcome                    PhysicalLimitError
-``"unstable"``     a natural mode has omega^2 <= 0 (statically unstable)       PhysicalLimitError
-=================  ==========================================================  ==========================
+==================  ==========================================================  ======================
+status              meaning                                                     scalar error
+==================  ==========================================================  ======================
+``"ok"``            a valid result                                              --
+``"front_lift"``    the balance needs R_f < 0: pull above the stability limit   StabilityLimitError
+``"rear_lift"``     the balance needs R_r <= 0 (forward overturn)               RearLiftError
+``"traction"``      no slip below 1 develops the thrust needed (eq. 14.22)      TractionLimitError
+``"braking"``       thrust needed below the zero-slip value: wheels must brake  BrakingRequiredError
+``"torque"``        engine torque needed above the full-throttle maximum        EngineTorqueLimitError
+``"deflection"``    a tyre would deflect beyond its section height              TyreDeflectionError
+``"overturn"``      the chassis passes its point of static instability          OverturnError
+``"undetermined"``  a simulation ended before either outcome                    PhysicalLimitError
+``"unstable"``      a natural mode has omega^2 <= 0 (statically unstable)       PhysicalLimitError
+==================  ==========================================================  ======================
 
 :class:`Result` is the base of the result dataclasses: ``.ok``, ``.message``,
 :meth:`Result.raise_for_status`, a one-line ``repr`` and a small HTML table for notebooks.
