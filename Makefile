@@ -3,8 +3,11 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
+# Debian's Chromium for the browser tests (the tests read it as TRACTORLIB_CHROMIUM)
+CHROMIUM ?= /usr/bin/chromium
+export TRACTORLIB_CHROMIUM := $(CHROMIUM)
 
-.PHONY: lab test venv bench homework clean
+.PHONY: lab test check lint venv bench homework clean
 
 # Create the virtual environment and install the project editable with every extra.
 $(STAMP): pyproject.toml
@@ -21,9 +24,22 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 lab: $(STAMP)
 	$(BIN)/jupyter lab --notebook-dir=notebooks $(ROOT_FLAG)
 
-## make test: the whole test suite (library, doctests, homework, notebooks)
-test: $(STAMP) browser-deps
-	$(BIN)/python -m pytest
+## make test: lint and format check (ruff), then the whole test suite (library, doctests,
+## homework, notebooks, the book, the browser tests). This is what CI runs (.ci/run).
+test: $(STAMP) browser-deps lint
+	$(BIN)/python -m pytest $(PYTEST_ARGS)
+
+## make lint: ruff's linter and its format check ([tool.ruff] in pyproject.toml)
+lint: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+## make check: the quick loop while editing (under a minute): library tests and doctests.
+## Deselected by marker: browser, slow and book (needs the built book) tests; not collected:
+## the notebooks (only tests/ and tractorlib/ are given, so nbval finds none).
+## Extra pytest options for `make check` or `make test`: PYTEST_ARGS="-x -k ride".
+check: $(STAMP)
+	$(BIN)/python -m pytest -m "not browser and not slow and not book" $(PYTEST_ARGS) tests tractorlib
 
 ## make homework: every homework answer, book vs computed
 homework: $(STAMP)
@@ -43,17 +59,27 @@ notebooks: $(STAMP)
 	$(BIN)/python notebooks/_src/build.py
 	$(BIN)/python notebooks/_src/time_notebooks.py
 
-## make browser-deps: headless Chromium (Debian package) for the browser tests; never a download
+## make browser-deps: headless Chromium (Debian package) for the browser tests; never a
+## browser download. As root with apt-get (CI, containers) it installs `chromium` when
+## $(CHROMIUM) is missing; otherwise it only says so, and the browser tests skip
+## (with that reason) -- except under CI=true, where they fail.
 .PHONY: browser-deps
 browser-deps:
-	test -x /usr/bin/chromium || (apt-get update && apt-get install -y chromium)
+	@if test -x $(CHROMIUM); then :; \
+	elif test "$$(id -u)" = 0 && command -v apt-get >/dev/null; then \
+	  apt-get update && apt-get install -y chromium; \
+	else \
+	  echo "browser-deps: $(CHROMIUM) is missing and cannot be installed here (needs root" \
+	       "and apt-get: apt-get install chromium); the browser tests will skip" \
+	       "(under CI=true they fail)."; \
+	fi
 
-## make book: the static, offline HTML book in book/_build/html (see book/README.md). MathJax
-## is installed from the npm registry into book/_build/mathjax (the build's only download);
-## the notebooks are executed (cached); every page is re-read (-E) and any warning fails it.
+## make book: the static, offline HTML book in book/_build/html (see book/README.md). Needs
+## only the `book` extra (Sphinx, myst-nb, sphinx-book-theme, sphinxcontrib-bibtex,
+## sphinx-mathjax-offline); no network. The notebooks are executed (cached); every page is
+## re-read (-E) and any warning fails the build.
 .PHONY: book
 book: $(STAMP)
 	@rm -f book/_build/.book-built
-	$(BIN)/python book/fetch_mathjax.py
 	$(BIN)/python -m sphinx -b html -W --keep-going -E -d book/_build/doctrees book book/_build/html
 	@touch book/_build/.book-built

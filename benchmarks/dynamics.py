@@ -1,7 +1,10 @@
 """Wall time of a 20-s simulation of each tractorlib.dynamics scenario (ms).
 
 Prints ONE JSON object. Each figure is the best of ``REPEAT`` runs (after one warm-up), so
-it measures the code, not a busy machine. Target: <= 1000 ms each.
+it measures the code, not a busy machine. Target: <= 1000 ms each. ``status`` gives each
+run's outcome: a run ends early at ``"overturn"`` or ``"deflection"`` (a tyre at its section
+height; the chained-post runs of problem 14.8 end there when the chassis falls back onto
+its front tyres), so its time covers less than ``simulated_seconds``.
 
 Run: ``.venv/bin/python benchmarks/dynamics.py``
 """
@@ -19,13 +22,14 @@ DURATION = 20.0
 
 
 def _best(fn):
-    fn()
+    """(best wall time in ms, the run's status and simulated end time)."""
+    run = fn()
     best = math.inf
     for _ in range(REPEAT):
         t0 = time.perf_counter()
         fn()
         best = min(best, time.perf_counter() - t0)
-    return round(best * 1e3, 1)
+    return round(best * 1e3, 1), run.status, round(float(run.t[-1]), 3)
 
 
 def main():
@@ -59,13 +63,15 @@ def main():
             t, bounce=0.005, duration=DURATION
         ),
     }
+    results = {name: _best(fn) for name, fn in cases.items()}
     out = {
         "benchmark": "dynamics",
         "unit": "ms",
         "simulated_seconds": DURATION,
         "repeat": REPEAT,
         "python": platform.python_version(),
-        "timings_ms": {name: _best(fn) for name, fn in cases.items()},
+        "timings_ms": {name: r[0] for name, r in results.items()},
+        "status": {name: f"{r[1]} at {r[2]:g} s" for name, r in results.items()},
     }
     out["max_ms"] = max(out["timings_ms"].values())
     out["target_ms"] = 1000.0

@@ -5,35 +5,42 @@
    gets a short note in front of it.  Every notebook page gets a note saying which notebook it
    is and how to open it in JupyterLab (``make lab``).
 2. **Figures from the current library**: a hidden code cell holding a hash of the
-   ``tractorlib`` sources and data files is put in every notebook, so myst-nb's execution cache
+   ``tractorlib`` package (sources and data files) is put in every notebook, so myst-nb's execution cache
    (keyed on the code cells) re-executes the notebooks whenever the library changes, and
    Sphinx re-reads every notebook and the API page when that hash differs from the last build.
-3. **API reference**: ``api.md`` gets one ``automodule`` section per public ``tractorlib``
-   module found on disk, so a new module appears in the book by itself.
+3. **API stubs start clean**: ``sphinx.ext.autosummary`` (recursive, from ``api.md``) writes
+   one stub page per module into ``book/api/`` when the build starts; this extension empties
+   that folder just before, so a module that was removed or renamed leaves no stale page.
+4. **No CDN in outputs**: external stylesheet links are dropped from HTML outputs, and any
+   other outside resource in an output is a build warning.
 
-The functions are plain (no Sphinx state) so that ``tests/test_book.py`` can test them.
+All the build-time work (hashing, the jupyter-cache limit, the stub clean-up) runs in Sphinx
+event handlers registered by :func:`setup`, never when ``conf.py`` is imported. The other
+functions are plain (no Sphinx state) so that ``tests/test_book.py`` can test them.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
-import pkgutil
 import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+#: Where autosummary writes the API stub pages (``:toctree: api`` in ``book/api.md``).
+API_STUBS = Path(__file__).resolve().parent / "api"
 WIDGET_TAG = "widget"
 TWIN_TAG = "static-twin"
 NOTE_TAG = "book-note"
 
 
 def library_hash(root: Path = ROOT) -> str:
-    """Hash of every ``tractorlib/**/*.py`` and ``data/*`` file (names and contents)."""
+    """Hash of every file of the ``tractorlib`` package (code and its ``data/`` TOML files)
+    and of a top-level ``data/`` folder if there is one (names and contents)."""
     digest = hashlib.sha256()
-    files = sorted((root / "tractorlib").rglob("*.py")) + sorted((root / "data").glob("*"))
+    files = sorted((root / "tractorlib").rglob("*")) + sorted((root / "data").glob("*"))
     for path in files:
-        if path.is_file() and "__pycache__" not in path.parts:
+        if path.is_file() and "__pycache__" not in path.parts and path.suffix != ".pyc":
             digest.update(str(path.relative_to(root)).encode())
             digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
@@ -135,25 +142,6 @@ def preprocess_notebook(nb: dict, notebook: str, source_hash: str = "") -> tuple
     return nb, problems
 
 
-def library_modules() -> list[str]:
-    """Every public module of ``tractorlib`` (found on disk, sorted by name)."""
-    import tractorlib
-
-    names = []
-    for info in pkgutil.walk_packages(tractorlib.__path__, prefix="tractorlib."):
-        if any(part.startswith("_") for part in info.name.split(".")):
-            continue
-        names.append(info.name)
-    return sorted(names)
-
-
-def api_sections(modules: list[str]) -> str:
-    """MyST text with one autodoc section per module."""
-    return "".join(
-        f"\n## `{name}`\n\n```{{eval-rst}}\n.. automodule:: {name}\n```\n" for name in modules
-    )
-
-
 #: ``<link rel="stylesheet" href="http...">`` tags in HTML outputs.  matplotlib's ``to_jshtml``
 #: template loads Font Awesome 4 from a CDN for its button icons; the theme already ships Font
 #: Awesome (``_static/scripts/fontawesome.js`` draws the same ``fa fa-*`` icons), so the link
@@ -174,40 +162,6 @@ def strip_external_links(html: str) -> tuple[str, list[str]]:
     return cleaned, leftovers
 
 
-#: ``|x|`` outside backticks: in a numpydoc docstring it is an absolute value, not a docutils
-#: substitution reference (which would be an "Undefined substitution" error).
-_BARS = re.compile(r"(?<![\\|])\|(\S(?:[^|`]*?\S)?)\|(?![|_\w])")
-_BACKTICKS = re.compile(r"(``.*?``|`[^`]*`)")
-
-
-def escape_absolute_values(lines: list[str]) -> list[str]:
-    r"""Escape ``|x|`` (absolute value) in docstring lines, outside code, math and doctests.
-
-    >>> escape_absolute_values(["Valid for |beta| < pi/2 and :math:`|x| < 1`."])
-    ['Valid for \\|beta\\| < pi/2 and :math:`|x| < 1`.']
-    >>> escape_absolute_values(["``|x|`` and a link |name|_"])
-    ['``|x|`` and a link |name|_']
-    """
-    out = []
-    in_doctest = False
-    for line in lines:
-        stripped = line.strip()
-        if stripped.startswith(">>>"):
-            in_doctest = True
-        elif not stripped:
-            in_doctest = False
-        if in_doctest or stripped.startswith("| "):
-            out.append(line)
-            continue
-        parts = _BACKTICKS.split(line)
-        out.append(
-            "".join(
-                part if part.startswith("`") else _BARS.sub(r"\\|\1\\|", part) for part in parts
-            )
-        )
-    return out
-
-
 # -- Sphinx glue ------------------------------------------------------------------------------
 
 
@@ -222,8 +176,6 @@ def _source_read(app, docname: str, source: list[str]) -> None:
         for problem in problems:
             logging.getLogger(__name__).warning("%s: %s", docname, problem, location=docname)
         source[0] = json.dumps(nb)
-    elif docname == "api":
-        source[0] += api_sections(library_modules())
 
 
 def _doctree_read(app, doctree) -> None:
@@ -246,30 +198,6 @@ def _doctree_read(app, doctree) -> None:
             node.replace_self(nodes.raw(cleaned, cleaned, format=node["format"]))
 
 
-_UNDERLINE = re.compile(r"^(\s*)([-=~^])\2{2,}\s*$")
-
-
-def fit_underlines(lines: list[str]) -> list[str]:
-    """Lengthen a section underline that is shorter than its title (a docutils warning).
-
-    >>> fit_underlines(["Constraint modes (``mode``)", "-------"])
-    ['Constraint modes (``mode``)', '---------------------------']
-    """
-    out = list(lines)
-    for i in range(1, len(out)):
-        match = _UNDERLINE.match(out[i])
-        title = out[i - 1].rstrip()
-        if match and title.strip() and not _UNDERLINE.match(title):
-            indent, char = match.group(1), match.group(2)
-            if title.startswith(indent) and len(out[i].rstrip()) < len(title):
-                out[i] = indent + char * (len(title) - len(indent))
-    return out
-
-
-def _process_docstring(app, what, name, obj, options, lines) -> None:
-    lines[:] = fit_underlines(escape_absolute_values(lines))
-
-
 def _env_get_outdated(app, env, added, changed, removed):
     """Re-read every notebook and the API page when the library changed since the last build."""
     current = library_hash()
@@ -278,12 +206,25 @@ def _env_get_outdated(app, env, added, changed, removed):
     if previous == current:
         return []
     return [
-        doc for doc in env.found_docs if doc == "api" or str(env.doc2path(doc)).endswith(".ipynb")
+        doc
+        for doc in env.found_docs
+        if doc.startswith("api/") or str(env.doc2path(doc)).endswith(".ipynb")
     ]
 
 
 #: Executed notebooks kept in the jupyter-cache (each library change adds one per notebook).
 CACHE_LIMIT = 60
+
+
+def clean_api_stubs(folder: Path = API_STUBS) -> None:
+    """Remove the autosummary stub pages (``*.rst``) of the last build; autosummary writes
+    them anew, so a module that no longer exists leaves no page behind."""
+    for stub in folder.glob("*.rst"):
+        stub.unlink()
+
+
+def _clean_api_stubs(app) -> None:
+    clean_api_stubs(Path(app.srcdir) / API_STUBS.name)
 
 
 def _builder_inited(app):
@@ -299,9 +240,10 @@ def _builder_inited(app):
 
 
 def setup(app):
+    # before autosummary generates the stubs (its builder-inited handler has priority 500)
+    app.connect("builder-inited", _clean_api_stubs, priority=400)
     app.connect("builder-inited", _builder_inited)
     app.connect("env-get-outdated", _env_get_outdated)
     app.connect("source-read", _source_read)
     app.connect("doctree-read", _doctree_read)
-    app.connect("autodoc-process-docstring", _process_docstring)
     return {"parallel_read_safe": True, "parallel_write_safe": True, "env_version": 1}

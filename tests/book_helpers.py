@@ -7,6 +7,7 @@ Kept apart from the test module so a person can also run a page check by hand::
 
 from __future__ import annotations
 
+import os
 import re
 import subprocess
 from dataclasses import dataclass, field
@@ -20,7 +21,9 @@ HTML = BOOK / "_build" / "html"
 ARTIFACTS = ROOT / "tests" / "artifacts"
 #: Written by ``make book`` after a successful build (warnings are errors), removed before.
 STAMP = BOOK / "_build" / ".book-built"
-CHROMIUM = Path("/usr/bin/chromium")
+#: Debian's Chromium (``make browser-deps``). ``TRACTORLIB_CHROMIUM`` overrides the path for
+#: the tests only (e.g. ``TRACTORLIB_CHROMIUM=/nonexistent`` to see the skip / CI failure).
+CHROMIUM = Path(os.environ.get("TRACTORLIB_CHROMIUM", "/usr/bin/chromium"))
 CHROMIUM_ARGS = [
     "--headless",
     "--no-sandbox",
@@ -33,6 +36,20 @@ CHROMIUM_ARGS = [
 ]
 
 
+def chromium_missing_reason(chromium: Path = CHROMIUM) -> str | None:
+    """Why the browser tests cannot run here, or None when Chromium and Playwright are there."""
+    if not (chromium.is_file() and os.access(chromium, os.X_OK)):
+        return (
+            f"Chromium not found at {chromium}: the browser tests need Debian's chromium "
+            "(`make browser-deps` as root, or `sudo apt-get install chromium`)"
+        )
+    try:
+        import playwright  # noqa: F401
+    except ImportError:
+        return "playwright is not installed (pip install -e '.[test]')"
+    return None
+
+
 def book_sources() -> list[Path]:
     """Every file the built book depends on."""
     patterns = [
@@ -42,6 +59,7 @@ def book_sources() -> list[Path]:
         (BOOK / "_static", "*"),
         (ROOT / "notebooks", "*.ipynb"),
         (ROOT / "tractorlib", "**/*.py"),
+        (ROOT / "tractorlib" / "data", "**/*"),
         (ROOT / "data", "*"),
     ]
     files = []

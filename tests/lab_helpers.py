@@ -22,17 +22,7 @@ import urllib.error
 import urllib.request
 from pathlib import Path
 
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-]
+from book_helpers import CHROMIUM, CHROMIUM_ARGS  # one Chromium for every browser test
 
 # JupyterLab settings that keep the page quiet and offline: no news or update checks.
 _OVERRIDES = {
@@ -168,6 +158,8 @@ class LabServer:
 
 def launch_chromium(playwright):
     """Debian's Chromium, headless, via Playwright (never ``playwright install``)."""
-    if not Path(CHROMIUM).exists():
+    if not CHROMIUM.exists():
         raise RuntimeError(f"{CHROMIUM} is missing: run `make browser-deps`")
-    return playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
+    return playwright.chromium.launch(
+        executable_path=str(CHROMIUM), args=CHROMIUM_ARGS, headless=True
+    )

@@ -11,12 +11,19 @@ or older than any notebook, library module or book source, then
 * loads every other page of the book with the same network cut;
 * checks every internal link and resource of the built HTML;
 * tests the book's notebook pre-processing (widget / static-twin convention) directly.
+
+Tests that need the built book are marked ``book`` (``make check`` deselects them); the ones
+that drive Chromium are marked ``browser`` and skip without it (fail under ``CI=true``, see
+``tests/conftest.py``).
 """
 
 from __future__ import annotations
 
 import json
+import os
+import pkgutil
 import re
+import subprocess
 import sys
 from pathlib import Path
 
@@ -24,7 +31,6 @@ import pytest
 from book_helpers import (
     ARTIFACTS,
     BOOK,
-    CHROMIUM,
     HTML,
     ROOT,
     book_is_stale,
@@ -63,7 +69,7 @@ def book() -> Path:
 
 @pytest.fixture(scope="module")
 def browser():
-    assert CHROMIUM.is_file(), "no /usr/bin/chromium: run `make browser-deps`"
+    # tests/conftest.py has already skipped (or, under CI=true, failed) when Chromium is missing
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as playwright:
@@ -103,6 +109,7 @@ def _assert_page_offline_and_rendered(report, book: Path) -> None:
         )
 
 
+@pytest.mark.book
 @pytest.mark.browser
 @pytest.mark.slow
 @pytest.mark.parametrize("name", list(REQUIRED_PAGES))
@@ -129,6 +136,7 @@ def test_required_page_offline(book, browser, name):
             assert len(dom["images"]) >= 1, "14.4 page has no figure"
 
 
+@pytest.mark.book
 @pytest.mark.browser
 @pytest.mark.slow
 def test_mode_shape_animation_plays_offline(book, browser):
@@ -146,6 +154,7 @@ def test_mode_shape_animation_plays_offline(book, browser):
     assert step["clicked"] and step["changed"] and step["slider"] == 1 and step["width"] > 0, step
 
 
+@pytest.mark.book
 @pytest.mark.browser
 @pytest.mark.slow
 def test_every_page_stays_inside_the_book(book, browser):
@@ -176,6 +185,7 @@ def test_every_page_stays_inside_the_book(book, browser):
     assert problems == {}
 
 
+@pytest.mark.book
 def test_internal_links_resolve(book):
     """Every href/src (with its #anchor) inside the book exists; nothing is loaded from outside."""
     report = check_links(book)
@@ -184,6 +194,7 @@ def test_internal_links_resolve(book):
     assert report.external_loads == [], "\n".join(report.external_loads[:40])
 
 
+@pytest.mark.book
 def test_chapter_notebooks_are_pages_in_chapter_order(book):
     """Every notebooks/14-*.ipynb is a page, listed in sorted (chapter) order on the index."""
     expected = [p.stem for p in sorted((ROOT / "notebooks").glob("14-*.ipynb"))]
@@ -199,17 +210,43 @@ def test_chapter_notebooks_are_pages_in_chapter_order(book):
         assert (book / "notebooks" / f"{stem}.html").is_file()
 
 
+def _public_modules() -> list[str]:
+    """Every public module of the package on disk (what autosummary must have documented)."""
+    import tractorlib
+
+    return sorted(
+        info.name
+        for info in pkgutil.walk_packages(tractorlib.__path__, prefix="tractorlib.")
+        if not any(part.startswith("_") for part in info.name.split("."))
+    )
+
+
+@pytest.mark.book
 def test_api_reference_documents_every_module(book):
-    api = (book / "api.html").read_text(encoding="utf-8")
-    modules = book_ext.library_modules()
+    """autosummary (recursive) made one page per public module, linked from the API page."""
+    modules = _public_modules()
     assert "tractorlib.traction" in modules and "tractorlib.tractor" in modules
+    index = (book / "api.html").read_text(encoding="utf-8")
+    assert 'href="api/tractorlib.html"' in index
+    pages = {p.stem for p in (book / "api").glob("tractorlib*.html")}
+    assert set(modules) | {"tractorlib"} <= pages, sorted(set(modules) - pages)
     for module in modules:
-        assert f'id="module-{module}"' in api, f"{module} missing from the API page"
+        page = (book / "api" / f"{module}.html").read_text(encoding="utf-8")
+        assert f'id="module-{module}"' in page, f"{module}: no automodule on its API page"
+        parent = module.rsplit(".", 1)[0]
+        parent_page = (book / "api" / f"{parent}.html").read_text(encoding="utf-8")
+        assert f'href="{module}.html"' in parent_page, f"{parent} page does not list {module}"
     # numpydoc sections rendered by napoleon: parameters are a field list, not raw headings
-    assert 'id="tractorlib.traction.mobility_number"' in api
-    assert "Parameters" in api and '<dl class="field-list' in api
+    traction = (book / "api" / "tractorlib.traction.html").read_text(encoding="utf-8")
+    assert 'id="tractorlib.traction.mobility_number"' in traction
+    assert "Parameters" in traction and '<dl class="field-list' in traction
+    # a package documents only what it defines: its re-exports appear once, where defined
+    top = (book / "api" / "tractorlib.html").read_text(encoding="utf-8")
+    assert 'id="tractorlib.traction.mobility_number"' not in top
+    assert 'id="tractorlib.mobility_number"' not in top
 
 
+@pytest.mark.book
 def test_bibliography(book):
     refs = (book / "references.html").read_text(encoding="utf-8")
     for text in (
@@ -228,6 +265,7 @@ def test_bibliography(book):
     assert index.count('href="references.html#id') >= 2
 
 
+@pytest.mark.book
 def test_mathjax_is_local(book):
     """MathJax 3 (with its fonts) is served from the book's own _static folder."""
     text = (book / "index.html").read_text(encoding="utf-8")
@@ -310,20 +348,6 @@ def test_cdn_stylesheets_stripped_from_outputs():
     assert leftovers == ['src="https://']
 
 
-def test_absolute_value_bars_escaped_in_docstrings():
-    lines = [
-        "Valid for |beta| < pi/2, ratio |Z|/|Theta|.",
-        "   >>> abs(-1)  # |x|",
-        "1",
-        "",
-        ":math:`|x|` and ``|y|`` and a |link|_",
-        "| a line block",
-    ]
-    out = book_ext.escape_absolute_values(lines)
-    assert out[0] == r"Valid for \|beta\| < pi/2, ratio \|Z\|/\|Theta\|."
-    assert out[1:] == lines[1:]
-
-
 @pytest.mark.parametrize("path", sorted((ROOT / "notebooks").glob("*.ipynb")), ids=lambda p: p.name)
 def test_notebooks_follow_the_book_convention(path):
     """Each notebook, as the book pre-processes it: still a valid notebook, a title first,
@@ -342,9 +366,52 @@ def test_notebooks_follow_the_book_convention(path):
     assert len(notes) == widgets
 
 
-def test_short_section_underlines_fitted():
-    lines = ["Summary line.", "", "Notes", "---", "text", "Constraint modes (``x``)", "------"]
-    out = book_ext.fit_underlines(lines)
-    assert out[3] == "-----" and out[6] == "-" * len(lines[5])
-    assert out[:3] == lines[:3] and out[4:6] == lines[4:6]
-    assert book_ext.fit_underlines(["a", "b"]) == ["a", "b"]
+def test_api_stub_clean_up_keeps_other_files(tmp_path):
+    """The stale autosummary stubs go before each build; nothing else in the folder does."""
+    (tmp_path / "tractorlib.stability.rst").write_text("old")
+    (tmp_path / "notes.txt").write_text("keep")
+    book_ext.clean_api_stubs(tmp_path)
+    assert [p.name for p in tmp_path.iterdir()] == ["notes.txt"]
+    book_ext.clean_api_stubs(tmp_path / "missing")  # no folder yet: nothing to do
+
+
+def test_conf_py_has_no_side_effects(tmp_path):
+    """Importing book/conf.py writes no file and starts no process (work is in book_ext)."""
+    code = (
+        "import runpy, subprocess, builtins, pathlib\n"
+        "def refuse(*a, **k): raise AssertionError(f'side effect: {a[:1]}')\n"
+        "subprocess.Popen = refuse\n"
+        "_open = builtins.open\n"
+        "def guarded(file, mode='r', *a, **k):\n"
+        "    if any(c in mode for c in 'wax+'): refuse(file)\n"
+        "    return _open(file, mode, *a, **k)\n"
+        "builtins.open = guarded\n"
+        "for name in ('write_text', 'write_bytes', 'mkdir', 'touch', 'unlink'):\n"
+        "    setattr(pathlib.Path, name, refuse)\n"
+        f"ns = runpy.run_path({str(BOOK / 'conf.py')!r})\n"
+        "assert 'sphinx-mathjax-offline' in ns['extensions']\n"
+        "assert 'sphinx.ext.autosummary' in ns['extensions']\n"
+    )
+    subprocess.run([sys.executable, "-c", code], cwd=tmp_path, check=True)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("ci", ["", "true"])
+def test_browser_tests_skip_without_chromium_but_fail_under_ci(ci):
+    """No Chromium: a developer gets a skip with the reason; CI=true gets a failure."""
+    env = dict(os.environ, TRACTORLIB_CHROMIUM="/nonexistent/chromium", CI=ci)
+    result = subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-rsf"]
+        + ["tests/test_browser_lab.py"],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    out = result.stdout + result.stderr
+    assert "Chromium not found at /nonexistent/chromium" in out, out
+    if ci:
+        assert result.returncode == 1 and "1 error" in out and "CI=true" in out, out
+    else:
+        assert result.returncode == 0 and "1 skipped" in out, out

@@ -209,3 +209,38 @@ def test_yaw_inertia_assumption_and_missing_value():
     a = hd.step_steer(T, 5.0, 0.05, 20.0, yaw_inertia=1e4).r[-1]
     b = hd.step_steer(T, 5.0, 0.05, 20.0, yaw_inertia=5e4).r[-1]
     assert a == pytest.approx(b, rel=1e-6)
+
+
+# ------------------------------------------------------------ result vocabulary and plots
+def test_step_steer_status_words_and_raise_for_status():
+    ok = hd.step_steer(T, 5.0, 0.05, duration=2.0, yaw_inertia="pitch")
+    assert ok.status == "ok" and ok.ok and ok.stable
+    assert ok.raise_for_status() is ok
+    uc = hd.critical_speed(OVER)
+    bad = hd.step_steer(OVER, 1.2 * uc, 0.01, duration=2.0, yaw_inertia="pitch")
+    assert bad.status == "yaw_unstable" and not bad.ok and not bad.stable
+    assert "directionally unstable" in bad.message
+    with pytest.raises(PhysicalLimitError, match="directionally unstable"):
+        bad.raise_for_status()
+    text = repr(ok)
+    assert text.startswith("StepSteerResponse(status='ok'") and "\n" not in text
+    assert "rad/s" in text and len(text) < 200
+    assert "<table>" in ok._repr_html_()
+
+
+def test_step_steer_plot_returns_artists_with_units():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    s = hd.step_steer(T, 5.0, 0.05, duration=2.0, yaw_inertia="pitch")
+    fig, ax = plt.subplots()
+    lines = s.plot(ax)
+    assert len(lines) == 2 and lines[0].axes is ax
+    assert np.array_equal(lines[0].get_ydata(), s.r)
+    assert "(s)" in ax.get_xlabel() and "(rad/s)" in ax.get_ylabel()
+    plt.close(fig)
+    lines = s.plot()  # a new figure
+    assert lines[0].axes.figure is not fig
+    plt.close("all")

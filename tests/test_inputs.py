@@ -6,12 +6,22 @@ formulas. (The solvers' own bad-input tests live beside their modules' tests.)
 
 import dataclasses
 import shutil
+from importlib.resources import files
 
 import pytest
 
 from tractorlib import measurement, traction
 from tractorlib.errors import DataFileError, InputError
-from tractorlib.tractor import DATA_DIR, Axle, EngineCurve, Hitch, load_tractor
+from tractorlib.tractor import (
+    DATA_DIR,
+    Axle,
+    EngineCurve,
+    Hitch,
+    Tractor,
+    load_tires,
+    load_tractor,
+)
+from tractorlib.units import GRAVITY
 
 T = load_tractor()
 FRONT = T.front.tire
@@ -108,10 +118,14 @@ CASES = [
     ("engine negative speed", lambda: T.drivetrain.engine.torque(-10.0), "engine_speed"),
     (
         "pendulum period too short",
-        lambda: measurement.pendulum_inertia(2.0, 10188.0, 2.0087, 9.806),
+        lambda: measurement.pendulum_inertia(2.0, 10188.0, 2.0087, GRAVITY),
         "period",
     ),
-    ("pendulum zero mass", lambda: measurement.pendulum_inertia(3.694, 0.0, 2.0087, 9.806), "mass"),
+    (
+        "pendulum zero mass",
+        lambda: measurement.pendulum_inertia(3.694, 0.0, 2.0087, GRAVITY),
+        "mass",
+    ),
     (
         "weighing zero wheelbase",
         lambda: measurement.cg_from_level_weighing(44e3, 55e3, 0.0),
@@ -280,9 +294,71 @@ def test_malformed_file_names_file_key_and_expectation(data_copy, fname, old, ne
     assert expect in msg, msg
 
 
-def test_missing_file_is_reported():
-    with pytest.raises(FileNotFoundError, match="nope.toml"):
+def test_missing_file_names_the_path_searched(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(DataFileError) as info:
         load_tractor("nope.toml")
+    assert str(info.value) == f"tractor data file not found: searched {tmp_path / 'nope.toml'}"
+    assert info.value.path == str(tmp_path / "nope.toml") and info.value.key is None
+
+
+def test_directory_or_none_is_not_a_data_file(tmp_path):
+    with pytest.raises(DataFileError) as info:
+        load_tractor(tmp_path)
+    assert str(info.value) == f"tractor data file not found: {tmp_path} is a directory, not a file"
+    with pytest.raises(DataFileError) as info:
+        load_tractor(None)
+    assert str(info.value) == "tractor data file: expected a path to a TOML file, found None"
+    with pytest.raises(DataFileError, match="expected a path to a TOML file, found 3"):
+        load_tractor(3)
+
+
+def test_missing_tyre_file_says_where_it_looked_and_how_to_pass_one(data_copy):
+    (data_copy / "tires.toml").rename(data_copy / "my_tires.toml")
+    with pytest.raises(DataFileError) as info:
+        load_tractor(data_copy / "homework_tractor.toml")
+    assert str(info.value) == (
+        f"tyre data file not found: searched {data_copy / 'tires.toml'}; the tyre file "
+        "defaults to tires.toml beside the tractor file; pass another with "
+        "load_tractor(path, tires='my_tires.toml')"
+    )
+    with pytest.raises(DataFileError) as info:
+        load_tractor(data_copy / "homework_tractor.toml", tires=data_copy / "other.toml")
+    assert str(info.value) == (
+        f"tyre data file not found: searched {data_copy / 'other.toml'}; the tyre file "
+        "passed with tires= must be an existing TOML file"
+    )
+    with pytest.raises(DataFileError) as info:
+        load_tires(data_copy / "tires.toml")
+    assert str(info.value) == (
+        f"tyre data file not found: searched {data_copy / 'tires.toml'}; pass a tyre file "
+        "as load_tires(path) or load_tractor(..., tires=path)"
+    )
+    moved = load_tractor(data_copy / "homework_tractor.toml", tires=data_copy / "my_tires.toml")
+    assert moved == T
+
+
+@pytest.mark.parametrize("value", ["0.0", "-9806.0", "nan", "inf"])
+def test_gravity_must_be_positive_and_finite(data_copy, value):
+    _edit(data_copy / "homework_tractor.toml", "9806.0 ", f"{value} ")
+    with pytest.raises(DataFileError) as info:
+        load_tractor(data_copy / "homework_tractor.toml")
+    msg = str(info.value)
+    assert msg.startswith(f"{data_copy / 'homework_tractor.toml'}: key 'tractor.gravity_mm_per_s2'")
+    assert "> 0" in msg or "finite" in msg, msg
+
+
+def test_one_gravity_default(data_copy):
+    assert GRAVITY == 9.806  # the book's value: the homework's 55 answers need it
+    assert Tractor.__dataclass_fields__["gravity"].default == GRAVITY
+    _edit(data_copy / "homework_tractor.toml", "gravity_mm_per_s2 = 9806.0", "")
+    assert load_tractor(data_copy / "homework_tractor.toml").gravity == GRAVITY
+
+
+def test_shipped_data_is_read_from_the_package():
+    assert DATA_DIR == files("tractorlib") / "data"
+    assert (DATA_DIR / "homework_tractor.toml").is_file() and (DATA_DIR / "tires.toml").is_file()
+    assert load_tractor(DATA_DIR / "homework_tractor.toml") == T
 
 
 def test_copy_of_data_loads_identically(data_copy):

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from scipy import linalg, signal
 
-from tractorlib import load_tractor, ride
-from tractorlib.errors import PhysicalLimitError
+from tractorlib import load_tractor, ride, ride_forced
+from tractorlib.errors import InputError, PhysicalLimitError
 from tractorlib.homework import answers_by_id
 
 T = load_tractor()
@@ -360,12 +360,12 @@ def test_modal_recursion_equals_plain_loop_and_falls_back_when_defective():
     loop[0] = x0
     for k in range(500):
         loop[k + 1] = ad @ loop[k] + forcing[k]
-    assert ride._recur(ad, x0, forcing) == pytest.approx(loop, rel=1e-9, abs=1e-12)
+    assert ride_forced._recur(ad, x0, forcing) == pytest.approx(loop, rel=1e-9, abs=1e-12)
     jordan = np.array([[0.9, 1.0, 0, 0], [0, 0.9, 0, 0], [0, 0, 0.5, 0], [0, 0, 0, 0.2]])
     loop[0] = x0
     for k in range(500):
         loop[k + 1] = jordan @ loop[k] + forcing[k]
-    assert ride._recur(jordan, x0, forcing) == pytest.approx(loop, rel=1e-12, abs=1e-12)
+    assert ride_forced._recur(jordan, x0, forcing) == pytest.approx(loop, rel=1e-12, abs=1e-12)
 
 
 def test_mode_frames_by_time_use_each_modes_own_frequency():
@@ -381,3 +381,87 @@ def test_mode_frames_by_time_use_each_modes_own_frequency():
     # phase-based and time-based frames agree at phase = omega t
     ph = ride.mode_frames(T, phase=nf.omega[1] * tt, amplitude=0.05)
     assert ph.displacement[1] == pytest.approx(fr.displacement[1], abs=1e-15)
+
+
+# ------------------------------------------------------------ result vocabulary and plots
+def _agg():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def test_natural_modes_status_ok_and_short_repr():
+    nf = ride.natural_frequencies(T)
+    assert nf.status == "ok" and nf.ok is True and bool(nf.stable)
+    assert nf.raise_for_status() is nf
+    soft = ride.natural_frequencies(T, K_f=np.array([1e3, 7e5]), K_r=np.array([1e3, 1.5e6]))
+    assert soft.ok.tolist() == [False, True] and soft.stable.tolist() == [False, True]
+    with pytest.raises(PhysicalLimitError, match="omega"):
+        soft.raise_for_status()
+    for obj in (nf, ride.tire_spring_rates(T), ride.road_lope_speeds(T), ride.mode_frames(T)):
+        text = repr(obj)
+        assert "\n" not in text and len(text) < 250, text
+        assert "<table>" in obj._repr_html_()
+    assert repr(nf).startswith("NaturalModes(status='ok', f1=1.678 Hz, f2=2.451 Hz")
+
+
+def test_natural_modes_plot_shapes_follow_z_minus_x_theta():
+    plt = _agg()
+    nf = ride.natural_frequencies(T)
+    fig, ax = plt.subplots()
+    lines = nf.plot(ax, amplitude=0.1)
+    assert "(m)" in ax.get_xlabel() and "(m" in ax.get_ylabel()
+    low = lines[1]  # mode 1 at phase pi/2
+    x, y = low.get_xdata(), low.get_ydata()
+    # a rigid line through the node: rise proportional to (x - node)
+    assert y == pytest.approx((x - nf.node[0]) * (y[-1] / (x[-1] - nf.node[0])), abs=1e-12)
+    assert np.max(np.abs(y[[0, -1]])) == pytest.approx(0.1)
+    plt.close(fig)
+    sketches = nf.plot(tractor=T)
+    assert len(sketches) == 2
+    plt.close("all")
+    assert [s[1:] for s in nf.shapes] == [(float(r), 1.0) for r in nf.ratio]
+    soft = ride.natural_frequencies(T, K_f=1e3, K_r=1e3)
+    with pytest.raises(PhysicalLimitError):
+        soft.plot()
+
+
+def test_response_plots_return_artists_with_units():
+    plt = _agg()
+    mdl = MODEL.with_damping(4e3, 8e3)
+    freq = np.linspace(0.2, 4.0, 50)
+    fr = ride.frequency_response(mdl, freq, 5.0)
+    lines = fr.plot()
+    assert np.array_equal(lines[0].get_xdata(), freq)
+    assert np.array_equal(lines[0].get_ydata(), np.abs(fr.bounce))
+    assert "(Hz)" in lines[0].axes.get_xlabel() and "m/m" in lines[0].axes.get_ylabel()
+    by_speed = ride.frequency_response(mdl, 1.5, np.linspace(1.0, 10.0, 20)).plot()
+    assert "(m/s)" in by_speed[0].axes.get_xlabel()
+    with pytest.raises(InputError):
+        ride.frequency_response(mdl, freq[:, None], np.array([2.0, 5.0])).plot()
+
+    def step(x):
+        return np.where(x > 3.0, -0.05, 0.0)
+
+    r = ride.ride_response(mdl, 2.0, step, 5.0, 100.0)
+    lines = r.plot()
+    assert len(lines) == 4
+    assert lines[0].get_ydata() == pytest.approx(-r.z * 1e3)
+    assert lines[3].get_ydata() == pytest.approx(np.degrees(r.theta))
+    for ln in (lines[0], lines[3]):
+        assert "(mm)" in ln.axes.get_ylabel() or "(deg)" in ln.axes.get_ylabel()
+    assert "(s)" in lines[3].axes.get_xlabel()
+    frames = ride.mode_frames(T, phase=[0.0, 1.0])
+    assert len(frames.plot()) == 4
+    plt.close("all")
+
+
+def test_ride_reexports_both_modules():
+    from tractorlib import bounce_pitch
+
+    for module in (bounce_pitch, ride_forced):
+        for name in module.__all__:
+            assert getattr(ride, name) is getattr(module, name), name

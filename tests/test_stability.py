@@ -334,3 +334,71 @@ def test_plot_returns_artists(tractor):
     assert len(artists) == 3  # history, instability line, declutch line
     assert np.allclose(artists[0].get_ydata(), np.degrees(res.theta))
     plt.close(fig)
+
+
+# ------------------------------------------------------------ result vocabulary
+def test_rearward_status_words_with_derived_outcome(tractor):
+    from tractorlib.errors import OverturnError, PhysicalLimitError
+
+    over = st.simulate_rearward_pitch(tractor, 20 * DEG, 1.6, 15 * DEG)
+    back = st.simulate_rearward_pitch(tractor, 20 * DEG, 1.2, 15 * DEG)
+    stuck = st.simulate_rearward_pitch(tractor, 20 * DEG, 1.2, 15 * DEG, t_max=0.1)
+    assert (over.status, over.outcome, over.overturns, over.ok) == (
+        "overturn",
+        "overturns",
+        True,
+        False,
+    )
+    assert (back.status, back.outcome, back.overturns, back.ok) == ("ok", "recovers", False, True)
+    assert (stuck.status, stuck.outcome, stuck.ok) == ("undetermined", "undetermined", False)
+    assert back.raise_for_status() is back
+    with pytest.raises(OverturnError):
+        over.raise_for_status()
+    with pytest.raises(PhysicalLimitError, match="simulation ended"):
+        stuck.raise_for_status()
+    text = repr(over)
+    assert text.startswith("RearwardPitchResult(status='overturn'") and "\n" not in text
+    assert len(text) < 200 and "<table>" in over._repr_html_()
+
+
+def test_lateral_status_words_with_derived_in_danger(tractor):
+    from tractorlib.errors import OverturnError
+
+    loader = st.FrontLoader(9000.0, 2.0, 1.75)
+    safe = st.lateral_overturn(tractor, 6.2, 7.0)
+    tips = st.lateral_overturn(tractor, 6.2, 7.0, loader)
+    assert (safe.status, safe.ok, safe.in_danger) == ("ok", True, False)
+    assert (tips.status, tips.ok, tips.in_danger) == ("overturn", False, True)
+    with pytest.raises(OverturnError):
+        tips.raise_for_status()
+    sweep = st.lateral_overturn(tractor, np.array([4.0, 8.0]), 7.0)
+    assert sweep.ok.tolist() == [True, False] and sweep.in_danger.tolist() == [False, True]
+    for obj in (safe, st.lateral_cg(tractor), st.chassis_pivot(tractor)):
+        assert "\n" not in repr(obj) and len(repr(obj)) < 200
+        assert "<table>" in obj._repr_html_()
+
+
+def test_stability_reexports_both_modules():
+    from tractorlib import lateral, rearward
+
+    for module in (rearward, lateral):
+        for name in module.__all__:
+            assert getattr(st, name) is getattr(module, name), name
+
+
+def test_critical_rate_curves_stop_at_static_instability(tractor):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from tractorlib import plotting
+
+    lines = plotting.critical_rate_curves(tractor, [0.0, 15 * DEG])
+    for ln, beta in zip(lines, (0.0, 15 * DEG)):
+        x, y = ln.get_xdata(), ln.get_ydata()
+        assert x[-1] == pytest.approx(math.degrees(st.static_instability_angle(tractor, beta)))
+        assert y[-1] == pytest.approx(0.0, abs=1e-6)
+    ax = lines[0].axes
+    assert "(deg)" in ax.get_xlabel() and "(rad/s)" in ax.get_ylabel()
+    plt.close("all")

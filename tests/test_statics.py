@@ -260,8 +260,9 @@ def test_traction_check_insufficient(t):
 
 
 def test_generic_deflection_law_path(t):
-    """A law that is not exactly PowerLawDeflection goes through tire.deflection with a
-    numerical derivative; same law, same answer."""
+    """A law that is not exactly PowerLawDeflection goes through its own ``deflection``
+    and ``spring_rate`` (d(delta)/dW = 1/spring_rate, no finite differences); same law,
+    same answer (tests/test_tyre_model.py does the same with a user's own class)."""
 
     class SameLaw(PowerLawDeflection):
         pass
@@ -275,7 +276,7 @@ def test_generic_deflection_law_path(t):
     a = solve_forces(t.four_wheel_drive(), 30e3, drawbar_angle=A15)
     b = solve_forces(tg, 30e3, drawbar_angle=A15)
     for name in ("R_f", "F_f", "F_r", "s_r"):
-        assert getattr(b, name) == pytest.approx(getattr(a, name), rel=1e-9)
+        assert getattr(b, name) == pytest.approx(getattr(a, name), rel=1e-12)
     assert b.residual < 1e-12
 
 

@@ -7,6 +7,7 @@ when the sliders return to a possible state. The pure ``compute_*`` functions ar
 against the physics modules they wrap, and every static twin draws something.
 """
 
+import dataclasses
 import hashlib
 import math
 
@@ -18,8 +19,10 @@ matplotlib.use("Agg")
 
 import ipywidgets  # noqa: E402
 
-from tractorlib import handling, load_tractor, ride, stability, statics  # noqa: E402
+from tractorlib import drawing, handling, load_tractor, ride, stability, statics  # noqa: E402
 from tractorlib import widgets as W  # noqa: E402
+from tractorlib.errors import EngineTorqueLimitError  # noqa: E402
+from tractorlib.results import STATUS, message  # noqa: E402
 
 APP_NAMES = sorted(W.APPS)
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -110,14 +113,14 @@ def test_every_slider_min_mid_max(apps, name):
             for val in slider_points(control):
                 app.set(**{key: val})
                 res = app.result
-                assert isinstance(res, dict) and "status" in res and "message" in res
+                assert isinstance(res, W.AppResult) and dataclasses.is_dataclass(res)
                 assert png(app).startswith(PNG_MAGIC)
-                if res["status"] == "ok":
-                    assert res["message"] is None
+                if res.status == "ok":
+                    assert res.message is None
                     assert app.message_text.get_text() == ""
                 else:
-                    assert res["message"], f"{name}: status {res['status']} without a message"
-                    assert app.message_text.get_text().replace("\n", " ") == res["message"]
+                    assert res.message, f"{name}: status {res.status} without a message"
+                    assert app.message_text.get_text().replace("\n", " ") == res.message
                 seen_sig.add(data_signature(app.figure))
                 seen_png.add(hashlib.sha1(png(app)).hexdigest())
             # moving this input changed what is drawn and the image sent to the browser
@@ -130,10 +133,14 @@ def test_every_slider_min_mid_max(apps, name):
 
 # app, impossible slider setting (display units), words expected in the on-figure message
 IMPOSSIBLE = [
-    ("drawbar", dict(drawbar_pull=150.0, hitch_height=1.2, slope=0.0), "front wheels lift"),
-    ("drawbar", dict(drawbar_pull=150.0, hitch_height=0.55, slope=0.0), "traction insufficient"),
-    ("operating_point", dict(gear=15, drawbar_pull=30.0), "engine torque insufficient"),
-    ("operating_point", dict(gear=1, drawbar_pull=100.0), "traction insufficient"),
+    ("drawbar", dict(drawbar_pull=150.0, hitch_height=1.2, slope=0.0), "front wheels would lift"),
+    (
+        "drawbar",
+        dict(drawbar_pull=150.0, hitch_height=0.55, slope=0.0),
+        "cannot develop the tractive",
+    ),
+    ("operating_point", dict(gear=15, drawbar_pull=30.0), "engine torque needed exceeds"),
+    ("operating_point", dict(gear=1, drawbar_pull=100.0), "cannot develop the tractive force"),
     ("rearward_overturn", dict(rotation_angle=90.0), "overturns"),
     ("ride", dict(travel_speed=7.15, stiffness_scale=1.0), "road lope"),
     ("handling", dict(speed=20.0, rear_stiffness_scale=0.2), "directionally unstable"),
@@ -148,12 +155,15 @@ def test_impossible_states_show_a_message(apps, name, setting, words):
     start = {k: c.value for k, c in app.controls.items()}
     try:
         app.set(**setting)
-        assert app.result["status"] != "ok"
-        assert words in app.result["message"]
+        assert app.result.status != "ok"
+        assert words in app.result.message
         assert words in app.figure_texts().replace("\n", " ")
+        if app.result.status in STATUS:
+            # one home for the explanation: results.STATUS, then the app's bound
+            assert app.result.message.startswith(message(app.result.status) + "; ")
         before = png(app)
         app.set(**start)  # back to a possible state: message cleared
-        assert app.result["status"] == "ok", app.result["message"]
+        assert app.result.status == "ok", app.result.message
         assert app.message_text.get_text() == ""
         assert png(app) != before
     finally:
@@ -163,25 +173,26 @@ def test_impossible_states_show_a_message(apps, name, setting, words):
 def test_drawbar_message_names_the_first_limit():
     # raised hitch: front lift (stability) comes before traction, as in problem 14.5
     r = W.compute_drawbar(140e3, hitch_height=1.1)
-    assert r["limited_by"] == "stability"
-    assert r["status"] == "front_lift"
-    assert r["message"].startswith("front wheels lift")
+    assert r.limited_by == "stability"
+    assert r.status == "front_lift"
+    assert r.message.startswith("the front wheels would lift")
+    assert "max pull P_s cos(alpha) = 84.0 kN" in r.message  # the bound it met
     r = W.compute_drawbar(140e3, hitch_height=0.55)
-    assert r["limited_by"] == "traction" and r["status"] == "traction"
+    assert r.limited_by == "traction" and r.status == "traction"
 
 
 def test_compute_drawbar_matches_statics():
     t = load_tractor()
     r = W.compute_drawbar(30e3, gear=7, tractor=t)
     op = statics.operating_point(t, 30e3, 7, drawbar_angle=W.DEFAULT_DRAWBAR_ANGLE)
-    assert r["R_f"] == pytest.approx(op.R_f, rel=1e-9)
-    assert r["R_r"] == pytest.approx(op.R_r, rel=1e-9)
-    assert r["transfer"] > 0  # the pull unloads the front axle
+    assert r.R_f == pytest.approx(op.R_f, rel=1e-9)
+    assert r.R_r == pytest.approx(op.R_r, rel=1e-9)
+    assert r.transfer > 0  # the pull unloads the front axle
     # the limit found on the sweep agrees with statics.max_drawbar_pull
     lim = statics.max_drawbar_pull(t, 7, drawbar_angle=W.DEFAULT_DRAWBAR_ANGLE)
-    assert r["limited_by"] == lim.governing
+    assert r.limited_by == lim.governing
     # the sweep's largest pull lies within one fine step (250 N) below the true limit
-    assert -1.0 <= lim.max_pull - r["max_pull"] <= 251.0
+    assert -1.0 <= lim.max_pull - r.max_pull <= 251.0
 
 
 def test_compute_operating_point_matches_statics():
@@ -194,19 +205,19 @@ def test_compute_operating_point_matches_statics():
         ("tractive_efficiency", "tractive_efficiency"),
         ("engine_power", "engine_power"),
     ):
-        assert r[key] == pytest.approx(getattr(op, field), rel=1e-9)
+        assert getattr(r, key) == pytest.approx(getattr(op, field), rel=1e-9)
 
 
 def test_compute_rearward_overturn_matches_stability():
     t = load_tractor()
     beta, th = math.radians(15), math.radians(20)
     r = W.compute_rearward_overturn(slope=beta, rotation_angle=th, tractor=t)
-    assert r["critical_rate"] == pytest.approx(stability.critical_pitch_rate(t, th, beta))
-    assert r["theta_static"] == pytest.approx(stability.static_instability_angle(t, beta))
-    assert r["margin"] == pytest.approx(r["theta_static"] - th)
+    assert r.critical_rate == pytest.approx(stability.critical_pitch_rate(t, th, beta))
+    assert r.theta_static == pytest.approx(stability.static_instability_angle(t, beta))
+    assert r.margin == pytest.approx(r.theta_static - th)
     # a raised hitch lowers the pull that lifts the front wheels (eq. 14.21)
-    low = W.compute_rearward_overturn(hitch_height=0.4, tractor=t)["stability_pull"]
-    high = W.compute_rearward_overturn(hitch_height=1.0, tractor=t)["stability_pull"]
+    low = W.compute_rearward_overturn(hitch_height=0.4, tractor=t).stability_pull
+    high = W.compute_rearward_overturn(hitch_height=1.0, tractor=t).stability_pull
     assert high < low
 
 
@@ -214,39 +225,39 @@ def test_compute_ride_matches_ride():
     t = load_tractor()
     r = W.compute_ride(5.0, damping=0.0, tractor=t)
     m = ride.natural_frequencies(t)
-    np.testing.assert_allclose(r["frequencies"], m.frequency, rtol=1e-12)
+    np.testing.assert_allclose(r.frequencies, m.frequency, rtol=1e-12)
     lope = ride.road_lope_speeds(t)
-    np.testing.assert_allclose(r["lope_front"], lope.front, rtol=1e-12)
+    np.testing.assert_allclose(r.lope_front, lope.front, rtol=1e-12)
     # stiffer tyres raise both natural frequencies
-    assert np.all(W.compute_ride(5.0, 2.0, tractor=t)["frequencies"] > r["frequencies"])
+    assert np.all(W.compute_ride(5.0, 2.0, tractor=t).frequencies > r.frequencies)
 
 
 def test_compute_handling_matches_handling():
     t = load_tractor()
     r = W.compute_handling(5.0, 0.05, tractor=t)
-    assert r["understeer"] == pytest.approx(handling.understeer_coefficient(t))
-    assert r["yaw_rate_gain"] == pytest.approx(handling.yaw_rate_gain(t, 5.0))
-    assert r["character"] == "understeer" and math.isinf(r["critical_speed"])
+    assert r.understeer == pytest.approx(handling.understeer_coefficient(t))
+    assert r.yaw_rate_gain == pytest.approx(handling.yaw_rate_gain(t, 5.0))
+    assert r.character == "understeer" and math.isinf(r.critical_speed)
     over = W.compute_handling(5.0, 0.05, rear_stiffness_scale=0.3, tractor=t)
-    assert over["character"] == "oversteer"
-    assert over["status"] == "ok"  # below its critical speed
+    assert over.character == "oversteer"
+    assert over.status == "ok"  # below its critical speed
     assert (
         W.compute_handling(
-            over["critical_speed"] * 1.05, 0.05, rear_stiffness_scale=0.3, tractor=t
-        )["status"]
-        == "unstable"
+            over.critical_speed * 1.05, 0.05, rear_stiffness_scale=0.3, tractor=t
+        ).status
+        == "yaw_unstable"
     )
 
 
 def test_compute_lateral_overturn_matches_stability():
     t = load_tractor()
     r = W.compute_lateral_overturn(6.2, 7.0, tractor=t)
-    assert r["overturn_speed"] == pytest.approx(stability.overturn_speed(t, 7.0))
-    assert r["speed_margin"] == pytest.approx(r["overturn_speed"] - 6.2)
+    assert r.overturn_speed == pytest.approx(stability.overturn_speed(t, 7.0))
+    assert r.speed_margin == pytest.approx(r.overturn_speed - 6.2)
     rl = W.compute_lateral_overturn(6.2, 7.0, loader=True, tractor=t)
-    assert rl["overturn_speed"] == pytest.approx(stability.overturn_speed(t, 7.0, W.DEFAULT_LOADER))
-    assert rl["overturn_speed"] < r["overturn_speed"]
-    assert W.compute_lateral_overturn(3.0, 0.9, tractor=t)["status"] == "radius"
+    assert rl.overturn_speed == pytest.approx(stability.overturn_speed(t, 7.0, W.DEFAULT_LOADER))
+    assert rl.overturn_speed < r.overturn_speed
+    assert W.compute_lateral_overturn(3.0, 0.9, tractor=t).status == "radius"
 
 
 @pytest.mark.parametrize("name", APP_NAMES)
@@ -266,3 +277,70 @@ def test_app_timings_recorded(apps):
     n = len(app.timings)
     app.set(speed=3.0)
     assert len(app.timings) == n + 1 and app.timings[-1] > 0
+
+
+DEFAULT_CALLS = {
+    "drawbar": lambda: W.compute_drawbar(30e3),
+    "operating_point": lambda: W.compute_operating_point(7, 30e3),
+    "rearward_overturn": lambda: W.compute_rearward_overturn(rotation_angle=0.2),
+    "ride": lambda: W.compute_ride(5.0),
+    "handling": lambda: W.compute_handling(5.0, 0.05),
+    "lateral_overturn": lambda: W.compute_lateral_overturn(4.0, 7.0),
+}
+
+
+@pytest.mark.parametrize("name", APP_NAMES)
+def test_compute_returns_a_frozen_result(name):
+    r = DEFAULT_CALLS[name]()
+    assert isinstance(r, W.AppResult) and r.ok and r.message is None
+    names = [f.name for f in dataclasses.fields(r)]
+    assert "status" in names and not any(n.startswith("_") for n in names)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        r.status = "front_lift"
+    text = repr(r)
+    assert "\n" not in text and text.startswith(type(r).__name__ + "(status='ok'")
+    assert r.raise_for_status() is r
+
+
+def test_failed_result_raises_with_its_message():
+    r = W.compute_operating_point(15, 30e3)
+    assert not r.ok
+    with pytest.raises(EngineTorqueLimitError) as err:
+        r.raise_for_status()
+    assert str(err.value) == r.message
+
+
+def test_compute_without_sweep_matches_the_sweep():
+    swept, single = W.compute_drawbar(30e3, gear=7), W.compute_drawbar(30e3, gear=7, sweep=False)
+    assert single.pulls is None and single.max_pull is None
+    assert single.status == swept.status == "ok"
+    for f in ("R_f", "R_r", "R_f0", "R_r0", "slip", "stability_pull"):
+        assert getattr(single, f) == pytest.approx(getattr(swept, f), rel=1e-9)
+    op = W.compute_operating_point(7, 30e3, sweep=False)
+    assert op.pulls is None and op.slip == pytest.approx(W.compute_operating_point(7, 30e3).slip)
+
+
+def test_explain_builds_on_the_status_vocabulary():
+    assert W.explain("ok") is None
+    assert W.explain("traction") == message("traction")
+    assert W.explain("traction", "pull 90 kN") == message("traction") + "; pull 90 kN"
+    assert W.explain("resonance", "road lope near 7.1 m/s") == "road lope near 7.1 m/s"
+
+
+def test_painter_takes_its_tractor():
+    t = load_tractor()
+    p = W.Painter(t)
+    assert p.tractor is t and p.info.get_text() == ""
+    assert W.Painter().tractor.wheelbase == pytest.approx(t.wheelbase)
+
+
+def test_drawing_keeps_every_name():
+    from tractorlib import animation, mode_shapes
+
+    for name in drawing.__all__:
+        assert getattr(drawing, name) is not None, name
+    assert drawing.animate_modes is animation.animate_modes
+    assert drawing.draw_mode_shape is mode_shapes.draw_mode_shape
+    assert "animate_overturn" in dir(drawing)
+    with pytest.raises(AttributeError):
+        drawing.no_such_name  # noqa: B018

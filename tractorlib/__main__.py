@@ -1,4 +1,10 @@
-"""Command line: ``python -m tractorlib homework [--json] [--handbook-deflection]``."""
+"""Command line.
+
+* ``python -m tractorlib homework [--json] [--handbook-deflection] [--variant SEED]``
+* ``python -m tractorlib assign --roster ROSTER.csv --out DIR [--problems 14.4-14.7]
+  [--assignment NAME] [--no-feedback]``
+* ``python -m tractorlib grade DIR [--key DIR/answer_key.csv] [--timeout S]``
+"""
 
 import argparse
 import json
@@ -11,8 +17,35 @@ def _fmt(x):
     return f"{x:.6g}"
 
 
+def variant_homework(args):
+    from .homework import variant
+
+    v = variant(args.variant)
+    if args.json:
+        print(
+            json.dumps(
+                {"variant": v.seed, "inputs": v.inputs.as_dict(), "answers": v.rows()}, indent=2
+            )
+        )
+        return 0
+    rows = [("id", "computed", "unit")] + [
+        (r["id"], _fmt(r["computed"]), r["unit"]) for r in v.rows()
+    ]
+    widths = [max(len(r[i]) for r in rows) for i in range(3)]
+    print(f"variant {v.seed}: inputs")
+    for k, val in v.inputs.as_dict().items():
+        print(f"  {k} = {val}")
+    print()
+    for r in rows:
+        print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
+    return 0
+
+
 def homework(args):
     from .homework import solve_all
+
+    if args.variant is not None:
+        return variant_homework(args)
 
     answers = solve_all(deflection="handbook" if args.handbook_deflection else None)
     if args.json:
@@ -52,7 +85,17 @@ def main(argv=None):
         action="store_true",
         help="use the handbook-only tyre deflection law instead of the fitted one",
     )
+    hw.add_argument(
+        "--variant",
+        type=int,
+        default=None,
+        metavar="SEED",
+        help="a variant of the whole problem set: new data drawn from SEED, answers computed",
+    )
     hw.set_defaults(func=homework)
+    from .homework.classroom import add_commands
+
+    add_commands(sub)
     args = parser.parse_args(argv)
     return args.func(args)
 

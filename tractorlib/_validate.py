@@ -6,7 +6,18 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["finite", "positive", "nonnegative", "in_range", "fraction", "integer_at_least"]
+__all__ = [
+    "finite",
+    "positive",
+    "nonnegative",
+    "in_range",
+    "fraction",
+    "integer_at_least",
+    "SLOPE_LIMIT",
+    "DRAWBAR_ANGLE_LIMIT",
+    "slope_and_drawbar_angle",
+    "resistance_ratio",
+]
 
 
 def _arr(name, value, unit):
@@ -76,3 +87,25 @@ def integer_at_least(name, value, lo):
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < lo:
         raise InputError(name, value, f"an integer >= {lo}")
     return int(value)
+
+
+# ----------------------------------------------------- the steady-state (statics) inputs
+#: Valid slopes of the steady-state analyses are ``|slope| < SLOPE_LIMIT`` (45 deg), rad.
+SLOPE_LIMIT = math.pi / 4
+#: Valid drawbar angles there are ``|drawbar_angle| <= DRAWBAR_ANGLE_LIMIT`` (60 deg), rad.
+DRAWBAR_ANGLE_LIMIT = math.pi / 3
+
+
+def slope_and_drawbar_angle(slope, drawbar_angle):
+    """``(beta, alpha)`` as float arrays, checked against :data:`SLOPE_LIMIT` and
+    :data:`DRAWBAR_ANGLE_LIMIT` (rad)."""
+    beta = in_range("slope", slope, -SLOPE_LIMIT, SLOPE_LIMIT, "rad", lo_open=True, hi_open=True)
+    alpha = in_range(
+        "drawbar_angle", drawbar_angle, -DRAWBAR_ANGLE_LIMIT, DRAWBAR_ANGLE_LIMIT, "rad"
+    )
+    return np.asarray(beta, dtype=float), np.asarray(alpha, dtype=float)
+
+
+def resistance_ratio(name, value):
+    """A motion-resistance ratio ``TF/R`` in ``[0, 1)`` as a float array."""
+    return np.asarray(in_range(name, value, 0.0, 1.0, hi_open=True), dtype=float)

@@ -1,4 +1,4 @@
-"""Side-view tractor sketches, free-body arrows, mode shapes and animations.
+"""Side-view tractor sketches and free-body arrows; mode shapes and animations re-exported.
 
 Everything here draws from a :class:`~tractorlib.tractor.Tractor`'s geometry: the wheels are
 circles of the rolling radii ``r_f`` and ``r_r`` at the wheelbase ``L``; the CG sits ``l`` ahead
@@ -17,12 +17,15 @@ Functions
 draw_tractor       draw a sketch on an Axes; returns a :class:`TractorSketch` you can move
 draw_forces        labelled free-body arrows (W, R_f, R_r, F_r, TF_f, TF_r, P at alpha)
 free_body_diagram  a figure: sketch plus arrows
-draw_mode_shape    one bounce--pitch mode drawn as a displaced sketch over a dashed reference
-mode_shapes_figure small multiples of the modes
 double_exposure    dashed undisturbed outline plus a displaced one (the book's still)
-animate_modes      FuncAnimation of the bounce--pitch modes
-animate_overturn   FuncAnimation of a rearward overturn from a theta(t) history
 plan_view_tipping  plan view of the support triangle and tipping axis (sec. 14.9)
+
+Defined in the modules split off this one, and importable from here too:
+
+draw_mode_shape    one bounce--pitch mode as a displaced sketch (:mod:`tractorlib.mode_shapes`)
+mode_shapes_figure small multiples of the modes (:mod:`tractorlib.mode_shapes`)
+animate_modes      FuncAnimation of the bounce--pitch modes (:mod:`tractorlib.animation`)
+animate_overturn   FuncAnimation of a rearward overturn (:mod:`tractorlib.animation`)
 
 Figures returned by the functions that build their own figure are closed in pyplot, so a
 notebook shows each exactly once when it is the value of the cell's last line; show an
@@ -41,15 +44,20 @@ Examples
 
 from __future__ import annotations
 
+import importlib
 import math
+from typing import TYPE_CHECKING
 
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.animation import FuncAnimation
 from matplotlib.patches import Circle, Polygon
 
 from . import _validate as v
 from .errors import InputError
+
+if TYPE_CHECKING:  # defined in the modules split off this one; see __getattr__ below
+    from .animation import animate_modes, animate_overturn
+    from .mode_shapes import draw_mode_shape, mode_shapes_figure
 
 __all__ = [
     "TractorSketch",
@@ -204,6 +212,39 @@ class TractorSketch:
             self.ground,
         ]
         self.update(pitch, bounce, slope)
+
+    def set_tractor(self, tractor):
+        """Redraw the sketch for another ``tractor`` (e.g. a moved hitch), keeping its state.
+
+        Replaces the body-frame points (:func:`sketch_points`) and the wheel radii, then
+        moves every artist to the current pitch, bounce and slope.
+
+        Parameters
+        ----------
+        tractor : Tractor
+
+        Returns
+        -------
+        list -- the changed artists (as :meth:`update`)
+
+        Examples
+        --------
+        >>> import matplotlib.pyplot as plt
+        >>> from tractorlib import load_tractor
+        >>> from tractorlib.tractor import Hitch
+        >>> t = load_tractor()
+        >>> fig, ax = plt.subplots()
+        >>> sk = draw_tractor(ax, t)
+        >>> _ = sk.set_tractor(t.with_hitch(Hitch(t.hitch.behind, t.hitch.below - 0.2)))
+        >>> round(float(sk.points["hitch"][1] - t.r_r + t.hitch.below), 3)   # 0.2 m higher
+        0.2
+        >>> plt.close(fig)
+        """
+        self.tractor = tractor
+        self._pts = sketch_points(tractor)
+        self.rear_wheel.set_radius(tractor.r_r)
+        self.front_wheel.set_radius(tractor.r_f)
+        return self.update(self.pitch, self.bounce, self.slope)
 
     def transform(self, body_xy, pitch=None, bounce=None, slope=None):
         """Plot coordinates of body-frame points (N x 2) at the given (or current) state."""
@@ -481,124 +522,6 @@ def free_body_diagram(tractor, forces, drawbar_angle=0.0, slope=0.0, ax=None, ti
     return fig
 
 
-def _mode_tuple(mode):
-    """(frequency Hz or None, Z, Theta) from a tuple, dict or object."""
-    if isinstance(mode, dict):
-        get = mode.get
-    elif isinstance(mode, (tuple, list)):
-        if len(mode) == 2:
-            return None, float(mode[0]), float(mode[1])
-        return float(mode[0]), float(mode[1]), float(mode[2])
-    else:
-
-        def get(k):
-            return getattr(mode, k, None)
-
-    f = get("frequency")
-    Z = get("Z") if get("Z") is not None else get("bounce")
-    Th = get("Theta") if get("Theta") is not None else get("pitch")
-    if Z is None or Th is None:
-        raise InputError("mode", repr(mode), "(frequency, Z, Theta), or fields Z and Theta")
-    return (None if f is None else float(f)), float(Z), float(Th)
-
-
-def _mode_scale(tractor, Z, Theta, amplitude):
-    """Factor making the larger axle displacement equal ``amplitude`` (m)."""
-    l, a2 = tractor.cg_ahead, tractor.front_arm
-    big = max(abs(Z + l * Theta), abs(Z - a2 * Theta))
-    if big == 0:
-        raise InputError("mode", (Z, Theta), "a non-zero bounce Z or pitch Theta")
-    return amplitude / big
-
-
-def draw_mode_shape(ax, tractor, bounce, pitch, amplitude=0.15, label=None):
-    """Draw one bounce--pitch mode (sec. 14.7, eq. 14.45) as a displaced sketch.
-
-    Parameters
-    ----------
-    ax : Axes
-    tractor : Tractor
-    bounce, pitch : float -- the mode's Z (m, down +) and Theta (rad) in any common scale;
-        only their ratio matters
-    amplitude : float, m -- the larger of the two axle-centre displacements in the drawing
-        (a visual exaggeration)
-    label : str, optional -- axes title
-
-    A point ``x`` ahead of the CG moves ``Z - x Theta``, so the mode turns about the node
-    ``x = Z/Theta`` ahead of the CG; it is marked when it lies within two wheelbases.
-
-    Returns
-    -------
-    (reference sketch, displaced sketch)
-
-    >>> import matplotlib.pyplot as plt
-    >>> from tractorlib import load_tractor
-    >>> fig, ax = plt.subplots()
-    >>> ref, disp = draw_mode_shape(ax, load_tractor(), 0.01, 0.02)
-    >>> plt.close(fig)
-    """
-    v.positive("amplitude", amplitude, "m")
-    k = _mode_scale(tractor, bounce, pitch, amplitude)
-    ref = draw_tractor(
-        ax, tractor, pivot="cg", color="0.5", linestyle="--", show_cg=False, show_hitch=False
-    )
-    disp = draw_tractor(ax, tractor, pitch=k * pitch, bounce=k * bounce, pivot="cg")
-    if pitch != 0 and abs(bounce / pitch) < 2 * tractor.wheelbase:
-        xn = tractor.cg_ahead + bounce / pitch
-        yn = tractor.r_r + tractor.cg_height
-        ax.plot([xn], [yn], "v", color="C3", ms=8, zorder=9)
-        ax.annotate(
-            "node",
-            (xn, yn),
-            (0, 8),
-            textcoords="offset points",
-            color="C3",
-            ha="center",
-            fontsize=8,
-        )
-    if label:
-        ax.set_title(label, fontsize=10)
-    return ref, disp
-
-
-def _mode_label(i, f, Z, Th, tractor):
-    parts = [f"mode {i + 1}"]
-    if f is not None:
-        parts.append(f"{f:.2f} Hz")
-    if Th != 0:
-        parts.append(f"node {Z / Th:+.2f} m from CG")
-    else:
-        parts.append("pure bounce")
-    return ", ".join(parts)
-
-
-def mode_shapes_figure(tractor, modes, amplitude=0.15):
-    """Small multiples: each bounce--pitch mode as a displaced sketch over a dashed reference.
-
-    Parameters
-    ----------
-    tractor : Tractor
-    modes : sequence -- per mode ``(frequency_Hz, Z, Theta)`` or ``(Z, Theta)`` or an object
-        / dict with ``Z`` and ``Theta`` (and optionally ``frequency``)
-    amplitude : float, m -- drawn axle displacement (exaggerated)
-
-    >>> from tractorlib import load_tractor
-    >>> fig = mode_shapes_figure(load_tractor(), [(1.68, 1.0, -0.2), (2.45, 1.0, 3.0)])
-    >>> len(fig.axes)
-    2
-    """
-    ms = [_mode_tuple(m) for m in modes]
-    if not ms:
-        raise InputError("modes", modes, "at least one mode")
-    fig, axes = plt.subplots(
-        len(ms), 1, figsize=(7, 3.2 * len(ms)), layout="constrained", squeeze=False
-    )
-    plt.close(fig)
-    for i, (f, Z, Th) in enumerate(ms):
-        draw_mode_shape(axes[i, 0], tractor, Z, Th, amplitude, _mode_label(i, f, Z, Th, tractor))
-    return fig
-
-
 def double_exposure(
     tractor, pitch=0.0, bounce=0.0, slope=0.0, pivot="rear_axle", ax=None, title=None
 ):
@@ -628,133 +551,6 @@ def double_exposure(
     ax.set_ylim(-0.4, 2.4 * tractor.r_r + 0.6 + tractor.wheelbase * abs(math.sin(pitch + slope)))
     ax.set_title(title or f"pitch {math.degrees(pitch):.1f} deg, bounce {bounce * 1e3:.0f} mm")
     return fig
-
-
-def animate_modes(tractor, modes, amplitude=0.15, frames=40, interval=50):
-    """Animation of the bounce--pitch modes, one panel per mode (sec. 14.7).
-
-    Each panel shows the dashed static outline and the tractor swinging through one cycle
-    of its mode (all modes are shown at the same visual rate; the titles give the true
-    frequencies). Parameters as in :func:`mode_shapes_figure`; ``frames`` per cycle,
-    ``interval`` in ms.
-
-    Returns
-    -------
-    matplotlib.animation.FuncAnimation -- show it with ``HTML(anim.to_jshtml())``
-
-    >>> from tractorlib import load_tractor
-    >>> anim = animate_modes(load_tractor(), [(1.0, -0.2), (1.0, 3.0)], frames=4)
-    >>> len(anim.to_jshtml()) > 1000
-    True
-    """
-    ms = [_mode_tuple(m) for m in modes]
-    if not ms:
-        raise InputError("modes", modes, "at least one mode")
-    v.integer_at_least("frames", frames, 2)
-    fig, axes = plt.subplots(
-        len(ms), 1, figsize=(6, 2.9 * len(ms)), layout="constrained", squeeze=False
-    )
-    moving = []
-    for i, (f, Z, Th) in enumerate(ms):
-        ax = axes[i, 0]
-        k = _mode_scale(tractor, Z, Th, amplitude)
-        draw_tractor(
-            ax, tractor, pivot="cg", color="0.5", linestyle="--", show_cg=False, show_hitch=False
-        )
-        sk = draw_tractor(ax, tractor, pivot="cg")
-        ax.set_title(_mode_label(i, f, Z, Th, tractor), fontsize=10)
-        moving.append((sk, k * Z, k * Th))
-
-    def update(i):
-        s = math.sin(2 * math.pi * i / frames)
-        changed = []
-        for sk, Z, Th in moving:
-            changed += sk.update(pitch=s * Th, bounce=s * Z)
-        return changed
-
-    anim = FuncAnimation(fig, update, frames=frames, interval=interval, blit=False)
-    plt.close(fig)
-    return anim
-
-
-def animate_overturn(tractor, times, theta, slope=0.0, frames=60, interval=50, chassis=True):
-    """Animation of a rearward overturn from a pitch history theta(t) (sec. 14.6, eq. 14.27).
-
-    Parameters
-    ----------
-    tractor : Tractor
-    times : array, s -- increasing sample times
-    theta : array, rad -- chassis pitch about the rear axle at those times (nose-up +)
-    slope : float, rad -- ground slope beta
-    frames : int -- frames in the animation (the history is resampled evenly in time)
-    interval : int, ms between frames
-    chassis : bool -- if True the balance line uses the chassis CG (the body that rotates,
-        sec. 14.6); otherwise the tractor CG
-
-    The left panel shows the tractor turning about the rear axle with a dotted vertical
-    through the axle: once the CG crosses it the tractor has passed static instability
-    (theta_1c + beta + theta = 90 deg). The right panel plots theta(t) with a moving marker.
-
-    Returns
-    -------
-    matplotlib.animation.FuncAnimation
-
-    >>> import numpy as np
-    >>> from tractorlib import load_tractor
-    >>> t = np.linspace(0, 1, 11)
-    >>> anim = animate_overturn(load_tractor(), t, 0.8 * t ** 2, frames=5)
-    >>> len(anim.to_jshtml()) > 1000
-    True
-    """
-    tt = np.asarray(v.finite("times", times, "s"), dtype=float)
-    th = np.asarray(v.finite("theta", theta, "rad"), dtype=float)
-    if tt.ndim != 1 or tt.shape != th.shape or tt.size < 2:
-        raise InputError(
-            "times/theta",
-            f"shapes {tt.shape}, {th.shape}",
-            "two 1-D arrays of the same length >= 2",
-        )
-    if np.any(np.diff(tt) <= 0):
-        raise InputError("times", "not increasing", "strictly increasing", "s")
-    v.integer_at_least("frames", frames, 2)
-    ft = np.linspace(tt[0], tt[-1], frames)
-    fth = np.interp(ft, tt, th)
-    if chassis and tractor.rear_wheels is not None:
-        c = tractor.chassis
-        theta1 = math.atan2(c.z, c.x)
-    else:
-        theta1 = tractor.theta1t
-    balance = math.degrees(math.pi / 2 - theta1 - slope)
-
-    fig, (ax, ax2) = plt.subplots(
-        1, 2, figsize=(9, 3.8), layout="constrained", gridspec_kw=dict(width_ratios=[1.6, 1])
-    )
-    draw_tractor(ax, tractor, slope=slope, color="0.5", linestyle="--", alpha=0.8)
-    sk = draw_tractor(ax, tractor, slope=slope)
-    axle = sk.points["rear_axle"]
-    ax.axvline(axle[0], color="C3", ls=":", lw=1)
-    L = tractor.wheelbase
-    ax.set_xlim(-2.2, L + 1.2)
-    ax.set_ylim(-0.3, max(2.4 * tractor.r_r + 0.6, tractor.r_r + L + 1.0))
-    ax.set_title("rearward overturn about the rear axle", fontsize=10)
-    label = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", fontsize=9)
-    ax2.plot(tt, np.degrees(th), "C0-")
-    ax2.axhline(balance, color="C3", ls=":", lw=1)
-    ax2.text(tt[0], balance, " balance (CG over axle)", color="C3", va="bottom", fontsize=8)
-    (dot,) = ax2.plot([], [], "o", color="C1")
-    ax2.set_xlabel("time (s)")
-    ax2.set_ylabel("pitch theta (deg)")
-
-    def update(i):
-        sk.update(pitch=fth[i])
-        dot.set_data([ft[i]], [math.degrees(fth[i])])
-        label.set_text(f"t = {ft[i]:.2f} s, theta = {math.degrees(fth[i]):.1f} deg")
-        return sk.artists + [dot, label]
-
-    update(0)
-    anim = FuncAnimation(fig, update, frames=frames, interval=interval, blit=False)
-    plt.close(fig)
-    return anim
 
 
 def plan_view_tipping(
@@ -844,3 +640,26 @@ def plan_view_tipping(
     ax.set_title("plan view: tipping axis for a right turn", fontsize=10)
     fig.arm_A = arms[0]
     return fig
+
+
+#: names of :data:`__all__` defined in the modules split off this one, imported on first use
+#: (PEP 562) so that those modules can import the sketch from here without a cycle
+_SPLIT_OFF = {
+    "draw_mode_shape": "mode_shapes",
+    "mode_shapes_figure": "mode_shapes",
+    "animate_modes": "animation",
+    "animate_overturn": "animation",
+}
+
+
+def __getattr__(name):
+    module = _SPLIT_OFF.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__package__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_SPLIT_OFF))

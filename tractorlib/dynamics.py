@@ -36,18 +36,23 @@ Forces (all from the chapter)
   ground, on the chassis CG and on the rear axle.
 * **Tyres.** Each axle is a vertical spring in parallel with a damper between the axle
   centre and the ground point below it (Fig. 14.7). The spring is the tyre's own
-  load--deflection law (``tire.deflection``, the nonlinear power law, default) or its
+  load--deflection law (default; any :class:`~tractorlib.traction.DeflectionLaw`, its
+  load at a deflection from :meth:`~tractorlib.traction.AxleTires.load_at`) or its
   linearisation at the static load (``tire.spring_rate``, ``tire_model="linear"``). The
   undeflected radius is placed so that the static equilibrium on level ground has the
   axle centres at the rolling radii -- the attitude the statics of 14.4 and the ride model
   of 14.7 call ``theta = 0``. The tyre force can only push: it is ``max(0, spring +
   damper)`` and zero once the tyre leaves the ground. The damping rate of an axle is
   ``C = 2 zeta sqrt(K R_s / g)`` (``damping_ratio`` zeta; the chapter gives no value).
+  A tyre deflected to its section height has its rim on the ground, outside the model:
+  the run stops there with status ``"deflection"`` (the law is never capped).
 * **Traction** (Brixius, eqs 14.20 and 14.22, per single tyre times the number of tyres):
   the normal reaction ``R`` and the motion resistance ``TF = rho R`` act through the wheel
   centre (the 4WD force system of 14.20, exact because ``TF r = R e``); the gross traction
   ``F = mu_g R`` acts a rolling radius below it and its moment ``F r`` loads the wheel (14.4).
-  The mobility number uses the tyre's current load and its deflection law.
+  The mobility number uses the tyre's current load and its deflection law; spring,
+  energy and traction all come from :class:`~tractorlib.traction.AxleTires`, the tyre
+  model the statics use.
 * **Slip** (14.13) is ``s = (r omega - v)/max(|r omega|, |v|, v_eps)`` with ``omega`` the
   wheel's absolute spin and ``v`` the axle's forward speed. Above the regularisation
   speed ``v_eps`` (``slip_speed``, default 0.02 m/s) this is exactly 14.13 when driving
@@ -112,6 +117,7 @@ from scipy.integrate import solve_ivp
 
 from . import _validate as v
 from .errors import InputError
+from .traction import AxleTires
 from .tractor import Hitch
 from .units import rpm
 
@@ -272,41 +278,26 @@ def _clip(x, lo, hi):
 
 
 class _TyreAxle:
-    """Spring, damper and Brixius traction of one axle (all scalar math, for speed)."""
+    """Spring, damper and Brixius traction of one axle, all from the one tyre model
+    (:class:`tractorlib.traction.AxleTires`, its plain-float methods for speed)."""
 
     def __init__(self, axle, static_load, radius, gravity, damping_ratio, model, cone_index):
-        tire = axle.tire
-        self.n = axle.tires
-        law = tire.deflection_law
-        self.dref, self.wref, self.k = law.reference_deflection, law.reference_load, law.exponent
-        self.p = 1.0 / self.k
+        tyres = AxleTires(axle, cone_index)
+        self.tyres = tyres
+        self.n = tyres.tires
         w_s = static_load / self.n
-        self.delta_s = tire.deflection(w_s)  # per tyre static deflection
-        self.K = self.n * tire.spring_rate(w_s)  # axle rate at static load
+        self.delta_s = tyres.deflection(w_s)  # per tyre static deflection
+        self.K = self.n * tyres.spring_rate(w_s)  # axle rate at static load
         self.R_s = static_load
         self.free_radius = radius + self.delta_s  # static attitude: axle at r
         self.radius = radius
+        self.h = tyres.section_height  # the run stops where a deflection reaches it
         self.C = 2.0 * damping_ratio * math.sqrt(self.K * static_load / gravity)
         self.linear = model == "linear"
         self.delta0 = self.delta_s - self.R_s / self.K  # linear spring's zero-load point
-        c = tire.coefficients
-        self.a, self.kb, self.c, self.mu0 = c.a, c.k, c.c, c.mu0
-        self.rho1, self.rho0, self.rho2 = c.rho1, c.rho0, c.rho2
-        self.h = tire.section_height
-        self.bn_geom = (
-            cone_index
-            * tire.section_width
-            * tire.overall_diameter
-            / (1.0 + 3.0 * tire.section_width / tire.overall_diameter)
-        )
-
-    def spring(self, delta):
-        """Spring force of the axle (N) at a per-tyre deflection ``delta`` (m), >= 0."""
-        if self.linear:
-            return max(0.0, self.R_s + self.K * (delta - self.delta_s))
-        if delta <= 0.0:
-            return 0.0
-        return self.n * self.wref * (delta / self.dref) ** self.p
+        self._load_at = tyres.load_at
+        # (F, TF) for normal reaction R, slip and travel direction (-1..1), driven or not
+        self.traction = tyres.traction
 
     def energy(self, delta):
         """Potential energy stored in the axle's springs (J)."""
@@ -315,28 +306,22 @@ class _TyreAxle:
             return 0.5 * self.K * d * d
         if delta <= 0.0:
             return 0.0
-        return self.n * self.wref * self.dref * (delta / self.dref) ** (self.p + 1) / (self.p + 1)
+        return self.n * self.tyres.energy(delta)
 
     def normal(self, delta, rate, damped=True):
-        if (not self.linear and delta <= 0.0) or (self.linear and delta <= self.delta0):
-            return 0.0
-        f = self.spring(delta) + (self.C * rate if damped else 0.0)
+        """Normal force of the axle (N), >= 0: spring at the per-tyre deflection ``delta``
+        (m; the tyre law's load, or its linearisation) plus damper at ``rate`` (m/s)."""
+        if self.linear:
+            if delta <= self.delta0:
+                return 0.0
+            f = self.R_s + self.K * (delta - self.delta_s)
+        else:
+            if delta <= 0.0:
+                return 0.0
+            f = self.n * self._load_at(delta)
+        if damped:
+            f += self.C * rate
         return f if f > 0.0 else 0.0
-
-    def traction(self, R, slip, direction, driven):
-        """(F, TF) of the axle for normal reaction R, slip and travel direction (-1..1)."""
-        if R <= 0.0:
-            return 0.0, 0.0
-        w = R / self.n
-        dl = self.dref * (w / self.wref) ** self.k
-        dl = dl if dl < self.h else self.h
-        bn = self.bn_geom / w * (1.0 + 5.0 * dl / self.h)
-        sa = abs(slip)
-        tf = R * (self.rho1 / bn + self.rho0 + self.rho2 * sa / math.sqrt(bn)) * direction
-        if not driven:
-            return 0.0, tf
-        g = self.a * (1.0 - math.exp(-self.kb * bn)) * (1.0 - math.exp(-self.c * sa))
-        return R * (math.copysign(g, slip) + self.mu0), tf
 
 
 def _slip(r_omega, speed, eps):
@@ -683,6 +668,35 @@ class PlanarModel:
         )
         return ke + pe + se
 
+    def _bottoming(self, y):
+        """Largest per-tyre deflection minus that tyre's section height (m) in the state(s)
+        ``y`` (shape (n_state,) or (n_state, n)): negative while every tyre is above its rim."""
+        x, z, th = y[0], y[1], y[2]
+        dXf, dZf = self._offset(self.front_pt, np.cos(th), np.sin(th))
+        d_r = self.rear.free_radius - (self.ground(x)[0] - z)
+        d_f = self.front.free_radius - (self.ground(x + dXf)[0] - (z + dZf))
+        return np.maximum(d_r - self.rear.h, d_f - self.front.h)
+
+    def _first_bottoming(self, sol):
+        """Time at which a tyre first reaches its section height in a ``solve_ivp`` result
+        (checked at every integrator step, located in its dense output), or None."""
+        hit = np.flatnonzero(np.atleast_1d(self._bottoming(sol.y)) >= 0.0)
+        if hit.size == 0:
+            return None
+        k = int(hit[0])
+        if k == 0:
+            return float(sol.t[0])
+        a, b = sol.t[k - 1], sol.t[k]
+        for _ in range(60):  # bisection in the dense output: the margin is smooth in t
+            mid = 0.5 * (a + b)
+            if self._bottoming(sol.sol(mid)) >= 0.0:
+                b = mid
+            else:
+                a = mid
+            if b - a <= 1e-12 * max(1.0, abs(b)):
+                break
+        return float(b)
+
     def overturn_angle(self):
         """Pitch (rad) at which the chassis CG is straight above the rear axle (the
         static-instability point of 14.29): ``theta1c + beta + theta = pi/2``."""
@@ -705,7 +719,10 @@ class PlanarModel:
 
         ``declutch_angle`` (rad): open the clutch when the pitch first reaches it.
         The run stops when the chassis CG passes over the rear axle (status
-        ``"overturn"``). Returns a :class:`Simulation`.
+        ``"overturn"``), or when a tyre's deflection reaches its section height (status
+        ``"deflection"``: the rim would touch the ground, beyond the tyre model; checked
+        at every integrator step, the instant located in the dense output; also at the
+        start if a tyre is already there). Returns a :class:`Simulation`.
         """
         duration = v.positive("duration", duration, "s")
         y = self.static_state() if y0 is None else np.asarray(y0, dtype=float)
@@ -744,13 +761,18 @@ class PlanarModel:
             )
             if not sol.success:
                 raise RuntimeError(f"integration failed: {sol.message}")
+            t_hit = self._first_bottoming(sol)  # a tyre at its section height: stop there
+            t_end = sol.t[-1] if t_hit is None else t_hit
             tt = (
-                np.linspace(t0, sol.t[-1], max(2, int(round((sol.t[-1] - t0) * sample_rate)) + 1))
-                if sol.t[-1] > t0
+                np.linspace(t0, t_end, max(2, int(round((t_end - t0) * sample_rate)) + 1))
+                if t_end > t0
                 else np.array([t0])
             )
             ts.append(tt)
-            ys.append(sol.sol(tt) if sol.t[-1] > t0 else y[:, None])
+            ys.append(sol.sol(tt) if t_end > t0 else y[:, None])
+            if t_hit is not None:
+                status, events["deflection_time"] = "deflection", float(t_hit)
+                break
             if sol.status == 1 and len(sol.t_events) > 1 and sol.t_events[1].size:
                 te_, ye_ = sol.t_events[1][0], sol.y_events[1][0]
                 events["declutch_time"] = float(te_)
@@ -778,8 +800,10 @@ class Simulation:
     t : ndarray, s
     states : ndarray, shape (n_state, n_t) -- ``[q, u]`` of :class:`PlanarModel`
     channels : dict of ndarray -- every entry of :data:`CHANNELS`
-    status : str -- ``"ok"`` or ``"overturn"``
-    events : dict -- e.g. ``declutch_time``, ``declutch_pitch_rate``, ``overturn_time``
+    status : str -- ``"ok"``, ``"overturn"`` or ``"deflection"`` (a tyre reached its
+        section height: the run stops there, see :meth:`PlanarModel.simulate`)
+    events : dict -- e.g. ``declutch_time``, ``declutch_pitch_rate``, ``overturn_time``,
+        ``deflection_time``
     model : PlanarModel
     """
 

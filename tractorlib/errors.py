@@ -19,6 +19,8 @@ Examples
 slip = 1.2 is invalid: must be 0 <= slip < 1
 """
 
+import os
+
 __all__ = [
     "InputError",
     "DataFileError",
@@ -52,14 +54,71 @@ class InputError(ValueError):
 
 
 class DataFileError(ValueError):
-    """A tractor data file is malformed: names the file, the key and what was expected."""
+    """A data file is missing or malformed: names the file, the key and what was expected.
 
-    def __init__(self, path, key, expected, found=None):
-        self.path, self.key, self.expected = str(path), key, expected
-        msg = f"{path}: key '{key}': expected {expected}"
-        if found is not None:
-            msg += f", found {found!r}"
-        super().__init__(msg)
+    Parameters
+    ----------
+    path : path-like
+        The file (as the caller gave it, or as it was searched).
+    key : str or None
+        The dotted key (``"tractor.gravity_mm_per_s2"``), ``"(file)"`` for the file as a
+        whole, or None when the file could not be found.
+    expected : str
+        What the key (or file) should have been, in words.
+    found : object, optional
+        The offending value, shown with ``repr``.
+
+    Attributes
+    ----------
+    path, key, expected, found
+        As given (``path`` as a string).
+
+    Examples
+    --------
+    >>> print(DataFileError("t.toml", "tractor.gravity_m_per_s2", "a value > 0", 0.0))
+    t.toml: key 'tractor.gravity_m_per_s2': expected a value > 0, found 0.0
+    >>> print(DataFileError.not_found("/no/such/t.toml"))
+    tractor data file not found: searched /no/such/t.toml
+    """
+
+    def __init__(self, path, key, expected, found=None, *, message=None):
+        self.path, self.key, self.expected, self.found = str(path), key, expected, found
+        if message is None:
+            message = f"{path}: key '{key}': expected {expected}"
+            if found is not None:
+                message += f", found {found!r}"
+        super().__init__(message)
+
+    @classmethod
+    def not_found(cls, path, what="tractor data file", hint=""):
+        """The error for a file that is not there (or not a file): names the path searched.
+
+        Parameters
+        ----------
+        path : path-like or None
+            The path the caller gave (relative paths are shown resolved).
+        what : str
+            What the file is, for the message (``"tyre data file"``).
+        hint : str, optional
+            A sentence appended after a semicolon (how to pass another file).
+
+        Returns
+        -------
+        DataFileError
+        """
+        tail = f"; {hint}" if hint else ""
+        if path is None:
+            msg = f"{what}: expected a path to a TOML file, found None{tail}"
+            return cls("None", None, "a path to a TOML file", message=msg)
+        try:
+            searched = os.path.abspath(os.fspath(path))
+        except TypeError:  # a Traversable inside a zip file, say
+            searched = str(path)
+        if os.path.isdir(searched):
+            msg = f"{what} not found: {searched} is a directory, not a file{tail}"
+        else:
+            msg = f"{what} not found: searched {searched}{tail}"
+        return cls(searched, None, "an existing TOML file", message=msg)
 
 
 class PhysicalLimitError(RuntimeError):

@@ -50,6 +50,7 @@ from scipy import linalg
 
 from . import _validate as v
 from .errors import InputError
+from .results import Result, result, scalar_or_array
 
 __all__ = [
     "BicycleModel",
@@ -69,7 +70,7 @@ __all__ = [
     "StepSteerResponse",
 ]
 
-NEUTRAL_TOL = 1e-9  # |K_us| (rad) below which a vehicle is called neutral steer
+NEUTRAL_TOL = 1e-9  # abs(K_us) (rad) below which a vehicle is called neutral steer
 
 
 @dataclass(frozen=True)
@@ -296,7 +297,7 @@ def steady_state_steer(system, speed, radius):
     u = v.nonnegative("speed", speed, "m/s")
     R = v.positive("radius", radius, "m")
     out = np.asarray(m.wheelbase / R + m.K_us * np.square(u) / (m.gravity * R))
-    return float(out) if out.ndim == 0 else out
+    return scalar_or_array(out)
 
 
 def turn_radius(system, speed, steer_angle):
@@ -326,7 +327,7 @@ def turn_radius(system, speed, steer_angle):
             f"{critical_speed(m):.3g} m/s of this oversteering vehicle"
         )
     out = num / np.abs(d)
-    return float(out) if out.ndim == 0 else out
+    return scalar_or_array(out)
 
 
 def yaw_rate_gain(system, speed):
@@ -343,7 +344,7 @@ def yaw_rate_gain(system, speed):
     u = np.asarray(v.nonnegative("speed", speed, "m/s"), float)
     with np.errstate(divide="ignore"):
         out = (u / m.wheelbase) / (1 + m.K_us * u**2 / (m.gravity * m.wheelbase))
-    return float(out) if out.ndim == 0 else out
+    return scalar_or_array(out)
 
 
 # ------------------------------------------------------------------ dynamics
@@ -400,14 +401,31 @@ def eigenvalues(system, speed, yaw_inertia=None):
     return np.take_along_axis(lam, order, axis=-1)
 
 
-@dataclass(frozen=True)
-class StepSteerResponse:
+@result
+class StepSteerResponse(Result):
     """Response to a step steer of ``steer_angle`` at t = 0 (from straight running).
 
-    Attributes: ``t`` (s), ``v`` (m/s), ``r`` (rad/s), ``lateral_acceleration``
-    (v' + u r, m/s^2), ``speed`` u, ``steer_angle``, ``stable`` (bool), and the linear
-    steady state ``r_ss``, ``v_ss`` (NaN-free: for an unstable vehicle these are the
-    equilibrium values it moves away from, see ``stable``).
+    Attributes
+    ----------
+    t : ndarray, s
+    v : ndarray, m/s -- lateral velocity of the CG
+    r : ndarray, rad/s -- yaw rate
+    lateral_acceleration : ndarray, m/s^2 -- v' + u r
+    speed : float, m/s -- u
+    steer_angle : float, rad -- delta_f
+    status : str -- ``"ok"`` (every eigenvalue has a negative real part) or
+        ``"yaw_unstable"`` (an oversteering vehicle above its critical speed), words of
+        :data:`tractorlib.results.STATUS`
+    r_ss, v_ss : float -- rad/s, m/s: the linear steady state (NaN-free: for an unstable
+        vehicle these are the equilibrium values it moves away from)
+    ok, stable : bool -- ``status == "ok"`` (``stable`` is the older name)
+    radius : ndarray, m -- instantaneous path radius u/r
+
+    Examples
+    --------
+    >>> from tractorlib import load_tractor
+    >>> step_steer(load_tractor(), 5.0, 0.05, duration=3.0, yaw_inertia="pitch")
+    StepSteerResponse(status='ok', speed=5 m/s, steer_angle=0.05 rad, r_ss=0.09006 rad/s, v_ss=0.0877 m/s)
     """
 
     t: np.ndarray
@@ -416,15 +434,39 @@ class StepSteerResponse:
     lateral_acceleration: np.ndarray
     speed: float
     steer_angle: float
-    stable: bool
+    status: str
     r_ss: float
     v_ss: float
+
+    _summary = ("status", "speed", "steer_angle", "r_ss", "v_ss")
+    _units = {
+        "t": "s",
+        "v": "m/s",
+        "r": "rad/s",
+        "lateral_acceleration": "m/s^2",
+        "speed": "m/s",
+        "steer_angle": "rad",
+        "r_ss": "rad/s",
+        "v_ss": "m/s",
+    }
+
+    @property
+    def stable(self):
+        """True if the linear model is stable at this speed (``status == "ok"``)."""
+        return self.status == "ok"
 
     @property
     def radius(self):
         """Instantaneous path radius u/r of the CG, m (inf while r = 0)."""
         with np.errstate(divide="ignore"):
             return self.speed / np.abs(self.r)
+
+    def plot(self, ax=None):
+        """Yaw rate (rad/s) against time (s) with its steady state; see
+        :func:`tractorlib.plotting.plot_step_steer`."""
+        from .plotting import plot_step_steer
+
+        return plot_step_steer(self, ax=ax)
 
 
 def step_steer(system, speed, steer_angle, duration=5.0, sample_rate=100.0, yaw_inertia=None):
@@ -476,8 +518,8 @@ def step_steer(system, speed, steer_angle, duration=5.0, sample_rate=100.0, yaw_
     dx = states @ A.T + B * d
     lat = dx[:, 0] + u * states[:, 1]
     lam = eigenvalues(m, u)
-    stable = bool(np.all(lam.real < 0))
+    status = "ok" if bool(np.all(lam.real < 0)) else "yaw_unstable"
     ss = np.linalg.solve(A, -B * d)
     return StepSteerResponse(
-        t, states[:, 0], states[:, 1], lat, u, d, stable, float(ss[1]), float(ss[0])
+        t, states[:, 0], states[:, 1], lat, u, d, status, float(ss[1]), float(ss[0])
     )

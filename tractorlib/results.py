@@ -17,6 +17,7 @@ status              meaning                                                     
 ``"overturn"``      the chassis passes its point of static instability          OverturnError
 ``"undetermined"``  a simulation ended before either outcome                    PhysicalLimitError
 ``"unstable"``      a natural mode has omega^2 <= 0 (statically unstable)       PhysicalLimitError
+``"yaw_unstable"``  an eigenvalue of 14.48-14.49 has a positive real part       PhysicalLimitError
 ==================  ==========================================================  ======================
 
 :class:`Result` is the base of the result dataclasses: ``.ok``, ``.message``,
@@ -113,6 +114,11 @@ STATUS = {
     ),
     "unstable": (
         "a natural mode has omega^2 <= 0: the sprung body is statically unstable",
+        PhysicalLimitError,
+    ),
+    "yaw_unstable": (
+        "the vehicle is directionally unstable: an eigenvalue of eqs 14.48-14.49 has a "
+        "positive real part (an oversteering vehicle above its critical speed)",
         PhysicalLimitError,
     ),
 }

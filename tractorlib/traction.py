@@ -1,4 +1,4 @@
-"""Tyre traction relations that Chapter 14 borrows from Chapter 13 (Brixius, 1987).
+"""Tyre traction relations that Chapter 14 borrows from Chapter 13 (Brixius, 1987): THE tyre model.
 
 All relations are for a **single** tyre; axle forces are the per-tyre force times the
 number of tyres on the axle (homework rule, ch. 14).
@@ -14,9 +14,41 @@ Two coefficient sets from Brixius (1987) are provided: :data:`RADIAL` (the one t
 chapter prints: 0.88, 0.1, 9.5, 0.0325; 0.9, 0.0325, 0.5) and :data:`BIAS`
 (0.88, 0.1, 7.5, 0.04; 1.0, 0.04, 0.5).
 
-The tyre load--deflection relation (Problem 13.3 of Chapter 13, not in our source) is a
-replaceable object, :class:`PowerLawDeflection`: :math:`\\delta = \\delta_{ref}(W/W_{ref})^k`.
-See ``data/README.md`` and ``data/TIRE_DEFLECTION.md`` for its provenance.
+One model for every analysis
+----------------------------
+:class:`AxleTires`, built once from an :class:`~tractorlib.tractor.Axle` and a cone
+index, is the tyre model of the statics (14.20 solver, traction check) and the dynamics
+(traction, tyre spring, spring energy); it and the public functions below share the same
+few lines of Brixius relations. :meth:`AxleTires.forces` is vectorised, with the
+derivatives the statics' Newton iteration needs on request; :meth:`AxleTires.traction`
+is its plain-float twin (``math`` instead of ``numpy``) for the dynamics' right-hand side,
+called for one point at a time tens of thousands of times per run. Negative (braking)
+slip mirrors the slip terms: ``mu_g - mu0`` is odd and ``rho`` even in ``s``.
+
+The load--deflection law
+------------------------
+The tyre load--deflection relation (Problem 13.3 of Chapter 13, not in our source) is
+any object with the two methods of the :class:`DeflectionLaw` protocol
+(``tire = dataclasses.replace(tire, deflection_law=my_law)``):
+
+``deflection(load)``
+    deflection (m) of one tyre under a vertical load (N), for loads > 0 (floats or arrays);
+``spring_rate(load)``
+    the vertical rate ``dW/d(delta)`` (N/m) of one tyre at that load.
+
+The mobility number's derivative uses ``d(delta)/dW = 1/spring_rate(W)`` (no finite
+differences). Two methods are optional: ``load_at(deflection)`` (the inverse, N from m;
+without it :class:`AxleTires` inverts ``deflection`` by Newton's method on
+``ln(delta)`` versus ``ln(W)`` with the slope ``W/(delta spring_rate)``, to full
+precision) and ``energy(deflection)`` (the spring energy ``integral of W d(delta)`` from
+0, J; without it a 32-point Gauss--Legendre rule integrates ``delta(W)``). The library's
+law is :class:`PowerLawDeflection`, :math:`\\delta = \\delta_{ref}(W/W_{ref})^k`, which
+has all four in closed form. See ``data/README.md`` and ``data/TIRE_DEFLECTION.md`` for
+its provenance.
+
+A tyre deflected to its section height has its rim on the ground, beyond the mobility
+number's ``1 + 5 delta/h``: :meth:`AxleTires.forces` reports the deflection so that the
+callers say so (status ``"deflection"``); :func:`mobility_number` refuses it.
 
 Examples
 --------
@@ -28,12 +60,17 @@ Examples
 0.4767
 """
 
+from __future__ import annotations
+
+import math
 from dataclasses import dataclass
+from typing import NamedTuple, Protocol, runtime_checkable
 
 import numpy as np
 
 from . import _validate as v
-from .errors import InputError
+from .errors import InputError, TractionLimitError
+from .results import scalar_or_array
 
 __all__ = [
     "TractionCoefficients",
@@ -47,7 +84,10 @@ __all__ = [
     "max_traction_ratio",
     "slip_for_gross_traction",
     "tractive_efficiency",
+    "DeflectionLaw",
     "PowerLawDeflection",
+    "AxleTires",
+    "TireForces",
 ]
 
 
@@ -57,6 +97,19 @@ class TractionCoefficients:
 
     ``mu_g = a (1 - exp(-k Bn)) (1 - exp(-c s)) + mu0`` and
     ``rho = rho1 / Bn + rho0 + rho2 s / sqrt(Bn)`` (dimensionless).
+
+    Attributes
+    ----------
+    name : str -- ``"radial"`` or ``"bias"``
+    a, k, c, mu0 : float
+        Gross-traction coefficients (eq. 14.22)
+    rho1, rho0, rho2 : float
+        Motion-resistance coefficients (eq. 14.20)
+
+    Examples
+    --------
+    >>> RADIAL.a, BIAS.c
+    (0.88, 7.5)
     """
 
     name: str
@@ -88,11 +141,42 @@ def coefficients_for(construction):
         raise InputError("construction", repr(construction), "'radial' or 'bias'") from None
 
 
-def _ret(x):
-    x = np.asarray(x, dtype=float)
-    return float(x) if x.ndim == 0 else x
+# ------------------------------------------------------------ the relations, written once
+def _soil(cone_index, width, diameter):
+    """``CI b d / (1 + 3 b/d)``: the load-independent part of the mobility number, N."""
+    return cone_index * (width * diameter / (1.0 + 3.0 * width / diameter))
 
 
+def _mobility(soil, load, deflection, section_height):
+    """Mobility number B_n of one tyre (eq. 14.20) from :func:`_soil` (floats or arrays)."""
+    return soil * (1.0 + 5.0 * deflection / section_height) / load
+
+
+def _ratios(co, bn, s, xp, signed=True):
+    """mu_g (14.22) and rho (14.20) of one tyre at mobility ``bn`` and slip ``s`` of any
+    sign (``signed=False`` promises ``s >= 0``), with the pieces of their derivatives;
+    ``xp`` is ``numpy`` or ``math``.
+
+    Returns mu_g, rho, A = a (1 - exp(-k Bn)), E = exp(-k Bn), es = exp(-c |s|),
+    S = sign(s) (1 - es), |s|, 1/Bn, 1/sqrt(Bn).
+    """
+    E = xp.exp(-co.k * bn)
+    A = co.a * (1.0 - E)
+    sa = abs(s) if signed else s
+    es = xp.exp(-co.c * sa)
+    S = xp.copysign(1.0 - es, s) if signed else 1.0 - es
+    u = 1.0 / bn
+    ru = xp.sqrt(u)
+    return A * S + co.mu0, co.rho1 * u + co.rho0 + co.rho2 * sa * ru, A, E, es, S, sa, u, ru
+
+
+def _slip_for(co, span, mu):
+    """Slip at which ``mu_g = mu`` for ``span = mu_max - mu0`` (arrays; ``mu < mu_max``)."""
+    frac = np.maximum((mu - co.mu0) / span, 0.0)
+    return -np.log1p(-frac) / co.c
+
+
+# ------------------------------------------------------------------ public functions
 def mobility_number(cone_index, width, diameter, load, deflection, section_height):
     """Brixius mobility number :math:`B_n` of one tyre (used in eq. 14.20).
 
@@ -109,6 +193,11 @@ def mobility_number(cone_index, width, diameter, load, deflection, section_heigh
     -------
     float or ndarray, dimensionless
 
+    Raises
+    ------
+    InputError
+        for a deflection at or beyond the section height (the rim on the ground).
+
     Examples
     --------
     >>> round(mobility_number(1750e3, 0.386, 1.417, 17.089e3, 0.0709, 0.3275), 2)
@@ -122,11 +211,15 @@ def mobility_number(cone_index, width, diameter, load, deflection, section_heigh
     h = v.positive("section_height", section_height, "m")
     if np.any(np.asarray(dl) >= h):
         raise InputError("deflection", np.max(dl), f"< section_height = {h:g} m", "m")
-    return _ret(ci * b * d / w * (1.0 + 5.0 * np.asarray(dl) / h) / (1.0 + 3.0 * b / d))
+    return scalar_or_array(_mobility(_soil(np.asarray(ci), b, d), np.asarray(w), dl, h))
 
 
 def _bn(bn):
     return np.asarray(v.positive("mobility_number", bn), dtype=float)
+
+
+def _slip(s):
+    return np.asarray(v.fraction("slip", s), dtype=float)
 
 
 def gross_traction_ratio(mobility, slip, coeffs=RADIAL):
@@ -138,39 +231,37 @@ def gross_traction_ratio(mobility, slip, coeffs=RADIAL):
     slip : float or array -- 0 <= s < 1
     coeffs : TractionCoefficients, default RADIAL
 
+    Returns
+    -------
+    float or ndarray, dimensionless
+
     Examples
     --------
     >>> round(gross_traction_ratio(40.0, 0.2), 4)
     0.7672
     """
-    bn = _bn(mobility)
-    s = np.asarray(v.fraction("slip", slip))
-    return _ret(coeffs.a * (1 - np.exp(-coeffs.k * bn)) * (1 - np.exp(-coeffs.c * s)) + coeffs.mu0)
+    return scalar_or_array(_ratios(coeffs, _bn(mobility), _slip(slip), np, False)[0])
 
 
 def motion_resistance_ratio(mobility, slip, coeffs=RADIAL):
-    """Motion-resistance ratio :math:`\\rho = TF/R` (eq. 14.20, problem 14.6).
+    """Motion-resistance ratio :math:`\\rho = TF/R` (eq. 14.20, problem 14.6); arguments
+    and return as :func:`gross_traction_ratio`.
 
-    Examples
-    --------
     >>> round(motion_resistance_ratio(40.0, 0.0), 4)
     0.055
     """
-    bn = _bn(mobility)
-    s = np.asarray(v.fraction("slip", slip))
-    return _ret(coeffs.rho1 / bn + coeffs.rho0 + coeffs.rho2 * s / np.sqrt(bn))
+    return scalar_or_array(_ratios(coeffs, _bn(mobility), _slip(slip), np, False)[1])
 
 
 def net_traction_ratio(mobility, slip, coeffs=RADIAL):
-    """Net traction ratio :math:`(F - TF)/R = \\mu_g - \\rho`.
+    """Net traction ratio :math:`(F - TF)/R = \\mu_g - \\rho` (arguments as
+    :func:`gross_traction_ratio`).
 
     >>> round(net_traction_ratio(40.0, 0.2), 4)
     0.6964
     """
-    return _ret(
-        np.asarray(gross_traction_ratio(mobility, slip, coeffs))
-        - np.asarray(motion_resistance_ratio(mobility, slip, coeffs))
-    )
+    mu, rho = _ratios(coeffs, _bn(mobility), _slip(slip), np, False)[:2]
+    return scalar_or_array(mu - rho)
 
 
 def max_traction_ratio(mobility, coeffs=RADIAL):
@@ -179,12 +270,21 @@ def max_traction_ratio(mobility, coeffs=RADIAL):
     >>> round(max_traction_ratio(40.0), 4)
     0.8964
     """
-    bn = _bn(mobility)
-    return _ret(coeffs.a * (1 - np.exp(-coeffs.k * bn)) + coeffs.mu0)
+    return scalar_or_array(_ratios(coeffs, _bn(mobility), 0.0, np, False)[2] + coeffs.mu0)
 
 
 def slip_for_gross_traction(mobility, mu_g, coeffs=RADIAL):
     """Slip at which the gross traction ratio equals ``mu_g`` (inverse of eq. 14.22).
+
+    Parameters
+    ----------
+    mobility : float or array -- B_n
+    mu_g : float or array -- the gross traction ratio wanted (0 below ``mu0``)
+    coeffs : TractionCoefficients, default RADIAL
+
+    Returns
+    -------
+    float or ndarray -- the slip
 
     Raises
     ------
@@ -197,19 +297,15 @@ def slip_for_gross_traction(mobility, mu_g, coeffs=RADIAL):
     >>> round(s, 3)
     0.2
     """
-    from .errors import TractionLimitError
-
     bn = _bn(mobility)
     mu = np.asarray(v.finite("mu_g", mu_g), dtype=float)
-    span = coeffs.a * (1 - np.exp(-coeffs.k * bn))
-    frac = (mu - coeffs.mu0) / span
-    if np.any(frac >= 1):
+    span = _ratios(coeffs, bn, 0.0, np, False)[2]
+    if np.any(mu >= span + coeffs.mu0):
         raise TractionLimitError(
             f"required gross traction ratio {np.max(mu):.4f} >= mu_max "
             f"{float(np.min(span + coeffs.mu0)):.4f}: the tyre cannot develop it"
         )
-    frac = np.maximum(frac, 0.0)
-    return _ret(-np.log1p(-frac) / coeffs.c)
+    return scalar_or_array(_slip_for(coeffs, span, mu))
 
 
 def tractive_efficiency(mobility, slip, coeffs=RADIAL):
@@ -218,9 +314,33 @@ def tractive_efficiency(mobility, slip, coeffs=RADIAL):
     >>> round(tractive_efficiency(40.0, 0.1), 3)
     0.799
     """
-    mu = np.asarray(gross_traction_ratio(mobility, slip, coeffs))
-    rho = np.asarray(motion_resistance_ratio(mobility, slip, coeffs))
-    return _ret((mu - rho) / mu * (1 - np.asarray(slip)))
+    s = _slip(slip)
+    mu, rho = _ratios(coeffs, _bn(mobility), s, np, False)[:2]
+    return scalar_or_array((mu - rho) / mu * (1 - s))
+
+
+# --------------------------------------------------------------- load--deflection laws
+@runtime_checkable
+class DeflectionLaw(Protocol):
+    """What a tyre load--deflection law must provide (per tyre; see the module notes).
+
+    ``deflection(load)`` (N -> m) and ``spring_rate(load)`` (N -> N/m, ``dW/d(delta)``),
+    both for loads > 0 and vectorised over arrays. Optional, used when present:
+    ``load_at(deflection)`` (m -> N, the inverse, 0 at zero deflection) and
+    ``energy(deflection)`` (m -> J, ``integral of W d(delta)`` from 0).
+
+    Examples
+    --------
+    >>> class Linear:          # a user's own law, 400 kN/m
+    ...     def deflection(self, load): return np.asarray(load) / 400e3
+    ...     def spring_rate(self, load): return np.full(np.shape(load), 400e3)
+    >>> isinstance(Linear(), DeflectionLaw)
+    True
+    """
+
+    def deflection(self, load): ...
+
+    def spring_rate(self, load): ...
 
 
 @dataclass(frozen=True)
@@ -228,6 +348,7 @@ class PowerLawDeflection:
     """Tyre load--deflection law :math:`\\delta = \\delta_{ref}\\,(W/W_{ref})^k`.
 
     Stands in for the Chapter 13 (Problem 13.3) relation, which is not in our source.
+    It implements the whole :class:`DeflectionLaw` protocol in closed form.
 
     Parameters
     ----------
@@ -285,14 +406,288 @@ class PowerLawDeflection:
     def deflection(self, load):
         """Deflection (m) under a vertical load (N) on one tyre."""
         w = np.asarray(v.positive("load", load, "N"))
-        return _ret(self.reference_deflection * (w / self.reference_load) ** self.exponent)
+        return scalar_or_array(
+            self.reference_deflection * (w / self.reference_load) ** self.exponent
+        )
 
     def spring_rate(self, load):
         """Vertical spring rate dW/d(delta) (N/m) of one tyre at a load (N)."""
         w = np.asarray(v.positive("load", load, "N"))
-        return _ret(w / (self.exponent * np.asarray(self.deflection(w))))
+        return scalar_or_array(w / (self.exponent * np.asarray(self.deflection(w))))
 
     def load_at(self, deflection):
         """Inverse: load (N) that gives a deflection (m); zero for zero deflection."""
         dl = np.asarray(v.nonnegative("deflection", deflection, "m"))
-        return _ret(self.reference_load * (dl / self.reference_deflection) ** (1 / self.exponent))
+        return scalar_or_array(
+            self.reference_load * (dl / self.reference_deflection) ** (1 / self.exponent)
+        )
+
+    def energy(self, deflection):
+        """Spring energy (J) of one tyre deflected by ``deflection`` (m) from unloaded:
+        ``W_ref delta_ref (delta/delta_ref)^(1+1/k) / (1+1/k)``."""
+        dl = np.asarray(v.nonnegative("deflection", deflection, "m"))
+        return scalar_or_array(dl * np.asarray(self.load_at(dl)) / (1.0 + 1.0 / self.exponent))
+
+
+# ------------------------------------------------------------------- the tyre model
+class TireForces(NamedTuple):
+    """What :meth:`AxleTires.forces` returns (arrays broadcast over load and slip).
+
+    Attributes
+    ----------
+    F, TF : ndarray -- gross traction ``mu_g R`` (14.22), motion resistance ``rho R`` (14.20)
+        of the axle, N (0 where ``R <= 0``: the axle is off the ground)
+    Bn : ndarray -- mobility number of one tyre (``inf`` off the ground)
+    mu_max : ndarray -- ``a (1 - exp(-k Bn)) + mu0`` (0 off the ground)
+    deflection : ndarray, m -- of one tyre (0 off the ground; rim down at ``section_height``)
+    dF_R, dF_s, dTF_R, dTF_s : ndarray or None -- ``dF/dR``, ``dF/ds``, ``dTF/dR``,
+        ``dTF/ds`` (``None`` unless asked for)
+    """
+
+    F: object
+    TF: object
+    Bn: object
+    mu_max: object
+    deflection: object
+    dF_R: object = None
+    dF_s: object = None
+    dTF_R: object = None
+    dTF_s: object = None
+
+
+#: Gauss--Legendre rule on [0, 1] in t, W' = W t^4, for the energy of a law without ``energy``
+_GL_T, _GL_W = np.polynomial.legendre.leggauss(32)
+_GL_T4, _GL_K = (0.5 * (_GL_T + 1.0)) ** 4, 2.0 * (0.5 * (_GL_T + 1.0)) ** 3 * _GL_W
+
+
+def _positive(deflection):
+    """Where a deflection (m) is > 0, and the deflections with 1.0 elsewhere."""
+    dl = np.asarray(v.finite("deflection", deflection, "m"), dtype=float)
+    return dl > 0.0, np.where(dl > 0.0, dl, 1.0)
+
+
+class AxleTires:
+    """The tyres of one axle on one soil: Brixius relations and the deflection law.
+
+    Loads and forces are per axle (``R``, N), deflections per tyre (m), unless stated.
+
+    Parameters
+    ----------
+    axle : Axle or Tire
+        An :class:`~tractorlib.tractor.Axle` (its ``tire`` and number of ``tires``) or a
+        single :class:`~tractorlib.tractor.Tire` (one tyre)
+    cone_index : float or array, Pa
+        Soil under these tyres (arrays broadcast with the loads and slips)
+
+    Attributes
+    ----------
+    tire : Tire
+    tires : int -- number of tyres on the axle
+    law : DeflectionLaw -- ``tire.deflection_law``
+    coefficients : TractionCoefficients
+    section_height : float, m -- ``h``; a deflection there puts the rim on the ground
+    cone_index : float or ndarray, Pa
+
+    Examples
+    --------
+    Problem 14.6(a), rear axle of the homework tractor (four tyres) at 73.76 kN, slip 0.074:
+
+    >>> from tractorlib import load_tractor
+    >>> rear = AxleTires(load_tractor().rear, 1750e3)
+    >>> f = rear.forces(73.76e3, 0.074)
+    >>> round(float(f.Bn), 2), round(float(f.F) / 1e3, 2), round(float(f.TF) / 1e3, 3)
+    (83.67, 35.16, 3.489)
+    >>> F, TF = rear.traction(73.76e3, 0.074)     # the plain-float twin
+    >>> bool(abs(F / f.F - 1) < 1e-14)
+    True
+    """
+
+    def __init__(self, axle, cone_index=1750e3):
+        tire = getattr(axle, "tire", axle)
+        self.tire = tire
+        self.tires = n = int(getattr(axle, "tires", 1))
+        self.law = tire.deflection_law
+        self.coefficients = tire.coefficients
+        self.section_height = tire.section_height
+        self._geometry = _soil(1.0, tire.section_width, tire.overall_diameter)
+        ci = np.asarray(cone_index, dtype=float)
+        ci = float(ci) if ci.ndim == 0 else ci
+        lo, hi = (ci, ci) if ci.__class__ is float else (np.min(ci), np.max(ci))
+        if not 0.0 < lo <= hi < math.inf:
+            v.positive("cone_index", ci, "Pa")  # raises, naming the bad value
+        self.cone_index = ci
+        self._soil = ci * self._geometry
+        co, fh = self.coefficients, 5.0 / self.section_height
+        self._floats = (co.a, co.k, co.c, co.mu0, co.rho1, co.rho0, co.rho2, self._soil, fh, n)
+        self._guess = tire.rated_load  # start of the Newton inversion of a generic law
+        law = self.law
+        if type(law) is PowerLawDeflection:  # closed form, the same law as law.deflection
+            self._k = law.exponent
+            self._p = 1.0 / law.exponent
+            self._c = law.reference_deflection / law.reference_load**law.exponent
+        else:
+            self._k = self._p = self._c = None
+
+    # -- the deflection law ---------------------------------------------------------
+    def _deflect(self, W):
+        """Deflection (m) and d(delta)/dW = 1/spring_rate (m/N) of one tyre at loads W > 0."""
+        if self._k is not None:
+            d = self._c * W**self._k
+            return d, self._k * d / W
+        d = np.asarray(self.law.deflection(W), dtype=float)
+        return d, 1.0 / np.asarray(self.law.spring_rate(W), dtype=float)
+
+    def deflection(self, load):
+        """Deflection (m) of one tyre under a load (N) on that tyre (> 0).
+
+        >>> from tractorlib import load_tractor
+        >>> round(AxleTires(load_tractor().rear).deflection(18.44e3) * 1e3, 2)
+        60.4
+        """
+        w = np.asarray(v.positive("load", load, "N"), dtype=float)
+        return scalar_or_array(self._deflect(w)[0])
+
+    def spring_rate(self, load):
+        """Spring rate ``dW/d(delta)`` (N/m) of one tyre at a load (N) on that tyre."""
+        w = np.asarray(v.positive("load", load, "N"), dtype=float)
+        return scalar_or_array(1.0 / self._deflect(w)[1])
+
+    def load_at(self, deflection):
+        """Load (N) on one tyre that deflects it by ``deflection`` (m); 0 where <= 0.
+
+        The law's own ``load_at`` if it has one, else Newton's method on
+        ``ln(delta)`` versus ``ln(W)`` (slope ``W / (delta spring_rate)``: one step for a
+        power law), iterated until the step is below 1e-14. A plain float with the
+        :class:`PowerLawDeflection` law takes a float-only path (the dynamics' spring).
+
+        >>> from tractorlib import load_tractor
+        >>> rear = AxleTires(load_tractor().rear)
+        >>> round(rear.load_at(rear.deflection(13.8e3)))
+        13800
+        """
+        if self._p is not None and isinstance(deflection, float):
+            return (deflection / self._c) ** self._p if deflection > 0.0 else 0.0
+        pos, dp = _positive(deflection)
+        if self._p is not None:
+            w = (dp / self._c) ** self._p
+        elif hasattr(self.law, "load_at"):
+            w = np.asarray(self.law.load_at(dp), dtype=float)
+        else:
+            w = self._invert(dp)
+        return scalar_or_array(np.where(pos, w, 0.0))
+
+    def _invert(self, dl):
+        target = np.log(dl)
+        w = np.full(dl.shape, float(self._guess))
+        for _ in range(100):
+            d = np.asarray(self.law.deflection(w), dtype=float)
+            k = np.asarray(self.law.spring_rate(w), dtype=float)
+            step = np.clip((target - np.log(d)) * d * k / w, -2.0, 2.0)
+            w = w * np.exp(step)
+            if np.all(np.abs(step) <= 1e-14):
+                return w
+        valid = f"a deflection {type(self.law).__name__}.deflection(load) reaches (Newton)"
+        raise InputError("deflection", float(np.max(dl)), valid, "m")
+
+    def energy(self, deflection):
+        """Spring energy (J) of one tyre deflected by ``deflection`` (m): the integral of
+        the load over the deflection from 0 (0 where the deflection is <= 0).
+
+        The law's own ``energy`` if it has one, else ``W delta - integral of delta(W) dW``
+        from 0 to ``W = load_at(delta)`` by a 32-point Gauss--Legendre rule in
+        ``t = (W'/W)^(1/4)`` (which smooths the ``W^k`` of power-like laws at 0).
+
+        >>> from tractorlib import load_tractor
+        >>> rear = AxleTires(load_tractor().rear)
+        >>> round(rear.energy(0.05), 1)          # J
+        307.0
+        """
+        if self._p is not None and isinstance(deflection, float):
+            if deflection <= 0.0:
+                return 0.0
+            return deflection * (deflection / self._c) ** self._p / (self._p + 1.0)
+        pos, dp = _positive(deflection)
+        if self._p is not None:
+            e = dp * (dp / self._c) ** self._p / (self._p + 1.0)
+        elif hasattr(self.law, "energy"):
+            e = np.asarray(self.law.energy(dp), dtype=float)
+        else:
+            w = np.asarray(self.load_at(dp), dtype=float)
+            nodes = np.asarray(self.law.deflection(w[..., None] * _GL_T4), dtype=float)
+            e = w * dp - w * np.sum(nodes * _GL_K, axis=-1)
+        return scalar_or_array(np.where(pos, e, 0.0))
+
+    # -- traction -------------------------------------------------------------------
+    def forces(self, R, slip, cone_index=None, resistance_ratio=None, derivatives=False):
+        """Axle forces at axle load ``R`` (N) and slip (any sign), vectorised.
+
+        Parameters
+        ----------
+        R : float or array, N -- normal reaction of the axle (the tyres share it equally);
+            where ``R <= 0`` the axle is off the ground (forces 0, ``Bn`` inf)
+        slip : float or array -- s; negative slip (braking) mirrors the slip terms
+        cone_index : float or array, Pa, optional -- replaces the model's soil
+        resistance_ratio : float or array, optional -- a fixed ``TF/R`` instead of the
+            Brixius motion resistance (problems 14.4--14.5)
+        derivatives : bool -- also return dF/dR, dF/ds, dTF/dR, dTF/ds (the statics'
+            Newton iteration), with ``d(delta)/dW = 1/spring_rate(W)``
+
+        Returns
+        -------
+        TireForces
+            Arrays (or 0-d arrays) broadcast over the arguments; no input checks (the
+            callers check their own inputs).
+        """
+        co = self.coefficients
+        soil = self._soil if cone_index is None else cone_index * self._geometry
+        R = np.asarray(R, dtype=float)[()]  # [()]: a 0-d array becomes a (fast) numpy scalar
+        s = np.asarray(slip, dtype=float)[()]
+        n = self.tires
+        on = R > 0
+        all_on = bool(on) if on.ndim == 0 else bool(on.all())
+        W = (R if all_on else np.where(on, R, n)) / n
+        d, dd = self._deflect(W)
+        Bn = _mobility(soil, W, d, self.section_height)
+        signed = bool(s < 0.0) if s.ndim == 0 else bool(s.size and s.min() < 0.0)
+        mu, rho, A, E, es, S, sa, u, ru = _ratios(co, Bn, s, np, signed)
+        if resistance_ratio is not None:
+            rho = np.asarray(resistance_ratio, dtype=float)
+        Rp = R if all_on else np.where(on, R, 0.0)
+        out = [mu * Rp, rho * Rp, Bn, A + co.mu0, d]
+        if not all_on:
+            out[2:] = np.where(on, Bn, np.inf), np.where(on, out[3], 0.0), np.where(on, d, 0.0)
+        if not derivatives:
+            return TireForces(*out)
+        dBn = (soil * (5.0 / self.section_height) * dd - Bn) / W  # dBn/dW
+        dmu_W = (co.a * co.k) * E * dBn * S
+        dmu_s = A * co.c * es
+        if resistance_ratio is None:
+            drho_W = -(co.rho1 * u + 0.5 * co.rho2 * sa * ru) * u * dBn
+            drho_s = np.copysign(co.rho2 * ru, s) if signed else co.rho2 * ru
+        else:
+            drho_W = drho_s = 0.0
+        dF_R, dTF_R = mu + W * dmu_W, rho + W * drho_W
+        if not all_on:
+            dF_R = np.where(on, dF_R, 0.0)
+            dTF_R = np.where(on, dTF_R, 0.0)
+        return TireForces(*out, dF_R, Rp * dmu_s, dTF_R, Rp * drho_s)
+
+    def traction(self, R, slip, direction=1.0, driven=True):
+        """``(F, TF)`` of the axle (N) for one float load ``R`` (N) and slip (scalar cone
+        index): the plain-float twin of :meth:`forces` for the dynamics' right-hand side
+        (the same relations written with ``math`` on cached floats: measured 3.7 times
+        faster per simulation than :meth:`forces`). ``TF`` is multiplied by ``direction``
+        (the sign of travel, -1..1); ``F`` is 0 unless ``driven``; ``(0.0, 0.0)`` where
+        ``R <= 0``."""
+        if R <= 0.0:
+            return 0.0, 0.0
+        a, k, c, mu0, rho1, rho0, rho2, soil, five_h, n = self._floats
+        w = R / n
+        dl = self._c * w**self._k if self._k is not None else float(self.law.deflection(w))
+        bn = soil * (1.0 + five_h * dl) / w  # eq. 14.20
+        sa = abs(slip)
+        tf = R * (rho1 / bn + rho0 + rho2 * sa / math.sqrt(bn)) * direction
+        if not driven:
+            return 0.0, tf
+        g = a * (1.0 - math.exp(-k * bn)) * (1.0 - math.exp(-c * sa))  # eq. 14.22
+        return R * (math.copysign(g, slip) + mu0), tf

@@ -38,6 +38,7 @@ __all__ = [
     "rpm",
     "g_book",
     "g_standard",
+    "GRAVITY",
     "UNITS",
 ]
 
@@ -63,6 +64,11 @@ rpm = 2.0 * math.pi / 60.0
 g_book = 9.806
 #: Standard gravity (CGPM 1901), m/s^2.
 g_standard = 9.80665
+#: The one default gravitational acceleration of tractorlib, m/s^2: the book's 9.806. A
+#: :class:`~tractorlib.tractor.Tractor` built without ``gravity`` and a data file without a
+#: ``gravity_*`` key both use it. (The homework needs it: with 9.80665 the pendulum inertias
+#: of problems 14.2 and 14.3(b) miss the printed digits.)
+GRAVITY = g_book
 
 #: Units a data file may use, by physical kind: suffix -> factor to SI.
 UNITS = {

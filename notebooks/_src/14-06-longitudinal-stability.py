@@ -14,7 +14,7 @@ import numpy as np
 from IPython.display import HTML
 
 import tractorlib as tl
-from tractorlib import drawing, stability, widgets
+from tractorlib import drawing, plotting, stability, widgets
 from tractorlib.units import deg, kN, mm
 
 t = tl.load_tractor()
@@ -63,17 +63,8 @@ for beta in (0, 15):
 # $$ \tfrac12 (I_{yyc} + m_c h_{1c}^2)\,\dot\theta_s^{\,2} = W_c h_{1c}\,[1 - \sin(\theta_{1c}+\beta+\theta_s)] \tag{14.29} $$
 
 # %%
-theta = np.linspace(0, 70, 141) * deg
-fig, ax = plt.subplots(figsize=(5.5, 3.2))
-for beta in (0, 10, 15, 20):
-    ok = theta <= stability.static_instability_angle(t, beta * deg)
-    ax.plot(
-        theta[ok] / deg,
-        stability.critical_pitch_rate(t, theta[ok], beta * deg),
-        label=f"slope {beta} deg",
-    )
-ax.set(xlabel=r"pitch $\theta$ (deg)", ylabel=r"critical rate $\dot\theta_s$ (rad/s)")
-ax.legend()
+_ = plotting.critical_rate_curves(t, np.array([0, 10, 15, 20]) * deg)
+
 # %% [markdown]
 # Problem 14.8: a stuck tractor on an effective 15° slope, clutch released at 20° with the
 # chassis pitching back at 1.6 rad/s:
@@ -97,8 +88,15 @@ print(
 runs = {w: stability.simulate_rearward_pitch(t, 20 * deg, w, slope=15 * deg) for w in (1.2, 1.6)}
 for w, r in runs.items():
     print(
-        f"{w} rad/s: {r.outcome}, largest angle {r.theta_max / deg:.1f} deg, after {r.event_time:.2f} s"
+        f"{w} rad/s: {r.status!r}, largest angle {r.theta_max / deg:.1f} deg, after {r.event_time:.2f} s"
     )
+
+# %% [markdown]
+# Each run is a result object: its `status` is `"overturn"` or `"ok"` (it recovers), and
+# `.plot()` draws its history against the balance point:
+
+# %%
+_ = runs[1.6].plot()
 
 # %% tags=["animation", "nbval-ignore-output"]
 anim = drawing.animate_overturn(t, runs[1.2].t, runs[1.2].theta, slope=15 * deg, frames=20)

@@ -85,15 +85,14 @@ print(np.round(omega / (2 * np.pi), 4))
 # positions over the dashed rest position (compare Fig. 14.15):
 
 # %%
-shapes = [(f, ratio, 1.0) for f, ratio in zip(modes.frequency, modes.ratio)]
-drawing.mode_shapes_figure(t, shapes)
+_ = modes.plot(tractor=t)
 
 # %% [markdown]
 # And animated (both modes shown at the same visual rate; the titles give the true
 # frequencies):
 
 # %% tags=["animation", "nbval-ignore-output"]
-anim = drawing.animate_modes(t, shapes, frames=20)
+anim = drawing.animate_modes(t, modes.shapes, frames=20)
 HTML(anim.to_jshtml())
 
 # %% [markdown]
@@ -117,13 +116,22 @@ print("rear tyres excite the modes at ", np.round(lope.rear, 2), "m/s")
 # natural frequencies:
 
 # %%
-freq = np.linspace(0.2, 4.0, 300)
-resp = ride.frequency_response(ride.ride_model(t, C_f=4e3, C_r=8e3), freq, 5.0)
-fig, ax = plt.subplots(figsize=(5.5, 3))
-ax.plot(freq, np.abs(resp.bounce), label="bounce (m/m)")
-ax.plot(freq, np.abs(resp.pitch), label="pitch (rad/m)")
-ax.set(xlabel="excitation frequency (Hz)", title="Ground wave at 5 m/s")
-ax.legend()
+damped = ride.ride_model(t, C_f=4e3, C_r=8e3)
+resp = ride.frequency_response(damped, np.linspace(0.2, 4.0, 300), 5.0)
+_ = resp.plot()
+
+# %% [markdown]
+# The same damped tractor driving at 2 m/s over a 50 mm step up (the ground moves up, so
+# $z_g$ is negative), in time: it settles on the new level after a few pitch and bounce
+# oscillations.
+
+
+# %%
+def step_up(x):
+    return np.where(x > 3.0, -0.05, 0.0)  # ground height, m (down positive)
+
+
+_ = ride.ride_response(damped, 2.0, step_up, 6.0).plot()
 # %% [markdown]
 # ## Try it: the ride app
 #

@@ -9,12 +9,10 @@
 # understeer coefficient $K_{us}$.
 
 # %%
-import matplotlib.pyplot as plt
 import numpy as np
 
 import tractorlib as tl
-from tractorlib import handling, widgets
-from tractorlib.units import deg
+from tractorlib import handling, plotting, widgets
 
 t = tl.load_tractor()
 
@@ -56,15 +54,10 @@ print(
 # much softer, e.g. under-inflated) for comparison:
 
 # %%
-speed = np.linspace(0, 15, 61)
 soft = handling.bicycle_model(t, C_ar=0.4 * C_ar, yaw_inertia="pitch")
-fig, ax = plt.subplots(figsize=(5.5, 3.2))
-ax.plot(speed, handling.steady_state_steer(t, speed, 20.0) / deg, label="homework tractor")
-ax.plot(speed, handling.steady_state_steer(soft, speed, 20.0) / deg, label="rear $C_\\alpha$ x 0.4")
-ax.set(
-    xlabel="speed u (m/s)", ylabel=r"steer angle $\delta_f$ (deg)", title="Holding a 20 m circle"
-)
-ax.legend()
+both = {"homework tractor": t, "rear $C_\\alpha$ x 0.4": soft}
+_ = plotting.steer_angle_curves(both, np.linspace(0, 15, 61), 20.0)
+
 # %%
 # NBVAL_CHECK_OUTPUT
 print(
@@ -82,26 +75,16 @@ print(
 # positive real eigenvalue:
 
 # %%
-u = np.linspace(1, 25, 100)
-lam_t = handling.eigenvalues(t, u, yaw_inertia="pitch")
-lam_s = handling.eigenvalues(soft, u)
-fig, ax = plt.subplots(figsize=(5.5, 3.2))
-ax.plot(u, lam_t.real.max(axis=-1), label="homework tractor")
-ax.plot(u, lam_s.real.max(axis=-1), label="softened rear")
-ax.axhline(0, color="k", lw=0.8)
-ax.set(xlabel="speed (m/s)", ylabel="largest real part (1/s)")
-ax.legend()
+_ = plotting.stability_curves(both, np.linspace(1, 25, 100), yaw_inertia="pitch")
+
 # %% [markdown]
 # A step steer of 0.05 rad at 5 m/s: the yaw rate settles on the steady value of 14.52 within
 # about half a second.
 
 # %%
 step = handling.step_steer(t, 5.0, 0.05, duration=3.0, yaw_inertia="pitch")
-fig, ax = plt.subplots(figsize=(5.5, 3))
-ax.plot(step.t, step.r, label="yaw rate r")
-ax.axhline(step.r_ss, ls="--", color="k", lw=0.8, label="steady state")
-ax.set(xlabel="time (s)", ylabel="r (rad/s)")
-ax.legend()
+_ = step.plot()
+
 # %% [markdown]
 # ## Try it: the handling app
 

@@ -10,11 +10,10 @@
 # the dangerous case (problem 14.11).
 
 # %%
-import matplotlib.pyplot as plt
 import numpy as np
 
 import tractorlib as tl
-from tractorlib import drawing, stability, widgets
+from tractorlib import drawing, plotting, stability, widgets
 
 t = tl.load_tractor()
 loader = stability.FrontLoader(4000.0 + 5000.0, 2.0, 1.75)  # loader + bucket load, raised (14.11b)
@@ -48,7 +47,7 @@ for name, ld in (("no loader", None), ("raised loader", loader)):
     r = stability.lateral_overturn(t, 6.2, 7.0, loader=ld)
     print(
         f"{name:13s}: u_s = {float(r.overturn_speed):.2f} m/s -> "
-        f"{'IN DANGER' if r.in_danger else 'safe'} at 6.2 m/s"
+        f"{'IN DANGER' if r.status == 'overturn' else 'safe'} at 6.2 m/s"
     )
 
 # %% [markdown]
@@ -58,12 +57,9 @@ for name, ld in (("no loader", None), ("raised loader", loader)):
 # Overturn speed against turn radius:
 
 # %%
-radius = np.linspace(3, 20, 60)
-fig, ax = plt.subplots(figsize=(5.5, 3.2))
-ax.plot(radius, stability.overturn_speed(t, radius), label="no loader")
-ax.plot(radius, stability.overturn_speed(t, radius, loader=loader), label="raised loader")
-ax.set(xlabel="turn radius R (m)", ylabel="overturn speed $u_s$ (m/s)")
-ax.legend()
+loaders = {"no loader": None, "raised loader": loader}
+_ = plotting.overturn_speed_curves(t, np.linspace(3, 20, 60), loaders)
+
 # %% [markdown]
 # ## Try it: the lateral-overturn app
 

@@ -1,5 +1,5 @@
 # %% [markdown]
-# # Homework 14.1-14.11, worked
+# # Homework 14.1-14.11: try, check, then read the worked solution
 #
 # **What this notebook answers.** Every homework problem of Chapter 14, worked step by step
 # with the library, each step naming the equation it uses, for the 120 kW homework tractor. Later
@@ -7,7 +7,17 @@
 # parts are answered in words and numbers. The last sections show where the book's printed
 # numbers and ours disagree, and why, and the full book-versus-computed table.
 #
-# Inputs are the book's data (stored in `data/homework_tractor.toml` and `data/tires.toml`).
+# **How to use it for self-study.** Each problem starts with its statement (in our words, with
+# all its data) and one answer cell per answer: replace the `...` in `check("14.6a.Rf", ...)`
+# with your value, in the unit the comment names (True or False for a yes-or-no question), and
+# run the cell. `check` says *correct* (within 1 % or the book's printed rounding), *close*
+# (within 3 %), or *not right*, and names the mistake when it recognises one (a wrong radius,
+# axle instead of tyre loads, a flipped sign, a wrong unit...). The worked solution follows,
+# collapsed: click it to expand. For new numbers, `python -m tractorlib homework --variant 7`
+# gives a whole variant; `check(..., variant=7)` checks against it and
+# `statement("14.6", variant=7)` states it.
+#
+# Inputs are the book's data (stored in `tractorlib/data/homework_tractor.toml` and `tires.toml`).
 # $g$ = 9.806 m/s². Problem 14.1 uses the static loaded radii; all others use the rolling
 # radii (circumference / 2π).
 
@@ -16,28 +26,44 @@ import numpy as np
 
 import tractorlib as tl
 from tractorlib import drawing, handling, measurement, ride, stability, statics
-from tractorlib.homework import answers_by_id
+from tractorlib.homework import answers_by_id, check, statement
 from tractorlib.homework.statics_problems import matched_front_ratio
 from tractorlib.units import deg, kN, kW, mm, rpm
 
 t = tl.load_tractor()
 alpha = 15 * deg  # drawbar force 15 deg below the horizontal (14.4-14.7)
 
+# %% tags=["remove-input"]
+statement("vehicle")
+
 # %% [markdown]
 # ## 14.1 Centre of gravity by weighing
+
+# %% tags=["remove-input"]
+statement("14.1")
+
+# %%
+check("14.1a.l", ...)  # in mm
+
+# %%
+check("14.1b.h", ...)  # in mm
+
+# %% [markdown] tags=["solution"]
+# **Worked solution** (collapsed: click to expand)
+#
 #
 # **(a)** Level weighing, moments about the rear contact:
 #
 # $$ l = \frac{R_f L}{W_t} \tag{14.57} $$
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 R_f, R_r, L = 44.6858 * kN, 55.2177 * kN, 2675.0 * mm
 W = R_f + R_r
 l = measurement.cg_from_level_weighing(R_f, R_r, L)
 print(f"W_t = {W / kN:.4f} kN, l = {l / mm:.1f} mm")
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # **(b)** Front wheel centres raised to $n$ = 1600 mm. The tilt of the body datum is
 # $\lambda = \lambda_1 + \lambda_2$ with $\tan\lambda_1 = (n - r_r)/L'$,
 # $L' = \sqrt{L^2 + \Delta r^2 - (n - r_r)^2}$ and $\tan\lambda_2 = \Delta r / L$ (static loaded
@@ -45,7 +71,7 @@ print(f"W_t = {W / kN:.4f} kN, l = {l / mm:.1f} mm")
 #
 # $$ h = \frac{l W_t - R'_f L}{W_t\tan\lambda} - \frac{R'_f\,\Delta r}{W_t} \tag{14.60} $$
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 r_f0, r_r0 = t.front.tire.static_loaded_radius, t.rear.tire.static_loaded_radius
 lam = measurement.raised_tilt_angle(L, r_f0, r_r0, 1600 * mm)
@@ -55,6 +81,16 @@ print(f"lambda = {lam / deg:.3f} deg, R'_f = {R_f_raised / kN:.4f} kN, h = {h / 
 
 # %% [markdown]
 # ## 14.2 Pitch inertia by pendulum
+
+# %% tags=["remove-input"]
+statement("14.2")
+
+# %%
+check("14.2.Iyyt", ...)  # in kg m^2
+
+# %% [markdown] tags=["solution"]
+# **Worked solution** (collapsed: click to expand)
+#
 #
 # The tractor hangs level, the pivot 2200 mm above the rear-axle centre, so the CG is
 # $R_o = 2200\text{ mm} - h$ below the pivot. From the period,
@@ -63,7 +99,7 @@ print(f"lambda = {lam / deg:.3f} deg, R'_f = {R_f_raised / kN:.4f} kN, h = {h / 
 #
 # $$ I_t = I_o - m_t R_o^2 \tag{14.62} $$
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 m_t = W / t.gravity
 R_o = 2200 * mm - h
@@ -75,6 +111,28 @@ print(
 
 # %% [markdown]
 # ## 14.3 Chassis properties
+
+# %% tags=["remove-input"]
+statement("14.3")
+
+# %%
+check("14.3a.theta1c_equals_theta1t", ...)  # True or False
+
+# %%
+check("14.3b.Wc", ...)  # in kN
+
+# %%
+check("14.3b.h1c_cos", ...)  # in mm
+
+# %%
+check("14.3b.h1c_sin", ...)  # in mm
+
+# %%
+check("14.3b.Iyyc", ...)  # in kg m^2
+
+# %% [markdown] tags=["solution"]
+# **Worked solution** (collapsed: click to expand)
+#
 #
 # **(a) Show that $\theta_{1c} = \theta_{1t}$.** Measure positions from the rear-axle centre. The
 # tractor is the chassis (mass $m_c$, CG at $x_c, z_c$) plus the rear wheels (mass $m_w$, CG *at
@@ -85,7 +143,7 @@ print(
 # $\tan\theta_{1c} = z_c/x_c = z_t/x_t = \tan\theta_{1t}$, and the chassis CG lies on the
 # extension of the line from the axle centre through the tractor CG. Numerically:
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 c = t.chassis
 print(
@@ -93,12 +151,12 @@ print(
     f"theta1c = {np.degrees(np.arctan2(c.z, c.x)):.4f} deg"
 )
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # **(b)** Four rear wheels of 3.510 kN and 120.1 kg m² each, at the axle. Removing them from the
 # tractor (composite CG in reverse, then the parallel-axis theorem
 # $I_{yyt} = I_{yyc} + m_c d_c^2 + I_{yyw} + m_w d_w^2$ with $d$ the distances from the tractor CG):
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 wheels = t.rear_wheels
 print(f"wheels: m_w = {wheels.mass:.1f} kg, I_yyw = {wheels.inertia:.1f} kg m^2")
@@ -109,6 +167,19 @@ print(
 
 # %% [markdown]
 # ## 14.4 Stability-limited pull, standard hitch
+
+# %% tags=["remove-input"]
+statement("14.4")
+
+# %%
+check("14.4a.Ps_cos_alpha", ...)  # in kN
+
+# %%
+check("14.4b.traction_sufficient", ...)  # True or False
+
+# %% [markdown] tags=["solution"]
+# **Worked solution** (collapsed: click to expand)
+#
 #
 # **(a)** Level ground, $\alpha$ = 15°, $TF_r/R_r$ = 0.0325 so $e_r = 0.0325\,r_r$; hitch
 # 907 mm behind and 337 mm below the axle ($h_3\sin\phi_3$, $h_3\cos\phi_3$). The moment arms
@@ -121,7 +192,7 @@ print(
 #
 # $$ P_s = \frac{W_t L_2}{y_r} \tag{14.21} $$
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 arms = statics.axle_reactions(t, 0.0, drawbar_angle=alpha, rear_resistance_ratio=0.0325)
 lim4 = statics.stability_limited_pull(t, drawbar_angle=alpha, rear_resistance_ratio=0.0325)
@@ -130,13 +201,13 @@ print(
 )
 print(f"P_s = {lim4.P_s / kN:.3f} kN, P_s cos(alpha) = {lim4.pull / kN:.3f} kN")
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # **(b) Show that the tractor cannot develop this pull.** With $R_f = 0$ the rear axle carries
 # $W_t + P_s\sin\alpha$, and its tyres must push $F_r = P_s\cos\alpha + TF_r$. The largest traction
 # ratio eq. 14.22 allows is $\mu_{max} = 0.88(1 - e^{-0.1B_n}) + 0.0325$ (infinite slip), with the
 # mobility number of one rear tyre at its load:
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 chk4 = statics.traction_check(t, lim4.pull, drawbar_angle=alpha, cone_index=1750e3)
 print(f"R_r = {chk4.R_r / kN:.3f} kN, F_r needed = {chk4.F_r / kN:.3f} kN, B_n = {chk4.Bn_r:.2f}")
@@ -144,32 +215,76 @@ print(
     f"mu needed = {chk4.mu_required:.3f} > mu_max = {chk4.mu_max:.3f}: sufficient = {chk4.sufficient}"
 )
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # The tyres would need to push about 108 % of their load forward, but even spinning flat out
 # they can give only about 91 %. So the tractor stalls by wheel spin before this pull can lift
 # the front.
-#
+
+# %% [markdown]
 # ## 14.5 Raised hitch (37 mm below the axle)
+
+# %% tags=["remove-input"]
+statement("14.5")
+
+# %%
+check("14.5a.Ps_cos_alpha", ...)  # in kN
+
+# %%
+check("14.5b.traction_sufficient", ...)  # True or False
+
+# %%
+check("14.5b.slip", ...)  # no unit
+
+# %%
+check("14.5c.torque_sufficient_gear3", ...)  # True or False
+
+# %%
+check("14.5c.engine_speed", ...)  # in rpm
+
+# %%
+check("14.5c.axle_speed", ...)  # in rad/s
+
+# %%
+check("14.5d.speed", ...)  # in m/s
+
+# %%
+check("14.5e.engine_power", ...)  # in kW
+
+# %%
+check("14.5e.axle_power", ...)  # in kW
+
+# %%
+check("14.5e.drawbar_power", ...)  # in kW
+
+# %%
+check("14.5f.tractive_efficiency", ...)  # no unit
+
+# %%
+check("14.5g.power_delivery_efficiency", ...)  # no unit
+
+# %% [markdown] tags=["solution"]
+# **Worked solution** (collapsed: click to expand)
+#
 #
 # **(a)** Eq. 14.21 again, with the smaller $h_3\cos\phi_3$ (a longer arm $y_r$):
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 tr = t.with_hitch("raised")
 lim5 = statics.stability_limited_pull(tr, drawbar_angle=alpha, rear_resistance_ratio=0.0325)
 print(f"P_s cos(alpha) = {lim5.pull / kN:.3f} kN")
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # **(b) Show that traction is sufficient, and find the slip.** The required ratio is now below
 # $\mu_{max}$, so eq. 14.22 can be solved for the slip:
 # $s = -\ln\!\big(1 - (\mu_g - 0.0325)/(0.88(1 - e^{-0.1B_n}))\big)/9.5$.
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 chk5 = statics.traction_check(tr, lim5.pull, drawbar_angle=alpha, cone_index=1750e3)
 print(f"mu needed = {chk5.mu_required:.4f} < mu_max = {chk5.mu_max:.4f}; slip = {chk5.slip:.4f}")
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # The tyres can develop the thrust, but at almost 30 % slip: the tractor is near the top of its
 # traction curve and would dig in on weaker soil.
 #
@@ -182,7 +297,7 @@ print(f"mu needed = {chk5.mu_required:.4f} < mu_max = {chk5.mu_max:.4f}; slip = 
 #
 # $$ \dot x_w = r_r\dot\phi_{wr}(1 - s_r) \tag{14.25} $$
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 op5 = statics.operating_point(
     tr, lim5.pull, 3, drawbar_angle=alpha, rear_resistance_ratio=0.0325, front_resistance_ratio=0.0
@@ -193,11 +308,11 @@ print(
 print(f"    engine speed {op5.engine_speed / rpm:.1f} rpm, axle speed {op5.axle_speed_r:.4f} rad/s")
 print(f"(d) forward speed {op5.travel_speed:.4f} m/s")
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # Powers: engine $T_e\dot\phi_e$, axle $\eta$ times that, drawbar $P\cos\alpha\;\dot x_w$;
 # tractive efficiency = drawbar / axle power, power delivery efficiency = drawbar / engine power.
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 print(
     f"(e) engine {op5.engine_power / kW:.2f} kW, axle {op5.axle_power / kW:.2f} kW, drawbar {op5.drawbar_power / kW:.2f} kW"
@@ -207,6 +322,37 @@ print(f"(g) power delivery efficiency {op5.power_delivery_efficiency:.3f}")
 
 # %% [markdown]
 # ## 14.6 Two-wheel drive, 30 kN in seventh gear
+
+# %% tags=["remove-input"]
+statement("14.6")
+
+# %%
+check("14.6a.Rf", ...)  # in kN
+
+# %%
+check("14.6a.Rr", ...)  # in kN
+
+# %%
+check("14.6a.TFf", ...)  # in kN
+
+# %%
+check("14.6a.TFr", ...)  # in kN
+
+# %%
+check("14.6a.Fr", ...)  # in kN
+
+# %%
+check("14.6a.sr", ...)  # no unit
+
+# %%
+check("14.6a.speed", ...)  # in m/s
+
+# %%
+check("14.6b.speed", ...)  # in m/s
+
+# %% [markdown] tags=["solution"]
+# **Worked solution** (collapsed: click to expand)
+#
 #
 # Now nothing is fixed: each tyre's motion resistance
 # $TF/R = 0.9/B_n + 0.0325 + 0.5\,s/\sqrt{B_n}$ and traction (14.22) depend on its load through
@@ -216,7 +362,7 @@ print(f"(g) power delivery efficiency {op5.power_delivery_efficiency:.3f}")
 #
 # **(a)** Level ground:
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 op6 = statics.operating_point(t, 30 * kN, 7, drawbar_angle=alpha)
 print(
@@ -226,17 +372,51 @@ print(
     f"B_n front {op6.Bn_f:.2f}, rear {op6.Bn_r:.2f}; slip {op6.s_r:.4f}; speed {op6.travel_speed:.3f} m/s"
 )
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # **(b)** The same pull up a 10° slope: the weight's component adds
 # $W_t\sin 10°$ = 17.3 kN to the thrust needed, the slip grows and the tractor slows.
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 op6b = statics.operating_point(t, 30 * kN, 7, slope=10 * deg, drawbar_angle=alpha)
 print(f"slip {op6b.s_r:.4f}, speed {op6b.travel_speed:.3f} m/s")
 
 # %% [markdown]
 # ## 14.7 Four-wheel drive
+
+# %% tags=["remove-input"]
+statement("14.7")
+
+# %%
+check("14.7.Rf", ...)  # in kN
+
+# %%
+check("14.7.Rr", ...)  # in kN
+
+# %%
+check("14.7.TFf", ...)  # in kN
+
+# %%
+check("14.7.TFr", ...)  # in kN
+
+# %%
+check("14.7.Ff", ...)  # in kN
+
+# %%
+check("14.7.Fr", ...)  # in kN
+
+# %%
+check("14.7.sf", ...)  # no unit
+
+# %%
+check("14.7.sr", ...)  # no unit
+
+# %%
+check("14.7.speed", ...)  # in m/s
+
+# %% [markdown] tags=["solution"]
+# **Worked solution** (collapsed: click to expand)
+#
 #
 # **How to choose $G_f/G_r$.** Each axle's wheel speed is fixed by the gearing,
 # $\dot\phi_{wi} = \dot\phi_e/G_i$. Both axles travel at the same ground speed, so
@@ -247,19 +427,19 @@ print(f"slip {op6b.s_r:.4f}, speed {op6b.travel_speed:.3f} m/s")
 # drives against the other (no drive-line "wind-up"), and the thrust is shared in proportion to
 # the axles' traction. For these tyres:
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 print(
     f"r_f / r_r = {t.r_f / mm:.1f} / {t.r_r / mm:.1f} = {matched_front_ratio(t):.4f} (the book's 0.759)"
 )
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # In practice manufacturers give the front axle a small lead (1-5 % faster) so that it never
 # brakes as tyres wear or loads change; a larger mismatch wastes power in tyre scrub.
 #
 # The same conditions as 14.6(a), front axle driven:
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 op7 = statics.operating_point(t.four_wheel_drive(), 30 * kN, 7, drawbar_angle=alpha)
 print(
@@ -268,17 +448,31 @@ print(
 )
 print(f"s_f {op7.s_f:.4f}, s_r {op7.s_r:.4f}, speed {op7.travel_speed:.3f} m/s")
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # With the thrust shared, the slip falls from 7.4 % to 4.25 % and the tractor is 3 % faster.
-#
+
+# %% [markdown]
 # ## 14.8 Freeing a stuck tractor with a chained post
+
+# %% tags=["remove-input"]
+statement("14.8")
+
+# %%
+check("14.8.theta_dot_s", ...)  # in rad/s
+
+# %%
+check("14.8.in_danger", ...)  # True or False
+
+# %% [markdown] tags=["solution"]
+# **Worked solution** (collapsed: click to expand)
+#
 #
 # Wheels held, clutch released at $\theta$ = 20° on the effective slope $\beta$ = 15°. The pitch
 # rate that would just carry the chassis to its balance point is, from the energy balance,
 #
 # $$ \tfrac12 (I_{yyc} + m_c h_{1c}^2)\,\dot\theta_s^{\,2} = W_c h_{1c}\,[1 - \sin(\theta_{1c}+\beta+\theta_s)] \tag{14.29} $$
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 cp = stability.chassis_pivot(t)
 rate = stability.critical_pitch_rate(t, 20 * deg, 15 * deg)
@@ -287,11 +481,43 @@ print(
 )
 print(f"critical rate {rate:.3f} rad/s < 1.6 rad/s: the tractor is in danger of overturning")
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # At 1.6 rad/s the chassis has $(1.6/1.31)^2 \approx 1.5$ times the kinetic energy needed to
 # reach the balance point (section 14.6 simulates and animates it).
-#
+
+# %% [markdown]
 # ## 14.9 Ride
+
+# %% tags=["remove-input"]
+statement("14.9")
+
+# %%
+check("14.9a.Kf", ...)  # in kN/m
+
+# %%
+check("14.9a.Kr", ...)  # in kN/m
+
+# %%
+check("14.9a.f1", ...)  # in Hz
+
+# %%
+check("14.9a.f2", ...)  # in Hz
+
+# %%
+check("14.9b.front_f1", ...)  # in m/s
+
+# %%
+check("14.9b.front_f2", ...)  # in m/s
+
+# %%
+check("14.9b.rear_f1", ...)  # in m/s
+
+# %%
+check("14.9b.rear_f2", ...)  # in m/s
+
+# %% [markdown] tags=["solution"]
+# **Worked solution** (collapsed: click to expand)
+#
 #
 # **(a)** Each tyre's spring rate is the slope $dW/d\delta$ of its load-deflection law at its
 # static load ($R_{fs}/2$, $R_{rs}/4$, eqs 14.32-14.33). The axle rates of the model are the sums
@@ -299,7 +525,7 @@ print(f"critical rate {rate:.3f} rad/s < 1.6 rad/s: the tractor is in danger of 
 #
 # $$ \omega^2 = \frac{(K_3+K_8) \pm \sqrt{(K_3+K_8)^2 - 4(K_3K_8 - K_4K_7)}}{2} \tag{14.44} $$
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 R_fs, R_rs = t.static_axle_loads
 k = ride.tire_spring_rates(t)
@@ -310,19 +536,19 @@ print(
     f"natural frequencies {modes.frequency[0]:.3f} and {modes.frequency[1]:.3f} Hz; nodes {modes.node[0]:+.2f}, {modes.node[1]:+.2f} m ahead of the CG"
 )
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # The modes (compare Fig. 14.15; dashed: the undisturbed tractor). The 1.68 Hz mode rocks about a
 # point between the axles (mostly pitch); the 2.45 Hz mode about a point ahead of the front axle
 # (mostly bounce):
 
-# %%
+# %% tags=["hide-cell"]
 drawing.mode_shapes_figure(t, [(f, ratio, 1.0) for f, ratio in zip(modes.frequency, modes.ratio)])
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # **(b)** Without slip a wheel turns $v/c$ times per second ($c$ = rolling circumference), so a
 # once-per-revolution out-of-roundness excites frequency $f$ at $v = f\,c$:
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 lope = ride.road_lope_speeds(t)
 print(
@@ -334,19 +560,32 @@ print(
 
 # %% [markdown]
 # ## 14.10 Understeer
+
+# %% tags=["remove-input"]
+statement("14.10")
+
+# %%
+check("14.10a.Kus", ...)  # in rad
+
+# %%
+check("14.10b.behaviour", ...)  # a word
+
+# %% [markdown] tags=["solution"]
+# **Worked solution** (collapsed: click to expand)
+#
 #
 # **(a)** Axle-total cornering stiffnesses: 2 × 176 = 352 kN/rad front, 4 × 158 = 632 kN/rad
 # rear. With the static axle loads,
 #
 # $$ K_{us} = \frac{W_f}{C_{\alpha f}} - \frac{W_r}{C_{\alpha r}} \quad\text{(the bracket of eq. 14.52)} $$
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 bm = handling.bicycle_model(t)
 print(f"W_f/C_af = {bm.W_f / bm.C_af:.4f} rad, W_r/C_ar = {bm.W_r / bm.C_ar:.4f} rad")
 print(f"K_us = {handling.understeer_coefficient(t):.4f} rad -> {handling.steer_behaviour(t)}")
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # **(b) Understeer or oversteer?** $K_{us} > 0$: **understeer**. The front axle carries 45 % of
 # the weight on only 36 % of the total cornering stiffness (two single tyres against four duals),
 # so in a turn the front tyres must run at larger slip angles than the rear ones. The tractor then
@@ -354,11 +593,30 @@ print(f"K_us = {handling.understeer_coefficient(t):.4f} rad -> {handling.steer_b
 # speed rises: $\delta_f = L/R + K_{us}u^2/(gR)$. It has no critical speed; the steer needed
 # doubles the Ackermann angle at the characteristic speed $\sqrt{gL/K_{us}}$:
 
-# %%
+# %% tags=["hide-cell"]
 print(f"characteristic speed {handling.characteristic_speed(t):.1f} m/s")
 
 # %% [markdown]
 # ## 14.11 Lateral overturn of a tricycle tractor
+
+# %% tags=["remove-input"]
+statement("14.11")
+
+# %%
+check("14.11a.us", ...)  # in m/s
+
+# %%
+check("14.11a.in_danger", ...)  # True or False
+
+# %%
+check("14.11b.us", ...)  # in m/s
+
+# %%
+check("14.11b.in_danger", ...)  # True or False
+
+# %% [markdown] tags=["solution"]
+# **Worked solution** (collapsed: click to expand)
+#
 #
 # Tipping axis from the left rear contact to the left front contact, $y_1$ = (2 - 0.5)/2 = 0.75 m
 # inboard over the wheelbase. CG at $x_{cg} = l$, $y_{cg}$ = 1 m, $z_{cg} = r_r + h$. Arm of the
@@ -366,7 +624,7 @@ print(f"characteristic speed {handling.characteristic_speed(t):.1f} m/s")
 #
 # $$ u_s = \sqrt{\frac{g A R}{z_{cg}\cos\gamma}},\qquad \gamma = \tan^{-1}(y_1/L) \tag{14.53} $$
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 axis = stability.tipping_axis(t.wheelbase, 0.5, 2.0)
 cg = stability.lateral_cg(t)
@@ -377,12 +635,12 @@ print(
     f"(a) u_s = {stability.overturn_speed(t, 7.0):.2f} m/s > 6.2 m/s: not in danger (margin 0.29 m/s)"
 )
 
-# %% [markdown]
+# %% [markdown] tags=["solution"]
 # **(b)** The loader (4000 N) and its load (5000 N), raised, act together 2 m ahead of and 1.75 m
 # above the rear axle. Combining them with the tractor (composite CG) moves the CG up and forward,
 # towards the narrow front where the axis is closest:
 
-# %%
+# %% tags=["hide-cell"]
 # NBVAL_CHECK_OUTPUT
 loader = stability.FrontLoader(9000.0, 2.0, 1.75)
 cgl = stability.lateral_cg(t, loader)

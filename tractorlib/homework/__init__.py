@@ -2,8 +2,16 @@
 book's printed answer.
 
 Each problem module registers solver functions with :func:`problem`. A solver takes the
-homework :class:`~tractorlib.tractor.Tractor` and returns a list of :class:`Answer`.
-:func:`solve_all` runs them all; ``python -m tractorlib homework`` prints the table.
+homework :class:`~tractorlib.tractor.Tractor` and the problem inputs
+(:class:`~tractorlib.homework.inputs.HomeworkInputs`) and returns a list of
+:class:`Answer`. :func:`solve_all` runs them all; ``python -m tractorlib homework`` prints
+the table. The book's inputs are the default; :mod:`~tractorlib.homework.variants` draws
+others (``python -m tractorlib homework --variant SEED``).
+
+For students: :func:`check` grades an answer (and names the usual mistake when it
+recognises one), :func:`statement` states a problem in the variant's numbers, and
+:func:`variant` gives a variant's inputs, tractor and answers. See ``book/classroom.md``
+for ``python -m tractorlib assign`` and ``grade``.
 
 Tolerance rule: a numeric answer matches when ``|computed - printed|`` is at most half a
 unit in the last printed digit (the printed rounding). The few printed values that
@@ -23,7 +31,19 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from decimal import Decimal
 
-__all__ = ["Answer", "problem", "solve_all", "answers_by_id", "PROBLEM_MODULES"]
+__all__ = [
+    "Answer",
+    "problem",
+    "solve_all",
+    "answers_by_id",
+    "PROBLEM_MODULES",
+    "check",
+    "CheckResult",
+    "statement",
+    "variant",
+    "Variant",
+    "session",
+]
 
 #: problem modules, imported on first use (each registers its solvers)
 PROBLEM_MODULES = [
@@ -141,25 +161,32 @@ def _key(number):
     return tuple(int(p) for p in number.split("."))
 
 
-def solve_all(tractor=None, deflection=None):
+def solve_all(tractor=None, deflection=None, inputs=None):
     """Solve every registered problem; returns Answers in problem order.
 
     Parameters
     ----------
-    tractor : Tractor, optional -- default the homework tractor
+    tractor : Tractor, optional -- default the homework tractor built from ``inputs``
     deflection : {None, "handbook"} -- load the tractor with the handbook deflection law
+    inputs : HomeworkInputs, optional -- the problems' given data; default the book's
     """
-    from ..tractor import load_tractor
+    from .inputs import BOOK, homework_tractor
 
     _load_modules()
+    inputs = BOOK if inputs is None else inputs
     if tractor is None:
-        tractor = load_tractor(deflection=deflection)
+        tractor = homework_tractor(inputs, deflection=deflection)
     out = []
     for _number, fn in sorted(_REGISTRY, key=lambda item: _key(item[0])):
-        out.extend(fn(tractor))
+        out.extend(fn(tractor, inputs))
     return out
 
 
-def answers_by_id(tractor=None, deflection=None):
+def answers_by_id(tractor=None, deflection=None, inputs=None):
     """Dict id -> Answer."""
-    return {a.id: a for a in solve_all(tractor, deflection)}
+    return {a.id: a for a in solve_all(tractor, deflection, inputs)}
+
+
+from .checking import CheckResult, check, session  # noqa: E402
+from .statements import statement  # noqa: E402
+from .variants import Variant, variant  # noqa: E402

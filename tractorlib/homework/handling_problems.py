@@ -5,7 +5,7 @@ from . import Answer, problem
 
 
 @problem("14.10")
-def p14_10(t):
+def p14_10(t, inp):
     """(a) K_us = W_f/C_af - W_r/C_ar (eq. 14.52) with axle-total cornering stiffnesses
     (per tyre 176 / 158 kN/rad x 2 front / 4 rear tyres); (b) its sign."""
     return [

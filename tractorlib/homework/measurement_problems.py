@@ -2,14 +2,33 @@
 
 import math
 
+from .. import measurement
 from ..units import kN, mm
 from . import Answer, problem
 
 
+def cg_from_weighings(t, inp):
+    """(l, h) in m from the 14.1 weighings of ``inp`` (eqs 14.57, 14.60), static loaded radii
+    of the tractor ``t``'s tyres."""
+    rf, rr = inp.level_front_kN * kN, inp.level_rear_kN * kN
+    l = measurement.cg_from_level_weighing(rf, rr, t.wheelbase)
+    h = measurement.cg_height_from_raised_weighing(
+        l,
+        rf + rr,
+        rf + rr - inp.raised_rear_kN * kN,
+        t.wheelbase,
+        t.front.tire.static_loaded_radius,
+        t.rear.tire.static_loaded_radius,
+        inp.raised_height_mm * mm,
+    )
+    return l, h
+
+
 @problem("14.1")
-def p14_1(t):
+def p14_1(t, inp):
     """CG from the level and raised weighings (eqs 14.57, 14.60), static loaded radii."""
-    d = dict(t.derivation)
+    l, h = cg_from_weighings(t, inp)
+    d = {"cg_ahead": l, "cg_height": h}
     return [
         Answer("14.1a.l", "1196.5", d["cg_ahead"] / mm, "mm"),
         Answer("14.1b.h", "191.3", d["cg_height"] / mm, "mm"),
@@ -17,10 +36,13 @@ def p14_1(t):
 
 
 @problem("14.2")
-def p14_2(t):
+def p14_2(t, inp):
     """Pitch inertia by compound pendulum (eqs 14.61-14.62); R_o = pivot height - h."""
-    d = dict(t.derivation)
-    return [Answer("14.2.Iyyt", "28256", d["pitch_inertia"], "kg m^2")]
+    l, h = cg_from_weighings(t, inp)
+    mass = (inp.level_front_kN * kN + inp.level_rear_kN * kN) / t.gravity
+    ro = inp.pivot_above_axle_mm * mm - h
+    iyyt = measurement.pendulum_inertia(inp.period_s, mass, ro, t.gravity)
+    return [Answer("14.2.Iyyt", "28256", iyyt, "kg m^2")]
 
 
 def chassis_cg_on_axle_cg_line(t):
@@ -32,7 +54,7 @@ def chassis_cg_on_axle_cg_line(t):
 
 
 @problem("14.3")
-def p14_3(t):
+def p14_3(t, inp):
     """Chassis = tractor less rear wheels (composite CG, parallel-axis theorem)."""
     c = t.chassis
     return [

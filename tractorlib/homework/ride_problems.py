@@ -12,7 +12,7 @@ _RATES_NOTE = (
 
 
 @problem("14.9")
-def p14_9(t):
+def p14_9(t, inp):
     """(a) tyre spring rates and natural frequencies (eqs 14.44, K8 with the static-load
     terms; axle totals = per tyre x tyres); (b) road-lope speeds v = f x circumference."""
     k = ride.tire_spring_rates(t)

@@ -16,6 +16,7 @@ from .. import statics
 from ..units import deg, kN, rpm
 from . import Answer, problem
 
+# The book's values, kept for callers; the solvers read theirs from the inputs.
 ALPHA = 15 * deg  # drawbar force inclination, downward
 CI = 1750e3  # Pa, firm soil
 RHO_SIMPLE = 0.0325  # TF_r/R_r of problems 14.4-14.5
@@ -36,11 +37,13 @@ def matched_front_ratio(tractor):
 
 
 @problem("14.4")
-def p14_4(t):
+def p14_4(t, inp):
     """Stability-limited pull (eq. 14.21) and the traction check (eq. 14.22)."""
-    lim = statics.stability_limited_pull(t, drawbar_angle=ALPHA, rear_resistance_ratio=RHO_SIMPLE)
+    alpha, ci, rho = inp.drawbar_angle, inp.cone_index, inp.rear_resistance_ratio
+    t = t.with_hitch("standard")
+    lim = statics.stability_limited_pull(t, drawbar_angle=alpha, rear_resistance_ratio=rho)
     chk = statics.traction_check(
-        t, lim.pull, drawbar_angle=ALPHA, cone_index=CI, rear_resistance_ratio=RHO_SIMPLE
+        t, lim.pull, drawbar_angle=alpha, cone_index=ci, rear_resistance_ratio=rho
     )
     return [
         Answer(
@@ -61,20 +64,21 @@ def p14_4(t):
 
 
 @problem("14.5")
-def p14_5(t):
+def p14_5(t, inp):
     """Raised hitch: stability limit, slip, engine and axle speeds, powers, efficiencies."""
+    alpha, ci, rho = inp.drawbar_angle, inp.cone_index, inp.rear_resistance_ratio
     tr = t.with_hitch("raised")
-    lim = statics.stability_limited_pull(tr, drawbar_angle=ALPHA, rear_resistance_ratio=RHO_SIMPLE)
+    lim = statics.stability_limited_pull(tr, drawbar_angle=alpha, rear_resistance_ratio=rho)
     chk = statics.traction_check(
-        tr, lim.pull, drawbar_angle=ALPHA, cone_index=CI, rear_resistance_ratio=RHO_SIMPLE
+        tr, lim.pull, drawbar_angle=alpha, cone_index=ci, rear_resistance_ratio=rho
     )
     op = statics.operating_point(
         tr,
         lim.pull,
-        3,
-        drawbar_angle=ALPHA,
-        cone_index=CI,
-        rear_resistance_ratio=RHO_SIMPLE,
+        inp.gear_14_5,
+        drawbar_angle=alpha,
+        cone_index=ci,
+        rear_resistance_ratio=rho,
         front_resistance_ratio=0.0,
     )
     from_a = "computed at this library's 14.5(a) pull, not the printed one"
@@ -130,11 +134,12 @@ def p14_5(t):
 
 
 @problem("14.6")
-def p14_6(t):
+def p14_6(t, inp):
     """Two-wheel drive, 30 kN pull in 7th gear, full Brixius rho; (b) on a 10 deg slope."""
-    t2 = t.two_wheel_drive()
-    a = statics.operating_point(t2, 30 * kN, 7, drawbar_angle=ALPHA, cone_index=CI)
-    b = statics.operating_point(t2, 30 * kN, 7, slope=10 * deg, drawbar_angle=ALPHA, cone_index=CI)
+    t2 = t.with_hitch("standard").two_wheel_drive()
+    kw = dict(drawbar_angle=inp.drawbar_angle, cone_index=inp.cone_index)
+    a = statics.operating_point(t2, inp.pull, inp.gear_14_6, **kw)
+    b = statics.operating_point(t2, inp.pull, inp.gear_14_6, slope=inp.slope_14_6_deg * deg, **kw)
     a.raise_for_status()
     b.raise_for_status()
     return [
@@ -150,10 +155,12 @@ def p14_6(t):
 
 
 @problem("14.7")
-def p14_7(t):
+def p14_7(t, inp):
     """Four-wheel drive, G_f/G_r = 0.759, otherwise 14.6(a)."""
-    t4 = t.four_wheel_drive()
-    op = statics.operating_point(t4, 30 * kN, 7, drawbar_angle=ALPHA, cone_index=CI)
+    t4 = t.with_hitch("standard").four_wheel_drive(inp.front_to_rear_ratio)
+    op = statics.operating_point(
+        t4, inp.pull, inp.gear_14_6, drawbar_angle=inp.drawbar_angle, cone_index=inp.cone_index
+    )
     op.raise_for_status()
     return [
         Answer("14.7.Rf", "34.197", op.R_f / kN, "kN"),

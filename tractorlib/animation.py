@@ -1,0 +1,158 @@
+"""Animations of the tractor sketch: bounce--pitch modes and a rearward overturn.
+
+Split off :mod:`tractorlib.drawing` (which still exports both functions). Each function
+draws the figure once, moves the :class:`~tractorlib.drawing.TractorSketch` artists in its
+``update(i)``, closes the figure in pyplot and returns the
+:class:`~matplotlib.animation.FuncAnimation`; show it with ``HTML(anim.to_jshtml())``.
+
+Examples
+--------
+>>> import matplotlib
+>>> matplotlib.use("Agg")
+>>> from tractorlib import load_tractor
+>>> from tractorlib.animation import animate_modes
+>>> animate_modes(load_tractor(), [(1.0, -0.2)], frames=3).to_jshtml().count("<img") >= 0
+True
+"""
+
+from __future__ import annotations
+
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.animation import FuncAnimation
+
+from . import _validate as v
+from .drawing import draw_tractor
+from .errors import InputError
+from .mode_shapes import _mode_label, _mode_scale, _mode_tuple
+
+__all__ = ["animate_modes", "animate_overturn"]
+
+
+def animate_modes(tractor, modes, amplitude=0.15, frames=40, interval=50):
+    """Animation of the bounce--pitch modes, one panel per mode (sec. 14.7).
+
+    Each panel shows the dashed static outline and the tractor swinging through one cycle
+    of its mode (all modes are shown at the same visual rate; the titles give the true
+    frequencies). Parameters as in :func:`mode_shapes_figure`; ``frames`` per cycle,
+    ``interval`` in ms.
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation -- show it with ``HTML(anim.to_jshtml())``
+
+    >>> from tractorlib import load_tractor
+    >>> anim = animate_modes(load_tractor(), [(1.0, -0.2), (1.0, 3.0)], frames=4)
+    >>> len(anim.to_jshtml()) > 1000
+    True
+    """
+    ms = [_mode_tuple(m) for m in modes]
+    if not ms:
+        raise InputError("modes", modes, "at least one mode")
+    v.integer_at_least("frames", frames, 2)
+    fig, axes = plt.subplots(
+        len(ms), 1, figsize=(6, 2.9 * len(ms)), layout="constrained", squeeze=False
+    )
+    moving = []
+    for i, (f, Z, Th) in enumerate(ms):
+        ax = axes[i, 0]
+        k = _mode_scale(tractor, Z, Th, amplitude)
+        draw_tractor(
+            ax, tractor, pivot="cg", color="0.5", linestyle="--", show_cg=False, show_hitch=False
+        )
+        sk = draw_tractor(ax, tractor, pivot="cg")
+        ax.set_title(_mode_label(i, f, Z, Th, tractor), fontsize=10)
+        moving.append((sk, k * Z, k * Th))
+
+    def update(i):
+        s = math.sin(2 * math.pi * i / frames)
+        changed = []
+        for sk, Z, Th in moving:
+            changed += sk.update(pitch=s * Th, bounce=s * Z)
+        return changed
+
+    anim = FuncAnimation(fig, update, frames=frames, interval=interval, blit=False)
+    plt.close(fig)
+    return anim
+
+
+def animate_overturn(tractor, times, theta, slope=0.0, frames=60, interval=50, chassis=True):
+    """Animation of a rearward overturn from a pitch history theta(t) (sec. 14.6, eq. 14.27).
+
+    Parameters
+    ----------
+    tractor : Tractor
+    times : array, s -- increasing sample times
+    theta : array, rad -- chassis pitch about the rear axle at those times (nose-up +)
+    slope : float, rad -- ground slope beta
+    frames : int -- frames in the animation (the history is resampled evenly in time)
+    interval : int, ms between frames
+    chassis : bool -- if True the balance line uses the chassis CG (the body that rotates,
+        sec. 14.6); otherwise the tractor CG
+
+    The left panel shows the tractor turning about the rear axle with a dotted vertical
+    through the axle: once the CG crosses it the tractor has passed static instability
+    (theta_1c + beta + theta = 90 deg). The right panel plots theta(t) with a moving marker.
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation
+
+    >>> import numpy as np
+    >>> from tractorlib import load_tractor
+    >>> t = np.linspace(0, 1, 11)
+    >>> anim = animate_overturn(load_tractor(), t, 0.8 * t ** 2, frames=5)
+    >>> len(anim.to_jshtml()) > 1000
+    True
+    """
+    tt = np.asarray(v.finite("times", times, "s"), dtype=float)
+    th = np.asarray(v.finite("theta", theta, "rad"), dtype=float)
+    if tt.ndim != 1 or tt.shape != th.shape or tt.size < 2:
+        raise InputError(
+            "times/theta",
+            f"shapes {tt.shape}, {th.shape}",
+            "two 1-D arrays of the same length >= 2",
+        )
+    if np.any(np.diff(tt) <= 0):
+        raise InputError("times", "not increasing", "strictly increasing", "s")
+    v.integer_at_least("frames", frames, 2)
+    ft = np.linspace(tt[0], tt[-1], frames)
+    fth = np.interp(ft, tt, th)
+    if chassis and tractor.rear_wheels is not None:
+        c = tractor.chassis
+        theta1 = math.atan2(c.z, c.x)
+    else:
+        theta1 = tractor.theta1t
+    balance = math.degrees(math.pi / 2 - theta1 - slope)
+
+    fig, (ax, ax2) = plt.subplots(
+        1, 2, figsize=(9, 3.8), layout="constrained", gridspec_kw=dict(width_ratios=[1.6, 1])
+    )
+    draw_tractor(ax, tractor, slope=slope, color="0.5", linestyle="--", alpha=0.8)
+    sk = draw_tractor(ax, tractor, slope=slope)
+    axle = sk.points["rear_axle"]
+    ax.axvline(axle[0], color="C3", ls=":", lw=1)
+    L = tractor.wheelbase
+    ax.set_xlim(-2.2, L + 1.2)
+    ax.set_ylim(-0.3, max(2.4 * tractor.r_r + 0.6, tractor.r_r + L + 1.0))
+    ax.set_title("rearward overturn about the rear axle", fontsize=10)
+    label = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", fontsize=9)
+    ax2.plot(tt, np.degrees(th), "C0-")
+    ax2.axhline(balance, color="C3", ls=":", lw=1)
+    ax2.text(tt[0], balance, " balance (CG over axle)", color="C3", va="bottom", fontsize=8)
+    (dot,) = ax2.plot([], [], "o", color="C1")
+    ax2.set_xlabel("time (s)")
+    ax2.set_ylabel("pitch theta (deg)")
+
+    def update(i):
+        sk.update(pitch=fth[i])
+        dot.set_data([ft[i]], [math.degrees(fth[i])])
+        label.set_text(f"t = {ft[i]:.2f} s, theta = {math.degrees(fth[i]):.1f} deg")
+        return sk.artists + [dot, label]
+
+    update(0)
+    anim = FuncAnimation(fig, update, frames=frames, interval=interval, blit=False)
+    plt.close(fig)
+    return anim

@@ -1,0 +1,287 @@
+"""Check a student's answer: right, close, or wrong with a hint naming the likely mistake.
+
+Tolerance rule, for a numeric answer with computed value ``x`` (in the book's unit):
+
+* **correct** if ``|value - x| <= max(1 % of |x|, half a unit in the last digit the book
+  prints for that answer)``; for the book's own data the printed value is always accepted
+  too (it is within 0.05 % of ``x``);
+* **close** if not correct but within 3 % of ``x`` (rounding of intermediates, usually);
+* otherwise **wrong**; if the value matches a computed mistake of
+  :mod:`~tractorlib.homework.mistakes` (within the same tolerance) the message names it.
+
+A qualitative answer (a verdict) is a bool (``True``/``False`` or "yes"/"no") or a word
+("understeer"); it must equal the computed one. ``...`` (the notebook's placeholder) gives
+"no answer yet" and no error.
+
+>>> r = check("14.6a.Rf", 34.18)
+>>> r.correct, r.close
+(True, False)
+>>> check("14.6a.Rf", 34178.0).hint
+'this looks like newtons: the answer is asked in kN'
+>>> check("14.10b.behaviour", "oversteer").correct
+False
+>>> print(check("14.6a.Rf", ...).message)
+14.6a.Rf: no answer yet
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+from dataclasses import dataclass, field
+
+from .mistakes import mistaken_answers
+from .variants import Variant, variant
+
+__all__ = [
+    "CheckResult",
+    "check",
+    "session",
+    "Session",
+    "seed_for",
+    "tolerance",
+    "REL_TOL",
+    "CLOSE_TOL",
+    "RECORD_ENV",
+]
+
+#: relative tolerance of a correct answer
+REL_TOL = 0.01
+#: relative distance still called "close"
+CLOSE_TOL = 0.03
+#: environment variable naming a JSON-lines file that records every check (grading)
+RECORD_ENV = "TRACTORLIB_HOMEWORK_RECORD"
+
+_YES = {"yes", "true", "y", "1"}
+_NO = {"no", "false", "n", "0"}
+
+
+@dataclass(frozen=True)
+class CheckResult:
+    """The outcome of :func:`check`.
+
+    Attributes
+    ----------
+    answer_id : str
+    submitted : object -- the value as given (None for no answer)
+    correct : bool or None -- None when feedback is off or nothing was submitted
+    close : bool
+    message : str -- one line to show the student
+    hint : str or None -- the recognised mistake, if any
+    """
+
+    answer_id: str
+    submitted: object
+    correct: bool | None
+    close: bool = False
+    message: str = ""
+    hint: str | None = None
+
+    def __bool__(self):
+        return bool(self.correct)
+
+    def __repr__(self):
+        return self.message
+
+    def _repr_markdown_(self):
+        return self.message
+
+
+def tolerance(answer, value):
+    """Absolute tolerance for a correct answer around ``value`` (see the module notes)."""
+    digits = answer.abs_tol if answer.is_numeric else 0.0
+    return max(REL_TOL * abs(value), digits)
+
+
+def _as_variant(v):
+    if isinstance(v, Variant):
+        return v
+    return variant(v)
+
+
+def _verdict(value, expected):
+    """Normalise a submitted verdict to the type of the expected one (None if impossible)."""
+    if isinstance(expected, bool):
+        if isinstance(value, bool):
+            return value
+        if isinstance(value, str) and value.strip().lower() in _YES | _NO:
+            return value.strip().lower() in _YES
+        if hasattr(value, "__bool__") and not isinstance(value, (str, float, int)):
+            return bool(value)  # numpy bool
+        return None
+    if isinstance(value, str):
+        return value.strip().lower()
+    return None
+
+
+_VERDICT_HINTS = {
+    "14.3a.theta1c_equals_theta1t": "the rear wheels' CG is on the axle, so removing them "
+    "moves the CG along the line through the axle centre",
+    "14.4b.traction_sufficient": "compare the mu_g the pull needs (F_r / R_r with R_f = 0) "
+    "with the largest the tyres can give, 0.88 (1 - exp(-0.1 B_n)) + 0.0325",
+    "14.5b.traction_sufficient": "compare the mu_g the pull needs (F_r / R_r with R_f = 0) "
+    "with the largest the tyres can give, 0.88 (1 - exp(-0.1 B_n)) + 0.0325",
+    "14.5c.torque_sufficient_gear3": "find the engine torque the axle torque needs "
+    "(T_e = F_r r_r / (G_r eta)) and compare it with the curve's maximum",
+    "14.8.in_danger": "compare the pitch rate at release with the rate of eq. 14.29 that "
+    "just reaches the static-instability angle",
+    "14.11a.in_danger": "compare the forward speed with the overturn speed of eq. 14.56",
+    "14.11b.in_danger": "compare the forward speed with the overturn speed of the tractor "
+    "WITH the loader (CG higher and further forward)",
+    "14.10b.behaviour": "the sign of K_us decides: positive understeer, negative oversteer",
+}
+
+
+def _check(v, answer_id, value):
+    if answer_id not in v.answers:
+        raise KeyError(f"no answer {answer_id!r}; one of {sorted(v.answers)}")
+    ans = v.answers[answer_id]
+    if value is Ellipsis or value is None:
+        return CheckResult(answer_id, None, None, message=f"{answer_id}: no answer yet")
+    expected = ans.computed
+    if isinstance(expected, (bool, str)):
+        got = _verdict(value, expected)
+        if got is None:
+            word = "True or False" if isinstance(expected, bool) else "a word such as 'understeer'"
+            return CheckResult(answer_id, value, False, message=f"{answer_id}: give {word}")
+        ok = got == expected
+        hint = None if ok else _VERDICT_HINTS.get(answer_id)
+        msg = f"{answer_id}: " + (
+            "correct" if ok else "not right" + (f"; hint: {hint}" if hint else "")
+        )
+        return CheckResult(answer_id, value, ok, message=msg, hint=hint)
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        return CheckResult(
+            answer_id,
+            value,
+            False,
+            message=f"{answer_id}: give a number in {ans.unit or '(no unit)'}",
+        )
+    unit = f" {ans.unit}" if ans.unit else ""
+    if not math.isfinite(x):
+        return CheckResult(
+            answer_id, value, False, message=f"{answer_id}: {x} is not a finite number"
+        )
+    target = float(expected)
+    ok = abs(x - target) <= tolerance(ans, target) * (1 + 1e-9)
+    if v.is_book and ans.is_numeric and not ok:
+        ok = abs(x - ans.printed_value) <= ans.abs_tol * (1 + 1e-9)
+    if ok:
+        return CheckResult(answer_id, value, True, message=f"{answer_id}: correct ({x:g}{unit})")
+    for wrong, hint in mistaken_answers(v).get(answer_id, []):
+        if abs(wrong - target) <= tolerance(ans, target):
+            continue  # that mistake gives the right number here
+        if abs(x - wrong) <= tolerance(ans, wrong) * (1 + 1e-9):
+            return CheckResult(
+                answer_id, value, False, message=f"{answer_id}: not right; hint: {hint}", hint=hint
+            )
+    close = abs(x - target) <= CLOSE_TOL * abs(target)
+    if close:
+        msg = (
+            f"{answer_id}: close but not within 1 % -- carry more digits through the "
+            "intermediate results"
+        )
+    else:
+        msg = f"{answer_id}: not right (the answer is in{unit or ' no unit'})"
+    return CheckResult(answer_id, value, False, close=close, message=msg)
+
+
+def check(answer_id, value, variant=None):
+    """Check ``value`` (in the book's unit) against answer ``answer_id`` of a variant.
+
+    Parameters
+    ----------
+    answer_id : str -- e.g. ``"14.6a.Rf"`` (``python -m tractorlib homework`` lists them)
+    value : float, bool, str or ``...`` (no answer yet)
+    variant : int, Variant or None -- the variant's seed; None for the book's data
+
+    Returns
+    -------
+    CheckResult
+    """
+    return _check(_as_variant(variant), answer_id, value)
+
+
+def seed_for(student, assignment):
+    """The variant seed of a student in an assignment: the first 12 hex digits of
+    sha256(assignment, student), so re-running ``assign`` gives the same numbers.
+
+    >>> seed_for("alice", "hw14") == seed_for("alice", "hw14") != seed_for("bob", "hw14")
+    True
+    """
+    digest = hashlib.sha256(f"{assignment}\x1f{student}".encode()).hexdigest()
+    return int(digest[:12], 16)
+
+
+@dataclass
+class Session:
+    """A student's working session: the variant, feedback on or off, and a record.
+
+    ``check`` inside a session uses the session's variant; with ``feedback=False`` it
+    records the answer and says only "recorded". When the environment variable
+    :data:`RECORD_ENV` names a file (the grader sets it), every check is appended to it
+    as one JSON line, so whatever ran is graded even if a later cell fails.
+    """
+
+    student: str | None = None
+    assignment: str | None = None
+    seed: int | None = None
+    feedback: bool = True
+    submissions: list = field(default_factory=list)
+
+    @property
+    def variant(self):
+        return variant(self.seed)
+
+    def check(self, answer_id, value):
+        """Check (or, without feedback, record) an answer; see :func:`check`."""
+        res = _check(self.variant, answer_id, value)
+        if res.submitted is not None:
+            self._record(answer_id, value)
+        if not self.feedback and res.submitted is not None:
+            return CheckResult(answer_id, value, None, message=f"{answer_id}: recorded")
+        return res
+
+    def statement(self, number):
+        """Problem ``number`` stated with this session's numbers."""
+        from .statements import statement
+
+        return statement(number, self.variant)
+
+    def _record(self, answer_id, value):
+        if isinstance(value, (bool, str)):
+            stored = value
+        else:
+            try:
+                stored = float(value)
+            except (TypeError, ValueError):
+                stored = repr(value)
+        row = {
+            "student": self.student,
+            "assignment": self.assignment,
+            "seed": self.seed,
+            "id": answer_id,
+            "value": stored,
+        }
+        self.submissions.append(row)
+        path = os.environ.get(RECORD_ENV)
+        if path:
+            with open(path, "a", encoding="utf-8") as fh:
+                fh.write(json.dumps(row) + "\n")
+
+
+def session(student=None, assignment=None, feedback=True, seed=None):
+    """Start a :class:`Session`. A student and assignment give the seed of
+    :func:`seed_for`; neither gives the book's data (or ``seed`` if given).
+
+    >>> s = session("alice", "hw14", feedback=False)
+    >>> print(s.check("14.1a.l", 1.0).message)
+    14.1a.l: recorded
+    """
+    if student is not None:
+        seed = seed_for(str(student), str(assignment))
+    return Session(student, assignment, seed, feedback)

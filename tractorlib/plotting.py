@@ -1,0 +1,459 @@
+"""Plots of the analysis results of sections 14.6--14.9: the drawing half of their ``.plot()``.
+
+Computing and drawing live apart (python-control's pattern): a result object's ``.plot()``
+is a two-line delegate to a function here, so ``simulate_rearward_pitch(...).plot()``,
+``natural_frequencies(t).plot()``, ``frequency_response(...).plot()``,
+``ride_response(...).plot()`` and ``step_steer(...).plot()`` all draw with the code below.
+A few sweep plots (the critical pitch rate of eq. 14.29 over the angle, the steer angle of
+eq. 14.52 and the least-stable eigenvalue of eqs 14.48--14.49 over the speed, the overturn
+speed of eq. 14.53 over the radius) call the analyses once and draw the curves.
+
+Every function takes ``ax=None`` (a new figure is made) or the Axes to draw on, and returns
+the matplotlib artists it drew. Every axis label carries its unit.
+
+Examples
+--------
+>>> import math
+>>> import matplotlib.pyplot as plt
+>>> from tractorlib import load_tractor, stability
+>>> t = load_tractor()
+>>> run = stability.simulate_rearward_pitch(t, math.radians(20), 1.6, math.radians(15))
+>>> lines = plot_rearward_pitch(run)
+>>> lines[0].axes.get_ylabel()
+'pitch angle theta (deg)'
+>>> plt.close("all")
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .errors import InputError
+
+__all__ = [
+    "plot_rearward_pitch",
+    "plot_natural_modes",
+    "plot_mode_frames",
+    "plot_frequency_response",
+    "plot_ride_response",
+    "plot_step_steer",
+    "critical_rate_curves",
+    "steer_angle_curves",
+    "stability_curves",
+    "overturn_speed_curves",
+]
+
+
+def _axes(ax, figsize=(5.5, 3.2)):
+    """The Axes to draw on: ``ax``, or the single Axes of a new figure."""
+    if ax is not None:
+        return ax
+    import matplotlib.pyplot as plt
+
+    _, ax = plt.subplots(figsize=figsize, layout="constrained")
+    return ax
+
+
+def _axes_pair(ax, figsize, sharex=True):
+    """Two Axes: ``ax`` if it is a pair, else two stacked Axes of a new figure."""
+    if ax is not None:
+        try:
+            first, second = ax
+        except (TypeError, ValueError):
+            raise InputError("ax", type(ax).__name__, "None or a pair of Axes") from None
+        return first, second
+    import matplotlib.pyplot as plt
+
+    _, axes = plt.subplots(2, 1, figsize=figsize, sharex=sharex, layout="constrained")
+    return axes[0], axes[1]
+
+
+# ------------------------------------------------------------ rearward pitch (14.6)
+def plot_rearward_pitch(res, ax=None):
+    """Pitch angle against time with the static-instability angle (eqs 14.26--14.27).
+
+    Parameters
+    ----------
+    res : RearwardPitchResult -- from :func:`tractorlib.rearward.simulate_rearward_pitch`
+    ax : Axes, optional
+
+    Returns
+    -------
+    list of Artist -- the history line, the static-instability line and (if the clutch was
+    released) the release line
+    """
+    ax = _axes(ax)
+    lines = ax.plot(res.t, np.degrees(res.theta), label="pitch angle")
+    lines.append(
+        ax.axhline(math.degrees(res.theta_static), ls="--", color="C3", label="static instability")
+    )
+    if res.declutch_time is not None:
+        lines.append(ax.axvline(res.declutch_time, ls=":", color="0.5", label="clutch released"))
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("pitch angle theta (deg)")
+    words = {"overturn": "overturns", "ok": "recovers", "undetermined": "undetermined"}
+    ax.set_title(f"rearward pitch: {words.get(res.status, res.status)}")
+    ax.legend()
+    return lines
+
+
+def critical_rate_curves(tractor, slopes, ax=None, points=141):
+    """Critical pitch rate (eq. 14.29) against the pitch angle, one curve per slope.
+
+    Each curve runs from theta = 0 to that slope's static-instability angle.
+
+    Parameters
+    ----------
+    tractor : Tractor
+    slopes : sequence of float, rad
+    ax : Axes, optional
+    points : int -- points per curve
+
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor
+    >>> lines = critical_rate_curves(load_tractor(), [0.0, 0.26])
+    >>> [ln.get_label() for ln in lines]
+    ['slope 0 deg', 'slope 14.9 deg']
+    >>> plt.close("all")
+    """
+    from .rearward import critical_pitch_rate, static_instability_angle
+
+    ax = _axes(ax)
+    lines = []
+    for beta in np.atleast_1d(np.asarray(slopes, float)):
+        top = max(float(static_instability_angle(tractor, beta)), 0.0)
+        theta = np.linspace(0.0, top, points)
+        rate = critical_pitch_rate(tractor, theta, beta)
+        lines += ax.plot(np.degrees(theta), rate, label=f"slope {math.degrees(beta):.3g} deg")
+    ax.set_xlabel("pitch theta (deg)")
+    ax.set_ylabel("critical pitch rate (rad/s)")
+    ax.set_title("faster than this at theta: overturns (eq. 14.29)")
+    ax.legend()
+    return lines
+
+
+# ------------------------------------------------------------ bounce and pitch (14.7)
+def _mode_title(j, f, node):
+    where = "pure bounce" if np.isinf(node) else f"node {node:+.2f} m from the CG"
+    return f"mode {j + 1}: {f:.2f} Hz, {where}"
+
+
+def plot_natural_modes(modes, ax=None, tractor=None, amplitude=0.15):
+    """The bounce--pitch mode shapes (eq. 14.45), each at its two extreme positions.
+
+    Without a tractor: one Axes, each mode as the line from the rear to the front axle,
+    displaced ``Z - x Theta`` (drawn upward positive, scaled so that the larger axle
+    displacement is ``amplitude``), its node marked. With a tractor: the side-view sketch
+    of :func:`tractorlib.drawing.draw_mode_shape` over its dashed rest outline, one Axes
+    per mode (``ax`` then a pair of Axes).
+
+    Parameters
+    ----------
+    modes : NaturalModes -- one set (from scalar spring rates), every mode stable
+    ax : Axes (or a pair with ``tractor``), optional
+    tractor : Tractor, optional
+    amplitude : float, m -- drawn displacement (a visual exaggeration)
+
+    Returns
+    -------
+    list -- Line2D artists, or with a tractor the (reference, displaced) sketches per mode
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor, ride
+    >>> lines = plot_natural_modes(ride.natural_frequencies(load_tractor()))
+    >>> lines[0].axes.get_xlabel()
+    'position ahead of the CG x (m)'
+    >>> plt.close("all")
+    """
+    shapes = modes.shapes  # checks: one set, stable
+    if tractor is not None:
+        from .drawing import draw_mode_shape
+
+        pair = _axes_pair(ax, (7, 6.4), sharex=False)
+        return [
+            draw_mode_shape(a, tractor, z, th, amplitude, _mode_title(j, f, node))
+            for j, (a, (f, z, th), node) in enumerate(zip(pair, shapes, modes.node))
+        ]
+    ax = _axes(ax, (6, 3.4))
+    a1 = 1.0 if modes.a1 is None else float(modes.a1)
+    a2 = 1.0 if modes.a2 is None else float(modes.a2)
+    x = np.linspace(-a1, a2, 50)
+    lines = [ax.axhline(0.0, color="0.6", lw=0.8)]
+    for j, ((f, z, th), node) in enumerate(zip(shapes, modes.node)):
+        rise = -(z - x * th)
+        rise *= amplitude / np.max(np.abs(rise[[0, -1]]))
+        color = f"C{j}"
+        lines += ax.plot(x, rise, color=color, label=_mode_title(j, f, node))
+        lines += ax.plot(x, -rise, color=color, ls="--")
+        if not np.isinf(node) and -a1 - 0.5 <= node <= a2 + 0.5:
+            lines += ax.plot([node], [0.0], "v", color=color, ms=8)
+    lines += ax.plot([-a1, 0.0, a2], [0.0, 0.0, 0.0], "ko", ms=4)
+    for xx, name in ((-a1, "rear axle"), (0.0, "CG"), (a2, "front axle")):
+        ax.annotate(name, (xx, 0.0), (0, 6), textcoords="offset points", ha="center", fontsize=8)
+    ax.set_xlabel("position ahead of the CG x (m)")
+    ax.set_ylabel("rise (m, scaled)")
+    ax.set_title("bounce-pitch modes at their extreme positions (eq. 14.45)", fontsize=10)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.2))
+    return lines
+
+
+def plot_mode_frames(frames, ax=None):
+    """Strobe view of :class:`~tractorlib.bounce_pitch.ModeFrames`: the rise of the points
+    ``x`` at every frame, one Axes per mode (``ax`` a pair of Axes, optional).
+
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor, ride
+    >>> lines = plot_mode_frames(ride.mode_frames(load_tractor(), phase=[0.0, 1.0, 2.0]))
+    >>> len(lines)
+    6
+    >>> plt.close("all")
+    """
+    pair = _axes_pair(ax, (6, 5))
+    lines = []
+    for j, a in enumerate(pair):
+        rise_mm = -frames.displacement[j] * 1e3  # (n_p, n_x)
+        for k in range(rise_mm.shape[0]):
+            lines += a.plot(frames.x, rise_mm[k], color=f"C{j}", alpha=0.5, lw=1)
+        a.set_ylabel("rise (mm)")
+        a.set_title(_mode_title(j, float(frames.frequency[j]), float(frames.node[j])), fontsize=10)
+    pair[1].set_xlabel("position ahead of the CG x (m)")
+    return lines
+
+
+def plot_frequency_response(resp, ax=None):
+    """Bounce and pitch amplitude per metre of ground wave, against frequency or speed.
+
+    The sweep must be one-dimensional: frequencies at one speed (x axis: frequency, Hz) or
+    speeds at one frequency (x axis: travel speed, m/s).
+
+    Returns
+    -------
+    list of Line2D -- bounce, pitch
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor, ride
+    >>> mdl = ride.ride_model(load_tractor(), C_f=4e3, C_r=8e3)
+    >>> lines = plot_frequency_response(ride.frequency_response(mdl, [0.5, 1.0, 2.0], 5.0))
+    >>> lines[0].axes.get_xlabel()
+    'excitation frequency f (Hz)'
+    >>> plt.close("all")
+    """
+    f, u = np.asarray(resp.frequency), np.asarray(resp.speed)
+    if f.ndim != 1:
+        raise InputError("response", f"a sweep of shape {f.shape}", "a 1-D sweep to plot")
+    if np.ptp(f) > 0 or np.ptp(u) == 0:
+        x, xlabel = f, "excitation frequency f (Hz)"
+        title = f"ground wave at {u[0]:.3g} m/s" if np.ptp(u) == 0 else "ground wave"
+    else:
+        x, xlabel = u, "travel speed u (m/s)"
+        title = f"ground wave of {f[0]:.3g} Hz"
+    ax = _axes(ax)
+    lines = ax.plot(x, np.abs(resp.bounce), label="bounce (m/m)")
+    lines += ax.plot(x, np.abs(resp.pitch), label="pitch (rad/m)")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("amplitude per m of ground wave (m/m, rad/m)")
+    ax.set_title(title)
+    ax.legend()
+    return lines
+
+
+def plot_ride_response(resp, ax=None):
+    """Bounce of the CG and ground under the tyres (mm, upward positive), and pitch (deg,
+    nose-up positive), against time: two stacked Axes (``ax`` a pair, optional).
+
+    Returns
+    -------
+    list of Line2D -- CG rise, ground under the front and under the rear tyres, pitch
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor, ride
+    >>> bump = lambda x: np.where(x > 2.0, -0.05, 0.0)
+    >>> r = ride.ride_response(load_tractor(), 2.0, bump, 4.0, 100.0, damping=(4e3, 8e3))
+    >>> lines = plot_ride_response(r)
+    >>> [ln.axes.get_ylabel() for ln in lines[::3]]
+    ['rise (mm)', 'pitch, nose-up (deg)']
+    >>> plt.close("all")
+    """
+    top, bottom = _axes_pair(ax, (6, 4.4))
+    lines = top.plot(resp.t, -resp.z * 1e3, label="CG")
+    lines += top.plot(resp.t, -resp.z_gf * 1e3, ls="--", color="0.4", lw=1, label="ground, front")
+    lines += top.plot(resp.t, -resp.z_gr * 1e3, ls=":", color="0.4", lw=1, label="ground, rear")
+    top.set_ylabel("rise (mm)")
+    top.legend(fontsize=8)
+    lines += bottom.plot(resp.t, np.degrees(resp.theta), color="C1")
+    bottom.set_ylabel("pitch, nose-up (deg)")
+    bottom.set_xlabel("time t (s)")
+    return lines
+
+
+# ------------------------------------------------------------ handling (14.8)
+def plot_step_steer(resp, ax=None):
+    """Yaw rate after a step steer, with the steady state of eq. 14.52.
+
+    Returns
+    -------
+    list of Line2D -- yaw rate, steady state
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import handling, load_tractor
+    >>> s = handling.step_steer(load_tractor(), 5.0, 0.05, duration=3.0, yaw_inertia="pitch")
+    >>> lines = plot_step_steer(s)
+    >>> lines[0].axes.get_ylabel()
+    'yaw rate r (rad/s)'
+    >>> plt.close("all")
+    """
+    ax = _axes(ax, (5.5, 3))
+    lines = ax.plot(resp.t, resp.r, label="yaw rate r")
+    lines.append(ax.axhline(resp.r_ss, ls="--", color="k", lw=0.8, label="steady state (14.52)"))
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("yaw rate r (rad/s)")
+    note = "" if resp.status == "ok" else " (unstable)"
+    ax.set_title(
+        f"step steer {math.degrees(resp.steer_angle):.3g} deg at {resp.speed:.3g} m/s{note}"
+    )
+    ax.legend()
+    return lines
+
+
+def _systems(systems):
+    if isinstance(systems, dict):
+        return list(systems.items())
+    return [(None, systems)]
+
+
+def steer_angle_curves(systems, speed, radius, ax=None):
+    """Steer angle for a steady turn (eq. 14.52) against speed, one curve per system.
+
+    Parameters
+    ----------
+    systems : Tractor, BicycleModel, or dict label -> either
+    speed : array_like, m/s
+    radius : float, m -- the CG's circle
+    ax : Axes, optional
+
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor
+    >>> lines = steer_angle_curves({"homework": load_tractor()}, [0.0, 5.0, 10.0], 20.0)
+    >>> lines[0].axes.get_ylabel()
+    'steer angle delta_f (deg)'
+    >>> plt.close("all")
+    """
+    from .handling import steady_state_steer
+
+    ax = _axes(ax)
+    u = np.asarray(speed, float)
+    lines = []
+    for label, system in _systems(systems):
+        lines += ax.plot(u, np.degrees(steady_state_steer(system, u, radius)), label=label)
+    ax.set_xlabel("speed u (m/s)")
+    ax.set_ylabel("steer angle delta_f (deg)")
+    ax.set_title(f"holding a {radius:g} m circle (eq. 14.52)")
+    if any(label for label, _ in _systems(systems)):
+        ax.legend()
+    return lines
+
+
+def stability_curves(systems, speed, ax=None, yaw_inertia=None):
+    """Largest real part of the bicycle model's eigenvalues (eqs 14.48--14.49) against speed;
+    above zero the vehicle is directionally unstable.
+
+    Parameters
+    ----------
+    systems : Tractor, BicycleModel, or dict label -> either
+    speed : array_like, m/s, > 0
+    ax : Axes, optional
+    yaw_inertia : float, None or "pitch" -- see :mod:`tractorlib.handling`
+
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor
+    >>> lines = stability_curves(load_tractor(), [2.0, 10.0], yaw_inertia="pitch")
+    >>> lines[0].axes.get_ylabel()
+    'largest real part of the eigenvalues (1/s)'
+    >>> plt.close("all")
+    """
+    from .handling import eigenvalues
+
+    ax = _axes(ax)
+    u = np.asarray(speed, float)
+    lines = []
+    for label, system in _systems(systems):
+        lam = eigenvalues(system, u, yaw_inertia=yaw_inertia)
+        lines += ax.plot(u, lam.real.max(axis=-1), label=label)
+    lines.append(ax.axhline(0.0, color="k", lw=0.8))
+    ax.set_xlabel("speed u (m/s)")
+    ax.set_ylabel("largest real part of the eigenvalues (1/s)")
+    if any(label for label, _ in _systems(systems)):
+        ax.legend()
+    return lines
+
+
+# ------------------------------------------------------------ lateral overturn (14.9)
+def overturn_speed_curves(tractor, radius, loaders=None, ax=None):
+    """Overturn speed (eq. 14.53) against the turn radius, one curve per loader.
+
+    Parameters
+    ----------
+    tractor : Tractor
+    radius : array_like, m
+    loaders : dict label -> FrontLoader or None, optional -- default ``{"no loader": None}``
+    ax : Axes, optional
+
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor
+    >>> lines = overturn_speed_curves(load_tractor(), [5.0, 10.0])
+    >>> lines[0].axes.get_xlabel()
+    'turn radius R (m)'
+    >>> plt.close("all")
+    """
+    from .lateral import overturn_speed
+
+    ax = _axes(ax)
+    r = np.asarray(radius, float)
+    lines = []
+    for label, loader in (loaders or {"no loader": None}).items():
+        lines += ax.plot(r, overturn_speed(tractor, r, loader), label=label)
+    ax.set_xlabel("turn radius R (m)")
+    ax.set_ylabel("overturn speed u_s (m/s)")
+    ax.legend()
+    return lines

@@ -1,0 +1,126 @@
+"""Interactive apps (ipywidgets) over the chapter's analyses, one module per app.
+
+Each app has three parts, in its own module (``tractorlib.widgets.drawbar``, ...):
+
+``compute_<app>(**slider_values) -> result``
+    The pure logic: calls the physics modules (:mod:`~tractorlib.statics`,
+    :mod:`~tractorlib.stability`, :mod:`~tractorlib.ride`, :mod:`~tractorlib.handling`)
+    and returns a frozen result object (an :class:`AppResult`) of plain numbers in SI
+    units, with ``status`` (``"ok"`` or a status word) and ``message`` (``None``, or a
+    sentence explaining why the request is impossible or what limits it: the status
+    message of :mod:`tractorlib.results` plus the app's bound). It never raises for a
+    value the sliders can produce: physically impossible states come back as a status and
+    a message, never as a traceback.
+``<app>_app(tractor=None, ...) -> App``
+    The widget: an :class:`App` (an ``ipywidgets.VBox``) holding the sliders and an
+    ``ipywidgets.Image`` with a PNG rendered from a matplotlib Agg figure. A
+    :class:`Painter` draws the figure once; every slider change calls ``compute_<app>``,
+    moves the artists (``set_data``/``set_xy``/``set_text``) and re-renders the PNG.
+    Impossible states are written ON the figure in red (``app.message_text``). This works
+    the same in JupyterLab, under nbval and in a headless browser, without
+    ``%matplotlib widget``.
+``static_<app>(tractor=None) -> Figure``
+    The static twin: a sweep plot or small multiples carrying the app's meaning into the
+    static book (where live widgets cannot run).
+
+Apps (the :data:`APPS` registry maps these names to the three functions):
+
+=====================  ================================================  ========
+name                   sliders                                           section
+=====================  ================================================  ========
+``drawbar``            drawbar pull, hitch height, slope                 14.4-14.5
+``operating_point``    gear, drawbar pull                                14.5
+``rearward_overturn``  slope, hitch height, drawbar angle, rotation      14.6
+``ride``               travel speed, tyre stiffness factor, damping      14.7
+``handling``           speed, steer angle                                14.8
+``lateral_overturn``   speed, turn radius, loader on/off                 14.9
+=====================  ================================================  ========
+
+Sliders show engineering units (kN, deg, km/h where marked); ``compute_*`` take SI.
+
+Examples
+--------
+>>> from tractorlib.widgets import compute_drawbar, drawbar_app
+>>> r = compute_drawbar(drawbar_pull=140e3, hitch_height=1.1)
+>>> r.limited_by, r.message.startswith("the front wheels would lift")
+('stability', True)
+>>> app = drawbar_app()
+>>> app.set(drawbar_pull=20.0)          # slider units: kN
+>>> app.result.status
+'ok'
+"""
+
+from __future__ import annotations
+
+from ._base import DEFAULT_DRAWBAR_ANGLE, App, AppError, AppResult, Painter, explain
+from .drawbar import DrawbarResult, compute_drawbar, drawbar_app, static_drawbar
+from .handling import HandlingResult, compute_handling, handling_app, static_handling
+from .lateral import (
+    DEFAULT_LOADER,
+    LateralOverturnAppResult,
+    compute_lateral_overturn,
+    lateral_overturn_app,
+    static_lateral_overturn,
+)
+from .operating_point import (
+    OperatingPointResult,
+    compute_operating_point,
+    operating_point_app,
+    static_operating_point,
+)
+from .rearward import (
+    RearwardOverturnResult,
+    compute_rearward_overturn,
+    rearward_overturn_app,
+    static_rearward_overturn,
+)
+from .ride import RideResult, compute_ride, ride_app, static_ride
+
+__all__ = [
+    "App",
+    "APPS",
+    "compute_drawbar",
+    "drawbar_app",
+    "static_drawbar",
+    "compute_operating_point",
+    "operating_point_app",
+    "static_operating_point",
+    "compute_rearward_overturn",
+    "rearward_overturn_app",
+    "static_rearward_overturn",
+    "compute_ride",
+    "ride_app",
+    "static_ride",
+    "compute_handling",
+    "handling_app",
+    "static_handling",
+    "compute_lateral_overturn",
+    "lateral_overturn_app",
+    "static_lateral_overturn",
+    "DEFAULT_DRAWBAR_ANGLE",
+    "DEFAULT_LOADER",
+    "AppResult",
+    "AppError",
+    "Painter",
+    "explain",
+    "DrawbarResult",
+    "OperatingPointResult",
+    "RearwardOverturnResult",
+    "RideResult",
+    "HandlingResult",
+    "LateralOverturnAppResult",
+]
+
+#: name -> (compute, app, static) for every app
+APPS = {
+    "drawbar": (compute_drawbar, drawbar_app, static_drawbar),
+    "operating_point": (compute_operating_point, operating_point_app, static_operating_point),
+    "rearward_overturn": (
+        compute_rearward_overturn,
+        rearward_overturn_app,
+        static_rearward_overturn,
+    ),
+    "ride": (compute_ride, ride_app, static_ride),
+    "handling": (compute_handling, handling_app, static_handling),
+    "lateral_overturn": (compute_lateral_overturn, lateral_overturn_app, static_lateral_overturn),
+}

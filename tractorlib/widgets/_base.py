@@ -1,0 +1,409 @@
+"""Shared machinery of the apps: the :class:`App` widget, painters, sliders and messages.
+
+An app is an :class:`App` (an ``ipywidgets.VBox``): sliders above an ``ipywidgets.Image``
+holding a PNG rendered from a matplotlib Agg figure, and an HTML readout below it. A
+:class:`Painter` draws the figure once (:meth:`Painter.setup`) and moves its artists for
+each new result (:meth:`Painter.draw`); the App re-renders only the moving artists over a
+cached background (blitting) and encodes the PNG.
+
+Every ``compute_<app>`` returns an :class:`AppResult`: a frozen dataclass with a
+``status`` word and a ``message`` made of :func:`tractorlib.results.message` (the one home
+of the status explanations) plus the app's context (which bound, which value).
+"""
+
+from __future__ import annotations
+
+import functools
+import html
+import io
+import math
+import textwrap
+import time
+
+import matplotlib
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from ..errors import InputError, PhysicalLimitError
+from ..results import STATUS, Result, result
+from ..results import message as status_message
+from ..tractor import Hitch, load_tractor
+
+try:
+    import ipywidgets as _w
+except ImportError:  # pragma: no cover - the notebooks extra installs it
+    _w = None
+
+__all__ = [
+    "App",
+    "AppResult",
+    "AppError",
+    "Painter",
+    "Readout",
+    "explain",
+    "DEFAULT_DRAWBAR_ANGLE",
+]
+
+#: Drawbar angle alpha used by the homework (problems 14.4-14.6), rad.
+DEFAULT_DRAWBAR_ANGLE = math.radians(15.0)
+
+kN, deg = 1e3, math.pi / 180
+
+_DPI = 72
+_MSG_KW = dict(
+    color="#b00000",
+    fontsize=11,
+    fontweight="bold",
+    ha="center",
+    va="top",
+    bbox=dict(boxstyle="round", fc="#fff0f0", ec="#b00000"),
+    zorder=20,
+)
+
+
+# ==================================================================== tractors
+@functools.lru_cache(maxsize=4)
+def _homework_tractor():
+    return load_tractor()
+
+
+def _tractor(tractor):
+    return _homework_tractor() if tractor is None else tractor
+
+
+@functools.lru_cache(maxsize=64)
+def _with_hitch_height(tractor, hitch_height):
+    """The tractor with its hitch ``hitch_height`` m above the ground (same setback)."""
+    return tractor.with_hitch(Hitch(tractor.hitch.behind, tractor.r_r - hitch_height))
+
+
+def _hitch_tractor(tractor, hitch_height):
+    if hitch_height is None:
+        return tractor
+    lo, hi = 0.05, tractor.r_r + 1.0
+    if not lo <= hitch_height <= hi:
+        raise InputError("hitch_height", hitch_height, f"{lo:g} <= hitch_height <= {hi:.3g} m", "m")
+    return _with_hitch_height(tractor, round(float(hitch_height), 6))
+
+
+def _stability_pull(statics, t, slope, drawbar_angle, rho):
+    """``P_s cos(alpha)`` (eq. 14.21), N; 0 if the front wheels lift with no pull."""
+    try:
+        sl = statics.stability_limited_pull(
+            t, slope=slope, drawbar_angle=drawbar_angle, rear_resistance_ratio=rho
+        )
+    except PhysicalLimitError:
+        return 0.0
+    return float(sl.pull)
+
+
+# ==================================================================== results
+def explain(word, context=""):
+    """The message of an app's status: :func:`tractorlib.results.message` plus context.
+
+    Parameters
+    ----------
+    word : str -- the status word (``"ok"`` gives ``None``)
+    context : str -- the app's particulars (which bound, which value); for a word that
+        is not in :data:`tractorlib.results.STATUS` (an app's own, like ``"resonance"``)
+        the context is the whole message
+
+    Returns
+    -------
+    str or None
+
+    Examples
+    --------
+    >>> explain("torque", "gear 15: 912 N m needed, 640 N m available")
+    'the engine torque needed exceeds the full-throttle maximum (eq. 14.23); gear 15: 912 N m needed, 640 N m available'
+    >>> explain("ok") is None
+    True
+    """
+    if word == "ok":
+        return None
+    if word not in STATUS:
+        return context or str(word)
+    base = status_message(word)
+    return f"{base}; {context}" if context else base
+
+
+class AppResult(Result):
+    """Base of the ``compute_<app>`` results (frozen dataclasses, see :func:`result`).
+
+    Subclasses have the fields ``status`` (``"ok"`` or a status word) and ``context``
+    (the app's particulars, ``""`` when there are none).
+
+    Attributes
+    ----------
+    message : str or None -- ``None`` when the status is ``"ok"``; otherwise
+        :func:`explain` of the status and the context: what went wrong and which bound
+    """
+
+    @property
+    def message(self):
+        """``None`` when all is well, else what limits the request (see :func:`explain`)."""
+        return explain(self.status, self.context)
+
+    def _explain(self, word):
+        return explain(word, self.context) or status_message(word)
+
+
+@result
+class AppError(AppResult):
+    """What an app shows when its compute function raised (never a traceback).
+
+    Attributes
+    ----------
+    status : str -- ``"error"``
+    context : str -- the error's text (the message)
+
+    Examples
+    --------
+    >>> AppError("error", "hitch_height = 3 is outside 0.05 <= hitch_height <= 1.89 m").message
+    'hitch_height = 3 is outside 0.05 <= hitch_height <= 1.89 m'
+    """
+
+    status: str
+    context: str
+
+
+# ==================================================================== painters
+class Readout:
+    """Numbers shown below the figure (an HTML readout: cheaper than redrawn text)."""
+
+    def __init__(self):
+        self.text = ""
+
+    def set_text(self, text):
+        """Replace the text."""
+        self.text = text
+
+    def get_text(self):
+        """The current text."""
+        return self.text
+
+
+class Painter:
+    """Base of the apps' painters: draws a figure once, then moves its artists.
+
+    Subclasses implement :meth:`setup` and :meth:`draw` and list the artists that move
+    in :meth:`dynamic_artists` (everything else is drawn once into the cached background).
+
+    Parameters
+    ----------
+    tractor : Tractor, optional -- the tractor the app shows (default the homework one)
+
+    Attributes
+    ----------
+    tractor : Tractor -- never ``None``
+    info : Readout -- the numbers shown below the figure
+
+    Examples
+    --------
+    >>> p = Painter()
+    >>> p.tractor.wheelbase > 0, p.info.get_text()
+    (True, '')
+    """
+
+    def __init__(self, tractor=None):
+        self.tractor = _tractor(tractor)
+        self.info = Readout()
+
+    def setup(self, fig):
+        """Create the axes and artists on ``fig`` (called once)."""
+        raise NotImplementedError
+
+    def draw(self, result):
+        """Move the artists to show ``result`` (an :class:`AppResult`)."""
+        raise NotImplementedError
+
+    def dynamic_artists(self):
+        """The artists :meth:`draw` changes (re-rendered on every update)."""
+        return []
+
+
+# ==================================================================== the App
+class App(_w.VBox if _w is not None else object):
+    """An interactive app: sliders above an image of a matplotlib (Agg) figure.
+
+    Parameters
+    ----------
+    name : str -- the app's name in :data:`tractorlib.widgets.APPS`
+    compute : callable -- ``compute_<app>``, called with the SI slider values, ``tractor``
+        and ``extra``
+    controls : dict -- slider (or toggle) widgets by ``compute`` argument name
+    to_si : callable -- slider values (display units) -> SI keyword arguments
+    painter : Painter
+    figsize : (float, float), inches
+    tractor : Tractor or None
+    extra : dict -- fixed keyword arguments of ``compute``
+
+    Attributes
+    ----------
+    name : str
+    controls : dict
+    image : ipywidgets.Image -- the rendered PNG (``image.value`` are its bytes)
+    readout : ipywidgets.HTML -- the main numbers as text below the figure
+    figure : matplotlib.figure.Figure -- drawn once, updated in place
+    message_text : matplotlib Text -- the on-figure message (empty when all is well)
+    result : AppResult -- the last ``compute_<app>`` result
+    timings : list of float -- seconds per update (callback plus redraw)
+
+    Examples
+    --------
+    >>> from tractorlib.widgets import ride_app
+    >>> app = ride_app()
+    >>> app.set(travel_speed=7.15)
+    >>> app.result.status, app.message_text.get_text().startswith("road lope")
+    ('resonance', True)
+    """
+
+    def __init__(self, name, compute, controls, to_si, painter, figsize, tractor, extra):
+        self.name = name
+        self._compute, self._to_si, self._painter = compute, to_si, painter
+        self._tractor, self._extra = tractor, extra
+        self.controls = controls
+        self.figure = Figure(figsize=figsize, dpi=_DPI, layout="constrained")
+        self.canvas = FigureCanvasAgg(self.figure)
+        painter.setup(self.figure)
+        self.figure.canvas.draw()  # fix the constrained layout once
+        self.figure.set_layout_engine("none")
+        self.message_text = self.figure.text(0.5, 0.985, "", **_MSG_KW)
+        self._background = None
+        self.image = _w.Image(format="png", layout=_w.Layout(max_width="100%"))
+        self.image.add_class("tractorlib-figure")
+        self.readout = _w.HTML()
+        self.readout.add_class("tractorlib-readout")
+        self.timings = []
+        self.result = None
+        self._hold = False
+        for c in controls.values():
+            c.observe(self._on_change, names="value")
+        box = _w.Box(
+            list(controls.values()), layout=_w.Layout(display="flex", flex_flow="row wrap")
+        )
+        super().__init__([box, self.image, self.readout])
+        self.add_class(f"tractorlib-app-{name}")
+        self.update()
+
+    def values(self):
+        """Current slider values converted to the SI keyword arguments of compute."""
+        raw = {k: c.value for k, c in self.controls.items()}
+        return self._to_si(raw)
+
+    def _on_change(self, change):
+        if not self._hold:
+            self.update()
+
+    def set(self, **values):
+        """Set sliders (in their displayed units) and update once."""
+        unknown = set(values) - set(self.controls)
+        if unknown:
+            raise InputError("control", sorted(unknown), f"one of {sorted(self.controls)}")
+        self._hold = True
+        try:
+            for k, val in values.items():
+                self.controls[k].value = val
+        finally:
+            self._hold = False
+        self.update()
+
+    def update(self):
+        """Recompute from the sliders, move the artists, re-render the PNG; returns the result."""
+        t0 = time.perf_counter()
+        try:
+            res = self._compute(**self.values(), tractor=self._tractor, **self._extra)
+        except (InputError, PhysicalLimitError) as err:  # defensive: never a traceback
+            res = AppError("error", str(err))
+        self.result = res
+        msg = res.message or ""
+        try:
+            if not isinstance(res, AppError):
+                self._painter.draw(res)
+        except (InputError, PhysicalLimitError, ValueError) as err:  # pragma: no cover
+            msg += f" (drawing: {err})"
+        self.message_text.set_text(_wrap(msg))
+        self.image.value = self._render()
+        text = self._painter.info.get_text()
+        self.readout.value = (
+            f"<pre style='margin:0 0 0 8px; font-size:12px'>{html.escape(text)}</pre>"
+            if text
+            else ""
+        )
+        self.timings.append(time.perf_counter() - t0)
+        return res
+
+    def _dynamic(self):
+        arts = [
+            a for a in self._painter.dynamic_artists() if isinstance(a, matplotlib.artist.Artist)
+        ]
+        arts.append(self.message_text)
+        for a in arts:
+            a.set_animated(True)
+        return sorted(arts, key=lambda a: a.get_zorder())
+
+    def _render(self):
+        """PNG bytes of the figure: a cached background plus the moving artists (blitting)."""
+        from PIL import Image
+
+        arts = self._dynamic()
+        if self._background is None:
+            self.canvas.draw()  # animated artists are left out
+            self._background = self.canvas.copy_from_bbox(self.figure.bbox)
+        else:
+            self.canvas.restore_region(self._background)
+        renderer = self.canvas.get_renderer()
+        for a in arts:
+            if a.get_visible():
+                a.draw(renderer)
+        w, h = self.canvas.get_width_height()
+        img = Image.frombuffer("RGBA", (w, h), self.canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+        img = img.convert("RGB")  # opaque figure: a quarter less to encode
+        buf = io.BytesIO()
+        img.save(buf, format="png", compress_level=1)
+        return buf.getvalue()
+
+    def redraw_full(self):
+        """Drop the cached background (after changing static parts of the figure)."""
+        self._background = None
+
+    def figure_texts(self):
+        """All text on the figure (titles, labels, message) as one string (for tests)."""
+        return "\n".join(t.get_text() for t in self.figure.findobj(matplotlib.text.Text))
+
+
+# ==================================================================== helpers
+def _wrap(msg, width=90):
+    return "\n".join(textwrap.wrap(msg, width)) if msg else ""
+
+
+def _slider(kind, value, lo, hi, step, label, unit, fmt=None, continuous=False):
+    cls = {"float": _w.FloatSlider, "int": _w.IntSlider}[kind]
+    kw = dict(
+        value=value,
+        min=lo,
+        max=hi,
+        step=step,
+        description=label,
+        continuous_update=continuous,
+        style={"description_width": "initial"},
+        layout=_w.Layout(width="330px"),
+    )
+    if fmt:
+        kw["readout_format"] = fmt
+    s = cls(**kw)
+    s.unit = unit
+    return s
+
+
+def _need_widgets():
+    if _w is None:  # pragma: no cover
+        raise ImportError("ipywidgets is needed for the apps: pip install 'tractorlib[notebooks]'")
+
+
+def _static_fig(figsize=(9, 3.6), ncols=2):
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, ncols, figsize=figsize, layout="constrained")
+    plt.close(fig)
+    return fig, axes

@@ -1,0 +1,323 @@
+"""App of sec. 14.8: speed and steer angle -> understeer, yaw-rate gain, stability.
+
+:func:`compute_handling` (the pure logic, a :class:`HandlingResult`), the painter, the app
+:func:`handling_app` and its static twin :func:`static_handling`.
+
+Examples
+--------
+>>> from tractorlib.widgets.handling import compute_handling
+>>> r = compute_handling(15.0, 0.05, rear_stiffness_scale=0.3)
+>>> r.status, r.message.endswith("; speed 15.0 m/s, critical speed u_c = 12.64 m/s")
+('yaw_unstable', True)
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..errors import PhysicalLimitError
+from ..results import result
+from ._base import App, AppResult, Painter, _need_widgets, _slider, _static_fig, _tractor, deg
+
+__all__ = ["HandlingResult", "compute_handling", "handling_app", "static_handling"]
+
+_HANDLING_SPEEDS = np.linspace(0.25, 20.0, 80)
+
+
+def _handling():
+    from .. import handling
+
+    return handling
+
+
+@result
+class HandlingResult(AppResult):
+    """Steady-state and step-steer handling at a speed, from :func:`compute_handling`.
+
+    Attributes
+    ----------
+    speed : float, m/s -- u
+    steer_angle : float, rad -- delta_f
+    rear_stiffness_scale : float -- factor on the rear cornering stiffness
+    understeer : float, rad -- K_us
+    character : str -- ``"understeer"``, ``"neutral"`` or ``"oversteer"``
+    critical_speed : float, m/s -- ``inf`` unless oversteering
+    speeds : ndarray, m/s -- the speed grid of the curves
+    gain_curve : ndarray, 1/s -- steady yaw-rate gain over ``speeds``
+    yaw_rate_gain : float, 1/s -- r/delta at ``speed``
+    eigenvalues : ndarray, 1/s
+    stable : bool
+    t, r_step : ndarray, s and rad/s -- the step-steer yaw rate
+    yaw_rate : float, rad/s
+    radius_curve : ndarray, m -- steady turn radius over ``speeds`` at this steer angle
+        (NaN above the critical speed)
+    lateral_acceleration : float, m/s^2 -- u r
+    radius : float, m -- NaN without a steady turn
+    status : str -- ``"ok"`` or ``"yaw_unstable"`` (above the critical speed)
+    context : str -- for ``message``
+    message : str or None -- ``None`` when ``"ok"``
+    """
+
+    speed: float
+    steer_angle: float
+    rear_stiffness_scale: float
+    understeer: float
+    character: str
+    critical_speed: float
+    speeds: np.ndarray
+    gain_curve: np.ndarray
+    yaw_rate_gain: float
+    eigenvalues: np.ndarray
+    stable: bool
+    t: np.ndarray
+    r_step: np.ndarray
+    yaw_rate: float
+    radius_curve: np.ndarray
+    lateral_acceleration: float
+    radius: float
+    status: str
+    context: str
+
+    _summary = ("status", "speed", "character", "yaw_rate_gain", "critical_speed")
+    _units = {
+        "speed": "m/s",
+        "steer_angle": "rad",
+        "understeer": "rad",
+        "critical_speed": "m/s",
+        "speeds": "m/s",
+        "gain_curve": "1/s",
+        "yaw_rate_gain": "1/s",
+        "t": "s",
+        "r_step": "rad/s",
+        "yaw_rate": "rad/s",
+        "radius_curve": "m",
+        "lateral_acceleration": "m/s^2",
+        "radius": "m",
+    }
+
+
+def compute_handling(
+    speed=5.0,
+    steer_angle=0.05,
+    rear_stiffness_scale=1.0,
+    tractor=None,
+    yaw_inertia="pitch",
+    duration=4.0,
+):
+    """Understeer, steady yaw-rate gain and directional stability (sec. 14.8, eqs 14.46-14.52).
+
+    Parameters
+    ----------
+    speed : float, m/s -- u, forward speed of the CG (> 0)
+    steer_angle : float, rad -- front-wheel steer angle delta_f (non-zero)
+    rear_stiffness_scale : float -- factor on the rear axle's cornering stiffness (below
+        about 0.45 the homework tractor oversteers: try it)
+    tractor : Tractor, optional -- needs tyre cornering stiffnesses
+    yaw_inertia : float or "pitch" -- I_zz for the transient (the data has none; "pitch"
+        is the stated stand-in I_zz = I_yy of :mod:`tractorlib.handling`)
+    duration : float, s -- length of the step-steer response
+
+    Returns
+    -------
+    HandlingResult
+
+    Examples
+    --------
+    >>> r = compute_handling(5.0, 0.05)
+    >>> r.character, round(r.yaw_rate_gain, 4), r.status
+    ('understeer', 1.8012, 'ok')
+    >>> compute_handling(15.0, 0.05, rear_stiffness_scale=0.3).status
+    'yaw_unstable'
+    """
+    h = _handling()
+    t = _tractor(tractor)
+    u, d = float(speed), float(steer_angle)
+    cf, cr = h.axle_cornering_stiffness(t)
+    m = h.bicycle_model(t, C_af=cf, C_ar=cr * rear_stiffness_scale, yaw_inertia=yaw_inertia)
+    critical = float(h.critical_speed(m))
+    gain = float(h.yaw_rate_gain(m, u))
+    lam = np.asarray(h.eigenvalues(m, u))
+    stable = bool(np.all(lam.real < 0))
+    step = h.step_steer(m, u, d, duration=duration, sample_rate=50.0)
+    below = _HANDLING_SPEEDS < critical  # a steady turn exists
+    radius_curve = np.full(_HANDLING_SPEEDS.shape, np.nan)
+    if np.any(below):
+        radius_curve[below] = h.turn_radius(m, _HANDLING_SPEEDS[below], d)
+    try:
+        radius = float(h.turn_radius(m, u, d))
+    except PhysicalLimitError:
+        radius = math.nan
+    context = "" if stable else f"speed {u:.1f} m/s, critical speed u_c = {critical:.2f} m/s"
+    return HandlingResult(
+        speed=u,
+        steer_angle=d,
+        rear_stiffness_scale=float(rear_stiffness_scale),
+        understeer=float(h.understeer_coefficient(m)),
+        character=h.steer_behaviour(m),
+        critical_speed=critical,
+        speeds=_HANDLING_SPEEDS,
+        gain_curve=np.asarray(h.yaw_rate_gain(m, _HANDLING_SPEEDS)),
+        yaw_rate_gain=gain,
+        eigenvalues=lam,
+        stable=stable,
+        t=np.asarray(step.t),
+        r_step=np.asarray(step.r),
+        yaw_rate=gain * d,
+        radius_curve=radius_curve,
+        lateral_acceleration=u * (gain * d),
+        radius=radius,
+        status="ok" if stable else "yaw_unstable",
+        context=context,
+    )
+
+
+class _HandlingPainter(Painter):
+    def dynamic_artists(self):
+        return [self.g, self.pt, self.uc, self.r, self.rss, self.info, self.rad, self.rpt, self.uc3]
+
+    def setup(self, fig):
+        self.ax, self.ax3, self.ax2 = fig.subplots(1, 3)
+        ax3 = self.ax3
+        (self.rad,) = ax3.plot([], [], "C2-", label="steady turn radius")
+        (self.rpt,) = ax3.plot([], [], "ko")
+        self.uc3 = ax3.axvline(-1, color="C3", ls="--")
+        ax3.set_xlim(0, _HANDLING_SPEEDS[-1])
+        ax3.set_yscale("log")
+        ax3.set_ylim(2, 2000)
+        ax3.set_xlabel("speed u (m/s)")
+        ax3.set_ylabel("turn radius R (m)")
+        ax3.legend(fontsize=8, loc="upper left")
+        ax3.grid(alpha=0.3, which="both")
+        ax = self.ax
+        (self.g,) = ax.plot([], [], "C0-", label="steady yaw-rate gain r/delta")
+        (self.pt,) = ax.plot([], [], "ko")
+        self.uc = ax.axvline(-1, color="C3", ls="--", label="critical speed")
+        ax.set_xlim(0, _HANDLING_SPEEDS[-1])
+        ax.set_ylim(-2, 8)
+        ax.set_xlabel("speed u (m/s)")
+        ax.set_ylabel("r / delta_f (1/s)")
+        ax.legend(fontsize=8, loc="upper left")
+        ax.grid(alpha=0.3)
+        ax2 = self.ax2
+        (self.r,) = ax2.plot([], [], "C1-", label="after a step steer")
+        self.rss = ax2.axhline(0, color="0.5", ls=":", label="steady state")
+        ax2.set_xlim(0, 4)
+        ax2.set_ylim(-2, 8)
+        ax2.set_xlabel("time (s)")
+        ax2.set_ylabel("yaw rate / steer angle r/delta_f (1/s)")
+        ax2.legend(fontsize=8, loc="upper right")
+        ax2.grid(alpha=0.3)
+
+    def draw(self, r):
+        self.g.set_data(r.speeds, r.gain_curve)
+        self.pt.set_data([r.speed], [r.yaw_rate_gain])
+        uc = r.critical_speed
+        self.uc.set_xdata([uc, uc] if math.isfinite(uc) else [-1, -1])
+        self.uc3.set_xdata([uc, uc] if math.isfinite(uc) else [-1, -1])
+        self.rad.set_data(r.speeds, r.radius_curve)
+        rad = r.radius
+        self.rpt.set_data([r.speed], [rad if math.isfinite(rad) else np.nan])
+        self.r.set_data(r.t, np.clip(r.r_step / r.steer_angle, -20, 20))
+        self.rss.set_ydata([r.yaw_rate_gain] * 2)
+        self.info.set_text(
+            f"K_us {r.understeer:+.4f} rad ({r.character})\n"
+            f"radius {rad:6.1f} m   a_y {r.lateral_acceleration:5.2f} m/s2"
+            if math.isfinite(rad)
+            else f"K_us {r.understeer:+.4f} rad ({r.character})\nno steady turn"
+        )
+
+
+def handling_app(tractor=None):
+    """App (sec. 14.8): speed and steer angle -> understeer, yaw-rate gain, stability.
+
+    Sliders: speed (m/s), steer angle (deg) and a factor on the rear cornering stiffness
+    (to make the tractor oversteer). Left: the steady yaw-rate gain against speed with the
+    current point and, for an oversteering setting, the critical speed. Middle: the steady
+    turn radius at this steer angle against speed (eq. 14.52). Right: the yaw rate (per
+    unit steer) after a step steer (linear bicycle model, yaw inertia taken equal to the
+    pitch inertia).
+
+    Parameters
+    ----------
+    tractor : Tractor, optional -- default the homework tractor
+
+    Returns
+    -------
+    App
+
+    Examples
+    --------
+    >>> app = handling_app()
+    >>> app.set(speed=20.0, rear_stiffness_scale=0.2)
+    >>> app.result.status
+    'yaw_unstable'
+    """
+    _need_widgets()
+    controls = {
+        "speed": _slider("float", 5.0, 0.5, 20.0, 0.1, "speed (m/s)", "m/s", ".1f"),
+        "steer_angle": _slider("float", 3.0, 0.5, 30.0, 0.5, "steer angle (deg)", "deg", ".1f"),
+        "rear_stiffness_scale": _slider(
+            "float", 1.0, 0.2, 2.0, 0.05, "rear cornering stiffness factor", "", ".2f"
+        ),
+    }
+
+    def to_si(r):
+        return dict(
+            speed=r["speed"],
+            steer_angle=r["steer_angle"] * deg,
+            rear_stiffness_scale=r["rear_stiffness_scale"],
+        )
+
+    return App(
+        "handling",
+        compute_handling,
+        controls,
+        to_si,
+        _HandlingPainter(tractor),
+        (10.5, 3.8),
+        tractor,
+        {},
+    )
+
+
+def static_handling(tractor=None, scales=(1.0, 0.6, 0.45, 0.3)):
+    """Static twin of :func:`handling_app`: yaw-rate gain against speed for several rear
+    cornering stiffnesses (understeer to oversteer, with the critical speeds), and the
+    step-steer yaw rate at 5 m/s.
+
+    Parameters
+    ----------
+    tractor : Tractor, optional
+    scales : sequence of float -- factors on the rear cornering stiffness
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> fig = static_handling()
+    >>> len(fig.axes)
+    2
+    """
+    t = _tractor(tractor)
+    fig, (ax, ax2) = _static_fig()
+    for k, sc in enumerate(scales):
+        r = compute_handling(5.0, 3 * deg, rear_stiffness_scale=sc, tractor=t)
+        g = np.where(np.abs(r.gain_curve) < 50, r.gain_curve, np.nan)
+        ax.plot(r.speeds, g, f"C{k}-", label=f"rear C x {sc:g}: {r.character}")
+        if math.isfinite(r.critical_speed):
+            ax.axvline(r.critical_speed, color=f"C{k}", ls=":", lw=1)
+        ax2.plot(r.t, r.r_step, f"C{k}-", label=f"rear C x {sc:g}")
+    ax.set_ylim(-2, 8)
+    ax.set_xlabel("speed u (m/s)")
+    ax.set_ylabel("r / delta_f (1/s)")
+    ax.set_title("dotted: critical speeds (oversteer)", fontsize=9)
+    ax2.set_xlabel("time (s)")
+    ax2.set_ylabel("yaw rate after a 3 deg step at 5 m/s (rad/s)")
+    for a in (ax, ax2):
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7.5)
+    return fig

@@ -1,0 +1,270 @@
+"""App of sec. 14.9: speed, turn radius and loader on/off -> lateral overturn margin.
+
+:func:`compute_lateral_overturn` (the pure logic, a :class:`LateralOverturnAppResult`),
+the painter, the app :func:`lateral_overturn_app` and its static twin
+:func:`static_lateral_overturn`.
+
+``"radius"`` (a turn radius inside the rear track) is this app's own status word, not one
+of :data:`tractorlib.results.STATUS`; its message is the app's context alone.
+
+Examples
+--------
+>>> from tractorlib.widgets.lateral import compute_lateral_overturn
+>>> print(compute_lateral_overturn(6.2, 7.0, loader=True).message)
+the chassis passes its point of static instability and overturns; speed 6.20 m/s is above u_s = 6.05 m/s for R = 7.0 m with the loader raised
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import drawing
+from .. import stability as _stab
+from ..results import result
+from ._base import App, AppResult, Painter, _need_widgets, _slider, _static_fig, _tractor, _w
+
+__all__ = [
+    "DEFAULT_LOADER",
+    "LateralOverturnAppResult",
+    "compute_lateral_overturn",
+    "lateral_overturn_app",
+    "static_lateral_overturn",
+]
+
+#: The loaded front-end loader of problem 14.11 (loader 4 kN + load 5 kN, CG 2.0 m ahead of
+#: and 1.75 m above the rear axle).
+DEFAULT_LOADER = _stab.FrontLoader(9000.0, 2.0, 1.75)
+
+_LAT_R = np.linspace(2.0, 20.0, 91)
+
+
+@result
+class LateralOverturnAppResult(AppResult):
+    """Lateral overturn margin in a steady turn, from :func:`compute_lateral_overturn`.
+
+    Attributes
+    ----------
+    speed : float, m/s -- u
+    turn_radius : float, m -- R
+    loader : bool -- with the raised, loaded front-end loader
+    radii : ndarray, m -- the radius grid of the curves
+    curve : ndarray, m/s -- u_s over ``radii`` with the chosen loader state
+    curve_other : ndarray, m/s -- the same with the other loader state
+    overturn_speed : float, m/s -- u_s (NaN for a radius inside the rear track)
+    speed_margin : float, m/s -- ``u_s - u``
+    moment : float, N m -- net moment about the tipping axis, positive = overturning
+    restoring_moment : float, N m -- W A
+    status : str -- ``"ok"``, ``"overturn"`` or ``"radius"`` (inside the rear track)
+    context : str -- for ``message``
+    message : str or None -- ``None`` when ``"ok"``
+    """
+
+    speed: float
+    turn_radius: float
+    loader: bool
+    radii: np.ndarray
+    curve: np.ndarray
+    curve_other: np.ndarray
+    overturn_speed: float
+    speed_margin: float
+    moment: float
+    restoring_moment: float
+    status: str
+    context: str
+
+    _summary = ("status", "speed", "turn_radius", "loader", "overturn_speed", "speed_margin")
+    _units = {
+        "speed": "m/s",
+        "turn_radius": "m",
+        "radii": "m",
+        "curve": "m/s",
+        "curve_other": "m/s",
+        "overturn_speed": "m/s",
+        "speed_margin": "m/s",
+        "moment": "N m",
+        "restoring_moment": "N m",
+    }
+
+
+def compute_lateral_overturn(
+    speed=4.0, turn_radius=7.0, loader=False, tractor=None, loader_spec=DEFAULT_LOADER
+):
+    """Lateral overturn of a tricycle tractor in a steady turn (sec. 14.9, eqs 14.53-14.56).
+
+    Parameters
+    ----------
+    speed : float, m/s -- u
+    turn_radius : float, m -- R of the CG's circle (> rear tread / 2)
+    loader : bool -- with the raised, loaded front-end loader (:data:`DEFAULT_LOADER`)
+    tractor : Tractor, optional
+    loader_spec : FrontLoader -- the loader used when ``loader`` is True
+
+    Returns
+    -------
+    LateralOverturnAppResult
+
+    Examples
+    --------
+    >>> r = compute_lateral_overturn(6.2, 7.0)
+    >>> round(r.overturn_speed, 2), r.status
+    (6.49, 'ok')
+    >>> compute_lateral_overturn(6.2, 7.0, loader=True).status
+    'overturn'
+    """
+    t = _tractor(tractor)
+    ld = loader_spec if loader else None
+    other = None if loader else loader_spec
+    u = float(speed)
+    rmin = t.rear_tread / 2
+    radii = _LAT_R[_LAT_R > rmin]
+    common = dict(
+        speed=u,
+        turn_radius=float(turn_radius),
+        loader=bool(loader),
+        radii=radii,
+        curve=np.asarray(_stab.overturn_speed(t, radii, ld)),
+        curve_other=np.asarray(_stab.overturn_speed(t, radii, other)),
+    )
+    if turn_radius <= rmin:
+        return LateralOverturnAppResult(
+            **common,
+            overturn_speed=math.nan,
+            speed_margin=math.nan,
+            moment=math.nan,
+            restoring_moment=math.nan,
+            status="radius",
+            context=f"turn radius {turn_radius:.2f} m is inside the rear track: "
+            f"must exceed rear tread / 2 = {rmin:.2f} m",
+        )
+    r = _stab.lateral_overturn(t, speed, turn_radius, ld)
+    us = float(r.overturn_speed)
+    status = "ok" if r.status == "ok" else "overturn"
+    context = (
+        ""
+        if status == "ok"
+        else f"speed {u:.2f} m/s is above u_s = {us:.2f} m/s for R = {turn_radius:.1f} m"
+        + (" with the loader raised" if loader else "")
+    )
+    return LateralOverturnAppResult(
+        **common,
+        overturn_speed=us,
+        speed_margin=us - u,
+        moment=float(r.moment),
+        restoring_moment=float(r.restoring_moment),
+        status=status,
+        context=context,
+    )
+
+
+class _LateralPainter(Painter):
+    def dynamic_artists(self):
+        return [self.c, self.o, self.pt, self.info]
+
+    def setup(self, fig):
+        self.ax, self.ax2 = fig.subplots(1, 2, gridspec_kw=dict(width_ratios=[1, 1.1]))
+        ax = self.ax
+        (self.c,) = ax.plot([], [], "C0-", lw=2, label="u_s, this setting")
+        (self.o,) = ax.plot([], [], "0.6", ls="--", label="u_s, other loader state")
+        (self.pt,) = ax.plot([], [], "ko", ms=7)
+        ax.set_xlim(0, _LAT_R[-1])
+        ax.set_ylim(0, 14)
+        ax.set_xlabel("turn radius R (m)")
+        ax.set_ylabel("speed (m/s)")
+        ax.legend(fontsize=8, loc="upper left")
+        ax.grid(alpha=0.3)
+        t = self.tractor
+        cg0 = _stab.lateral_cg(t)
+        cg1 = _stab.lateral_cg(t, DEFAULT_LOADER)
+        drawing.plan_view_tipping(t, cg=(cg0.x, cg0.y), cg_with_loader=(cg1.x, cg1.y), ax=self.ax2)
+
+    def draw(self, r):
+        self.c.set_data(r.radii, r.curve)
+        self.o.set_data(r.radii, r.curve_other)
+        self.pt.set_data([r.turn_radius], [r.speed])
+        self.pt.set_color("C3" if r.status != "ok" else "k")
+        self.info.set_text(
+            f"u_s {r.overturn_speed:5.2f} m/s  margin {r.speed_margin:+5.2f} m/s\n"
+            f"loader {'raised' if r.loader else 'off'}"
+        )
+
+
+def lateral_overturn_app(tractor=None):
+    """App (sec. 14.9): speed, turn radius and loader on/off -> lateral overturn margin.
+
+    Sliders: speed (m/s), turn radius (m), and a toggle for the raised, loaded front-end
+    loader of problem 14.11. Left: the overturn speed against the radius (with and without
+    the loader) and the current point. Right: the plan view with the tipping axis and the
+    arm of each CG.
+
+    Parameters
+    ----------
+    tractor : Tractor, optional -- default the homework tractor
+
+    Returns
+    -------
+    App
+
+    Examples
+    --------
+    >>> app = lateral_overturn_app()
+    >>> app.set(speed=6.2, loader=True)
+    >>> app.result.status
+    'overturn'
+    """
+    _need_widgets()
+    controls = {
+        "speed": _slider("float", 4.0, 0.0, 12.0, 0.1, "speed (m/s)", "m/s", ".1f"),
+        "turn_radius": _slider("float", 7.0, 1.5, 20.0, 0.1, "turn radius (m)", "m", ".1f"),
+        "loader": _w.ToggleButton(value=False, description="front loader raised"),
+    }
+
+    def to_si(r):
+        return dict(speed=r["speed"], turn_radius=r["turn_radius"], loader=bool(r["loader"]))
+
+    return App(
+        "lateral_overturn",
+        compute_lateral_overturn,
+        controls,
+        to_si,
+        _LateralPainter(tractor),
+        (10.5, 3.8),
+        tractor,
+        {},
+    )
+
+
+def static_lateral_overturn(tractor=None):
+    """Static twin of :func:`lateral_overturn_app`: overturn speed against turn radius with
+    and without the loader, and the plan view of the tipping axis.
+
+    Parameters
+    ----------
+    tractor : Tractor, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> fig = static_lateral_overturn()
+    >>> len(fig.axes)
+    2
+    """
+    t = _tractor(tractor)
+    fig, (ax, ax2) = _static_fig(figsize=(10, 3.8))
+    r0 = compute_lateral_overturn(0.0, 7.0, loader=False, tractor=t)
+    ax.plot(r0.radii, r0.curve, "C0-", label="no loader")
+    ax.plot(r0.radii, r0.curve_other, "C1-", label="loader raised, loaded")
+    ax.fill_between(r0.radii, r0.curve_other, 14, color="C3", alpha=0.08)
+    ax.set_ylim(0, 14)
+    ax.set_xlabel("turn radius R (m)")
+    ax.set_ylabel("overturn speed u_s (m/s)")
+    ax.set_title("above a curve the tractor tips (eq. 14.53)", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    cg0, cg1 = _stab.lateral_cg(t), _stab.lateral_cg(t, DEFAULT_LOADER)
+    drawing.plan_view_tipping(t, cg=(cg0.x, cg0.y), cg_with_loader=(cg1.x, cg1.y), ax=ax2)
+    return fig

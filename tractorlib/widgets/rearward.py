@@ -1,0 +1,346 @@
+"""App of sec. 14.6: slope, hitch height, drawbar angle and rotation -> overturn margin.
+
+:func:`compute_rearward_overturn` (the pure logic, a :class:`RearwardOverturnResult`), the
+painter, the app :func:`rearward_overturn_app` and its static twin
+:func:`static_rearward_overturn`.
+
+Examples
+--------
+>>> import math
+>>> from tractorlib.widgets.rearward import compute_rearward_overturn
+>>> compute_rearward_overturn(rotation_angle=math.radians(85)).message
+'the chassis passes its point of static instability and overturns; rotation 85.0 deg is past the static-instability angle 80.9 deg (CG behind the rear axle)'
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import drawing
+from .. import stability as _stab
+from .. import statics as _statics
+from ..results import result
+from ._base import (
+    DEFAULT_DRAWBAR_ANGLE,
+    App,
+    AppResult,
+    Painter,
+    _hitch_tractor,
+    _need_widgets,
+    _slider,
+    _stability_pull,
+    _static_fig,
+    _tractor,
+    deg,
+    kN,
+)
+
+__all__ = [
+    "RearwardOverturnResult",
+    "compute_rearward_overturn",
+    "rearward_overturn_app",
+    "static_rearward_overturn",
+]
+
+
+@result
+class RearwardOverturnResult(AppResult):
+    """Margin to rearward overturn, from :func:`compute_rearward_overturn`.
+
+    Attributes
+    ----------
+    slope, rotation_angle, drawbar_angle : float, rad -- beta, theta and alpha, as asked
+    hitch_height : float, m -- hitch above the ground
+    theta_static : float, rad -- the static-instability angle for this slope
+    margin : float, rad -- ``theta_static - rotation_angle``
+    stability_pull : float, N -- ``P_s cos(alpha)`` (eq. 14.21): the pull that lifts the
+        front wheels; 0 if they lift with no pull
+    critical_rate : float, rad/s -- eq. 14.29: the pitch rate at ``rotation_angle`` that
+        just carries the chassis over; NaN past the balance point
+    curve_theta, curve_rate : ndarray, rad and rad/s -- the critical rate over
+        ``[0, theta_static]`` (empty when there is no stable attitude)
+    status : str -- ``"ok"`` or ``"overturn"``
+    context : str -- why it overturns (for ``message``)
+    message : str or None -- ``None`` when ``"ok"``
+    """
+
+    slope: float
+    rotation_angle: float
+    drawbar_angle: float
+    hitch_height: float
+    theta_static: float
+    margin: float
+    stability_pull: float
+    critical_rate: float
+    curve_theta: np.ndarray
+    curve_rate: np.ndarray
+    status: str
+    context: str
+
+    _summary = ("status", "rotation_angle", "theta_static", "critical_rate", "stability_pull")
+    _units = {
+        "slope": "rad",
+        "rotation_angle": "rad",
+        "drawbar_angle": "rad",
+        "hitch_height": "m",
+        "theta_static": "rad",
+        "margin": "rad",
+        "stability_pull": "N",
+        "critical_rate": "rad/s",
+        "curve_theta": "rad",
+        "curve_rate": "rad/s",
+    }
+
+
+def compute_rearward_overturn(
+    slope=0.0,
+    hitch_height=None,
+    drawbar_angle=DEFAULT_DRAWBAR_ANGLE,
+    rotation_angle=0.0,
+    tractor=None,
+):
+    """Rearward-overturn margin and critical pitch rate (sec. 14.6, eqs 14.21, 14.27-14.29).
+
+    Parameters
+    ----------
+    slope : float, rad -- beta, uphill positive
+    hitch_height : float, m, optional -- hitch above the ground
+    drawbar_angle : float, rad -- alpha
+    rotation_angle : float, rad -- theta, the chassis' nose-up rotation about the rear axle
+    tractor : Tractor, optional
+
+    Returns
+    -------
+    RearwardOverturnResult
+
+    Examples
+    --------
+    >>> import math
+    >>> r = compute_rearward_overturn(slope=math.radians(15), rotation_angle=math.radians(20))
+    >>> round(r.critical_rate, 2), round(math.degrees(r.theta_static), 2)
+    (1.31, 65.92)
+    >>> compute_rearward_overturn(rotation_angle=math.radians(85)).status
+    'overturn'
+    """
+    t = _hitch_tractor(_tractor(tractor), hitch_height)
+    th = float(rotation_angle)
+    ts = float(_stab.static_instability_angle(t, slope))
+    status, context = "ok", ""
+    if ts <= 0:
+        grid = rate = np.array([])
+        critical = math.nan
+        status = "overturn"
+        context = (
+            "the slope alone overturns the tractor: the chassis CG is "
+            "behind the rear axle (no stable attitude)"
+        )
+    else:
+        grid = np.linspace(0.0, ts, 60)
+        rate = np.asarray(_stab.critical_pitch_rate(t, grid, slope))
+        if th > ts:
+            critical = math.nan
+            status = "overturn"
+            context = (
+                f"rotation {math.degrees(th):.1f} deg is past the static-instability "
+                f"angle {math.degrees(ts):.1f} deg (CG behind the rear axle)"
+            )
+        else:
+            critical = float(_stab.critical_pitch_rate(t, th, slope))
+    return RearwardOverturnResult(
+        slope=float(slope),
+        rotation_angle=th,
+        drawbar_angle=float(drawbar_angle),
+        hitch_height=t.r_r - t.hitch.below,
+        theta_static=ts,
+        margin=ts - th,
+        stability_pull=_stability_pull(_statics, t, slope, drawbar_angle, 0.0325),
+        critical_rate=critical,
+        curve_theta=grid,
+        curve_rate=rate,
+        status=status,
+        context=context,
+    )
+
+
+class _OverturnPainter(Painter):
+    def dynamic_artists(self):
+        return (
+            self.ref.artists
+            + self.sk.artists
+            + [
+                self.vert,
+                self.ax.title,
+                self.curve,
+                self.pt,
+                self.stat,
+                self.info,
+                self.parrow,
+                self.plabel,
+            ]
+        )
+
+    def setup(self, fig):
+        self.ax, self.ax2 = fig.subplots(1, 2, gridspec_kw=dict(width_ratios=[1.2, 1]))
+        t = self.tractor
+        self.ref = drawing.draw_tractor(self.ax, t, color="0.5", linestyle="--", alpha=0.8)
+        self.sk = drawing.draw_tractor(self.ax, t)
+        self.vert = self.ax.axvline(0.0, color="C3", ls=":", lw=1)
+        self.parrow = self.ax.annotate(
+            "",
+            xy=(0, 0),
+            xytext=(0, 0),
+            zorder=8,
+            arrowprops=dict(arrowstyle="-|>", lw=2, color="C1"),
+        )
+        self.plabel = self.ax.text(
+            0.02, 0.97, "", color="C1", fontsize=8.5, va="top", transform=self.ax.transAxes
+        )
+        self.ax.set_xlim(-2.4, t.wheelbase + 1.4)
+        self.ax.set_ylim(-1.2, 4.2)
+        self.ax.set_title("slope 0.0 deg, rotation 0.0 deg", fontsize=10)
+        self._hh = None
+        ax2 = self.ax2
+        (self.curve,) = ax2.plot([], [], "C0-", label="critical pitch rate (14.29)")
+        (self.pt,) = ax2.plot([], [], "C1o")
+        self.stat = ax2.axvline(90, color="C3", ls="--", lw=1, label="static instability")
+        ax2.set_xlim(0, 90)
+        ax2.set_ylim(0, 2.5)
+        ax2.set_xlabel("rotation theta (deg)")
+        ax2.set_ylabel("critical pitch rate (rad/s)")
+        ax2.legend(fontsize=8, loc="upper right")
+        ax2.grid(alpha=0.3)
+
+    def draw(self, r):
+        if r.hitch_height != self._hh:
+            t = _hitch_tractor(self.tractor, r.hitch_height)
+            for sk in (self.ref, self.sk):
+                sk.set_tractor(t)
+            self._hh = r.hitch_height
+        self.ref.update(0.0, 0.0, r.slope)
+        self.sk.update(r.rotation_angle, 0.0, r.slope)
+        ax = self.sk.points["rear_axle"][0]
+        self.vert.set_xdata([ax, ax])
+        # the drawbar force at the hitch, at alpha below the ground direction
+        hitch, b, a = self.sk.points["hitch"], r.slope, r.drawbar_angle
+        d = -math.cos(a) * np.array([math.cos(b), math.sin(b)]) - math.sin(a) * np.array(
+            [-math.sin(b), math.cos(b)]
+        )
+        self.parrow.set_position(tuple(hitch))
+        self.parrow.xy = tuple(hitch + 1.0 * d)
+        self.plabel.set_text(
+            f"drawbar force P (orange): the front wheels lift\n"
+            f"at a pull of {r.stability_pull / kN:.1f} kN (eq. 14.21)"
+        )
+        self.ax.set_title(
+            f"slope {math.degrees(r.slope):.1f} deg, "
+            f"rotation {math.degrees(r.rotation_angle):.1f} deg",
+            fontsize=10,
+        )
+        self.curve.set_data(np.degrees(r.curve_theta), r.curve_rate)
+        ts = math.degrees(r.theta_static)
+        self.stat.set_xdata([ts, ts])
+        th = math.degrees(r.rotation_angle)
+        cr = r.critical_rate
+        self.pt.set_data([th], [cr if math.isfinite(cr) else 0.0])
+        lines = [f"margin to static instability {math.degrees(r.margin):6.1f} deg"]
+        if math.isfinite(cr):
+            lines.append(f"critical pitch rate {cr:6.3f} rad/s")
+        lines.append(f"front wheels lift at pull {r.stability_pull / kN:6.1f} kN")
+        self.info.set_text("\n".join(lines))
+
+
+def rearward_overturn_app(tractor=None):
+    """App (sec. 14.6): slope, hitch height, drawbar angle and rotation -> overturn margin.
+
+    Sliders: slope (deg), hitch height (m), drawbar angle (deg), rotation angle theta
+    (deg). Left: the tractor rotated about its rear axle over the dashed static outline.
+    Right: the critical pitch rate (eq. 14.29) against theta up to the static-instability
+    angle, with the current point; the text gives the margin and the pull that lifts the
+    front wheels (eq. 14.21, set by hitch height and drawbar angle).
+
+    Parameters
+    ----------
+    tractor : Tractor, optional -- default the homework tractor
+
+    Returns
+    -------
+    App
+
+    Examples
+    --------
+    >>> app = rearward_overturn_app()
+    >>> app.set(rotation_angle=90.0)
+    >>> app.result.status
+    'overturn'
+    """
+    _need_widgets()
+    t = _tractor(tractor)
+    controls = {
+        "slope": _slider("float", 0.0, -10.0, 30.0, 0.5, "slope (deg)", "deg", ".1f"),
+        "hitch_height": _slider(
+            "float", round(t.r_r - t.hitch.below, 3), 0.2, 1.2, 0.01, "hitch height (m)", "m", ".2f"
+        ),
+        "drawbar_angle": _slider(
+            "float", 15.0, -30.0, 45.0, 1.0, "drawbar angle (deg)", "deg", ".0f"
+        ),
+        "rotation_angle": _slider("float", 10.0, 0.0, 90.0, 0.5, "rotation (deg)", "deg", ".1f"),
+    }
+
+    def to_si(r):
+        return dict(
+            slope=r["slope"] * deg,
+            hitch_height=r["hitch_height"],
+            drawbar_angle=r["drawbar_angle"] * deg,
+            rotation_angle=r["rotation_angle"] * deg,
+        )
+
+    return App(
+        "rearward_overturn",
+        compute_rearward_overturn,
+        controls,
+        to_si,
+        _OverturnPainter(tractor),
+        (10.5, 4.0),
+        tractor,
+        {},
+    )
+
+
+def static_rearward_overturn(tractor=None, slopes_deg=(0.0, 10.0, 15.0, 20.0)):
+    """Static twin of :func:`rearward_overturn_app`: critical pitch rate against rotation,
+    one curve per slope, each ending at its static-instability angle; and the double
+    exposure of a 20 deg rotation.
+
+    Parameters
+    ----------
+    tractor : Tractor, optional
+    slopes_deg : sequence of float, deg
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> fig = static_rearward_overturn()
+    >>> len(fig.axes[1].lines) >= 4
+    True
+    """
+    t = _tractor(tractor)
+    fig, (ax0, ax) = _static_fig(figsize=(10, 3.8))
+    drawing.double_exposure(
+        t, pitch=math.radians(20), ax=ax0, title="20 deg rotation about the rear axle"
+    )
+    ax0.set_ylim(-0.4, 3.8)
+    for k, sd in enumerate(slopes_deg):
+        r = compute_rearward_overturn(slope=sd * deg, tractor=t)
+        ax.plot(np.degrees(r.curve_theta), r.curve_rate, f"C{k}-", label=f"slope {sd:g} deg")
+        ax.plot([math.degrees(r.theta_static)], [0.0], f"C{k}o")
+    ax.set_xlabel("rotation theta (deg)")
+    ax.set_ylabel("critical pitch rate (rad/s)")
+    ax.set_title("faster than this at theta: overturns (eq. 14.29)", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig
