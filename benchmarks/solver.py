@@ -175,7 +175,7 @@ def main():
     sweep = _median_ms(
         lambda: operating_point(t4, pulls, GEAR, drawbar_angle=ALPHA, cone_index=CI), 7
     )
-    few = np.linspace(0.0, 100e3, 50)
+    few = np.linspace(0.0, 60e3, 50)
     base = _median_ms(lambda: [baseline_point(t4, p) for p in few], 3) / few.size
     per_point_sweep = sweep / pulls.size
     print(

@@ -7,7 +7,7 @@ moving the artists, the Agg rendering of the figure (cached background plus the 
 that move) and the PNG encoding that is sent to the browser. The time of each update is
 taken from ``App.timings`` (``time.perf_counter`` around the whole update).
 
-Prints ONE JSON object: app name -> median time in ms. Target: <= 50 ms each.
+Prints ONE JSON object: app name -> median time in ms. Target (issue 10): <= 20 ms each.
 
 Usage: ``python benchmarks/widgets.py``
 """

@@ -13,6 +13,15 @@
    that folder just before, so a module that was removed or renamed leaves no stale page.
 4. **No CDN in outputs**: external stylesheet links are dropped from HTML outputs, and any
    other outside resource in an output is a build warning.
+5. **Offline explorers** (``tractorlib.widgets.explorer``): for every widget cell showing an
+   app (``widgets.<name>_app()``), the app's frames over a grid of slider values are rendered
+   at build time in worker processes (while the notebooks execute), cached by the library
+   hash in ``_build/.explorer_cache``, and copied to ``_static/explorers/<app>/``; the page
+   gets the explorer (``_static/explorer.js``) above the static twin.
+6. **Trimmed MathJax**: of the MathJax 3 tree copied by ``sphinx-mathjax-offline`` only what
+   ``tex-chtml.js`` can load is kept (:data:`MATHJAX_KEEP`).
+7. **Sizes**: each explorer's bytes and the whole book's are printed; over budget
+   (:data:`EXPLORER_BUDGET`, :data:`BOOK_BUDGET`) is a warning, so ``-W`` fails the build.
 
 All the build-time work (hashing, the jupyter-cache limit, the stub clean-up) runs in Sphinx
 event handlers registered by :func:`setup`, never when ``conf.py`` is imported. The other
@@ -22,8 +31,10 @@ functions are plain (no Sphinx state) so that ``tests/test_book.py`` can test th
 from __future__ import annotations
 
 import hashlib
+import html
 import json
 import re
+import shutil
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -32,6 +43,23 @@ API_STUBS = Path(__file__).resolve().parent / "api"
 WIDGET_TAG = "widget"
 TWIN_TAG = "static-twin"
 NOTE_TAG = "book-note"
+#: Where the rendered explorer frames are cached (one folder per library hash).
+EXPLORER_CACHE = Path(__file__).resolve().parent / "_build" / ".explorer_cache"
+#: Budgets of the built book, bytes.
+EXPLORER_BUDGET = 4_000_000
+BOOK_BUDGET = 50_000_000
+#: What the book's MathJax (``tex-chtml.js``) needs: the combined component itself, the TeX
+#: extensions it may autoload, the CHTML web fonts, the menu and the accessibility modules
+#: the menu can switch on (with the speech rule engine). The other combined components
+#: (SVG output, MathML input, "full" builds) are never loaded.
+MATHJAX_KEEP = (
+    "tex-chtml.js",
+    "input/tex/extensions",
+    "output/chtml/fonts/woff-v2",
+    "ui",
+    "a11y",
+    "sre",
+)
 
 
 def library_hash(root: Path = ROOT) -> str:
@@ -53,8 +81,9 @@ def _markdown_cell(text: str, ident: str) -> dict:
 def page_note(notebook: str, has_widgets: bool) -> str:
     """The admonition put under the title of every notebook page."""
     sliders = (
-        " Its slider apps are replaced here by static figures (sweeps and animations); "
-        "to move the sliders, open the notebook in JupyterLab."
+        " Its slider apps appear here as explorers, whose sliders snap to a grid of values "
+        "drawn when the book was built, each followed by a static figure (a sweep or an "
+        "animation); for continuous sliders, open the notebook in JupyterLab."
         if has_widgets
         else " To change an input and re-run a cell, open the notebook in JupyterLab."
     )
@@ -78,11 +107,66 @@ def twin_note(notebook: str) -> str:
     )
 
 
+def explorer_html(app: str, prefix: str = "../") -> str:
+    """The markdown cell of an app's explorer: a short text and the explorer's HTML.
+
+    The controls are built by ``_static/explorer.js`` from the manifest (a script, so that
+    a page opened from ``file://`` can read it); without JavaScript the default frame shows.
+    """
+    from tractorlib.widgets import explorer as ex
+
+    spec = ex.explorer_spec(app)
+    axes = ex.explorer_axes(spec)
+    default = 0
+    for a in axes:
+        default = default * len(a.values) + a.default
+    base = f"{prefix}_static/explorers/{app}/"
+    grid = html.escape(ex.describe_grid(spec))
+    return (
+        f'<div class="tl-explorer" id="tl-explorer-{app}" data-explorer="{app}" '
+        f'data-base="{base}" role="group" aria-label="explorer of the {app} app">\n'
+        '<p class="tl-explorer-title"><strong>Explorer</strong> (works offline): move a '
+        "slider with the mouse or the arrow keys and the figure is redrawn as the app draws "
+        "it.</p>\n"
+        '<div class="tl-explorer-controls"></div>\n'
+        '<p class="tl-explorer-message" role="status" aria-live="polite"></p>\n'
+        f'<img class="tl-explorer-frame" src="{base}{ex.frame_name(default)}" '
+        f'alt="the {app} app at its default slider values">\n'
+        '<pre class="tl-explorer-readout" aria-live="polite"></pre>\n'
+        f'<p class="tl-explorer-grid">Values snap to a grid (frames rendered when the book '
+        f"was built by the app's own code): {grid} For continuous sliders and every "
+        "input, run the notebook (<code>make lab</code>).</p>\n"
+        "</div>\n"
+        f'<script src="{base}manifest.js"></script>\n'
+    )
+
+
+#: A widget cell showing an app: ``widgets.ride_app()`` (no arguments: the homework tractor).
+APP_CALL = re.compile(r"^\s*(?:\w+\.)*(\w+)_app\(\s*\)\s*;?\s*$")
+
+
+def widget_app(cell: dict, apps: dict | None = None) -> str | None:
+    """The app name (a key of ``tractorlib.widgets.APPS``) a widget cell shows, or None."""
+    if WIDGET_TAG not in _tags(cell):
+        return None
+    source = cell.get("source", "")
+    source = "".join(source) if isinstance(source, list) else source
+    match = APP_CALL.match(source)
+    if not match:
+        return None
+    if apps is None:
+        from tractorlib.widgets import APPS as apps
+    factories = {funcs[1].__name__: name for name, funcs in apps.items()}
+    return factories.get(match.group(1) + "_app")
+
+
 def _tags(cell: dict) -> list[str]:
     return list(cell.get("metadata", {}).get("tags", []))
 
 
-def preprocess_notebook(nb: dict, notebook: str, source_hash: str = "") -> tuple[dict, list[str]]:
+def preprocess_notebook(
+    nb: dict, notebook: str, source_hash: str = "", explorers: dict | None = None
+) -> tuple[dict, list[str]]:
     """Apply the book's cell-tag convention to a notebook (a JSON dict), in place.
 
     Parameters
@@ -93,6 +177,9 @@ def preprocess_notebook(nb: dict, notebook: str, source_hash: str = "") -> tuple
         Its file name (shown in the notes).
     source_hash : str
         Library hash to put in a hidden code cell (changes the execution-cache key).
+    explorers : dict, optional
+        App name -> markdown of its explorer (:func:`explorer_html`), put in place of the
+        widget cell that shows that app.
 
     Returns
     -------
@@ -109,6 +196,9 @@ def preprocess_notebook(nb: dict, notebook: str, source_hash: str = "") -> tuple
         tags = _tags(cell)
         if WIDGET_TAG in tags:
             has_widgets = True
+            app = widget_app(cell) if explorers else None
+            if app in (explorers or {}):
+                out.append(_markdown_cell(explorers[app], f"book-explorer-{i}"))
             if "remove-cell" not in tags:
                 cell.setdefault("metadata", {})["tags"] = tags + ["remove-cell"]
             following = [c for c in cells[i + 1 :] if c.get("cell_type") == "code"]
@@ -171,7 +261,7 @@ def _source_read(app, docname: str, source: list[str]) -> None:
     path = Path(app.env.doc2path(docname))
     if path.suffix == ".ipynb":
         nb, problems = preprocess_notebook(
-            json.loads(source[0]), path.name, app.env.tractorlib_hash
+            json.loads(source[0]), path.name, app.env.tractorlib_hash, _page_explorers(app)
         )
         for problem in problems:
             logging.getLogger(__name__).warning("%s: %s", docname, problem, location=docname)
@@ -227,7 +317,25 @@ def _clean_api_stubs(app) -> None:
     clean_api_stubs(Path(app.srcdir) / API_STUBS.name)
 
 
+def _quiet_kernels(app):
+    """Give the notebook kernels an IPython profile that logs errors only.
+
+    Each kernel otherwise prints ipykernel's "running over TCP without encryption" warning
+    (the kernels are local and short-lived), one line per notebook, into the build output.
+    The profile lives in the build folder; kernel errors and cell errors still show.
+    """
+    import os
+
+    profile = Path(app.outdir).parent / "ipython" / "profile_default"
+    profile.mkdir(parents=True, exist_ok=True)
+    (profile / "ipython_kernel_config.py").write_text(
+        'c.IPKernelApp.log_level = "ERROR"  # written by book_ext: a quiet book build\n'
+    )
+    os.environ["IPYTHONDIR"] = str(profile.parent)
+
+
 def _builder_inited(app):
+    _quiet_kernels(app)
     if not hasattr(app.env, "tractorlib_hash"):
         app.env.tractorlib_hash = library_hash()
     cache_path = getattr(app.config, "nb_execution_cache_path", "")
@@ -239,10 +347,249 @@ def _builder_inited(app):
             cache.change_cache_limit(CACHE_LIMIT)
 
 
+# -- explorers, MathJax trim, sizes ------------------------------------------------------------
+
+
+def notebook_apps(folder: Path) -> list[str]:
+    """The apps shown by widget cells of the notebooks in ``folder`` (in page order)."""
+    names: list[str] = []
+    for path in sorted(folder.glob("*.ipynb")):
+        for cell in json.loads(path.read_text(encoding="utf-8")).get("cells", []):
+            name = widget_app(cell)
+            if name and name not in names:
+                names.append(name)
+    return names
+
+
+def _page_explorers(app) -> dict:
+    return getattr(app, "tractorlib_explorer_html", {})
+
+
+def _start_explorers(app) -> None:
+    """Start rendering every explorer that is not cached (in worker processes)."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    from tractorlib.widgets import explorer as ex
+
+    names = notebook_apps(Path(app.srcdir) / "notebooks")
+    cache = EXPLORER_CACHE / library_hash()
+    app.tractorlib_explorer_cache = cache
+    app.tractorlib_explorer_html = {name: explorer_html(name) for name in names}
+    app.tractorlib_explorer_finish = {}
+    app.tractorlib_executor = None
+    todo = [n for n in names if not (cache / n / "manifest.json").is_file()]
+    if EXPLORER_CACHE.is_dir():  # frames of older library versions
+        for old in EXPLORER_CACHE.iterdir():
+            if old != cache:
+                shutil.rmtree(old, ignore_errors=True)
+    if not todo:
+        return
+    executor = ProcessPoolExecutor(
+        ex.worker_count(), mp_context=multiprocessing.get_context("spawn")
+    )
+    app.tractorlib_executor = executor
+    for name in todo:
+        shutil.rmtree(cache / name, ignore_errors=True)
+        app.tractorlib_explorer_finish[name] = ex.start_explorer(
+            ex.explorer_spec(name), cache / name, executor=executor
+        )
+
+
+def _finish_explorers(app, exc) -> None:
+    """Wait for the frames, copy them into the book, trim MathJax, print and check sizes."""
+    from sphinx.util import logging
+
+    log = logging.getLogger(__name__)
+    executor = getattr(app, "tractorlib_executor", None)
+    try:
+        for finish in getattr(app, "tractorlib_explorer_finish", {}).values():
+            if exc is None:
+                finish()
+    finally:
+        if executor is not None:
+            executor.shutdown(cancel_futures=True)
+    if exc is not None or app.builder.format != "html":
+        return
+    out = Path(app.outdir) / "_static" / "explorers"
+    shutil.rmtree(out, ignore_errors=True)
+    out.mkdir(parents=True)
+    cache = app.tractorlib_explorer_cache
+    for name in app.tractorlib_explorer_html:
+        shutil.copytree(cache / name, out / name, ignore=shutil.ignore_patterns("*.json"))
+    trim_mathjax(Path(app.outdir) / "_static" / "mathjax")
+    write_search_snippets(Path(app.outdir))
+    for line, over in size_report(Path(app.outdir)):
+        if over:
+            log.warning("%s", line)
+        else:
+            log.info("%s", line)
+
+
+def trim_mathjax(folder: Path, keep=MATHJAX_KEEP) -> int:
+    """Delete the parts of the copied MathJax tree the book never loads; returns bytes freed."""
+    if not folder.is_dir():
+        return 0
+    kept = {folder / k for k in keep}
+    freed = 0
+    for path in sorted(folder.rglob("*"), reverse=True):
+        inside = any(path == k or k in path.parents for k in kept)
+        holds = any(path in k.parents for k in kept)
+        if inside or holds:
+            continue
+        if path.is_file():
+            freed += path.stat().st_size
+            path.unlink()
+        elif path.is_dir() and not any(path.iterdir()):
+            path.rmdir()
+    return freed
+
+
+def tree_bytes(folder: Path) -> int:
+    """Bytes of every file under ``folder``."""
+    return sum(p.stat().st_size for p in folder.rglob("*") if p.is_file())
+
+
+def size_report(html_dir: Path) -> list[tuple[str, bool]]:
+    """One line per explorer and one for the whole book: ``(text, over budget)``."""
+    lines = []
+    explorers = html_dir / "_static" / "explorers"
+    for folder in (
+        sorted(p for p in explorers.iterdir() if p.is_dir()) if explorers.is_dir() else []
+    ):
+        size = tree_bytes(folder)
+        frames = len([p for p in folder.iterdir() if p.name.startswith("f")])
+        lines.append(
+            (
+                f"explorer {folder.name}: {frames} frames, {size / 1e6:.2f} MB "
+                f"(budget {EXPLORER_BUDGET / 1e6:.0f} MB)",
+                size > EXPLORER_BUDGET,
+            )
+        )
+    size = tree_bytes(html_dir)
+    lines.append(
+        (
+            f"book: {size / 1e6:.1f} MB in {html_dir} (budget {BOOK_BUDGET / 1e6:.0f} MB)",
+            size > BOOK_BUDGET,
+        )
+    )
+    return lines
+
+
+# -- search: equation numbers as words, snippets from file:// ----------------------------------
+
+#: A dotted number ("14.21", "14.4") is one search term; everything else splits as in Sphinx.
+NUMBER_WORD = r"\d+(?:\.\d+)+"
+
+
+def _search_language():
+    """Sphinx's English search, with equation numbers ("14.21") kept whole on both sides:
+    the indexer (``split``) and the query splitter in the browser (``splitQuery``)."""
+    from sphinx.search.en import SearchEnglish
+
+    class SearchEnglishNumbers(SearchEnglish):
+        _word_re = re.compile(NUMBER_WORD + r"|\w+")
+        js_splitter_code = (
+            "function splitQuery(query) {\n"
+            "  return query.match(/" + NUMBER_WORD.replace("\\", "\\") + "|"
+            "[\\p{Letter}\\p{Number}_\\p{Emoji_Presentation}]+/gu) || [];\n"
+            "}\n"
+        )
+
+        def stem(self, word: str) -> str:
+            return word if re.fullmatch(NUMBER_WORD, word) else super().stem(word)
+
+    return SearchEnglishNumbers
+
+
+class _SectionText:
+    """Text of each ``<section id=...>`` of a page's main block (for search snippets)."""
+
+    def __init__(self, text: str):
+        from html.parser import HTMLParser
+
+        self.sections: list[list[str]] = []
+        stack: list[int] = []
+        skip = [0]
+        main = [False]
+        sections = self.sections
+
+        class Parser(HTMLParser):
+            def handle_starttag(self, tag, attrs):
+                a = dict(attrs)
+                if tag == "main" or a.get("role") == "main":
+                    main[0] = True
+                if tag in ("script", "style") or "headerlink" in (a.get("class") or ""):
+                    skip[0] += 1
+                if main[0] and tag == "section" and a.get("id"):
+                    sections.append([a["id"], ""])
+                    stack.append(len(sections) - 1)
+                elif tag == "section":
+                    stack.append(-1)
+
+            def handle_endtag(self, tag):
+                if tag in ("script", "style") or (tag == "a" and skip[0] > 0):
+                    skip[0] = max(0, skip[0] - 1)
+                if tag == "section" and stack:
+                    stack.pop()
+
+            def handle_data(self, data):
+                ids = [i for i in stack if i >= 0]
+                if main[0] and not skip[0] and ids:
+                    sections[ids[-1]][1] += data
+
+        Parser().feed(text)
+        for item in self.sections:
+            item[1] = " ".join(item[1].split())
+
+
+def write_search_snippets(html_dir: Path) -> Path:
+    """``_static/search_snippets.js``: every page's text by section, for the search page."""
+    pages = {}
+    for page in sorted(html_dir.rglob("*.html")):
+        rel = page.relative_to(html_dir)
+        if rel.parts[0] in ("_static", "_sources") or rel.name in ("search.html", "genindex.html"):
+            continue
+        pages[rel.with_suffix("").as_posix()] = _SectionText(page.read_text("utf-8")).sections
+    out = html_dir / "_static" / "search_snippets.js"
+    out.write_text(
+        "window.tractorlibSnippets = " + json.dumps(pages, separators=(",", ":")) + ";\n",
+        encoding="utf-8",
+    )
+    return out
+
+
+def _page_context(app, pagename, templatename, context, doctree):
+    if pagename == "search":
+        app.add_js_file("search_snippets.js")
+        app.add_js_file("search_offline.js")
+
+
+class _NoConfigDump:
+    """Drops myst-parser's and myst-nb's dump of their whole configuration (an info line of
+    a few thousand characters on every build); their warnings pass."""
+
+    def filter(self, record) -> bool:
+        import logging
+
+        return record.levelno > logging.INFO or "Config(" not in str(record.msg % record.args)
+
+
 def setup(app):
+    import logging
+
+    from sphinx import search
+
+    for name in ("sphinx.myst_parser.sphinx_ext.main", "sphinx.myst_nb.sphinx_ext"):
+        logging.getLogger(name).addFilter(_NoConfigDump())
+    search.languages["en"] = _search_language()
     # before autosummary generates the stubs (its builder-inited handler has priority 500)
     app.connect("builder-inited", _clean_api_stubs, priority=400)
     app.connect("builder-inited", _builder_inited)
+    app.connect("builder-inited", _start_explorers)
+    # after sphinx-mathjax-offline copies MathJax (its build-finished handler, priority 500)
+    app.connect("build-finished", _finish_explorers, priority=800)
+    app.connect("html-page-context", _page_context)
     app.connect("env-get-outdated", _env_get_outdated)
     app.connect("source-read", _source_read)
     app.connect("doctree-read", _doctree_read)

@@ -101,6 +101,8 @@ html_theme = "sphinx_book_theme"
 html_title = "tractorlib — Chassis Mechanics"
 html_static_path = ["_static"]
 html_css_files = ["book.css"]
+# the offline explorers (book/_static/explorer.js; does nothing on a page without one)
+html_js_files = [("explorer.js", {"defer": "defer"})]
 html_theme_options = {
     "use_download_button": True,
     "use_fullscreen_button": False,

@@ -7,6 +7,7 @@ Kept apart from the test module so a person can also run a page check by hand::
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
 import subprocess
@@ -341,3 +342,69 @@ def inspect_page(
             )
     context.close()
     return report
+
+
+@contextlib.contextmanager
+def open_page(browser, path: Path | None, html_dir: Path = HTML, viewport=(1280, 900)):
+    """A page with the network cut (as :func:`inspect_page`), left open for the caller.
+
+    Yields ``(page, report)``; ``path`` (a built page) is opened first unless None. Every
+    request outside ``html_dir`` is aborted and recorded in ``report.blocked``.
+    """
+    root = html_dir.resolve().as_uri()
+    report = PageReport(url=path.resolve().as_uri() if path else "")
+    context = browser.new_context(
+        viewport={"width": viewport[0], "height": viewport[1]}, service_workers="block"
+    )
+
+    def route(r):
+        url = r.request.url
+        if url.startswith(root + "/") or url.startswith(("data:", "blob:")):
+            r.continue_()
+        else:
+            report.blocked.append(url)
+            r.abort()
+
+    context.route("**/*", route)
+    page = context.new_page()
+    page.on(
+        "console", lambda m: report.console_errors.append(m.text) if m.type == "error" else None
+    )
+    page.on("pageerror", lambda e: report.console_errors.append(f"pageerror: {e}"))
+    page.on(
+        "requestfailed",
+        lambda r: report.failed.append(f"{r.url} {r.failure}") if r.url.startswith(root) else None,
+    )
+    try:
+        if path is not None:
+            page.goto(report.url, wait_until="load")
+        yield page, report
+    finally:
+        context.close()
+
+
+#: Phone-layout probe: the page's scroll width, and every display equation (mjx-container)
+#: whose left or right edge cannot be brought into view (by scrolling its own box, or the
+#: nearest scrollable ancestor) inside the viewport and every clipping ancestor.
+PHONE_PROBE = r"""
+() => {
+  const out = {scrollWidth: document.documentElement.scrollWidth, innerWidth: window.innerWidth, cut: [], n: 0};
+  const clips = (el) => { const s = getComputedStyle(el).overflowX; return s !== 'visible'; };
+  const scrolls = (el) => { const s = getComputedStyle(el).overflowX; return (s === 'auto' || s === 'scroll') && el.scrollWidth > el.clientWidth + 1; };
+  for (const c of document.querySelectorAll('mjx-container[display="true"]')) {
+    out.n++;
+    const parts = Array.from(c.querySelectorAll('mjx-math, mjx-labels, mjx-mtd'));
+    const extent = () => { let l = Infinity, r = -Infinity; for (const p of parts) { const b = p.getBoundingClientRect(); if (b.width > 0) { l = Math.min(l, b.left); r = Math.max(r, b.right); } } return [l, r]; };
+    // the visible window: the viewport cut by every clipping ancestor
+    const visible = () => { let l = 0, r = window.innerWidth; for (let a = c; a && a !== document.documentElement; a = a.parentElement) { if (clips(a)) { const b = a.getBoundingClientRect(); l = Math.max(l, b.left); r = Math.min(r, b.right); } } return [l, r]; };
+    let box = c; while (box && box !== document.body && !scrolls(box)) box = box.parentElement;
+    if (box === document.body) box = null;
+    let leftOk, rightOk, l, r, vl, vr;
+    if (box) { box.scrollLeft = 0; [l] = extent(); [vl] = visible(); leftOk = l >= vl - 1;
+      box.scrollLeft = box.scrollWidth; [, r] = extent(); [, vr] = visible(); rightOk = r <= vr + 1; box.scrollLeft = 0; }
+    else { [l, r] = extent(); [vl, vr] = visible(); leftOk = l >= vl - 1; rightOk = r <= vr + 1; }
+    if (!(leftOk && rightOk)) out.cut.push({text: c.textContent.slice(-20), l: Math.round(l), r: Math.round(r), vl: Math.round(vl), vr: Math.round(vr), box: box ? box.tagName + '.' + box.className : null});
+  }
+  return out;
+}
+"""

@@ -6,6 +6,7 @@ of 14.4--14.5 (tractorlib.statics), the linear bounce--pitch frequencies of 14.4
 energy, and the overturn criterion 14.29 of problem 14.8.
 """
 
+import dataclasses
 import math
 
 import matplotlib
@@ -275,6 +276,83 @@ def test_frames_and_plot(tractor):
     assert len(lines) == 2 and lines[0].get_xdata().size == run.t.size
     with pytest.raises(InputError):
         run.plot(["nonsense"])
+
+
+def test_plot_labels_every_axis_with_its_unit(tractor):
+    import matplotlib.pyplot as plt
+
+    run = dynamics.post_chained(tractor, engine_speed=1800 * rpm)
+    names = list(dynamics.CHANNELS)
+    lines = run.plot(names)
+    for line, name in zip(lines, names):
+        label = line.axes.get_ylabel()
+        assert label.endswith(")") and " (" in label, (name, label)
+    by_name = dict(zip(names, lines))
+    assert by_name["theta"].axes.get_ylabel() == "pitch theta (deg)"
+    assert by_name["R_f"].axes.get_ylabel() == "R_f (kN)"
+    assert by_name["s_r"].axes.get_ylabel().endswith("(%)")
+    # drawn in the unit of the label: deg and kN
+    assert by_name["theta"].get_ydata() == pytest.approx(np.degrees(run["theta"]))
+    assert by_name["R_f"].get_ydata() == pytest.approx(run["R_f"] / 1e3)
+    assert lines[-1].axes.get_xlabel() == "time t (s)"
+    # given axes are used, one per channel
+    _, axes = plt.subplots(2, 1)
+    assert [ln.axes for ln in run.plot(("theta", "R_f"), axes=axes)] == list(axes)
+    plt.close("all")
+
+
+# ------------------------------------------------------------------ one status vocabulary
+def test_simulation_is_a_result_with_the_shared_status_words(tractor):
+    from tractorlib.results import STATUS, Result
+
+    ok = dynamics.constant_pull(tractor, 30e3, 7, drawbar_angle=ALPHA, duration=4.0)
+    over = dynamics.post_chained(tractor, initial_pitch_rate=1.6)
+    fell = dynamics.post_chained(tractor, initial_pitch_rate=1.2)
+    assert isinstance(ok, Result)
+    assert (ok.status, over.status, fell.status) == ("ok", "overturn", "deflection")
+    assert {ok.status, over.status, fell.status} <= set(STATUS)
+    assert ok.ok and not over.ok and not fell.ok
+    assert over.overturned and not fell.overturned and not ok.overturned
+    assert ok.raise_for_status() is ok
+    from tractorlib.errors import OverturnError
+    from tractorlib.results import TyreDeflectionError
+
+    with pytest.raises(OverturnError):
+        over.raise_for_status()
+    # the 1.2 rad/s run falls back and bottoms its front tyres (eq. 14.29: below 1.31 rad/s)
+    assert fell.events["deflection_axle"] == "front"
+    assert fell.t_end == pytest.approx(fell.events["deflection_time"])
+    with pytest.raises(TyreDeflectionError, match="front tyres"):
+        fell.raise_for_status()
+    assert "front tyres" in fell.message
+    # a short repr and an HTML table
+    assert repr(over) == (
+        f"Simulation(status='overturn', mode='post', t_end={over.t_end:.4g} s, "
+        f"theta_max={over.theta_max:.4g} rad)"
+    )
+    page = fell._repr_html_()
+    assert page.startswith("<table>") and "deflection_axle" in page and "R_f" in page
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        ok.status = "overturn"
+
+
+def test_split_modules_keep_every_dynamics_name():
+    from tractorlib import planar, simulation, terrain_profiles
+
+    assert dynamics.PlanarModel is planar.PlanarModel
+    assert dynamics.Simulation is simulation.Simulation
+    assert dynamics.CHANNELS is simulation.CHANNELS
+    for name in ("Bump", "RoughProfile", "Implement"):
+        assert getattr(dynamics, name) is getattr(terrain_profiles, name)
+    for name in ("constant_pull", "front_lift", "post_chained", "terrain", "free_vibration"):
+        assert callable(getattr(dynamics, name))
+    assert set(simulation.CHANNEL_UNITS) == set(dynamics.CHANNELS)
+    # each name is defined (and so documented) in exactly one module
+    owners = {}
+    for mod in (dynamics, planar, simulation, terrain_profiles):
+        for name in mod.__all__:
+            owners.setdefault(name, []).append(mod.__name__)
+    assert all(len(v) == 1 for v in owners.values()), owners
 
 
 def test_bad_input_raises(tractor):

@@ -16,6 +16,7 @@ import pytest
 from tractorlib import load_tractor, traction
 from tractorlib.errors import (
     EngineTorqueLimitError,
+    InputError,
     PhysicalLimitError,
     StabilityLimitError,
     TractionLimitError,
@@ -304,7 +305,7 @@ def test_softer_soil_more_slip(t):
 def test_fsolve_baseline_agrees(t, t4):
     base = _baseline()
     for tt in (t, t4):
-        for pull in (0.0, 30e3, 80e3):
+        for pull in (0.0, 30e3, 60e3):
             b = base.baseline_point(tt, pull)
             op = operating_point(tt, pull, base.GEAR, drawbar_angle=base.ALPHA, cone_index=base.CI)
             for key, val in b.items():
@@ -348,14 +349,14 @@ def test_braking_status(t):
 
 
 def test_torque_status_keeps_request(t):
-    op = operating_point(t, [20e3, 70e3], 15, drawbar_angle=A15)
+    op = operating_point(t, [10e3, 70e3], 15, drawbar_angle=A15)
     assert op.status.tolist() == ["ok", "torque"]
     assert op.engine_torque[1] > t.drivetrain.engine.max_torque
     assert np.isnan(op.travel_speed[1]) and np.isnan(op.engine_speed[1])
     assert not np.isnan(op.F_r[1])  # the forces themselves are valid
     with pytest.raises(EngineTorqueLimitError):
         operating_point(t, 70e3, 15, drawbar_angle=A15).raise_for_status()
-    assert operating_point(t, 20e3, 15, drawbar_angle=A15).raise_for_status().ok
+    assert operating_point(t, 10e3, 15, drawbar_angle=A15).raise_for_status().ok
 
 
 def test_nan_only_with_status(t):
@@ -404,7 +405,7 @@ def test_operating_point_drive_line(t4):
 
 
 def test_sweep_boundary_matches_traction_limit(t4):
-    lim = max_drawbar_pull(t4, 7, drawbar_angle=A15)
+    lim = max_drawbar_pull(t4, 3, drawbar_angle=A15)
     assert lim.governing == "traction" and lim.stability == math.inf
     sol = solve_forces(
         t4, [lim.traction * (1 - 1e-6), lim.traction * (1 + 1e-6)], drawbar_angle=A15
@@ -417,8 +418,10 @@ def test_power_limit(t):
     lim = max_drawbar_pull(t, 15, drawbar_angle=A15)
     assert lim.governing == "power" and lim.max_pull == lim.power < lim.traction
     op = operating_point(t, [lim.power * (1 - 1e-6), lim.power * (1 + 1e-6)], 15, drawbar_angle=A15)
-    assert op.status.tolist() == ["ok", "torque"]
-    assert op.engine_torque[0] == pytest.approx(t.drivetrain.engine.max_torque, rel=1e-5)
+    assert op.status.tolist() == ["ok", "stall"]
+    engine = t.drivetrain.engine
+    assert op.engine_torque[0] == pytest.approx(engine.max_running_torque, rel=1e-5)
+    assert op.engine_speed[0] == pytest.approx(engine.lowest_speed, rel=1e-5)
 
 
 def test_four_wheel_drive_beats_two(t, t4):
@@ -428,3 +431,114 @@ def test_four_wheel_drive_beats_two(t, t4):
     s2 = solve_forces(t, 30e3, drawbar_angle=A15)
     s4 = solve_forces(t4, 30e3, drawbar_angle=A15)
     assert s4.s_r < s2.s_r and s4.F_f > 0 == s2.F_f
+
+
+# ------------------------------------------------------------------ .plot() of the sweeps
+@pytest.fixture
+def plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    yield plt
+    plt.close("all")
+
+
+def _ydata(line):
+    return np.asarray(line.get_ydata(), dtype=float)
+
+
+def _span(patch):
+    """x range (data units) of an axvspan: a Rectangle since matplotlib 3.9."""
+    return patch.get_x(), patch.get_x() + patch.get_width()
+
+
+def test_axle_reactions_plot_gap_and_limit(t, plt):
+    pulls = np.linspace(0.0, 160e3, 33)
+    r = axle_reactions(t, pulls, drawbar_angle=A15, rear_resistance_ratio=0.0325)
+    assert r.drawbar_pull == pytest.approx(pulls, abs=1e-6)
+    art = r.plot()
+    front, rear = art[:2]
+    ax = front.axes
+    assert ax.get_xlabel() == "drawbar pull P cos(alpha) (kN)"
+    assert ax.get_ylabel() == "R_f, R_r (kN)"
+    ok = r.status == "ok"
+    assert (~ok).any() and set(r.status[~ok]) == {"front_lift"}
+    np.testing.assert_allclose(_ydata(front)[ok], r.R_f[ok] / 1e3)
+    np.testing.assert_allclose(front.get_xdata(), pulls / 1e3)
+    assert np.isnan(_ydata(front)[~ok]).all() and np.isnan(_ydata(rear)[~ok]).all()
+    labels = [x.get_text() for x in ax.get_legend().get_texts()]
+    assert labels[-1] == "front wheels lift (stability, eq. 14.21)"
+    # the shading starts at the last solvable pull, below the exact limit of eq. 14.21
+    limit = stability_limited_pull(t, drawbar_angle=A15, rear_resistance_ratio=0.0325).pull
+    x0 = _span(art[2])[0]
+    last_ok = pulls[ok][-1]
+    assert x0 == pytest.approx(last_ok / 1e3) and last_ok <= limit < last_ok + 5e3
+
+
+def test_operating_point_plot_panels_units_and_limits(t, plt):
+    pulls = np.linspace(2e3, 120e3, 60)
+    op = operating_point(t.four_wheel_drive(), pulls, 12, drawbar_angle=A15)
+    assert {"ok", "stall", "torque", "traction"} <= set(op.status)
+    art = op.plot()
+    axes = list({a.axes: None for a in art})
+    units = [a.get_ylabel().rsplit("(", 1)[1] for a in axes]
+    assert units == ["kN)", "%)", "km/h)"]
+    assert axes[-1].get_xlabel().endswith("(kN)")
+    speed = next(a for a in art if a.get_label() == "travel speed, eq. 14.25")
+    ok = op.status == "ok"
+    np.testing.assert_allclose(_ydata(speed)[ok], op.travel_speed[ok] * 3.6)
+    assert np.isnan(_ydata(speed)[~ok]).all()
+    # forces are kept at "stall"/"torque" points (the request), but drawn as gaps all the same
+    rf = art[0]
+    engine_limited = np.isin(op.status, ["stall", "torque"])
+    assert np.isfinite(op.R_f[engine_limited]).all()
+    assert np.isnan(_ydata(rf)[engine_limited]).all()
+    labels = [x.get_text() for x in axes[0].get_legend().get_texts()]
+    assert "engine below its lowest running speed (stalls)" in labels
+    assert "engine torque exceeded (power, eq. 14.23)" in labels
+    assert "traction exhausted (eq. 14.22)" in labels
+    # the three shaded limits (stall, torque, traction, in that order) meet without overlapping
+    spans = [_span(a) for a in art if a.axes is axes[0] and hasattr(a, "get_width")]
+    assert len(spans) == 3
+    for (a0, a1), (b0, b1) in zip(spans, spans[1:]):
+        assert a0 < a1 < b1 and a1 == pytest.approx(b0)
+    assert spans[-1][1] == pytest.approx(120.0)
+
+
+def test_force_solution_plot_chosen_fields_and_axes(t, plt):
+    sol = solve_forces(t, np.linspace(0.0, 60e3, 7), drawbar_angle=A15)
+    fig, (a1, a2) = plt.subplots(2, 1)
+    art = sol.plot(y=("F_r", "TF_r", "s_r"), ax=(a1, a2))
+    assert [a.axes for a in art] == [a1, a1, a2]
+    assert a2.get_ylabel() == "rear slip s_r (%)"
+    np.testing.assert_allclose(_ydata(art[2]), sol.s_r * 100)
+    with pytest.raises(InputError, match="2 Axes"):
+        sol.plot(y=("F_r", "s_r"), ax=a1)
+
+
+def test_slope_sweep_plot(t, plt):
+    slopes = np.radians(np.linspace(0.0, 20.0, 11))
+    ps = stability_limited_pull(t, slope=slopes, drawbar_angle=A15, rear_resistance_ratio=0.0325)
+    (line,) = ps.plot(x=("slope", slopes))
+    assert line.axes.get_xlabel() == "slope beta (deg)"
+    np.testing.assert_allclose(line.get_xdata(), np.linspace(0.0, 20.0, 11))
+    np.testing.assert_allclose(_ydata(line), ps.pull / 1e3)
+    op = operating_point(t, 30e3, 7, slope=slopes, drawbar_angle=A15)
+    with pytest.raises(InputError, match="constant"):
+        op.plot()  # the pull does not vary: name the swept input
+    assert len(op.plot(x=("slope", slopes))) >= 4
+
+
+def test_scalar_result_plot_says_it_needs_a_sweep(t, plt):
+    for res in (
+        axle_reactions(t, 30e3),
+        solve_forces(t, 30e3, drawbar_angle=A15),
+        operating_point(t, 30e3, 7, drawbar_angle=A15),
+    ):
+        with pytest.raises(InputError, match="1-D array sweep.*free_body_diagram"):
+            res.plot()
+    grid = axle_reactions(t, np.zeros((2, 2)))
+    with pytest.raises(InputError, match=r"shape \(2, 2\)"):
+        grid.plot()

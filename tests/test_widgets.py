@@ -75,9 +75,11 @@ def slider_points(control):
 
 def test_registry_is_complete():
     assert APP_NAMES == [
+        "ballast",
         "drawbar",
         "handling",
         "lateral_overturn",
+        "lead",
         "operating_point",
         "rearward_overturn",
         "ride",
@@ -99,7 +101,7 @@ def test_app_structure(apps, name):
     assert app.controls, "an app needs at least one control"
     for c in app.controls.values():
         if isinstance(c, (ipywidgets.FloatSlider, ipywidgets.IntSlider)):
-            assert c.continuous_update is False  # a solve runs on every change
+            assert c.continuous_update is True  # the figure follows the hand (coalesced)
     assert set(app.controls) <= set(app.values())
 
 
@@ -286,6 +288,8 @@ DEFAULT_CALLS = {
     "ride": lambda: W.compute_ride(5.0),
     "handling": lambda: W.compute_handling(5.0, 0.05),
     "lateral_overturn": lambda: W.compute_lateral_overturn(4.0, 7.0),
+    "ballast": lambda: W.compute_ballast(0.0, 0.0, 30e3),
+    "lead": lambda: W.compute_lead(0.0, 30e3),
 }
 
 
@@ -344,3 +348,23 @@ def test_drawing_keeps_every_name():
     assert "animate_overturn" in dir(drawing)
     with pytest.raises(AttributeError):
         drawing.no_such_name  # noqa: B018
+
+
+def test_live_updates_are_coalesced():
+    """In a kernel, slider changes only request a frame; a burst leaves no backlog and the
+    last frame shows the last input."""
+    app = W.APPS["drawbar"][1]()
+    app.live = True
+    try:
+        before = app.frames
+        slider = app.controls["drawbar_pull"]
+        for v in range(0, 101, 2):  # 51 changes, faster than frames can be drawn
+            slider.value = float(v)
+        assert app.wait(20.0)
+        drawn = app.frames - before
+        assert 1 <= drawn < 51, drawn
+        assert app.result.drawbar_pull == pytest.approx(100e3)  # the latest value won
+        direct = W.compute_drawbar(100e3)
+        assert app.result.status == direct.status
+    finally:
+        app.live = False

@@ -27,6 +27,7 @@ from .errors import (
     StabilityLimitError,
     TractionLimitError,
 )
+from .results import EngineStallError, ImmobileError
 from .statics import (
     axle_reactions,
     max_drawbar_pull,
@@ -57,6 +58,8 @@ __all__ = [
     "StabilityLimitError",
     "TractionLimitError",
     "EngineTorqueLimitError",
+    "EngineStallError",
+    "ImmobileError",
 ]
 __all__ += ["stability"]
 __all__ += ["ride", "handling"]

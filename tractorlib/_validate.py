@@ -17,6 +17,8 @@ __all__ = [
     "DRAWBAR_ANGLE_LIMIT",
     "slope_and_drawbar_angle",
     "resistance_ratio",
+    "broadcast_shape",
+    "first_where",
 ]
 
 
@@ -30,6 +32,26 @@ def _arr(name, value, unit):
 
 def _first_bad(a, mask):
     return a[mask].flat[0] if a.ndim else float(a)
+
+
+def broadcast_shape(*arrays):
+    """Shape the arguments broadcast to (scalars count as shape ``()``).
+
+    >>> broadcast_shape(1.0, [1.0, 2.0], [[0.0], [1.0]])
+    (2, 2)
+    """
+    return np.broadcast(*[np.asarray(a) for a in arrays]).shape
+
+
+def first_where(values, mask):
+    """First element of ``values`` where ``mask`` holds (the two broadcast together), as
+    a float: the value an error message names.
+
+    >>> first_where([1.0, 2.0, 3.0], [False, True, True])
+    2.0
+    """
+    shape = broadcast_shape(values, mask)
+    return float(np.broadcast_to(values, shape)[np.broadcast_to(mask, shape)].flat[0])
 
 
 def finite(name, value, unit=""):

@@ -30,6 +30,26 @@ from .mode_shapes import _mode_label, _mode_scale, _mode_tuple
 
 __all__ = ["animate_modes", "animate_overturn"]
 
+#: smallest pixels per point at which the frames' text stays readable
+_MIN_DPI = 80.0
+
+
+def _font_scale():
+    """Factor on the font sizes so text stays readable in frames saved at a low dpi.
+
+    Frames are saved at ``rcParams["savefig.dpi"]`` (the notebooks use 60 to keep the
+    animations small): below :data:`_MIN_DPI` every font grows by ``_MIN_DPI / dpi``
+    (a 10 pt label is then 11 px high at 60 dpi instead of 8).
+    """
+    dpi = plt.rcParams["savefig.dpi"]
+    if dpi == "figure":
+        dpi = plt.rcParams["figure.dpi"]
+    return max(1.0, _MIN_DPI / float(dpi))
+
+
+def _fonts(k):
+    return {"font.size": 10.0 * k, "legend.fontsize": 8.0 * k}
+
 
 def animate_modes(tractor, modes, amplitude=0.15, frames=40, interval=50):
     """Animation of the bounce--pitch modes, one panel per mode (sec. 14.7).
@@ -52,19 +72,27 @@ def animate_modes(tractor, modes, amplitude=0.15, frames=40, interval=50):
     if not ms:
         raise InputError("modes", modes, "at least one mode")
     v.integer_at_least("frames", frames, 2)
-    fig, axes = plt.subplots(
-        len(ms), 1, figsize=(6, 2.9 * len(ms)), layout="constrained", squeeze=False
-    )
-    moving = []
-    for i, (f, Z, Th) in enumerate(ms):
-        ax = axes[i, 0]
-        k = _mode_scale(tractor, Z, Th, amplitude)
-        draw_tractor(
-            ax, tractor, pivot="cg", color="0.5", linestyle="--", show_cg=False, show_hitch=False
+    fk = _font_scale()
+    with plt.rc_context(_fonts(fk)):
+        fig, axes = plt.subplots(
+            len(ms), 1, figsize=(6, 2.9 * len(ms)), layout="constrained", squeeze=False
         )
-        sk = draw_tractor(ax, tractor, pivot="cg")
-        ax.set_title(_mode_label(i, f, Z, Th, tractor), fontsize=10)
-        moving.append((sk, k * Z, k * Th))
+        moving = []
+        for i, (f, Z, Th) in enumerate(ms):
+            ax = axes[i, 0]
+            k = _mode_scale(tractor, Z, Th, amplitude)
+            draw_tractor(
+                ax,
+                tractor,
+                pivot="cg",
+                color="0.5",
+                linestyle="--",
+                show_cg=False,
+                show_hitch=False,
+            )
+            sk = draw_tractor(ax, tractor, pivot="cg")
+            ax.set_title(_mode_label(i, f, Z, Th, tractor), fontsize=10 * fk)
+            moving.append((sk, k * Z, k * Th))
 
     def update(i):
         s = math.sin(2 * math.pi * i / frames)
@@ -78,8 +106,10 @@ def animate_modes(tractor, modes, amplitude=0.15, frames=40, interval=50):
     return anim
 
 
-def animate_overturn(tractor, times, theta, slope=0.0, frames=60, interval=50, chassis=True):
-    """Animation of a rearward overturn from a pitch history theta(t) (sec. 14.6, eq. 14.27).
+def animate_overturn(
+    tractor, times, theta, slope=0.0, frames=60, interval=50, chassis=True, title=None
+):
+    """Animation of a pitch history theta(t) about the rear axle (sec. 14.6, eq. 14.27).
 
     Parameters
     ----------
@@ -91,6 +121,9 @@ def animate_overturn(tractor, times, theta, slope=0.0, frames=60, interval=50, c
     interval : int, ms between frames
     chassis : bool -- if True the balance line uses the chassis CG (the body that rotates,
         sec. 14.6); otherwise the tractor CG
+    title : str, optional -- default from the history: "rearward overturn about the rear
+        axle" if theta reaches the balance angle, else "front lifts ..., no overturn"
+        (with the largest pitch and whether it comes back down)
 
     The left panel shows the tractor turning about the rear axle with a dotted vertical
     through the axle: once the CG crosses it the tractor has passed static instability
@@ -127,24 +160,36 @@ def animate_overturn(tractor, times, theta, slope=0.0, frames=60, interval=50, c
         theta1 = tractor.theta1t
     balance = math.degrees(math.pi / 2 - theta1 - slope)
 
-    fig, (ax, ax2) = plt.subplots(
-        1, 2, figsize=(9, 3.8), layout="constrained", gridspec_kw=dict(width_ratios=[1.6, 1])
-    )
-    draw_tractor(ax, tractor, slope=slope, color="0.5", linestyle="--", alpha=0.8)
-    sk = draw_tractor(ax, tractor, slope=slope)
-    axle = sk.points["rear_axle"]
-    ax.axvline(axle[0], color="C3", ls=":", lw=1)
-    L = tractor.wheelbase
-    ax.set_xlim(-2.2, L + 1.2)
-    ax.set_ylim(-0.3, max(2.4 * tractor.r_r + 0.6, tractor.r_r + L + 1.0))
-    ax.set_title("rearward overturn about the rear axle", fontsize=10)
-    label = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", fontsize=9)
-    ax2.plot(tt, np.degrees(th), "C0-")
-    ax2.axhline(balance, color="C3", ls=":", lw=1)
-    ax2.text(tt[0], balance, " balance (CG over axle)", color="C3", va="bottom", fontsize=8)
-    (dot,) = ax2.plot([], [], "o", color="C1")
-    ax2.set_xlabel("time (s)")
-    ax2.set_ylabel("pitch theta (deg)")
+    if title is None:
+        top = math.degrees(float(np.max(th)))
+        if top >= balance:
+            title = "rearward overturn about the rear axle"
+        elif abs(math.degrees(th[-1])) <= 1.0:
+            title = f"front lifts (up to {top:.1f} deg) and recovers: no overturn"
+        else:
+            title = f"front lifts (up to {top:.1f} deg), no overturn"
+    fk = _font_scale()
+    with plt.rc_context(_fonts(fk)):
+        fig, (ax, ax2) = plt.subplots(
+            1, 2, figsize=(9, 3.8), layout="constrained", gridspec_kw=dict(width_ratios=[1.6, 1])
+        )
+        draw_tractor(ax, tractor, slope=slope, color="0.5", linestyle="--", alpha=0.8)
+        sk = draw_tractor(ax, tractor, slope=slope)
+        axle = sk.points["rear_axle"]
+        ax.axvline(axle[0], color="C3", ls=":", lw=1)
+        L = tractor.wheelbase
+        ax.set_xlim(-2.2, L + 1.2)
+        ax.set_ylim(-0.3, max(2.4 * tractor.r_r + 0.6, tractor.r_r + L + 1.0))
+        ax.set_title(title, fontsize=10 * fk)
+        label = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", fontsize=9 * fk)
+        ax2.plot(tt, np.degrees(th), "C0-")
+        ax2.axhline(balance, color="C3", ls=":", lw=1)
+        ax2.text(
+            tt[0], balance, " balance (CG over axle)", color="C3", va="bottom", fontsize=8 * fk
+        )
+        (dot,) = ax2.plot([], [], "o", color="C1")
+        ax2.set_xlabel("time (s)")
+        ax2.set_ylabel("pitch theta (deg)")
 
     def update(i):
         sk.update(pitch=fth[i])

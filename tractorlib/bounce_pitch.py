@@ -27,6 +27,7 @@ from scipy import linalg
 from . import _validate as v
 from .errors import InputError, PhysicalLimitError
 from .results import Result, result, scalar_or_array
+from .units import GRAVITY
 
 __all__ = [
     "SpringRates",
@@ -128,7 +129,7 @@ class RideModel:
     front_drop : float, m -- b2 = h2t sin(theta2t), front-axle centre below the CG
     K_f, K_r : float, N/m -- axle-total tyre spring rates (> 0)
     C_f, C_r : float, N s/m -- axle-total damping rates (>= 0, default 0)
-    gravity : float, m/s^2
+    gravity : float, m/s^2 -- default :data:`tractorlib.units.GRAVITY` (the book's 9.806)
 
     >>> m = RideModel(10000.0, 28000.0, 2.7, 1.2, 0.2, 0.4, 7e5, 1.5e6)
     >>> round(m.coefficients()["K3"], 1)
@@ -145,7 +146,7 @@ class RideModel:
     K_r: float
     C_f: float = 0.0
     C_r: float = 0.0
-    gravity: float = 9.806
+    gravity: float = GRAVITY
 
     def __post_init__(self):
         v.positive("mass", self.mass, "kg")

@@ -27,7 +27,8 @@ import numpy as np
 
 from . import _validate as v
 from .errors import EngineTorqueLimitError, InputError
-from .traction import PowerLawDeflection, coefficients_for
+from .results import EngineStallError
+from .traction import DeflectionLaw, PowerLawDeflection, coefficients_for
 
 __all__ = ["Tire", "Axle", "Hitch", "EngineCurve", "Drivetrain"]
 
@@ -93,8 +94,11 @@ class Tire(_Summary):
         N.
     inflation_pressure : float
         Pa.
-    deflection_law : PowerLawDeflection
-        The load--deflection relation (the stand-in for Problem 13.3).
+    deflection_law : DeflectionLaw
+        The load--deflection relation (the stand-in for Problem 13.3): any object with
+        ``deflection(load)`` and ``spring_rate(load)``, see
+        :class:`tractorlib.traction.DeflectionLaw` (the data files give a
+        :class:`~tractorlib.traction.PowerLawDeflection`).
     cornering_stiffness : float or None
         N/rad per tyre (sec. 14.8).
 
@@ -114,7 +118,7 @@ class Tire(_Summary):
     rolling_circumference: float
     rated_load: float
     inflation_pressure: float
-    deflection_law: PowerLawDeflection
+    deflection_law: DeflectionLaw
     cornering_stiffness: float | None = None
 
     def __post_init__(self):
@@ -293,10 +297,15 @@ class Hitch(_Summary):
 
 @dataclass(frozen=True, repr=False)
 class EngineCurve(_Summary):
-    """Full-throttle engine torque versus speed, piecewise linear through the points.
+    """Full-throttle engine torque versus speed, piecewise linear through the points, with
+    the engine's lowest running speed.
 
-    The operating point (problem 14.5(c)) lies on the part of the curve from the peak
-    torque upward in speed, where torque must not increase with speed.
+    The operating point (problem 14.5(c)) lies on the part of the curve from the largest
+    torque of the running range (speeds from ``lowest_speed`` up) upward in speed, where
+    torque must not increase with speed. A load that needs more torque than the running
+    range gives pulls the engine below its lowest running speed: it stalls (status
+    ``"stall"``, :class:`~tractorlib.results.EngineStallError`), even where the curve
+    itself (extended, like the book's linearisation, towards standstill) would give it.
 
     Parameters
     ----------
@@ -304,21 +313,39 @@ class EngineCurve(_Summary):
         Engine speeds, rad/s, strictly increasing.
     torques : tuple of float
         Full-throttle torques at those speeds, N m, >= 0.
+    lowest_speed : float
+        Lowest running (lugging) speed, rad/s, from ``speeds[0]`` to below high idle
+        (default 0: the whole curve is usable). See ``data/README.md`` for the homework
+        engine's 1400 rpm.
+
+    Attributes
+    ----------
+    max_torque : float
+        Largest torque on the whole curve, N m.
+    max_running_torque : float
+        Largest torque at or above ``lowest_speed``, N m: the most the running engine gives.
+    max_speed : float
+        High idle, rad/s.
 
     Examples
     --------
     >>> from tractorlib.units import rpm
-    >>> e = EngineCurve((0.0, 2150 * rpm, 2400 * rpm), (1360.0, 500.0, 0.0))
+    >>> e = EngineCurve((0.0, 2150 * rpm, 2400 * rpm), (1360.0, 500.0, 0.0), 1400 * rpm)
     >>> e
-    EngineCurve(3 points, max_torque=1360 N m, max_speed=251.3 rad/s)
-    >>> round(float(e.torque(2000 * rpm)), 1)
-    560.0
-    >>> round(float(e.speed_for_torque(629.1)) / rpm, 1)
-    1827.3
+    EngineCurve(3 points, max_torque=1360 N m, max_speed=251.3 rad/s, lowest_speed=146.6 rad/s)
+    >>> round(float(e.torque(2000 * rpm)), 1), round(e.max_running_torque, 1)
+    (560.0, 800.0)
+    >>> round(float(e.speed_for_torque(629.0)) / rpm, 1)
+    1827.5
+    >>> e.speed_for_torque(900.0)
+    Traceback (most recent call last):
+    ...
+    tractorlib.results.EngineStallError: engine torque needed 900.0 N m exceeds the 800.0 N m the engine gives at or above its lowest running speed (1400 rpm): it stalls
     """
 
     speeds: tuple
     torques: tuple
+    lowest_speed: float = 0.0
 
     def __post_init__(self):
         s = np.asarray(self.speeds, dtype=float)
@@ -340,12 +367,25 @@ class EngineCurve(_Summary):
             )
         object.__setattr__(self, "speeds", tuple(s.tolist()))
         object.__setattr__(self, "torques", tuple(t.tolist()))
+        lo = float(self.lowest_speed)
+        if lo != 0.0 or s[0] != 0.0:
+            v.in_range("lowest_speed", lo, float(s[0]), float(s[-1]), "rad/s", hi_open=True)
+        object.__setattr__(self, "lowest_speed", lo)
+        # the running branch: from the largest running torque up to high idle
+        keep = s > lo
+        rs = np.concatenate(([max(lo, s[0])], s[keep]))
+        rt = np.concatenate(([float(np.interp(rs[0], s, t))], t[keep]))
+        j = int(np.argmax(rt))
+        object.__setattr__(self, "_branch", (rt[j:][::-1].copy(), rs[j:][::-1].copy()))
 
     def _line(self):
-        return (
+        text = (
             f"{len(self.speeds)} points, max_torque={_num(self.max_torque, 'N m')}, "
             f"max_speed={_num(self.max_speed, 'rad/s')}"
         )
+        if self.lowest_speed > 0:
+            text += f", lowest_speed={_num(self.lowest_speed, 'rad/s')}"
+        return text
 
     def _rows(self):
         rpm = 30 / math.pi
@@ -353,14 +393,21 @@ class EngineCurve(_Summary):
             ("points", str(len(self.speeds))),
             ("peak torque", _num(self.max_torque, "N m")),
             ("high idle", f"{_num(self.max_speed, 'rad/s')} ({_num(self.max_speed * rpm, 'rpm')})"),
+            ("lowest running speed", _num(self.lowest_speed * rpm, "rpm")),
+            ("most torque while running", _num(self.max_running_torque, "N m")),
             ("speeds", ", ".join(_num(x * rpm) for x in self.speeds) + " rpm"),
             ("torques", ", ".join(_num(x) for x in self.torques) + " N m"),
         ]
 
     @property
     def max_torque(self):
-        """Peak torque, N m."""
+        """Peak torque of the whole curve, N m (may lie below the lowest running speed)."""
         return max(self.torques)
+
+    @property
+    def max_running_torque(self):
+        """Largest torque at or above the lowest running speed, N m."""
+        return float(self._branch[0][-1])
 
     @property
     def max_speed(self):
@@ -368,7 +415,8 @@ class EngineCurve(_Summary):
         return self.speeds[-1]
 
     def torque(self, speed):
-        """Full-throttle torque (N m) at engine speed (rad/s); zero above high idle."""
+        """Full-throttle torque (N m) at engine speed (rad/s); zero above high idle (the
+        curve as given, also below the lowest running speed)."""
         s = np.asarray(v.nonnegative("engine_speed", speed, "rad/s"), dtype=float)
         out = np.interp(s, self.speeds, self.torques, right=0.0)
         return float(out) if out.ndim == 0 else out
@@ -377,24 +425,35 @@ class EngineCurve(_Summary):
         """Full-throttle power (W) at engine speed (rad/s)."""
         return np.asarray(self.torque(speed)) * np.asarray(speed)
 
+    def _speed(self, torque):
+        """Speed (rad/s) on the running branch for torques (vectorised, no checks)."""
+        return np.interp(torque, *self._branch)
+
     def speed_for_torque(self, torque):
-        """Engine speed (rad/s) at which the full-throttle curve gives ``torque`` (N m).
+        """Engine speed (rad/s) at which the full-throttle curve gives ``torque`` (N m),
+        on the running branch (at or above :attr:`lowest_speed`).
 
         Raises
         ------
         EngineTorqueLimitError
-            if the torque exceeds the peak torque.
+            if the torque exceeds the peak torque of the curve.
+        EngineStallError
+            (a subclass) if it exceeds :attr:`max_running_torque` only: the curve gives it
+            below the lowest running speed alone.
         """
         t = np.asarray(v.nonnegative("engine_torque", torque, "N m"), dtype=float)
-        if np.any(t > self.max_torque * (1 + 1e-12)):
+        need = float(np.max(t)) if t.size else 0.0
+        if need > self.max_torque * (1 + 1e-12):
             raise EngineTorqueLimitError(
-                f"engine torque needed {float(np.max(t)):.1f} N m exceeds the maximum "
-                f"{self.max_torque:.1f} N m"
+                f"engine torque needed {need:.1f} N m exceeds the maximum {self.max_torque:.1f} N m"
             )
-        k = int(np.argmax(self.torques))
-        ts = np.asarray(self.torques[k:])[::-1]
-        ss = np.asarray(self.speeds[k:])[::-1]
-        out = np.interp(t, ts, ss)
+        if need > self.max_running_torque * (1 + 1e-12):
+            raise EngineStallError(
+                f"engine torque needed {need:.1f} N m exceeds the "
+                f"{self.max_running_torque:.1f} N m the engine gives at or above its lowest "
+                f"running speed ({self.lowest_speed * 30 / math.pi:.0f} rpm): it stalls"
+            )
+        out = self._speed(t)
         return float(out) if out.ndim == 0 else out
 
 

@@ -335,26 +335,11 @@ def _mass_properties(rd, data, weight_g, wheelbase, front, rear):
     wheel = rd.table(meas, "rear_wheel", "measurements")
     wheel_weight = rd.qty(wheel, "weight", "force", w4)
     wheel_inertia = rd.qty(wheel, "inertia", "inertia", w4)
-    mw = rear.tires * wheel_weight / weight_g
-    derivation = (
-        ("weight", weight),
-        ("cg_ahead", l),
-        ("raised_front_load", rf_raised),
-        ("tilt_angle", measurement.raised_tilt_angle(wheelbase, slr_f, slr_r, n)),
-        ("cg_height", h),
-        ("pivot_to_cg", ro),
-        ("pitch_inertia", iyyt),
-        ("rear_wheel_weight_each", wheel_weight),
-    )
-    return dict(
-        mass=mass,
-        cg_ahead=l,
-        cg_height=h,
-        pitch_inertia=iyyt,
-        rear_wheel_mass=mw,
-        rear_wheel_inertia=rear.tires * wheel_inertia,
-        yaw_inertia=None,
-    ), derivation
+    tilt = measurement.raised_tilt_angle(wheelbase, slr_f, slr_r, n)
+    found = (weight, l, rf_raised, tilt, h, ro, iyyt)
+    each = (wheel_weight, wheel_inertia, rear.tires)
+    props = measurement.measured_mass_properties(*found, each, weight_g)
+    return props, props.pop("derivation")
 
 
 def load_tractor(path=HOMEWORK_TRACTOR, tires=None, deflection=None, hitch="standard"):
@@ -463,7 +448,10 @@ def load_tractor(path=HOMEWORK_TRACTOR, tires=None, deflection=None, hitch="stan
         raise DataFileError(
             path, "engine.torque_Nm", f"{len(speeds)} values, one per speed", len(torques)
         )
-    engine = rd.wrap("engine", EngineCurve, tuple(speeds), tuple(torques))
+    lowest = rd.qty(et, "lowest_speed", "angular_speed", "engine", required=False)
+    engine = rd.wrap(
+        "engine", EngineCurve, tuple(speeds), tuple(torques), 0.0 if lowest is None else lowest
+    )
     dtt = rd.table(data, "drivetrain")
     ratios = rd.value(dtt, "gear_ratios", (list,), "drivetrain")
     if not ratios or not all(

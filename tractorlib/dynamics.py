@@ -1,140 +1,68 @@
-"""Planar equations of motion of the tractor, simulated (section 14.3, eqs 14.1--14.14).
+"""Simulated runs of the tractor's planar equations of motion (section 14.3, eqs 14.1--14.14).
 
-The chapter writes the Newton--Euler equations of the rear wheels (14.1--14.4) and of the
-chassis (14.5--14.7), ties them together with the axle constraint (14.8--14.9) and notes
-that they are hard to solve by hand. This module integrates them numerically with
-:func:`scipy.integrate.solve_ivp` (LSODA by default: the slip and engine-curve terms
-make the wheel-spin equation stiff). It is small on purpose: every force of the chapter
-is a line or two of ``PlanarModel._eval``, and :meth:`PlanarModel.forces` reports them all.
+Section 14.3 writes the equations of motion of the rear wheels and the chassis and leaves
+them unsolved; the later sections take them apart (the statics of 14.4--14.5 set every
+acceleration to zero, the overturn of 14.6 holds the rear wheels, the ride of 14.7 holds
+their speed). This module runs them whole, in the chapter's scenarios, each one call that
+returns a :class:`~tractorlib.simulation.Simulation`:
 
-Bodies and coordinates
-----------------------
-Two rigid bodies: the **chassis** (everything but the rear wheels; ``tractor.chassis``,
-problem 14.3) and the **rear wheels** (``rear_wheel_mass``, ``rear_wheel_inertia``), joined
-at the rear axle. The generalised coordinates are
+* :func:`constant_pull` -- a steady drawbar pull from a rolling start; it settles at the
+  operating point of 14.4--14.5 (:func:`tractorlib.statics.operating_point`);
+* :func:`front_lift` -- a pull above the stability limit (14.21) on the high hitch
+  :data:`HIGH_HITCH` lifts the front wheels: overturn, or recovery by declutching;
+* :func:`post_chained` -- problem 14.8, the wheels chained to a post (14.26--14.29);
+* :func:`terrain` -- constant speed over a :class:`~tractorlib.terrain_profiles.Bump` or a
+  :class:`~tractorlib.terrain_profiles.RoughProfile` (the ride problem of 14.7);
+* :func:`free_vibration` -- bounce and pitch released from rest (14.38--14.45).
 
-* ``x_w`` -- rear-axle centre along the ground, forward (m);
-* ``z_w`` -- rear-axle centre normal to the ground, **downward** (m; the book's Z);
-* ``theta`` -- chassis pitch from the book's reference attitude, nose-up (rad);
-* ``phi_w`` -- rear-wheel angle *relative to the chassis*, forward rolling (rad).
+The work is shared by three modules, each with one job, whose public names are also
+importable from here (``tractorlib.dynamics.PlanarModel`` and so on):
 
-With a driven front axle (``tractor.front.driven``, problem 14.7) a fifth coordinate,
-the front-wheel angle relative to the chassis ``phi_wf``, is reported. The mechanical
-drive of eq. 14.20 fixes it to the rear wheel, ``phi_wf' = (G_r/G_f) phi_w'``, so it is a
-kinematic coordinate, not an independent degree of freedom (an optional front-wheel spin
-inertia, which the data file does not give, enters the mass matrix through that ratio).
-In 2WD the front wheels' rotation is neglected (chapter assumption 3).
-
-The chassis-CG position follows from the axle constraint (14.8--14.9),
-``x_c = x_w + h1c cos(theta1c + theta)``, ``z_c = z_w - h1c sin(theta1c + theta)``.
-The equations of motion are Lagrange's equations for these coordinates; written out
-they are the book's 14.1--14.7 with the bearing forces ``H_r``, ``V_r`` eliminated.
-
-Forces (all from the chapter)
------------------------------
-* **Gravity** on a slope ``beta``: ``W sin(beta)`` rearward, ``W cos(beta)`` into the
-  ground, on the chassis CG and on the rear axle.
-* **Tyres.** Each axle is a vertical spring in parallel with a damper between the axle
-  centre and the ground point below it (Fig. 14.7). The spring is the tyre's own
-  load--deflection law (default; any :class:`~tractorlib.traction.DeflectionLaw`, its
-  load at a deflection from :meth:`~tractorlib.traction.AxleTires.load_at`) or its
-  linearisation at the static load (``tire.spring_rate``, ``tire_model="linear"``). The
-  undeflected radius is placed so that the static equilibrium on level ground has the
-  axle centres at the rolling radii -- the attitude the statics of 14.4 and the ride model
-  of 14.7 call ``theta = 0``. The tyre force can only push: it is ``max(0, spring +
-  damper)`` and zero once the tyre leaves the ground. The damping rate of an axle is
-  ``C = 2 zeta sqrt(K R_s / g)`` (``damping_ratio`` zeta; the chapter gives no value).
-  A tyre deflected to its section height has its rim on the ground, outside the model:
-  the run stops there with status ``"deflection"`` (the law is never capped).
-* **Traction** (Brixius, eqs 14.20 and 14.22, per single tyre times the number of tyres):
-  the normal reaction ``R`` and the motion resistance ``TF = rho R`` act through the wheel
-  centre (the 4WD force system of 14.20, exact because ``TF r = R e``); the gross traction
-  ``F = mu_g R`` acts a rolling radius below it and its moment ``F r`` loads the wheel (14.4).
-  The mobility number uses the tyre's current load and its deflection law; spring,
-  energy and traction all come from :class:`~tractorlib.traction.AxleTires`, the tyre
-  model the statics use.
-* **Slip** (14.13) is ``s = (r omega - v)/max(|r omega|, |v|, v_eps)`` with ``omega`` the
-  wheel's absolute spin and ``v`` the axle's forward speed. Above the regularisation
-  speed ``v_eps`` (``slip_speed``, default 0.02 m/s) this is exactly 14.13 when driving
-  and the usual braking slip ``r omega / v - 1`` when braking; below it the slip -- and so
-  the traction -- goes smoothly to zero with the slip velocity instead of dividing by zero.
-  (14.13 divides by the wheel speed relative to the chassis; the two agree whenever
-  ``theta' = 0``, in particular at every steady state.) For negative slip the
-  slip-dependent parts of the Brixius relations are mirrored (``mu_g - mu0`` odd,
-  ``rho`` even in ``s``), and ``TF`` always opposes the axle's travel.
-* **Drive line** (14.14): ``T_r = eta G_r T_e`` with ``T_e`` the full-throttle curve
-  (times ``throttle``) at the engine speed ``G_r phi_w'``; zero when declutched. For 4WD
-  the same engine work drives both axles (14.23): the generalised force on ``phi_w`` is
-  ``eta G_r T_e - F_r r_r - (G_r/G_f) F_f r_f``. Engine and drive-line inertia are not in
-  the data and are neglected.
-* **Drawbar** ``P`` at the hitch, at ``drawbar_angle`` alpha toward the ground (14.5--14.7);
-  it is a given pull ``P cos(alpha)`` that acts while the tractor moves forward (an
-  implement's draft; it fades to zero below ``slip_speed`` so a stopped tractor is not
-  dragged backward), optionally a function of time and speed.
-
-Steady state versus the rigid statics
--------------------------------------
-At a steady pull the simulation settles where 14.20 balances, with one difference the
-statics leave out: on its tyres the tractor pitches nose-up under the pull (rear tyres
-compress, front tyres extend; about 0.6 deg at 30 kN for the homework tractor), which
-moves the weight's and the drawbar's moment arms a little. The reactions then differ
-from :func:`tractorlib.statics.operating_point` by about 0.3 % on level ground (0.5 % on
-a 10 deg slope); slip, speeds and engine speed agree to 1e-4 or better.
-
-Constraint modes (``PlanarModel.mode``)
----------------------------------------
-``"free"``
-    all four coordinates free (the general case).
-``"ride"``
-    the rear wheels turn at a constant speed relative to the chassis (``phi_w'' = 0``,
-    assumption of section 14.7: the drive line holds the wheel speed). With traction and
-    drawbar off, nothing acts along the ground, so the tractor CG travels at constant speed
-    and the model is the nonlinear parent of 14.30--14.35.
-``"post"``
-    problem 14.8: the rear wheels are held (``x_w``, ``z_w`` fixed, wheels cannot turn) and
-    only the chassis pitches about the axle (14.26).
+* :mod:`tractorlib.planar` -- :class:`~tractorlib.planar.PlanarModel`: the equations, the
+  chapter's forces (tyres, Brixius traction, slip, drive line, drawbar) and the
+  integration, with the overturn and tyre-deflection stops;
+* :mod:`tractorlib.simulation` -- the result: :class:`~tractorlib.simulation.Simulation`,
+  :data:`~tractorlib.simulation.CHANNELS`, :data:`~tractorlib.simulation.CHANNEL_UNITS`;
+* :mod:`tractorlib.terrain_profiles` -- the inputs: ground profiles and
+  :class:`~tractorlib.terrain_profiles.Implement` draft.
 
 Examples
 --------
 >>> import numpy as np
 >>> from tractorlib import load_tractor
->>> from tractorlib import dynamics
 >>> t = load_tractor()
->>> run = dynamics.constant_pull(t, 30e3, gear=7, drawbar_angle=np.radians(15), duration=20)
+>>> run = constant_pull(t, 30e3, gear=7, drawbar_angle=np.radians(15), duration=20)
 >>> run.status
 'ok'
 >>> round(run.final("travel_speed"), 2), round(run.final("R_f") / 1e3, 1)
 (1.98, 34.2)
+>>> post_chained(t, initial_pitch_rate=1.2).status     # falls back and bottoms its front tyres
+'deflection'
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import replace
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from . import _validate as v
-from .errors import InputError
-from .traction import AxleTires
+
+# re-exported (the redundant ``as`` marks them so): every ``tractorlib.dynamics.X`` of the
+# module before the split keeps working; each is documented once, in its own module
+from .planar import PlanarModel as PlanarModel
+from .simulation import CHANNEL_UNITS as CHANNEL_UNITS
+from .simulation import CHANNELS as CHANNELS
+from .simulation import Simulation as Simulation
+from .terrain_profiles import Bump as Bump
+from .terrain_profiles import Implement as Implement
+from .terrain_profiles import RoughProfile as RoughProfile
 from .tractor import Hitch
 from .units import rpm
 
-__all__ = [
-    "PlanarModel",
-    "Simulation",
-    "Bump",
-    "RoughProfile",
-    "Implement",
-    "constant_pull",
-    "front_lift",
-    "post_chained",
-    "terrain",
-    "free_vibration",
-    "CHANNELS",
-    "HIGH_HITCH",
-]
+# the names defined here (the re-exported ones are listed in their own modules)
+__all__ = ["constant_pull", "front_lift", "post_chained", "terrain", "free_vibration", "HIGH_HITCH"]
 
 #: A hitch point 0.3 m behind and 0.5 m *above* the rear-axle centre (a chain hooked high,
 #: e.g. on the top-link bracket): the classic cause of a rearward overturn, and the default
@@ -142,747 +70,7 @@ __all__ = [
 #: out of traction before its front wheels lift far, as 14.4(b) shows.)
 HIGH_HITCH = Hitch(behind=0.3, below=-0.5)
 
-#: Named channels of a :class:`Simulation` (SI units).
-CHANNELS = {
-    "x_w": "rear-axle position along the ground, m",
-    "z_w": "rear-axle position, downward, m",
-    "theta": "pitch, nose-up, rad",
-    "phi_w": "rear-wheel angle relative to the chassis, rad",
-    "phi_wf": "front-wheel angle relative to the chassis (4WD), rad",
-    "travel_speed": "rear-axle forward speed, m/s",
-    "pitch_rate": "rad/s",
-    "R_f": "front normal reaction (axle), N",
-    "R_r": "rear normal reaction (axle), N",
-    "F_f": "front gross traction, N",
-    "F_r": "rear gross traction, N",
-    "TF_f": "front motion resistance, N",
-    "TF_r": "rear motion resistance, N",
-    "s_f": "front slip",
-    "s_r": "rear slip",
-    "P": "drawbar force, N",
-    "engine_speed": "rad/s",
-    "engine_torque": "N m",
-    "axle_torque": "T_r, N m",
-    "clutch": "1 engaged, 0 open",
-}
 
-
-# ------------------------------------------------------------------------- profiles
-@dataclass(frozen=True)
-class Bump:
-    """A (1 - cos) bump of ``height`` (m, upward positive) and ``length`` (m) starting at
-    ``start`` (m along the ground). Returns the book's ground input ``z_g`` (downward
-    positive, so a bump is negative) and its slope ``dz_g/dx``.
-
-    >>> b = Bump(start=1.0, length=0.5, height=0.05)
-    >>> [round(float(z), 3) for z in b(np.array([0.0, 1.25, 2.0]))[0]]
-    [0.0, -0.05, 0.0]
-    """
-
-    start: float
-    length: float
-    height: float
-
-    def __post_init__(self):
-        v.finite("start", self.start, "m")
-        v.positive("length", self.length, "m")
-        v.finite("height", self.height, "m")
-
-    def __call__(self, x):
-        if isinstance(x, float):  # scalar fast path (inside the ODE)
-            u = (x - self.start) / self.length
-            if u <= 0.0 or u >= 1.0:
-                return 0.0, 0.0
-            a = 2 * math.pi * u
-            return (
-                -0.5 * self.height * (1 - math.cos(a)),
-                -0.5 * self.height * (2 * math.pi / self.length) * math.sin(a),
-            )
-        u = (np.asarray(x, dtype=float) - self.start) / self.length
-        inside = (u > 0) & (u < 1)
-        w = 2 * math.pi / self.length
-        z = np.where(inside, -0.5 * self.height * (1 - np.cos(2 * math.pi * u)), 0.0)
-        dz = np.where(inside, -0.5 * self.height * w * np.sin(2 * math.pi * u), 0.0)
-        return z, dz
-
-
-@dataclass(frozen=True)
-class RoughProfile:
-    """A rough field: a sum of sinusoids with random phases, wavelengths from
-    ``shortest`` to ``longest`` (m), amplitudes falling as wavelength^1 (a typical field
-    spectrum) and scaled to ``rms`` (m). Deterministic for a given ``seed``.
-
-    >>> p = RoughProfile(rms=0.02, seed=1)
-    >>> z = p(np.linspace(0, 200, 20001))[0]
-    >>> round(float(np.sqrt(np.mean(z ** 2))), 3)
-    0.02
-    """
-
-    rms: float = 0.02
-    shortest: float = 0.5
-    longest: float = 20.0
-    components: int = 40
-    seed: int = 0
-    _table: tuple = field(default=(), init=False, repr=False, compare=False)
-
-    def __post_init__(self):
-        v.nonnegative("rms", self.rms, "m")
-        v.positive("shortest", self.shortest, "m")
-        v.in_range("longest", self.longest, self.shortest, math.inf, "m", lo_open=True)
-        v.integer_at_least("components", self.components, 1)
-        rng = np.random.default_rng(self.seed)
-        lam = np.geomspace(self.shortest, self.longest, self.components)
-        amp = lam / np.sqrt(np.sum(lam**2) / 2) * self.rms
-        k = 2 * math.pi / lam
-        ph = rng.uniform(0, 2 * math.pi, self.components)
-        object.__setattr__(self, "_table", (amp, k, ph))
-
-    def __call__(self, x):
-        amp, k, ph = self._table
-        if isinstance(x, float):  # scalar fast path (inside the ODE)
-            arg = k * x + ph
-            return float(amp @ np.sin(arg)), float((amp * k) @ np.cos(arg))
-        xx = np.asarray(x, dtype=float)[..., None]
-        arg = k * xx + ph
-        return np.sum(amp * np.sin(arg), axis=-1), np.sum(amp * k * np.cos(arg), axis=-1)
-
-
-@dataclass(frozen=True)
-class Implement:
-    """A towed implement's draft ``P cos(alpha) = draft + speed_coefficient * v^2`` (N, with
-    v in m/s), usable as ``drawbar_pull`` of :class:`PlanarModel`. Like every pull in this
-    module it acts only while the tractor moves forward.
-
-    >>> Implement(20e3, 1e3)(0.0, 2.0)
-    24000.0
-    """
-
-    draft: float
-    speed_coefficient: float = 0.0
-
-    def __post_init__(self):
-        v.nonnegative("draft", self.draft, "N")
-        v.nonnegative("speed_coefficient", self.speed_coefficient, "N s^2/m^2")
-
-    def __call__(self, t, speed):
-        return self.draft + self.speed_coefficient * speed * speed
-
-
-def _flat(x):
-    return 0.0, 0.0
-
-
-# ------------------------------------------------------------------------- the model
-def _clip(x, lo, hi):
-    return lo if x < lo else hi if x > hi else x
-
-
-class _TyreAxle:
-    """Spring, damper and Brixius traction of one axle, all from the one tyre model
-    (:class:`tractorlib.traction.AxleTires`, its plain-float methods for speed)."""
-
-    def __init__(self, axle, static_load, radius, gravity, damping_ratio, model, cone_index):
-        tyres = AxleTires(axle, cone_index)
-        self.tyres = tyres
-        self.n = tyres.tires
-        w_s = static_load / self.n
-        self.delta_s = tyres.deflection(w_s)  # per tyre static deflection
-        self.K = self.n * tyres.spring_rate(w_s)  # axle rate at static load
-        self.R_s = static_load
-        self.free_radius = radius + self.delta_s  # static attitude: axle at r
-        self.radius = radius
-        self.h = tyres.section_height  # the run stops where a deflection reaches it
-        self.C = 2.0 * damping_ratio * math.sqrt(self.K * static_load / gravity)
-        self.linear = model == "linear"
-        self.delta0 = self.delta_s - self.R_s / self.K  # linear spring's zero-load point
-        self._load_at = tyres.load_at
-        # (F, TF) for normal reaction R, slip and travel direction (-1..1), driven or not
-        self.traction = tyres.traction
-
-    def energy(self, delta):
-        """Potential energy stored in the axle's springs (J)."""
-        if self.linear:
-            d = max(0.0, delta - self.delta0)
-            return 0.5 * self.K * d * d
-        if delta <= 0.0:
-            return 0.0
-        return self.n * self.tyres.energy(delta)
-
-    def normal(self, delta, rate, damped=True):
-        """Normal force of the axle (N), >= 0: spring at the per-tyre deflection ``delta``
-        (m; the tyre law's load, or its linearisation) plus damper at ``rate`` (m/s)."""
-        if self.linear:
-            if delta <= self.delta0:
-                return 0.0
-            f = self.R_s + self.K * (delta - self.delta_s)
-        else:
-            if delta <= 0.0:
-                return 0.0
-            f = self.n * self._load_at(delta)
-        if damped:
-            f += self.C * rate
-        return f if f > 0.0 else 0.0
-
-
-def _slip(r_omega, speed, eps):
-    den = max(abs(r_omega), abs(speed), eps)
-    return _clip((r_omega - speed) / den, -1.0, 1.0)
-
-
-class PlanarModel:
-    """The tractor's planar equations of motion (14.1--14.14) with the chapter's forces.
-
-    Parameters
-    ----------
-    tractor : Tractor -- 2WD or 4WD from ``tractor.front.driven``
-    gear : int -- drive gear (ratio ``G_r``), default 1
-    drawbar_pull : float or callable, N -- ``P cos(alpha)``; a callable ``f(t, speed)``
-        returns it as a function of time (s) and travel speed (m/s)
-    drawbar_angle : float, rad -- alpha, toward the ground
-    slope : float, rad -- beta, uphill positive
-    cone_index, cone_index_front : float, Pa -- soil (front defaults to the rear value)
-    tire_model : {"nonlinear", "linear"} -- tyre spring law (see module notes)
-    damping_ratio : float -- zeta of the tyre dampers (0 for none)
-    traction : bool -- include F and TF (False: frictionless, e.g. for ride or energy checks)
-    throttle : float, 0..1 -- fraction of the full-throttle torque
-    clutch : bool -- clutch engaged at the start
-    engine_speed : float or None, rad/s -- if given, the clutch slips and the engine runs
-        at this speed, so the axle receives ``eta G_r T_e(engine_speed)`` whatever the
-        wheel speed (problem 14.8; see :func:`post_chained`)
-    ground : callable or None -- ``ground(x) -> (z_g, dz_g/dx)``, book convention (down +)
-    mode : {"free", "ride", "post"} -- constraint set (module notes)
-    slip_speed : float, m/s -- slip regularisation speed v_eps
-    front_wheel_inertia : float, kg m^2 -- spin inertia of all front wheels (4WD only)
-
-    >>> from tractorlib import load_tractor
-    >>> m = PlanarModel(load_tractor(), gear=7)
-    >>> y = m.static_state(speed=1.0)
-    >>> f = m.forces(0.0, y)
-    >>> round(f["R_f"]), round(f["R_r"])      # level, no pull: the static axle loads, N
-    (44686, 55218)
-    """
-
-    def __init__(
-        self,
-        tractor,
-        gear=1,
-        drawbar_pull=0.0,
-        drawbar_angle=0.0,
-        slope=0.0,
-        cone_index=1750e3,
-        cone_index_front=None,
-        tire_model="nonlinear",
-        damping_ratio=0.1,
-        traction=True,
-        throttle=1.0,
-        clutch=True,
-        engine_speed=None,
-        ground=None,
-        mode="free",
-        slip_speed=0.02,
-        front_wheel_inertia=0.0,
-    ):
-        t = tractor
-        self.tractor = t
-        self.G = t.drivetrain.ratio(gear)
-        self.gear = gear
-        self.eta = t.drivetrain.efficiency
-        self.four = bool(t.front.driven and t.rear.driven)
-        self.rho = 1.0 / t.drivetrain.front_to_rear_ratio if self.four else 0.0
-        if callable(drawbar_pull):
-            self.pull = drawbar_pull
-        else:
-            p0 = v.nonnegative("drawbar_pull", drawbar_pull, "N")
-            self.pull = lambda tt, vv, p0=p0: p0
-        self.alpha = v.in_range(
-            "drawbar_angle",
-            drawbar_angle,
-            -math.pi / 2,
-            math.pi / 2,
-            "rad",
-            lo_open=True,
-            hi_open=True,
-        )
-        self.beta = v.in_range("slope", slope, -math.pi / 3, math.pi / 3, "rad")
-        ci = v.positive("cone_index", cone_index, "Pa")
-        cif = (
-            ci
-            if cone_index_front is None
-            else v.positive("cone_index_front", cone_index_front, "Pa")
-        )
-        if tire_model not in ("nonlinear", "linear"):
-            raise InputError("tire_model", repr(tire_model), "'nonlinear' or 'linear'")
-        self.tire_model = tire_model
-        self.zeta = v.nonnegative("damping_ratio", damping_ratio)
-        self.traction_on = bool(traction)
-        self.throttle = v.in_range("throttle", throttle, 0.0, 1.0)
-        self.clutch = bool(clutch)
-        self.engine_speed = (
-            None if engine_speed is None else v.nonnegative("engine_speed", engine_speed, "rad/s")
-        )
-        self.ground = ground if ground is not None else _flat
-        if mode not in ("free", "ride", "post"):
-            raise InputError("mode", repr(mode), "'free', 'ride' or 'post'")
-        self.mode = mode
-        self.v_eps = v.positive("slip_speed", slip_speed, "m/s")
-        self.I_f = (
-            v.nonnegative("front_wheel_inertia", front_wheel_inertia, "kg m^2")
-            if self.four
-            else 0.0
-        )
-
-        g = t.gravity
-        ch = t.chassis
-        self.m_c, self.a_c, self.b_c, self.I_c = ch.mass, ch.x, ch.z, ch.inertia
-        self.m_w, self.I_w = t.rear_wheel_mass, t.rear_wheel_inertia
-        self.m_t = self.m_c + self.m_w
-        self.W_c, self.W_w = self.m_c * g, self.m_w * g
-        self.h1c2 = self.a_c**2 + self.b_c**2
-        self.theta1c = math.atan2(self.b_c, self.a_c)
-        self.r_r, self.r_f = t.r_r, t.r_f
-        # body-frame points (forward, up) relative to the rear-axle centre at theta = 0
-        self.front_pt = (t.wheelbase, -(t.r_r - t.r_f))
-        self.hitch_pt = (-t.hitch.behind, -t.hitch.below)
-        R_fs, R_rs = t.static_axle_loads
-        self.rear = _TyreAxle(t.rear, R_rs, t.r_r, g, self.zeta, tire_model, ci)
-        self.front = _TyreAxle(t.front, R_fs, t.r_f, g, self.zeta, tire_model, cif)
-        # constraint matrices: q' = B u + c
-        if mode == "free":
-            self.B = np.eye(4)
-        elif mode == "ride":
-            self.B = np.eye(4)[:, :3]
-        else:
-            self.B = np.array([[0.0], [0.0], [1.0], [1.0]])
-        self.nu = self.B.shape[1]
-        self.c = np.zeros(4)
-        self._sb, self._cb = math.sin(self.beta), math.cos(self.beta)
-        self._sa, self._ca = math.sin(self.alpha), math.cos(self.alpha)
-        eng = t.drivetrain.engine
-        self._eng_speeds, self._eng_torques = eng.speeds, eng.torques
-        If, r = self.I_f, self.rho
-        self._J = self.I_c + self.m_c * self.h1c2 + self.I_w
-        self._K = -self.I_w - r * If
-        self._N = self.I_w + r * r * If
-
-    # -- geometry ---------------------------------------------------------------------
-    @staticmethod
-    def _offset(pt, cth, sth):
-        a, b = pt
-        return a * cth - b * sth, -(a * sth + b * cth)  # (dX forward, dZ downward)
-
-    def _qdot(self, y):
-        return self.B @ y[4 : 4 + self.nu] + self.c
-
-    def static_state(self, speed=0.0):
-        """State at the static attitude (theta = 0, axles at the rolling radii), moving at
-        ``speed`` (m/s) with rolling (slip-free) rear wheels."""
-        y = np.zeros(4 + self.nu)
-        y[1] = -self.r_r
-        qd = np.array([speed, 0.0, 0.0, speed / self.r_r])
-        if self.mode == "ride":
-            self.c = np.array([0.0, 0.0, 0.0, speed / self.r_r])
-            y[4:] = qd[:3]
-        elif self.mode == "free":
-            y[4:] = qd
-        return y
-
-    # -- forces -----------------------------------------------------------------------
-    def _velocities(self, yl):
-        if self.mode == "free":
-            return yl[4], yl[5], yl[6], yl[7]
-        if self.mode == "ride":
-            return yl[4], yl[5], yl[6], self.c[3]
-        return 0.0, 0.0, yl[4], yl[4]
-
-    def _eval(self, t, yl, full):
-        """Generalised forces Q (with the velocity terms) and the mass-matrix entries;
-        with ``full`` also the channel values. Plain float arithmetic, for speed."""
-        x, z, th, ph = yl[0], yl[1], yl[2], yl[3]
-        xd, zd, thd, phd = self._velocities(yl)
-        cth, sth = math.cos(th), math.sin(th)
-        ac, bc = self.a_c, self.b_c
-        dXc, dZc = ac * cth - bc * sth, -(ac * sth + bc * cth)
-        af, bf = self.front_pt
-        dXf, dZf = af * cth - bf * sth, -(af * sth + bf * cth)
-        ah, bh = self.hitch_pt
-        dXh, dZh = ah * cth - bh * sth, -(ah * sth + bh * cth)
-        # gravity on the chassis CG and on the rear axle
-        gx, gz = -self._sb, self._cb
-        Wc, Ww = self.W_c, self.W_w
-        Q0 = (Wc + Ww) * gx
-        Q1 = (Wc + Ww) * gz
-        Q2 = Wc * (gx * dZc - gz * dXc)
-        Q3 = 0.0
-        # tyre normal forces: vertical spring-damper below each axle centre
-        rear, front = self.rear, self.front
-        zg_r, sl_r = self.ground(x)
-        Xfd, Zfd = xd + dZf * thd, zd - dXf * thd
-        zg_f, sl_f = self.ground(x + dXf)
-        damped = self.zeta > 0
-        R_r = rear.normal(rear.free_radius - (zg_r - z), zd - sl_r * xd, damped)
-        R_f = front.normal(front.free_radius - (zg_f - (z + dZf)), Zfd - sl_f * Xfd, damped)
-        # traction (Brixius, per tyre x tyres): R, TF through the wheel centre, F r on the wheel
-        s_r = s_f = F_r = TF_r = F_f = TF_f = 0.0
-        if self.traction_on:
-            eps = self.v_eps
-            s_r = _slip(self.r_r * (phd - thd), xd, eps)
-            F_r, TF_r = rear.traction(R_r, s_r, _clip(xd / eps, -1.0, 1.0), True)
-            if self.four:
-                s_f = _slip(self.r_f * (self.rho * phd - thd), Xfd, eps)
-            F_f, TF_f = front.traction(R_f, s_f, _clip(Xfd / eps, -1.0, 1.0), self.four)
-        Q0 += F_r - TF_r + F_f - TF_f
-        Q1 -= R_r + R_f
-        Q2 += (F_f - TF_f) * dZf + R_f * dXf + F_r * self.r_r + F_f * self.r_f
-        Q3 -= F_r * self.r_r + self.rho * F_f * self.r_f
-        # drive line (14.14): T_r = eta G_r T_e
-        we = self.engine_speed if self.engine_speed is not None else self.G * phd
-        te = self.throttle * self._engine_torque(we) if self.clutch else 0.0
-        Tr = self.eta * self.G * te
-        Q3 += Tr
-        # drawbar at the hitch (an implement's draft: acts while moving forward)
-        if self.mode == "post":
-            Pc = self.pull(t, 0.0)
-        else:
-            Pc = self.pull(t, xd) * _clip(xd / self.v_eps, 0.0, 1.0)
-        P = Pc / self._ca
-        PZ = P * self._sa
-        Q0 -= Pc
-        Q1 += PZ
-        Q2 += -Pc * dZh - PZ * dXh
-        # centripetal terms of the chassis CG (Lagrange's equations)
-        mc = self.m_c
-        w2 = thd * thd
-        Q0 += mc * dXc * w2
-        Q1 += mc * dZc * w2
-        out = (Q0, Q1, Q2, Q3, mc * dZc, -mc * dXc)
-        if not full:
-            return out, None
-        ch = dict(
-            x_w=x,
-            z_w=z,
-            theta=th,
-            phi_w=ph,
-            phi_wf=self.rho * ph,
-            travel_speed=xd,
-            pitch_rate=thd,
-            R_f=R_f,
-            R_r=R_r,
-            F_f=F_f,
-            F_r=F_r,
-            TF_f=TF_f,
-            TF_r=TF_r,
-            s_f=s_f,
-            s_r=s_r,
-            P=P,
-            engine_speed=we,
-            engine_torque=te,
-            axle_torque=Tr,
-            clutch=1.0 if self.clutch else 0.0,
-        )
-        return out, ch
-
-    def _engine_torque(self, we):
-        sp, tq = self._eng_speeds, self._eng_torques
-        if we <= sp[0]:
-            return tq[0]
-        for i in range(1, len(sp)):
-            if we <= sp[i]:
-                u = (we - sp[i - 1]) / (sp[i] - sp[i - 1])
-                return tq[i - 1] + u * (tq[i] - tq[i - 1])
-        return 0.0
-
-    def mass_matrix(self, theta):
-        """The 4 x 4 mass matrix of the coordinates (x_w, z_w, theta, phi_w) at pitch theta."""
-        cth, sth = math.cos(theta), math.sin(theta)
-        dXc, dZc = self._offset((self.a_c, self.b_c), cth, sth)
-        mc = self.m_c
-        return np.array(
-            [
-                [self.m_t, 0.0, mc * dZc, 0.0],
-                [0.0, self.m_t, -mc * dXc, 0.0],
-                [mc * dZc, -mc * dXc, self._J, self._K],
-                [0.0, 0.0, self._K, self._N],
-            ]
-        )
-
-    def forces(self, t, y):
-        """All forces at time ``t`` (s) and state ``y``: a dict of the :data:`CHANNELS`
-        (floats) plus ``"Q"``, the generalised forces (with the velocity terms) on
-        (x_w, z_w, theta, phi_w), and ``"M"``, the mass matrix."""
-        (Q0, Q1, Q2, Q3, _, _), ch = self._eval(t, list(map(float, y)), True)
-        ch["Q"] = np.array([Q0, Q1, Q2, Q3])
-        ch["M"] = self.mass_matrix(float(y[2]))
-        return ch
-
-    def rhs(self, t, y):
-        """Time derivative of the state ``[q (4), u (n_u)]``.
-
-        The mass matrix has the structure ``[[m_t, 0, A, 0], [0, m_t, B, 0], [A, B, J, K],
-        [0, 0, K, N]]``, so it is solved by elimination in closed form."""
-        yl = y.tolist()
-        (Q0, Q1, Q2, Q3, A, Bc), _ = self._eval(t, yl, False)
-        mt, J, K, N = self.m_t, self._J, self._K, self._N
-        xd, zd, thd, phd = self._velocities(yl)
-        if self.mode == "post":
-            return np.array([0.0, 0.0, thd, phd, (Q2 + Q3) / (J + 2 * K + N)])
-        if self.mode == "ride":
-            thdd = (Q2 - (A * Q0 + Bc * Q1) / mt) / (J - (A * A + Bc * Bc) / mt)
-            return np.array([xd, zd, thd, phd, (Q0 - A * thdd) / mt, (Q1 - Bc * thdd) / mt, thdd])
-        thdd = (Q2 - (A * Q0 + Bc * Q1) / mt - K * Q3 / N) / (
-            J - (A * A + Bc * Bc) / mt - K * K / N
-        )
-        return np.array(
-            [
-                xd,
-                zd,
-                thd,
-                phd,
-                (Q0 - A * thdd) / mt,
-                (Q1 - Bc * thdd) / mt,
-                thdd,
-                (Q3 - K * thdd) / N,
-            ]
-        )
-
-    def energy(self, y):
-        """Total mechanical energy (J): kinetic + gravity + tyre springs. Gravity's zero
-        is the static attitude at the origin, so a system at rest there has only spring
-        energy."""
-        qd = self._qdot(y)
-        ke = 0.5 * qd @ self.mass_matrix(float(y[2])) @ qd
-        x, z, th = y[0], y[1], y[2]
-        cth, sth = math.cos(th), math.sin(th)
-        dXc, dZc = self._offset((self.a_c, self.b_c), cth, sth)
-        dXc0, dZc0 = self._offset((self.a_c, self.b_c), 1.0, 0.0)
-        sb, cb = math.sin(self.beta), math.cos(self.beta)
-        zc, zc0 = z + dZc, -self.r_r + dZc0
-        xc, xc0 = x + dXc, dXc0
-        pe = self.W_c * (sb * (xc - xc0) - cb * (zc - zc0)) + self.W_w * (
-            sb * x - cb * (z + self.r_r)
-        )
-        dXf, dZf = self._offset(self.front_pt, cth, sth)
-        zg_r, _ = self.ground(x)
-        zg_f, _ = self.ground(x + dXf)
-        se = self.rear.energy(self.rear.free_radius - (zg_r - z)) + self.front.energy(
-            self.front.free_radius - (zg_f - (z + dZf))
-        )
-        return ke + pe + se
-
-    def _bottoming(self, y):
-        """Largest per-tyre deflection minus that tyre's section height (m) in the state(s)
-        ``y`` (shape (n_state,) or (n_state, n)): negative while every tyre is above its rim."""
-        x, z, th = y[0], y[1], y[2]
-        dXf, dZf = self._offset(self.front_pt, np.cos(th), np.sin(th))
-        d_r = self.rear.free_radius - (self.ground(x)[0] - z)
-        d_f = self.front.free_radius - (self.ground(x + dXf)[0] - (z + dZf))
-        return np.maximum(d_r - self.rear.h, d_f - self.front.h)
-
-    def _first_bottoming(self, sol):
-        """Time at which a tyre first reaches its section height in a ``solve_ivp`` result
-        (checked at every integrator step, located in its dense output), or None."""
-        hit = np.flatnonzero(np.atleast_1d(self._bottoming(sol.y)) >= 0.0)
-        if hit.size == 0:
-            return None
-        k = int(hit[0])
-        if k == 0:
-            return float(sol.t[0])
-        a, b = sol.t[k - 1], sol.t[k]
-        for _ in range(60):  # bisection in the dense output: the margin is smooth in t
-            mid = 0.5 * (a + b)
-            if self._bottoming(sol.sol(mid)) >= 0.0:
-                b = mid
-            else:
-                a = mid
-            if b - a <= 1e-12 * max(1.0, abs(b)):
-                break
-        return float(b)
-
-    def overturn_angle(self):
-        """Pitch (rad) at which the chassis CG is straight above the rear axle (the
-        static-instability point of 14.29): ``theta1c + beta + theta = pi/2``."""
-        return math.pi / 2 - self.theta1c - self.beta
-
-    # -- integration ------------------------------------------------------------------
-    def simulate(
-        self,
-        duration,
-        y0=None,
-        declutch_angle=None,
-        stop_at_overturn=True,
-        sample_rate=100.0,
-        method="LSODA",
-        rtol=1e-6,
-        atol=None,
-        max_step=np.inf,
-    ):
-        """Integrate for ``duration`` (s) from ``y0`` (default: static state at rest).
-
-        ``declutch_angle`` (rad): open the clutch when the pitch first reaches it.
-        The run stops when the chassis CG passes over the rear axle (status
-        ``"overturn"``), or when a tyre's deflection reaches its section height (status
-        ``"deflection"``: the rim would touch the ground, beyond the tyre model; checked
-        at every integrator step, the instant located in the dense output; also at the
-        start if a tyre is already there). Returns a :class:`Simulation`.
-        """
-        duration = v.positive("duration", duration, "s")
-        y = self.static_state() if y0 is None else np.asarray(y0, dtype=float)
-        if atol is None:
-            atol = np.full(y.size, 1e-8)
-            atol[3] = 1e-6
-        events, status, t0 = {}, "ok", 0.0
-        ts, ys = [], []
-        clutch0 = self.clutch
-        over = self.overturn_angle()
-
-        def ev_over(t, yy):
-            return yy[2] - over
-
-        ev_over.terminal, ev_over.direction = stop_at_overturn, 1
-
-        def ev_clutch(t, yy):
-            return yy[2] - declutch_angle
-
-        ev_clutch.terminal, ev_clutch.direction = True, 1
-
-        while True:
-            evs = [ev_over]
-            if declutch_angle is not None and self.clutch:
-                evs.append(ev_clutch)
-            sol = solve_ivp(
-                self.rhs,
-                (t0, duration),
-                y,
-                method=method,
-                rtol=rtol,
-                atol=atol,
-                events=evs,
-                dense_output=True,
-                max_step=max_step,
-            )
-            if not sol.success:
-                raise RuntimeError(f"integration failed: {sol.message}")
-            t_hit = self._first_bottoming(sol)  # a tyre at its section height: stop there
-            t_end = sol.t[-1] if t_hit is None else t_hit
-            tt = (
-                np.linspace(t0, t_end, max(2, int(round((t_end - t0) * sample_rate)) + 1))
-                if t_end > t0
-                else np.array([t0])
-            )
-            ts.append(tt)
-            ys.append(sol.sol(tt) if t_end > t0 else y[:, None])
-            if t_hit is not None:
-                status, events["deflection_time"] = "deflection", float(t_hit)
-                break
-            if sol.status == 1 and len(sol.t_events) > 1 and sol.t_events[1].size:
-                te_, ye_ = sol.t_events[1][0], sol.y_events[1][0]
-                events["declutch_time"] = float(te_)
-                events["declutch_pitch_rate"] = float(self._qdot(ye_)[2])
-                self.clutch = False
-                t0, y = float(te_), ye_.copy()
-                continue
-            if sol.status == 1 and sol.t_events[0].size:
-                status = "overturn"
-                events["overturn_time"] = float(sol.t_events[0][0])
-            break
-        t_all = np.concatenate(ts)
-        y_all = np.concatenate(ys, axis=1)
-        keep = np.concatenate([[True], np.diff(t_all) > 0])
-        self.clutch = clutch0  # the model is left as it was given
-        return Simulation.from_states(self, t_all[keep], y_all[:, keep], status, events)
-
-
-# ------------------------------------------------------------------------- results
-class Simulation:
-    """Time histories of one simulated run.
-
-    Attributes
-    ----------
-    t : ndarray, s
-    states : ndarray, shape (n_state, n_t) -- ``[q, u]`` of :class:`PlanarModel`
-    channels : dict of ndarray -- every entry of :data:`CHANNELS`
-    status : str -- ``"ok"``, ``"overturn"`` or ``"deflection"`` (a tyre reached its
-        section height: the run stops there, see :meth:`PlanarModel.simulate`)
-    events : dict -- e.g. ``declutch_time``, ``declutch_pitch_rate``, ``overturn_time``,
-        ``deflection_time``
-    model : PlanarModel
-    """
-
-    def __init__(self, t, states, channels, status, events, model):
-        self.t, self.states, self.channels = t, states, channels
-        self.status, self.events, self.model = status, events, model
-
-    @classmethod
-    def from_states(cls, model, t, y, status, events):
-        clutch_open_at = events.get("declutch_time")
-        keep_clutch = model.clutch
-        rows = []
-        for i in range(t.size):
-            model.clutch = keep_clutch if clutch_open_at is None else t[i] < clutch_open_at
-            rows.append(model.forces(t[i], y[:, i]))
-        model.clutch = keep_clutch
-        ch = {k: np.array([r[k] for r in rows]) for k in CHANNELS}
-        return cls(t, y, ch, status, events, model)
-
-    def __getitem__(self, name):
-        return self.channels[name]
-
-    def final(self, name):
-        """Last value of a channel (float)."""
-        return float(self.channels[name][-1])
-
-    @property
-    def overturned(self):
-        return self.status == "overturn"
-
-    def frames(self, step=1):
-        """Positions for drawing/animating, in a side view with x forward and y **up**
-        (m), every ``step``-th sample: dict of arrays of shape (n, 2) for ``rear_axle``,
-        ``front_axle``, ``chassis_cg``, ``hitch``, and ``ground_rear``/``ground_front``
-        (the ground points below the axles), plus ``t`` and ``theta``."""
-        m = self.model
-        x, z, th = self.states[0, ::step], self.states[1, ::step], self.states[2, ::step]
-        c, s = np.cos(th), np.sin(th)
-
-        def at(pt):
-            a, b = pt
-            return np.column_stack([x + a * c - b * s, -z + a * s + b * c])
-
-        fa = at(m.front_pt)
-        zr = np.asarray(m.ground(x)[0]) * np.ones_like(x)
-        zf = np.asarray(m.ground(fa[:, 0])[0]) * np.ones_like(x)
-        return dict(
-            t=self.t[::step],
-            theta=th,
-            rear_axle=np.column_stack([x, -z]),
-            front_axle=fa,
-            chassis_cg=at((m.a_c, m.b_c)),
-            hitch=at(m.hitch_pt),
-            ground_rear=np.column_stack([x, -zr]),
-            ground_front=np.column_stack([fa[:, 0], -zf]),
-        )
-
-    def plot(self, channels=("travel_speed", "theta", "R_f", "R_r"), axes=None):
-        """Plot channels against time, one axis each; returns the list of Line2D."""
-        import matplotlib.pyplot as plt
-
-        channels = list(channels)
-        if axes is None:
-            _, axes = plt.subplots(
-                len(channels), 1, sharex=True, figsize=(7, 1.8 * len(channels)), squeeze=False
-            )
-            axes = axes[:, 0]
-        lines = []
-        for ax, name in zip(np.atleast_1d(axes), channels):
-            if name not in self.channels:
-                raise InputError("channel", repr(name), f"one of {sorted(self.channels)}")
-            lines += ax.plot(self.t, self.channels[name], label=name)
-            ax.set_ylabel(f"{name}")
-            ax.grid(True, alpha=0.3)
-        np.atleast_1d(axes)[-1].set_xlabel("t (s)")
-        return lines
-
-
-# ------------------------------------------------------------------------- scenarios
 def _ramp(p0, ramp_time):
     def pull(t, speed):
         if ramp_time <= 0 or t >= ramp_time:
@@ -891,6 +79,13 @@ def _ramp(p0, ramp_time):
         return p0 * u * u * (3 - 2 * u)
 
     return pull
+
+
+def _rolling_start_speed(tractor, ratio):
+    """90 % of the no-slip speed (m/s) at the engine's peak-power speed, in gear ``ratio``."""
+    eng = tractor.drivetrain.engine
+    k = int(np.argmax(np.asarray(eng.torques) * np.asarray(eng.speeds)))
+    return 0.9 * eng.speeds[k] / ratio * tractor.r_r
 
 
 def constant_pull(
@@ -920,11 +115,18 @@ def constant_pull(
     cone_index, cone_index_front : float, Pa
     start_speed : float, m/s -- initial speed, rolling without slip; default 90 % of the
         no-slip speed at the engine's peak-power speed
-    damping_ratio, tire_model, options : passed to :class:`PlanarModel`
+    damping_ratio, tire_model, options : passed to :class:`~tractorlib.planar.PlanarModel`
 
     Returns
     -------
     Simulation -- its final values are the steady state of 14.4--14.5
+
+    Examples
+    --------
+    >>> from tractorlib import load_tractor
+    >>> run = constant_pull(load_tractor(), 30e3, gear=7, duration=10)
+    >>> run.status, round(run.final("s_r"), 3)            # settled rear slip (14.13)
+    ('ok', 0.094)
     """
     v.nonnegative("drawbar_pull", drawbar_pull, "N")
     m = PlanarModel(
@@ -940,9 +142,7 @@ def constant_pull(
         **options,
     )
     if start_speed is None:
-        eng = tractor.drivetrain.engine
-        k = int(np.argmax(np.asarray(eng.torques) * np.asarray(eng.speeds)))
-        start_speed = 0.9 * eng.speeds[k] / m.G * tractor.r_r
+        start_speed = _rolling_start_speed(tractor, m.G)
     y0 = m.static_state(v.nonnegative("start_speed", start_speed, "m/s"))
     return m.simulate(duration, y0)
 
@@ -962,14 +162,37 @@ def front_lift(
     damping_ratio=0.1,
     **options,
 ):
-    """A drawbar pull above the stability limit (14.21) lifts the front wheels; declutching
-    at ``declutch_angle`` (rad) lets the tractor recover, otherwise it may overturn rearward.
+    """A drawbar pull above the stability limit (14.21) lifts the front wheels.
 
-    ``hitch`` is a :class:`~tractorlib.tractor.Hitch`, the name of one in the data file,
-    or None for the tractor's own (default :data:`HIGH_HITCH`). The pull is an implement's
-    draft: it acts while the tractor moves forward, so a stalled tractor is not dragged
-    back. Returns a :class:`Simulation` whose ``status`` is
-    ``"overturn"`` if the chassis CG passed over the rear axle.
+    Without a declutch the tractor may pitch on until it overturns rearward; opening the
+    clutch at ``declutch_angle`` lets it fall back. The pull is an implement's draft: it
+    acts while the tractor moves forward, so a stalled tractor is not dragged back.
+
+    Parameters
+    ----------
+    tractor : Tractor
+    drawbar_pull : float, N -- ``P cos(alpha)``, reached by a smooth ramp over ``ramp_time`` s
+    gear : int
+    declutch_angle : float, rad, optional -- open the clutch when the pitch reaches it
+    duration : float, s
+    hitch : Hitch, str or None -- a :class:`~tractorlib.tractor.Hitch`, the name of one in
+        the data file, or None for the tractor's own (default :data:`HIGH_HITCH`)
+    drawbar_angle, slope : float, rad
+    cone_index : float, Pa
+    ramp_time : float, s
+    start_speed : float, m/s -- default as in :func:`constant_pull`
+    damping_ratio, options : passed to :class:`~tractorlib.planar.PlanarModel`
+
+    Returns
+    -------
+    Simulation -- ``status`` ``"overturn"`` if the chassis CG passed over the rear axle;
+    ``events["declutch_time"]`` (s) if the clutch opened
+
+    Examples
+    --------
+    >>> from tractorlib import load_tractor
+    >>> front_lift(load_tractor(), 95e3, 3).status
+    'overturn'
     """
     t = tractor if hitch is None else tractor.with_hitch(hitch)
     m = PlanarModel(
@@ -983,9 +206,7 @@ def front_lift(
         **options,
     )
     if start_speed is None:
-        eng = t.drivetrain.engine
-        k = int(np.argmax(np.asarray(eng.torques) * np.asarray(eng.speeds)))
-        start_speed = 0.9 * eng.speeds[k] / m.G * t.r_r
+        start_speed = _rolling_start_speed(t, m.G)
     return m.simulate(duration, m.static_state(start_speed), declutch_angle=declutch_angle)
 
 
@@ -1001,20 +222,47 @@ def post_chained(
     damping_ratio=0.1,
     **options,
 ):
-    """Problem 14.8: wheels held by a chained post, clutch in, the axle torque lifts the
-    chassis about the rear axle; the clutch opens at ``declutch_angle``.
+    """Problem 14.8: the rear wheels chained to a post, the axle torque lifts the chassis.
 
     The rear axle is fixed (``x_w``, ``z_w``) and the wheels cannot turn, so only the chassis
-    pitches (14.26). A locked clutch would force the engine to turn at ``G_r theta'`` (above
-    high idle for ``theta' > 0.8`` rad/s in first gear, leaving no torque), so -- as the book
-    does by taking ``phi_w' = 0`` -- the engine is taken to run at ``engine_speed`` (rad/s)
-    with the clutch slipping: the axle torque is ``eta G_r throttle T_e(engine_speed)``.
+    pitches about the axle (14.26); the clutch opens at ``declutch_angle``. A locked clutch
+    would force the engine to turn at ``G_r theta'`` (above high idle for ``theta' > 0.8``
+    rad/s in first gear, leaving no torque), so -- as the book does by taking
+    ``phi_w' = 0`` -- the engine runs at ``engine_speed`` with the clutch slipping: the
+    axle torque is ``eta G_r throttle T_e(engine_speed)``.
 
-    With ``initial_pitch_rate`` (rad/s) the run instead starts at ``declutch_angle``
-    with the clutch already open and that pitch rate: the setting of 14.29.
+    With ``initial_pitch_rate`` the run instead starts at ``declutch_angle`` with the clutch
+    already open and that pitch rate: the setting of 14.29. Below the critical rate (about
+    1.31 rad/s for the homework tractor on 15 deg) the chassis falls back and lands on its
+    front tyres hard enough to drive them to their section height: status ``"deflection"``.
 
-    Returns a :class:`Simulation`; ``events["declutch_pitch_rate"]`` is the pitch rate
-    when the clutch opened and ``status`` is ``"overturn"`` if the chassis went over.
+    Parameters
+    ----------
+    tractor : Tractor
+    engine_speed : float, rad/s -- engine speed while the clutch slips (default 2150 rpm)
+    throttle : float, 0..1
+    gear : int
+    slope : float, rad -- beta (default 15 deg)
+    declutch_angle : float, rad -- pitch at which the clutch opens (default 20 deg)
+    duration : float, s
+    initial_pitch_rate : float, rad/s, optional -- start declutched at ``declutch_angle``
+    damping_ratio, options : passed to :class:`~tractorlib.planar.PlanarModel`
+
+    Returns
+    -------
+    Simulation -- ``events["declutch_pitch_rate"]`` is the pitch rate when the clutch
+    opened (rad/s); ``status`` is ``"overturn"`` if the chassis went over, ``"deflection"``
+    if it fell back onto its front tyres and bottomed them
+
+    Examples
+    --------
+    >>> from tractorlib import load_tractor
+    >>> t = load_tractor()
+    >>> post_chained(t, initial_pitch_rate=1.6).status    # the book's answer: it overturns
+    'overturn'
+    >>> run = post_chained(t, initial_pitch_rate=1.2)
+    >>> run.status, run.events["deflection_axle"]
+    ('deflection', 'front')
     """
     m = PlanarModel(
         tractor,
@@ -1035,9 +283,8 @@ def post_chained(
         y0[4] = v.finite("initial_pitch_rate", initial_pitch_rate, "rad/s")
         m.clutch = False
         run = m.simulate(duration, y0, method="LSODA", rtol=1e-9)
-        run.events["declutch_pitch_rate"] = float(initial_pitch_rate)
-        run.events["declutch_time"] = 0.0
-        return run
+        events = {**run.events, "declutch_pitch_rate": float(initial_pitch_rate)}
+        return replace(run, events={**events, "declutch_time": 0.0})
     return m.simulate(duration, y0, declutch_angle=declutch_angle, rtol=1e-9)
 
 
@@ -1047,11 +294,30 @@ def terrain(
     """Travel over a bump or a rough field profile at constant speed (section 14.7).
 
     The drive line holds the wheel speed and no force acts along the ground (the
-    assumptions of 14.30--14.31), so the tractor CG keeps ``speed`` (m/s) while it bounces
-    and pitches on its tyres. ``profile`` is a :class:`Bump`, a :class:`RoughProfile` or any
-    ``f(x) -> (z_g, dz_g/dx)`` (book convention: downward positive). The time step is
-    limited to 1/8 of the time to cross the shortest feature (``Bump.length``,
-    ``RoughProfile.shortest``; 0.01 s for other profiles).
+    assumptions of 14.30--14.31), so the tractor CG keeps ``speed`` while it bounces and
+    pitches on its tyres. The time step is limited to 1/8 of the time to cross the shortest
+    feature (``Bump.length``, ``RoughProfile.shortest``; 0.01 s for other profiles).
+
+    Parameters
+    ----------
+    tractor : Tractor
+    speed : float, m/s
+    profile : callable -- a :class:`~tractorlib.terrain_profiles.Bump`, a
+        :class:`~tractorlib.terrain_profiles.RoughProfile` or any
+        ``f(x) -> (z_g, dz_g/dx)`` (m, book convention: downward positive)
+    duration : float, s
+    damping_ratio, tire_model, options : passed to :class:`~tractorlib.planar.PlanarModel`
+
+    Returns
+    -------
+    Simulation -- in mode ``"ride"``
+
+    Examples
+    --------
+    >>> from tractorlib import load_tractor
+    >>> run = terrain(load_tractor(), 2.0, Bump(start=1.0, length=0.5, height=0.05), 3.0)
+    >>> run.status, round(run["R_f"].max() / 1e3)           # kN, static 44.7 kN
+    ('ok', 64)
     """
     speed = v.nonnegative("speed", speed, "m/s")
     m = PlanarModel(
@@ -1081,8 +347,33 @@ def free_vibration(
     rtol=1e-10,
     **options,
 ):
-    """Free bounce--pitch vibration from an initial bounce (m, down) and pitch (rad) about
-    the static attitude, no traction, no drawbar: the setting of 14.38--14.45."""
+    """Free bounce--pitch vibration about the static attitude (the setting of 14.38--14.45).
+
+    No traction and no drawbar; by default no damping, so the run shows the natural
+    frequencies of 14.44 (and their nonlinear change with amplitude).
+
+    Parameters
+    ----------
+    tractor : Tractor
+    bounce : float, m -- initial bounce, downward
+    pitch : float, rad -- initial pitch, nose-up
+    duration : float, s
+    damping_ratio, tire_model, mode, options : passed to
+        :class:`~tractorlib.planar.PlanarModel`
+    method, rtol : passed to :func:`scipy.integrate.solve_ivp`
+
+    Returns
+    -------
+    Simulation
+
+    Examples
+    --------
+    >>> from tractorlib import load_tractor
+    >>> run = free_vibration(load_tractor(), bounce=0.01, duration=2.0)
+    >>> z = run["z_w"]
+    >>> run.status, round(float(z.max() - z.min()) * 1e3, 1)   # rear axle, mm peak to peak
+    ('ok', 24.2)
+    """
     m = PlanarModel(
         tractor,
         mode=mode,

@@ -154,7 +154,8 @@ class _System:
     def _balance(self, s_r, idx, R_f):
         """R_f satisfying the moment balance at fixed s_r (inner Newton, warm start);
         returns R_f and the evaluation there."""
-        tol = 1e-12 * self.W * self.L
+        W = self.W if np.ndim(self.W) == 0 else np.broadcast_to(self.W, self.shape).reshape(-1)[idx]
+        tol = 1e-12 * W * self.L
         for _ in range(30):
             e = self.evaluate(R_f, s_r, idx)
             if np.all(np.abs(e["g"]) <= tol):
@@ -312,6 +313,15 @@ class ForceSolution(Result):
     four_wheel_drive: bool
     status: object
     residual: object
+
+    def plot(self, x="drawbar_pull", y=None, ax=None):
+        """Curves over a 1-D sweep, one Axes per unit (kN, %, km/h), infeasible points as
+        shaded gaps naming the limit; by default the reactions and slips (and, for an
+        :class:`~tractorlib.operating.OperatingPoint`, tractive efficiency and travel
+        speed) against the pull. See :func:`tractorlib.plotting.plot_statics_sweep`."""
+        from .plotting import plot_statics_sweep
+
+        return plot_statics_sweep(self, x=x, y=y, ax=ax)
 
 
 def _front_ratio(tractor):

@@ -51,6 +51,7 @@ from scipy import linalg
 from . import _validate as v
 from .errors import InputError
 from .results import Result, result, scalar_or_array
+from .units import GRAVITY
 
 __all__ = [
     "BicycleModel",
@@ -84,7 +85,7 @@ class BicycleModel:
     cg_ahead : float, m -- x_cg, rear axle to CG, 0 < x_cg < L
     C_af, C_ar : float, N/rad -- axle-total cornering stiffnesses (> 0)
     yaw_inertia : float or None, kg m^2 -- I_zzt (needed only for transients)
-    gravity : float, m/s^2
+    gravity : float, m/s^2 -- default :data:`tractorlib.units.GRAVITY` (the book's 9.806)
 
     >>> m = BicycleModel(10000.0, 2.7, 1.2, 3.5e5, 6.3e5, 2.8e4)
     >>> round(m.x_fw, 2), round(m.W_f / 1e3, 2)
@@ -97,7 +98,7 @@ class BicycleModel:
     C_af: float
     C_ar: float
     yaw_inertia: object = None
-    gravity: float = 9.806
+    gravity: float = GRAVITY
 
     def __post_init__(self):
         v.positive("mass", self.mass, "kg")

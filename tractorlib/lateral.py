@@ -39,6 +39,7 @@ from . import _validate as v
 from .errors import InputError
 from .measurement import Part, combine_parts
 from .results import Result, result, scalar_or_array
+from .units import GRAVITY
 
 __all__ = [
     "TippingAxis",
@@ -52,16 +53,6 @@ __all__ = [
     "LateralOverturnResult",
     "lateral_overturn",
 ]
-
-
-def _first(values, mask):
-    """First element of ``values`` where ``mask`` holds (both broadcast together)."""
-    shape = _bshape(values, mask)
-    return float(np.broadcast_to(values, shape)[np.broadcast_to(mask, shape)].flat[0])
-
-
-def _bshape(*arrays):
-    return np.broadcast(*[np.asarray(a) for a in arrays]).shape
 
 
 @dataclass(frozen=True)
@@ -242,14 +233,14 @@ def _check_cg_inside(axis, x_cg, y_cg, z_cg):
     if np.any(bad):
         raise InputError(
             "y_cg",
-            _first(y, bad),
-            f"> y1 x_cg / L = {_first(lo, bad):.6g} m (the CG must lie inside the "
+            v.first_where(y, bad),
+            f"> y1 x_cg / L = {v.first_where(lo, bad):.6g} m (the CG must lie inside the "
             "support triangle, to the right of the tipping axis)",
             "m",
         )
 
 
-def overturn_speed_from_geometry(x_cg, y_cg, z_cg, axis, radius, gravity=9.806):
+def overturn_speed_from_geometry(x_cg, y_cg, z_cg, axis, radius, gravity=GRAVITY):
     """Speed at which a steady turn starts to tip the vehicle about ``axis`` (eq. 14.53).
 
     ``u_s = sqrt(g A R / (z_cg cos(gamma)))`` with ``A`` from eq. 14.56.
@@ -261,7 +252,7 @@ def overturn_speed_from_geometry(x_cg, y_cg, z_cg, axis, radius, gravity=9.806):
     z_cg : float, m -- CG height above the ground, > 0
     axis : TippingAxis
     radius : float or array, m -- R, radius of the CG's circle, > 0
-    gravity : float, m/s^2
+    gravity : float, m/s^2 -- default :data:`tractorlib.units.GRAVITY` (the book's 9.806)
 
     Returns
     -------
@@ -419,7 +410,7 @@ def lateral_overturn(tractor, speed, radius, loader=None):
     us = np.asarray(overturn_speed(tractor, radius, loader))
     moment = np.asarray(tipping_moment(tractor, u, radius, loader))
     axis, cg, _ = _tractor_geometry(tractor, radius, loader)
-    danger = np.broadcast_to(u, _bshape(u, us)) >= us
+    danger = np.broadcast_to(u, v.broadcast_shape(u, us)) >= us
     status = np.where(danger, "overturn", "ok")
     if status.ndim == 0:
         status = str(status)

@@ -31,6 +31,7 @@ __all__ = [
     "cg_height_from_raised_weighing",
     "pendulum_inertia",
     "minimum_pendulum_period",
+    "measured_mass_properties",
     "Part",
     "combine_parts",
     "remove_part",
@@ -165,6 +166,73 @@ def pendulum_inertia(period, mass, pivot_to_cg, gravity):
         )
     io = m * gravity * ro * (t / (2 * math.pi)) ** 2
     return io - m * ro**2
+
+
+def measured_mass_properties(
+    weight,
+    cg_ahead,
+    raised_front_load,
+    tilt_angle,
+    cg_height,
+    pivot_to_cg,
+    pitch_inertia,
+    rear_wheel,
+    gravity,
+):
+    """The tractor's mass-property fields from the results of the tests of problems
+    14.1--14.3, with the record of how they were found.
+
+    The one place that turns the weighings (eqs 14.57, 14.60) and the pendulum test
+    (eqs 14.61--14.62) into :class:`~tractorlib.tractor.Tractor` fields, for the data-file
+    reader and for the homework's own inputs alike.
+
+    Parameters
+    ----------
+    weight : float, N -- W_t, the sum of the level axle loads
+    cg_ahead : float, m -- l (eq. 14.57)
+    raised_front_load : float, N -- R'_f with the front raised
+    tilt_angle : float, rad -- lambda of :func:`raised_tilt_angle`
+    cg_height : float, m -- h (eq. 14.60)
+    pivot_to_cg : float, m -- R_o of the pendulum test
+    pitch_inertia : float, kg m^2 -- I_t (eq. 14.62)
+    rear_wheel : tuple (float, float, int)
+        One rear wheel as weighed and swung on its own -- its weight (N) and its inertia
+        about the axle (kg m^2) -- and how many the rear axle carries.
+    gravity : float, m/s^2 -- the g used throughout
+
+    Returns
+    -------
+    dict
+        ``mass``, ``cg_ahead``, ``cg_height``, ``pitch_inertia``, ``rear_wheel_mass`` and
+        ``rear_wheel_inertia`` (all rear wheels), and ``derivation``: the intermediate
+        results as (name, value) pairs, in SI units.
+
+    Examples
+    --------
+    >>> found = (99.9e3, 1.1965, 40.7e3, 0.3646, 0.1913, 2.0087, 28256.0)
+    >>> p = measured_mass_properties(*found, (6.0e3, 200.0, 2), 9.806)
+    >>> round(p["mass"], 1), round(p["rear_wheel_mass"], 1), p["derivation"][0]
+    (10187.6, 1223.7, ('weight', 99900.0))
+    """
+    wheel_weight, wheel_inertia, wheels = rear_wheel
+    return dict(
+        mass=weight / gravity,
+        cg_ahead=cg_ahead,
+        cg_height=cg_height,
+        pitch_inertia=pitch_inertia,
+        rear_wheel_mass=wheels * wheel_weight / gravity,
+        rear_wheel_inertia=wheels * wheel_inertia,
+        derivation=(
+            ("weight", weight),
+            ("cg_ahead", cg_ahead),
+            ("raised_front_load", raised_front_load),
+            ("tilt_angle", tilt_angle),
+            ("cg_height", cg_height),
+            ("pivot_to_cg", pivot_to_cg),
+            ("pitch_inertia", pitch_inertia),
+            ("rear_wheel_weight_each", wheel_weight),
+        ),
+    )
 
 
 @dataclass(frozen=True)

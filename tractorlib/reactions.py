@@ -135,6 +135,18 @@ class AxleReactions(Result):
         Drawbar force ``drawbar_pull / cos(alpha)``, N
     status : str or ndarray of str
         ``"ok"``, ``"front_lift"`` (R_f < 0) or ``"rear_lift"`` (R_r < 0)
+    drawbar_pull : float or ndarray
+        (property) ``P cos(alpha)``, N, as asked
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor
+    >>> r = axle_reactions(load_tractor(), np.linspace(0, 160e3, 33), drawbar_angle=0.26)
+    >>> art = r.plot()        # R_f and R_r against the pull; the front lift shaded
+    >>> art[0].axes.get_xlabel(), art[-1].get_label()
+    ('drawbar pull P cos(alpha) (kN)', 'front wheels lift (stability, eq. 14.21)')
+    >>> plt.close("all")
     """
 
     _summary = ("status", "R_f", "R_r", "transfer_front", "P")
@@ -152,6 +164,19 @@ class AxleReactions(Result):
     y_f: object
     P: object
     status: object
+
+    @property
+    def drawbar_pull(self):
+        """``P cos(alpha)``, N, with ``sin(alpha) = (y_f - y_r)/L1`` (the arms of 14.17)."""
+        sin_a = np.clip((np.asarray(self.y_f) - self.y_r) / self.L1, -1.0, 1.0)
+        return scalar_or_array(self.P * np.sqrt(1.0 - sin_a**2))
+
+    def plot(self, x="drawbar_pull", y=("R_f", "R_r"), ax=None):
+        """Reactions (kN) over a 1-D sweep, front-lift points as a shaded gap; see
+        :func:`tractorlib.plotting.plot_statics_sweep` (a scalar result raises InputError)."""
+        from .plotting import plot_statics_sweep
+
+        return plot_statics_sweep(self, x=x, y=y, ax=ax)
 
 
 def axle_reactions(
@@ -244,6 +269,13 @@ class StabilityLimit(Result):
     P_s: object
     status: object
 
+    def plot(self, x, y=("pull",), ax=None):
+        """The limit (kN) over a 1-D sweep named by ``x``, e.g. ``("slope", slopes)``; see
+        :func:`tractorlib.plotting.plot_statics_sweep`."""
+        from .plotting import plot_statics_sweep
+
+        return plot_statics_sweep(self, x=x, y=y, ax=ax)
+
 
 def stability_limited_pull(
     tractor, slope=0.0, drawbar_angle=0.0, rear_resistance_ratio=0.0, front_resistance_ratio=0.0
@@ -306,12 +338,15 @@ class TractionCheck(Result):
     mu_max : float or ndarray
         Largest gross traction ratio (eq. 14.22, ``s -> infinity``)
     sufficient : bool or ndarray of bool
-        ``mu_required < mu_max``
+        ``mu0 <= mu_required < mu_max``: the rear tyres develop it while driving (False
+        where the wheels would have to brake)
     slip : float or ndarray
         Slip that develops ``mu_required`` (NaN where ``status != "ok"``)
     status : str or ndarray of str
-        ``"ok"``, ``"traction"``, or ``"deflection"`` where the rear tyres would deflect
-        to their section height under ``R_r``
+        ``"ok"``, ``"traction"``, ``"braking"`` where ``mu_required`` is below ``mu0``
+        (the ratio at zero slip; negative on a downhill without pull: the wheels would
+        have to hold the tractor back), or ``"deflection"`` where the rear tyres would
+        deflect to their section height under ``R_r``
     """
 
     _summary = ("status", "mu_required", "mu_max", "slip", "R_r")
@@ -342,7 +377,8 @@ def traction_check(
     Reactions from the closed form 14.18--14.19 with the given resistance ratios; the
     rear tyres must supply ``F_r = P cos(alpha) + W_t sin(beta) + TF_f + TF_r``; the
     required ``mu_g = F_r/R_r`` is compared with ``mu_max`` of eq. 14.22 and, where it is
-    below, inverted for the slip. Unlike :func:`axle_reactions`, a pull at or beyond the
+    below, inverted for the slip; below ``mu0`` (the ratio at zero slip) the drive wheels
+    would have to brake (status ``"braking"``). Unlike :func:`axle_reactions`, a pull at or beyond the
     stability limit is accepted (``R_f`` is then reported as 0: the rear carries
     everything), because the book applies the test exactly at ``R_f = 0``.
 
@@ -366,6 +402,9 @@ def traction_check(
     >>> c = traction_check(t, 144.855e3, drawbar_angle=np.radians(15), cone_index=1750e3)
     >>> round(c.mu_required, 3), round(c.mu_max, 3), c.sufficient
     (1.077, 0.909, False)
+    >>> c = traction_check(t, 0.0, slope=np.radians(-10))   # downhill, no pull
+    >>> round(c.mu_required, 3), c.sufficient, c.status
+    (-0.33, False, 'braking')
     """
     pull = np.asarray(v.nonnegative("drawbar_pull", drawbar_pull, "N"), dtype=float)
     beta, alpha = v.slope_and_drawbar_angle(slope, drawbar_angle)
@@ -383,13 +422,18 @@ def traction_check(
     rear = AxleTires(t.rear, ci)
     f = rear.forces(R_r, 0.0)
     bottomed = f.deflection >= rear.section_height
-    sufficient = mu_req < f.mu_max
+    braking = mu_req < rear.coefficients.mu0
+    sufficient = (mu_req < f.mu_max) & ~braking
     usable = sufficient & ~bottomed
     with np.errstate(divide="ignore", invalid="ignore"):
         mu = np.where(usable, mu_req, rear.coefficients.mu0)
         slip = np.where(
             usable, _slip_for(rear.coefficients, f.mu_max - rear.coefficients.mu0, mu), np.nan
         )
-    status = np.where(bottomed, "deflection", np.where(sufficient, "ok", "traction")).astype("<U10")
+    status = np.where(
+        bottomed,
+        "deflection",
+        np.where(braking, "braking", np.where(sufficient, "ok", "traction")),
+    ).astype("<U10")
     vals = (R_f, R_r, F_r, mu_req, f.Bn, f.mu_max, sufficient, slip)
     return TractionCheck(*map(scalar_or_array, vals), _status(status))

@@ -273,24 +273,14 @@ def critical_pitch_rate(tractor, theta, slope=0.0):
     return scalar_or_array(np.sqrt(np.maximum(2.0 * energy / c.inertia_axle, 0.0)))
 
 
-def _first(values, mask):
-    """First element of ``values`` where ``mask`` holds (both broadcast together)."""
-    shape = _bshape(values, mask)
-    return float(np.broadcast_to(values, shape)[np.broadcast_to(mask, shape)].flat[0])
-
-
-def _bshape(*arrays):
-    return np.broadcast(*[np.asarray(a) for a in arrays]).shape
-
-
 def _check_below_static(c, th, beta, name, strict=False):
     """Raise unless every theta lies at or below (strict: below) the balance angle."""
     limit = _HALF_PI - c.theta1c - beta
-    steep = np.broadcast_to(limit < 0, _bshape(th, beta))
+    steep = np.broadcast_to(limit < 0, v.broadcast_shape(th, beta))
     if np.any(steep):
         raise InputError(
             "slope",
-            _first(beta, steep),
+            v.first_where(beta, steep),
             f"< pi/2 - theta1c = {_HALF_PI - c.theta1c:.6g} rad (on a steeper slope the "
             "chassis CG is behind the rear axle: no stable attitude)",
             "rad",
@@ -300,8 +290,8 @@ def _check_below_static(c, th, beta, name, strict=False):
         rel = "<" if strict else "<="
         raise InputError(
             name,
-            _first(th, bad),
-            f"0 <= {name} {rel} {_first(limit, bad):.6g} rad, the static-instability "
+            v.first_where(th, bad),
+            f"0 <= {name} {rel} {v.first_where(limit, bad):.6g} rad, the static-instability "
             "angle pi/2 - theta1c - slope",
             "rad",
         )

@@ -13,11 +13,16 @@ status              meaning                                                     
 ``"traction"``      no slip below 1 develops the thrust needed (eq. 14.22)      TractionLimitError
 ``"braking"``       thrust needed below the zero-slip value: wheels must brake  BrakingRequiredError
 ``"torque"``        engine torque needed above the full-throttle maximum        EngineTorqueLimitError
+``"stall"``         torque only below the lowest running speed: engine stalls   EngineStallError
+``"immobile"``      no positive pull possible (soil too soft, slope too steep)  ImmobileError
+``"no_net_pull"``   motion resistance above gross traction at this slip         PhysicalLimitError
 ``"deflection"``    a tyre would deflect beyond its section height              TyreDeflectionError
 ``"overturn"``      the chassis passes its point of static instability          OverturnError
 ``"undetermined"``  a simulation ended before either outcome                    PhysicalLimitError
 ``"unstable"``      a natural mode has omega^2 <= 0 (statically unstable)       PhysicalLimitError
 ``"yaw_unstable"``  an eigenvalue of 14.48-14.49 has a positive real part       PhysicalLimitError
+``"overload"``      a tyre carries more than its rated load                     PhysicalLimitError
+``"infeasible"``    no set-up in the range meets every constraint asked for     PhysicalLimitError
 ==================  ==========================================================  ======================
 
 :class:`Result` is the base of the result dataclasses: ``.ok``, ``.message``,
@@ -53,6 +58,8 @@ __all__ = [
     "STATUS",
     "STATUS_ERRORS",
     "BrakingRequiredError",
+    "EngineStallError",
+    "ImmobileError",
     "RearLiftError",
     "TyreDeflectionError",
     "Result",
@@ -66,6 +73,18 @@ class BrakingRequiredError(PhysicalLimitError):
     """The drive wheels would have to brake (negative slip): outside the driving model."""
 
     status = "braking"
+
+
+class EngineStallError(EngineTorqueLimitError):
+    """The engine gives the torque needed only below its lowest running speed: it stalls."""
+
+    status = "stall"
+
+
+class ImmobileError(TractionLimitError):
+    """No positive drawbar pull is possible: the tyres cannot even move the tractor."""
+
+    status = "immobile"
 
 
 class RearLiftError(StabilityLimitError):
@@ -100,6 +119,21 @@ STATUS = {
         "the engine torque needed exceeds the full-throttle maximum (eq. 14.23)",
         EngineTorqueLimitError,
     ),
+    "stall": (
+        "the engine gives the torque needed only below its lowest running speed "
+        "(EngineCurve.lowest_speed): at full throttle it lugs down and stalls (eq. 14.23)",
+        EngineStallError,
+    ),
+    "immobile": (
+        "the tractor cannot move: no positive drawbar pull is possible at any slip "
+        "(soil too soft or slope too steep for the tyres, eq. 14.22)",
+        ImmobileError,
+    ),
+    "no_net_pull": (
+        "at this slip the motion resistance exceeds the gross traction: the tyre gives no "
+        "net pull (tractive efficiency undefined)",
+        PhysicalLimitError,
+    ),
     "deflection": (
         "a tyre would deflect beyond its section height (the rim would reach the ground)",
         TyreDeflectionError,
@@ -119,6 +153,14 @@ STATUS = {
     "yaw_unstable": (
         "the vehicle is directionally unstable: an eigenvalue of eqs 14.48-14.49 has a "
         "positive real part (an oversteering vehicle above its critical speed)",
+        PhysicalLimitError,
+    ),
+    "overload": (
+        "a tyre would carry more than its rated load (tractor.front/rear.tire.rated_load)",
+        PhysicalLimitError,
+    ),
+    "infeasible": (
+        "no set-up in the range searched meets every constraint asked for",
         PhysicalLimitError,
     ),
 }

@@ -68,7 +68,14 @@ Vectorised results carry a ``status`` array of words (:data:`tractorlib.results.
     the balance puts a tyre at or beyond its section height (its rim on the ground),
     where the mobility number of 14.20 no longer holds;
 ``"torque"``
-    (operating point only) the engine torque needed exceeds the full-throttle maximum.
+    (operating point only) the engine torque needed exceeds the full-throttle maximum;
+``"stall"``
+    (operating point; :func:`max_drawbar_pull` too) the full-throttle curve gives the torque needed only below the
+    engine's lowest running speed (``EngineCurve.lowest_speed``): loaded that far, the
+    engine lugs down and stalls (more than ``EngineCurve.max_running_torque``);
+``"immobile"``
+    (:func:`max_drawbar_pull` only) no positive pull is possible at any slip: the soil is
+    too soft or the slope too steep for the tyres even to move the tractor.
 
 A point where no slip balances the forces is ``"traction"`` even if the front would
 also lift; ``"front_lift"`` means a balance exists but needs a negative front reaction.

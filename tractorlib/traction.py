@@ -28,23 +28,14 @@ slip mirrors the slip terms: ``mu_g - mu0`` is odd and ``rho`` even in ``s``.
 The load--deflection law
 ------------------------
 The tyre load--deflection relation (Problem 13.3 of Chapter 13, not in our source) is
-any object with the two methods of the :class:`DeflectionLaw` protocol
-(``tire = dataclasses.replace(tire, deflection_law=my_law)``):
-
-``deflection(load)``
-    deflection (m) of one tyre under a vertical load (N), for loads > 0 (floats or arrays);
-``spring_rate(load)``
-    the vertical rate ``dW/d(delta)`` (N/m) of one tyre at that load.
-
+any object with the methods of the :class:`DeflectionLaw` protocol, ``deflection(load)``
+and ``spring_rate(load)`` (``tire = dataclasses.replace(tire, deflection_law=my_law)``).
 The mobility number's derivative uses ``d(delta)/dW = 1/spring_rate(W)`` (no finite
-differences). Two methods are optional: ``load_at(deflection)`` (the inverse, N from m;
-without it :class:`AxleTires` inverts ``deflection`` by Newton's method on
-``ln(delta)`` versus ``ln(W)`` with the slope ``W/(delta spring_rate)``, to full
-precision) and ``energy(deflection)`` (the spring energy ``integral of W d(delta)`` from
-0, J; without it a 32-point Gauss--Legendre rule integrates ``delta(W)``). The library's
-law is :class:`PowerLawDeflection`, :math:`\\delta = \\delta_{ref}(W/W_{ref})^k`, which
-has all four in closed form. See ``data/README.md`` and ``data/TIRE_DEFLECTION.md`` for
-its provenance.
+differences). The optional ``load_at(deflection)`` and ``energy(deflection)`` are
+otherwise computed: by Newton's method on ``ln(delta)`` versus ``ln(W)``, to full
+precision, and by a 32-point Gauss--Legendre rule on ``delta(W)``. The library's law is
+:class:`PowerLawDeflection`, :math:`\\delta = \\delta_{ref}(W/W_{ref})^k`, all four in
+closed form; ``data/README.md`` and ``data/TIRE_DEFLECTION.md`` give its provenance.
 
 A tyre deflected to its section height has its rim on the ground, beyond the mobility
 number's ``1 + 5 delta/h``: :meth:`AxleTires.forces` reports the deflection so that the
@@ -70,7 +61,7 @@ import numpy as np
 
 from . import _validate as v
 from .errors import InputError, TractionLimitError
-from .results import scalar_or_array
+from .results import BrakingRequiredError, scalar_or_array
 
 __all__ = [
     "TractionCoefficients",
@@ -279,44 +270,57 @@ def slip_for_gross_traction(mobility, mu_g, coeffs=RADIAL):
     Parameters
     ----------
     mobility : float or array -- B_n
-    mu_g : float or array -- the gross traction ratio wanted (0 below ``mu0``)
+    mu_g : float or array -- ``mu0 <= mu_g < mu_max`` (less than ``mu0`` needs braking)
     coeffs : TractionCoefficients, default RADIAL
 
     Returns
     -------
-    float or ndarray -- the slip
+    float or ndarray -- the slip, ``0 <= s < 1``
 
     Raises
     ------
     TractionLimitError
         If ``mu_g`` is at or above :math:`\\mu_{max}`: the tyre cannot develop it.
+    BrakingRequiredError
+        If ``mu_g`` is below ``mu0`` (status ``"braking"``).
 
     Examples
     --------
-    >>> s = slip_for_gross_traction(40.0, 0.7672)
-    >>> round(s, 3)
+    >>> round(slip_for_gross_traction(40.0, 0.7672), 3)
     0.2
     """
     bn = _bn(mobility)
     mu = np.asarray(v.finite("mu_g", mu_g), dtype=float)
     span = _ratios(coeffs, bn, 0.0, np, False)[2]
+    top = float(np.min(span + coeffs.mu0))
     if np.any(mu >= span + coeffs.mu0):
-        raise TractionLimitError(
-            f"required gross traction ratio {np.max(mu):.4f} >= mu_max "
-            f"{float(np.min(span + coeffs.mu0)):.4f}: the tyre cannot develop it"
-        )
+        msg = f"required gross traction ratio {np.max(mu):.4f} >= mu_max {top:.4f}"
+        raise TractionLimitError(msg + ": the tyre cannot develop it")
+    if np.any(mu < coeffs.mu0):
+        msg = f"gross traction ratio {np.min(mu):.4f} < mu0 = {coeffs.mu0:g}: the wheel must brake"
+        raise BrakingRequiredError(msg)
     return scalar_or_array(_slip_for(coeffs, span, mu))
 
 
-def tractive_efficiency(mobility, slip, coeffs=RADIAL):
-    """Tractive efficiency of one tyre, :math:`(\\mu_g-\\rho)(1-s)/\\mu_g`.
+def tractive_efficiency(mobility, slip, coeffs=RADIAL, full=False):
+    """Tractive efficiency of one tyre, :math:`(\\mu_g-\\rho)(1-s)/\\mu_g`; NaN (status
+    ``"no_net_pull"``) where motion resistance >= gross traction, never negative. Arguments
+    as :func:`gross_traction_ratio`; ``full=True`` returns ``(efficiency, net ratio, status)``.
 
     >>> round(tractive_efficiency(40.0, 0.1), 3)
     0.799
+    >>> eff, net, status = tractive_efficiency(10.0, [0.0, 0.1], full=True)
+    >>> status.tolist(), np.round(eff, 3).tolist()
+    (['no_net_pull', 'ok'], [nan, 0.567])
     """
     s = _slip(slip)
     mu, rho = _ratios(coeffs, _bn(mobility), s, np, False)[:2]
-    return scalar_or_array((mu - rho) / mu * (1 - s))
+    net = mu - rho
+    eff = np.where(net > 0, net / mu * (1 - s), np.nan)
+    status = np.where(net > 0, "ok", "no_net_pull")
+    if not full:
+        return scalar_or_array(eff)
+    return scalar_or_array(eff), scalar_or_array(net), scalar_or_array(status)
 
 
 # --------------------------------------------------------------- load--deflection laws

@@ -42,10 +42,9 @@ print(f"pitch inertia about the CG {t.pitch_inertia:.0f} kg m^2")
 # made by `tractorlib.drawing` from the tractor's numbers (wheel radii, wheelbase, CG, hitch):
 
 # %%
-fig, ax = plt.subplots(figsize=(6, 3))
-drawing.draw_tractor(ax, t)
-ax.set_aspect("equal")
-ax.set_title("Homework tractor, side view (CG and hitch marked)")
+_, ax = plt.subplots(figsize=(6, 3))
+_ = drawing.draw_tractor(ax, t)  # sets equal aspect and axis labels (m)
+_ = ax.set_title("Homework tractor, side view (CG and hitch marked)")
 # %% [markdown]
 # The chapter describes the CG position from the rear-axle centre by a length and an angle,
 # $h_{1t}$ at $\theta_{1t}$ above the ground direction, and the front axle from the CG by $h_{2t}$

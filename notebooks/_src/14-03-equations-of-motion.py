@@ -82,7 +82,8 @@ print(
 print(f"static solution:        speed {op.travel_speed:.3f} m/s, R_f {op.R_f / kN:.2f} kN")
 
 # %%
-sim.plot(("travel_speed", "s_r", "R_f", "R_r"))
+_ = sim.plot(("travel_speed", "s_r", "R_f", "R_r"))
+
 # %% [markdown]
 # ## Scenario 2: pulling too hard lifts the front
 #
@@ -103,14 +104,27 @@ HTML(drawing.animate_overturn(t, lift.t, lift["theta"], frames=20).to_jshtml())
 # ## Scenario 3: the chained post (problem 14.8)
 #
 # The wheels are held, so all the drive torque lifts the chassis about the axle. The clutch
-# opens at 20°. If the chassis is then turning at the book's 1.6 rad/s, it goes over; at
-# 1.2 rad/s it falls back (section 14.6 explains the threshold, about 1.31 rad/s):
+# opens at 20°. If the chassis is then turning at the book's 1.6 rad/s, it goes over (status
+# "overturn"); at 1.2 rad/s it falls back (section 14.6 explains the threshold, about
+# 1.31 rad/s):
 
 # %%
 # NBVAL_CHECK_OUTPUT
 for rate in (1.2, 1.6):
     run = dynamics.post_chained(t, initial_pitch_rate=rate)
-    print(f"{rate} rad/s at 20 deg: {run.status}, largest pitch {run['theta'].max() / deg:.1f} deg")
+    print(
+        f"{rate} rad/s: {run.status} at {run.t_end:.2f} s, largest pitch {run.theta_max / deg:.1f} deg"
+    )
+
+# %% [markdown]
+# Falling back is not a gentle landing. The 1.2 rad/s run ends with status "deflection": the
+# chassis swings back down past level and lands on its front tyres so hard that they would
+# have to squash beyond their section height to stop it, putting the rims on the ground. The
+# tyre model cannot describe that, so the run stops there instead of returning a made-up
+# number. The tractor did not overturn, but the front axle takes a heavy blow:
+
+# %%
+_ = dynamics.post_chained(t, initial_pitch_rate=1.2).plot(("theta", "pitch_rate", "R_f"))
 
 # %% tags=["animation", "nbval-ignore-output"]
 over = dynamics.post_chained(t, initial_pitch_rate=1.6)
@@ -124,7 +138,7 @@ HTML(drawing.animate_overturn(t, over.t, over["theta"], slope=15 * deg, frames=2
 
 # %%
 bump = dynamics.terrain(t, 5.0, dynamics.Bump(start=2.0, length=0.5, height=0.05), duration=5.0)
-bump.plot(("z_w", "theta", "R_f"))
+_ = bump.plot(("z_w", "theta", "R_f"))
 
 # %% [markdown]
 # ## Exercises
@@ -141,7 +155,9 @@ bump.plot(("z_w", "theta", "R_f"))
 #    \dot\phi_w = 0$), so only the chassis rotates about the fixed axle (eq. 14.26).
 # 2. The simulation's tyres are springs (the chassis sits a little pitched on them), and the
 #    dynamic slip needs time to settle; the static model fixes $\theta = 0$.
-# 3. Between them: 1.30 rad/s recovers, 1.33 rad/s overturns. Eq. 14.29 gives the threshold
-#    1.313 rad/s directly (energy balance of the chassis swinging about the held axle).
+# 3. Between them: at 1.30 rad/s the chassis falls back (and, as at 1.2 rad/s, bottoms its
+#    front tyres: status "deflection"), at 1.33 rad/s it overturns. Eq. 14.29 gives the
+#    threshold 1.313 rad/s directly (energy balance of the chassis swinging about the held
+#    axle).
 #
 # </details>

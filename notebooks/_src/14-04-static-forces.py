@@ -11,7 +11,6 @@
 # The slider app lets you move the pull, hitch height and slope.
 
 # %%
-import matplotlib.pyplot as plt
 import numpy as np
 
 import tractorlib as tl
@@ -67,19 +66,18 @@ print(
 # subject of 14.5):
 
 # %%
-pulls = np.linspace(0, 140, 71) * kN
+# NBVAL_CHECK_OUTPUT
+pulls = np.linspace(0, 160, 81) * kN
 sweep = statics.axle_reactions(t, pulls, drawbar_angle=alpha, rear_resistance_ratio=0.0325)
 limit = statics.stability_limited_pull(t, drawbar_angle=alpha, rear_resistance_ratio=0.0325)
+print(f"R_f = 0 at P_s cos(alpha) = {limit.pull / kN:.1f} kN")
+
+# %% [markdown]
+# Beyond that pull there is no steady state: those points carry `status == "front_lift"` and
+# NaN reactions. The result's `.plot()` draws them as a shaded gap named after the limit:
 
 # %%
-fig, ax = plt.subplots(figsize=(6, 3.2))
-ax.plot(pulls / kN, sweep.R_f / kN, label="$R_f$")
-ax.plot(pulls / kN, sweep.R_r / kN, label="$R_r$")
-ax.axvline(
-    limit.pull / kN, color="k", ls="--", lw=0.8, label=f"$R_f=0$ at {limit.pull / kN:.1f} kN"
-)
-ax.set(xlabel=r"drawbar pull $P\cos\alpha$ (kN)", ylabel="axle load (kN)")
-ax.legend()
+_ = sweep.plot()
 # %% [markdown]
 # ## The simultaneous solution (eq. 14.20)
 #

@@ -9,12 +9,11 @@
 # first, and find the operating point (slip, speed, powers, efficiencies) at a given pull.
 
 # %%
-import matplotlib.pyplot as plt
 import numpy as np
 
 import tractorlib as tl
-from tractorlib import statics, traction, widgets
-from tractorlib.units import deg, kN, kW, mm
+from tractorlib import plotting, statics, widgets
+from tractorlib.units import deg, kN, mm, rpm
 
 t = tl.load_tractor()
 alpha = 15 * deg
@@ -48,13 +47,7 @@ slopes = np.linspace(0, 20, 41) * deg
 ps = statics.stability_limited_pull(
     t, slope=slopes, drawbar_angle=alpha, rear_resistance_ratio=0.0325
 )
-fig, ax = plt.subplots(figsize=(5, 3))
-ax.plot(slopes / deg, ps.pull / kN)
-ax.set(
-    xlabel=r"slope $\beta$ (deg, uphill)",
-    ylabel=r"$P_s\cos\alpha$ (kN)",
-    title="Stability-limited pull",
-)
+_ = ps.plot(x=("slope", slopes))
 # %% [markdown]
 # ## Limit 2: traction
 #
@@ -66,12 +59,7 @@ ax.set(
 # The mobility number $B_n$ (soil strength times tyre size over load) sets the ceiling:
 
 # %%
-slip = np.linspace(0, 0.6, 61)
-fig, ax = plt.subplots(figsize=(5, 3))
-for bn in (20, 50, 84):
-    ax.plot(slip, traction.gross_traction_ratio(bn, slip), label=f"$B_n$ = {bn}")
-ax.set(xlabel="slip s", ylabel=r"$\mu_g$")
-ax.legend()
+_ = plotting.traction_ratio_curves([20, 50, 84])
 # %% [markdown]
 # Problem 14.4(b): at the stability-limited pull of the standard hitch the rear tyres would need
 # a traction ratio above 1, more than they can give. With the raised hitch (14.5b) the smaller
@@ -81,11 +69,8 @@ ax.legend()
 # NBVAL_CHECK_OUTPUT
 for name, pull in (("standard", 144.855 * kN), ("raised", 105.536 * kN)):
     c = statics.traction_check(t.with_hitch(name), pull, drawbar_angle=alpha)
-    print(
-        f"{name:8s}: mu needed {c.mu_required:.3f}, mu_max {c.mu_max:.3f} -> "(
-            f"enough, slip {c.slip:.3f}" if c.sufficient else "NOT enough traction"
-        )
-    )
+    verdict = f"enough, slip {c.slip:.3f}" if c.sufficient else "NOT enough traction"
+    print(f"{name:8s}: mu needed {c.mu_required:.3f}, mu_max {c.mu_max:.3f} -> {verdict}")
 
 # %% [markdown]
 # ## Limit 3: engine torque
@@ -96,14 +81,26 @@ for name, pull in (("standard", 144.855 * kN), ("raised", 105.536 * kN)):
 # $$ T_e = \frac{1}{\eta}\left(\frac{F_f r_f}{G_f} + \frac{F_r r_r}{G_r}\right) \tag{14.23} $$
 #
 # and then runs at the speed where its full-throttle curve gives that torque; the axles turn at
-# $\dot\phi_e/G_i$ (14.24) and the tractor moves at $r_r\dot\phi_{wr}(1-s_r)$ (14.25). In a low
-# gear the tyres saturate before the engine does; in a high gear the engine runs out first:
+# $\dot\phi_e/G_i$ (14.24) and the tractor moves at $r_r\dot\phi_{wr}(1-s_r)$ (14.25).
+#
+# Read literally, the book's torque line goes on rising as the engine slows, all the way down to
+# standstill. A real diesel does not follow it there: loaded below a certain speed it lugs down
+# and stalls. The book gives no such speed, so the data file sets one for this engine, 1400 rpm
+# (`tractorlib/data/README.md` explains the choice and which answers depend on it). At 1400 rpm
+# the line gives 800 N m, the most torque the *running* engine can deliver; a pull that needs
+# more has status `"stall"`. The power limit is therefore the engine at full throttle at
+# 1400 rpm, and every limit in the table below is a real operating point. In a low gear the
+# tyres saturate before the engine does; in a high gear the engine runs out first:
 
 # %%
 # NBVAL_CHECK_OUTPUT
-for gear in (3, 7, 9, 12, 15):
+eng = t.drivetrain.engine
+print(f"lowest running speed {eng.lowest_speed / rpm:.0f} rpm: {eng.max_running_torque:.0f} N m")
+for gear in range(1, 16):  # max pull, governing limit, engine and travel speed there
     lim = statics.max_drawbar_pull(t, gear, drawbar_angle=alpha)
-    print(f"gear {gear:2d}: max pull {lim.max_pull / kN:6.1f} kN, governed by {lim.governing}")
+    op = statics.operating_point(t, lim.max_pull * (1 - 1e-9), gear, drawbar_angle=alpha)
+    row = f"{lim.max_pull / kN:5.1f} kN {lim.governing:9s} {op.engine_speed / rpm:4.0f} rpm"
+    print(f"gear {gear:2d}: {row} {op.engine_torque:3.0f} N m {op.travel_speed * 3.6:5.2f} km/h")
 
 # %% [markdown]
 # ## The operating point
@@ -112,22 +109,18 @@ for gear in (3, 7, 9, 12, 15):
 # resistance), then the drive line. A sweep of pulls in seventh gear shows the trade-off: more
 # pull means more slip and a slower engine, and the drawbar power peaks in between.
 # The kink near 40 kN is where the engine leaves its governed range (above 2150 rpm) and
-# starts to lug down its torque curve.
+# starts to lug down its torque curve. At 67.3 kN it reaches 1400 rpm: pulls above that would
+# stall it, so the sweep shows a shaded "stall" stretch before the traction limit (89.3 kN),
+# beyond which no slip gives the thrust. Neither stretch has a steady state: both are gaps.
 
 # %%
-pulls = np.linspace(2, 70, 60) * kN
+# NBVAL_CHECK_OUTPUT
+pulls = np.linspace(2, 100, 50) * kN
 op = statics.operating_point(t, pulls, 7, drawbar_angle=alpha)
-print("all points solved:", bool(np.all(op.status == "ok")))
+print("limits met:", np.unique(op.status[op.status != "ok"]).tolist())
 
 # %%
-fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.2))
-a1.plot(pulls / kN, op.travel_speed)
-a1.set(xlabel="drawbar pull (kN)", ylabel="speed (m/s)")
-a2.plot(pulls / kN, op.drawbar_power / kW, label="drawbar power (kW)")
-a2.plot(pulls / kN, 100 * op.tractive_efficiency, label="tractive efficiency (%)")
-a2.legend()
-a2.set(xlabel="drawbar pull (kN)")
-fig.tight_layout()
+_ = op.plot(y=("s_r", "tractive_efficiency", "travel_speed", "drawbar_power"))
 
 # %% [markdown]
 # ## Try it: the operating-point app
@@ -158,8 +151,9 @@ widgets.static_operating_point()
 # 2. The traction limit: more load on the rear tyres, more thrust at the same $\mu_g$. Mass on
 #    the rear axle has (almost) no arm about point C (only $e_r$), so it adds almost nothing to
 #    $W_t L_2$ in eq. 14.21.
-# 3. Stability: about 101.8 kN in gears 1-7 (with the full motion-resistance model), power from
-#    gear 8 on. A higher hitch transfers more load onto the rear axle per newton of pull
+# 3. Stability: about 101.8 kN in gears 1-4 (with the full motion-resistance model), power from
+#    gear 5 on: in those gears the engine reaches 1400 rpm and gives out before the front
+#    lifts. A higher hitch transfers more load onto the rear axle per newton of pull
 #    ($y_f$ grows), so the rear tyres can develop more thrust before saturating - but the front
 #    lifts sooner.
 #

@@ -9,11 +9,10 @@
 # and see how sensitive the height is to the scale reading.
 
 # %%
-import matplotlib.pyplot as plt
 import numpy as np
 
 import tractorlib as tl
-from tractorlib import measurement
+from tractorlib import measurement, plotting
 from tractorlib.units import deg, kN, mm
 
 # %% [markdown]
@@ -75,20 +74,8 @@ print(
 
 # %%
 heights = np.linspace(1.2, 2.0, 9)  # front wheel-centre height n, m
-err = [
-    measurement.cg_height_from_raised_weighing(l, W, R_f_raised - 50.0, L, r_f, r_r, nn)
-    - measurement.cg_height_from_raised_weighing(l, W, R_f_raised, L, r_f, r_r, nn)
-    for nn in heights
-]
-
-# %%
-fig, ax = plt.subplots(figsize=(5, 3))
-ax.plot(heights, np.array(err) / mm, "o-")
-ax.set(
-    xlabel="front wheel-centre height n (m)",
-    ylabel="error in h (mm)",
-    title="Effect of a 50 N scale error on the CG height",
-)
+args = (l, W, R_f_raised, L, r_f, r_r)
+_ = plotting.raised_weighing_error_curve(*args, heights, scale_error=50.0)
 
 # %% [markdown]
 # At the homework's $n = 1.6$ m a 50 N error (0.05 % of the weight) moves $h$ by about 3.6 mm:

@@ -9,11 +9,8 @@
 # timed.
 
 # %%
-import matplotlib.pyplot as plt
-import numpy as np
-
 import tractorlib as tl
-from tractorlib import measurement
+from tractorlib import measurement, plotting
 from tractorlib.units import kN, mm
 
 t = tl.load_tractor()
@@ -48,17 +45,10 @@ print(f"m_t = {t.mass:.1f} kg, R_o = {R_o / mm:.1f} mm, I_yyt = {I_t:.0f} kg m^2
 
 # %%
 T_min = measurement.minimum_pendulum_period(R_o, t.gravity)
-periods = np.linspace(T_min + 0.05, 4.5, 60)
-inertia = [measurement.pendulum_inertia(T, t.mass, R_o, t.gravity) for T in periods]
 print(f"shortest possible period {T_min:.3f} s; measured 3.694 s")
 
 # %%
-fig, ax = plt.subplots(figsize=(5, 3))
-ax.plot(periods, np.array(inertia) / 1e3)
-ax.axvline(3.694, color="k", lw=0.8, ls="--")
-ax.set(
-    xlabel="period T (s)", ylabel="$I_{yyt}$ (1000 kg m$^2$)", title="Pendulum period and inertia"
-)
+_ = plotting.pendulum_inertia_curve(t.mass, R_o, t.gravity, measured_period=3.694)
 # %%
 # NBVAL_CHECK_OUTPUT
 dI = measurement.pendulum_inertia(3.704, t.mass, R_o, t.gravity) - I_t

@@ -53,9 +53,11 @@ print(headline(t))
 # %% [markdown]
 # ## The trade-off the chapter ends with
 #
-# Raise the whole tractor by 100 mm: the CG goes up with it (bigger tyres would give the same
-# clearance). The stability-limited pull on a slope, the rearward margin and the turn speed all
-# fall. The understeer coefficient does not change (height does not appear in the bicycle model),
+# Raise the CG by 100 mm above the axles, with everything else (tyres, axle positions, hitch,
+# mass) left as it is: the mass sits higher on the same chassis, as it would with a higher-built
+# body for more clearance under it. (Bigger tyres would lift the axles and the hitch as well, a
+# different change from the one computed here.) The stability-limited pull on a slope, the
+# rearward margin and the turn speed all fall. The understeer coefficient does not change (height does not appear in the bicycle model),
 # and the ride frequencies barely move (height enters only the small static-load terms of $K_8$).
 # On *level* ground the stability-limited pull would not change either: with $\beta = 0$ the
 # weight's arm $L_2$ about point C is horizontal, so the CG height drops out of eq. 14.21.

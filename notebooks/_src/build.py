@@ -21,6 +21,8 @@ from pathlib import Path
 
 import nbformat
 
+from tractorlib.homework.notebook import collapse_solutions
+
 SRC = Path(__file__).resolve().parent
 OUT = SRC.parent
 HEADER = re.compile(r"^# %%(?P<md>\s*\[markdown\])?(?:\s+tags=(?P<tags>\[.*\]))?\s*$")
@@ -68,6 +70,7 @@ def build(path):
         if tags:
             cell.metadata["tags"] = list(tags)
         nb.cells.append(cell)
+    collapse_solutions(nb)  # cells tagged hide-cell/hide-input/solution start collapsed
     for i, cell in enumerate(nb.cells):  # stable ids keep diffs small
         cell["id"] = f"{path.stem[:40]}-{i:03d}"
     nbformat.validate(nb)

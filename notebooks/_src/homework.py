@@ -303,7 +303,8 @@ op5 = statics.operating_point(
     tr, lim5.pull, 3, drawbar_angle=alpha, rear_resistance_ratio=0.0325, front_resistance_ratio=0.0
 )
 print(
-    f"(c) T_e needed = {op5.engine_torque:.1f} N m (engine gives up to {t.drivetrain.engine.max_torque:.0f} N m): {op5.status}"
+    f"(c) T_e needed = {op5.engine_torque:.1f} N m (the running engine gives up to "
+    f"{t.drivetrain.engine.max_running_torque:.0f} N m): {op5.status}"
 )
 print(f"    engine speed {op5.engine_speed / rpm:.1f} rpm, axle speed {op5.axle_speed_r:.4f} rad/s")
 print(f"(d) forward speed {op5.travel_speed:.4f} m/s")

@@ -32,6 +32,7 @@ import math
 import os
 from dataclasses import dataclass, field
 
+from ..traction import RADIAL
 from .mistakes import mistaken_answers
 from .variants import Variant, variant
 
@@ -116,13 +117,16 @@ def _verdict(value, expected):
     return None
 
 
+# the ceiling of eq. 14.22 (s -> 1), written from the tyre model's own coefficients
+_TRACTION_HINT = (
+    "compare the mu_g the pull needs (F_r / R_r with R_f = 0) with the largest the tyres "
+    f"can give, {RADIAL.a:g} (1 - exp(-{RADIAL.k:g} B_n)) + {RADIAL.mu0:g}"
+)
 _VERDICT_HINTS = {
     "14.3a.theta1c_equals_theta1t": "the rear wheels' CG is on the axle, so removing them "
     "moves the CG along the line through the axle centre",
-    "14.4b.traction_sufficient": "compare the mu_g the pull needs (F_r / R_r with R_f = 0) "
-    "with the largest the tyres can give, 0.88 (1 - exp(-0.1 B_n)) + 0.0325",
-    "14.5b.traction_sufficient": "compare the mu_g the pull needs (F_r / R_r with R_f = 0) "
-    "with the largest the tyres can give, 0.88 (1 - exp(-0.1 B_n)) + 0.0325",
+    "14.4b.traction_sufficient": _TRACTION_HINT,
+    "14.5b.traction_sufficient": _TRACTION_HINT,
     "14.5c.torque_sufficient_gear3": "find the engine torque the axle torque needs "
     "(T_e = F_r r_r / (G_r eta)) and compare it with the curve's maximum",
     "14.8.in_danger": "compare the pitch rate at release with the rate of eq. 14.29 that "

@@ -147,26 +147,10 @@ def mass_properties(inputs, base):
     if ro <= 0:
         raise InputError("pivot_above_axle_mm", inputs.pivot_above_axle_mm, "above the CG", "mm")
     iyyt = measurement.pendulum_inertia(inputs.period_s, mass, ro, g)
-    wheel_weight = inputs.wheel_weight_kN * kN
-    derivation = (
-        ("weight", weight),
-        ("cg_ahead", l),
-        ("raised_front_load", rf_raised),
-        ("tilt_angle", measurement.raised_tilt_angle(big_l, slr_f, slr_r, n)),
-        ("cg_height", h),
-        ("pivot_to_cg", ro),
-        ("pitch_inertia", iyyt),
-        ("rear_wheel_weight_each", wheel_weight),
-    )
-    return dict(
-        mass=mass,
-        cg_ahead=l,
-        cg_height=h,
-        pitch_inertia=iyyt,
-        rear_wheel_mass=base.rear.tires * wheel_weight / g,
-        rear_wheel_inertia=base.rear.tires * inputs.wheel_inertia_kg_m2,
-        derivation=derivation,
-    )
+    tilt = measurement.raised_tilt_angle(big_l, slr_f, slr_r, n)
+    found = (weight, l, rf_raised, tilt, h, ro, iyyt)
+    each = (inputs.wheel_weight_kN * kN, inputs.wheel_inertia_kg_m2, base.rear.tires)
+    return measurement.measured_mass_properties(*found, each, g)
 
 
 @lru_cache(maxsize=4)

@@ -36,24 +36,31 @@ def matched_front_ratio(tractor):
     return tractor.r_f / tractor.r_r
 
 
+def _front_lift(t, inp, problem_id, printed):
+    """Parts (a)-(b) of 14.4 and 14.5: the pull that just lifts the front wheels (eq. 14.21)
+    with the hitch of ``t``, its :class:`Answer`, and the traction check there (eq. 14.22)."""
+    alpha, rho = inp.drawbar_angle, inp.rear_resistance_ratio
+    lim = statics.stability_limited_pull(t, drawbar_angle=alpha, rear_resistance_ratio=rho)
+    chk = statics.traction_check(
+        t, lim.pull, drawbar_angle=alpha, cone_index=inp.cone_index, rear_resistance_ratio=rho
+    )
+    pull = Answer(
+        f"{problem_id}a.Ps_cos_alpha",
+        printed,
+        lim.pull / kN,
+        "kN",
+        rel_tol=5e-4,
+        note=_ROUNDED_PS.format(lim.pull / kN),
+    )
+    return lim, chk, pull
+
+
 @problem("14.4")
 def p14_4(t, inp):
     """Stability-limited pull (eq. 14.21) and the traction check (eq. 14.22)."""
-    alpha, ci, rho = inp.drawbar_angle, inp.cone_index, inp.rear_resistance_ratio
-    t = t.with_hitch("standard")
-    lim = statics.stability_limited_pull(t, drawbar_angle=alpha, rear_resistance_ratio=rho)
-    chk = statics.traction_check(
-        t, lim.pull, drawbar_angle=alpha, cone_index=ci, rear_resistance_ratio=rho
-    )
+    _, chk, pull = _front_lift(t.with_hitch("standard"), inp, "14.4", "144.864")
     return [
-        Answer(
-            "14.4a.Ps_cos_alpha",
-            "144.864",
-            lim.pull / kN,
-            "kN",
-            rel_tol=5e-4,
-            note=_ROUNDED_PS.format(lim.pull / kN),
-        ),
+        pull,
         Answer(
             "14.4b.traction_sufficient",
             False,
@@ -66,12 +73,9 @@ def p14_4(t, inp):
 @problem("14.5")
 def p14_5(t, inp):
     """Raised hitch: stability limit, slip, engine and axle speeds, powers, efficiencies."""
-    alpha, ci, rho = inp.drawbar_angle, inp.cone_index, inp.rear_resistance_ratio
     tr = t.with_hitch("raised")
-    lim = statics.stability_limited_pull(tr, drawbar_angle=alpha, rear_resistance_ratio=rho)
-    chk = statics.traction_check(
-        tr, lim.pull, drawbar_angle=alpha, cone_index=ci, rear_resistance_ratio=rho
-    )
+    lim, chk, pull = _front_lift(tr, inp, "14.5", "105.540")
+    alpha, ci, rho = inp.drawbar_angle, inp.cone_index, inp.rear_resistance_ratio
     op = statics.operating_point(
         tr,
         lim.pull,
@@ -83,14 +87,7 @@ def p14_5(t, inp):
     )
     from_a = "computed at this library's 14.5(a) pull, not the printed one"
     return [
-        Answer(
-            "14.5a.Ps_cos_alpha",
-            "105.540",
-            lim.pull / kN,
-            "kN",
-            rel_tol=5e-4,
-            note=_ROUNDED_PS.format(lim.pull / kN),
-        ),
+        pull,
         Answer(
             "14.5b.traction_sufficient",
             True,
@@ -102,8 +99,9 @@ def p14_5(t, inp):
             "14.5c.torque_sufficient_gear3",
             True,
             op.status == "ok",
-            note=f"engine torque needed {op.engine_torque:.1f} N m, maximum "
-            f"{t.drivetrain.engine.max_torque:.0f} N m",
+            note=f"engine torque needed {op.engine_torque:.1f} N m, at most "
+            f"{t.drivetrain.engine.max_running_torque:.0f} N m while running (at or above "
+            f"{t.drivetrain.engine.lowest_speed / rpm:.0f} rpm)",
         ),
         Answer(
             "14.5c.engine_speed",

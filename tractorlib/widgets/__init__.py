@@ -109,9 +109,21 @@ __all__ = [
     "RideResult",
     "HandlingResult",
     "LateralOverturnAppResult",
+    "compute_ballast",
+    "ballast_app",
+    "static_ballast",
+    "BallastResult",
+    "compute_lead",
+    "lead_app",
+    "static_lead",
+    "LeadResult",
 ]
 
+from .ballast import BallastResult, ballast_app, compute_ballast, static_ballast  # noqa: E402
+from .lead import LeadResult, compute_lead, lead_app, static_lead  # noqa: E402
+
 #: name -> (compute, app, static) for every app
+
 APPS = {
     "drawbar": (compute_drawbar, drawbar_app, static_drawbar),
     "operating_point": (compute_operating_point, operating_point_app, static_operating_point),
@@ -123,4 +135,7 @@ APPS = {
     "ride": (compute_ride, ride_app, static_ride),
     "handling": (compute_handling, handling_app, static_handling),
     "lateral_overturn": (compute_lateral_overturn, lateral_overturn_app, static_lateral_overturn),
+    # beyond the chapter (notebook 14.13): setting up the tractor
+    "ballast": (compute_ballast, ballast_app, static_ballast),
+    "lead": (compute_lead, lead_app, static_lead),
 }

@@ -6,6 +6,12 @@ holding a PNG rendered from a matplotlib Agg figure, and an HTML readout below i
 each new result (:meth:`Painter.draw`); the App re-renders only the moving artists over a
 cached background (blitting) and encodes the PNG.
 
+Sliders update continuously while they are dragged. In a Jupyter kernel a slider change
+only *requests* an update: one background thread per app draws, and requests that arrive
+while it draws are merged, so the next frame always shows the latest slider values and a
+burst of inputs leaves no backlog (:meth:`App.request_update`). Outside a kernel (scripts,
+tests) and through :meth:`App.set` updates run at once, in the caller's thread.
+
 Every ``compute_<app>`` returns an :class:`AppResult`: a frozen dataclass with a
 ``status`` word and a ``message`` made of :func:`tractorlib.results.message` (the one home
 of the status explanations) plus the app's context (which bound, which value).
@@ -18,6 +24,7 @@ import html
 import io
 import math
 import textwrap
+import threading
 import time
 
 import matplotlib
@@ -248,6 +255,10 @@ class App(_w.VBox if _w is not None else object):
     message_text : matplotlib Text -- the on-figure message (empty when all is well)
     result : AppResult -- the last ``compute_<app>`` result
     timings : list of float -- seconds per update (callback plus redraw)
+    live : bool -- slider changes are coalesced in a background thread (True in a Jupyter
+        kernel); otherwise each change updates at once
+    requests, frames : int -- slider changes seen and updates drawn (``frames <=
+        requests`` once requests are coalesced)
 
     Examples
     --------
@@ -277,6 +288,12 @@ class App(_w.VBox if _w is not None else object):
         self.timings = []
         self.result = None
         self._hold = False
+        self.live = _in_kernel()
+        self.requests = self.frames = 0
+        self._lock = threading.RLock()  # one update at a time (worker or caller)
+        self._cv = threading.Condition()
+        self._pending = False
+        self._worker = None
         for c in controls.values():
             c.observe(self._on_change, names="value")
         box = _w.Box(
@@ -292,8 +309,60 @@ class App(_w.VBox if _w is not None else object):
         return self._to_si(raw)
 
     def _on_change(self, change):
-        if not self._hold:
+        if self._hold:
+            return
+        if self.live:
+            self.request_update()
+        else:
+            self.requests += 1
             self.update()
+
+    def request_update(self):
+        """Ask for an update with the latest slider values, drawn in the background.
+
+        Requests that arrive while a frame is being drawn are merged into one: the next
+        frame reads the sliders when it starts, so it shows the last input and no backlog
+        builds up however fast the sliders move.
+        """
+        with self._cv:
+            self.requests += 1
+            self._pending = True
+            if self._worker is None:
+                self._worker = threading.Thread(
+                    target=self._drain, name=f"tractorlib-{self.name}", daemon=True
+                )
+                self._worker.start()
+            else:
+                self._cv.notify()
+
+    def _drain(self, idle=30.0):
+        """The worker: draw while requests are pending; stop after ``idle`` s without any."""
+        while True:
+            with self._cv:
+                if not self._pending:
+                    self._cv.wait(timeout=idle)
+                if not self._pending:
+                    self._worker = None
+                    return
+                self._pending = False
+            try:
+                self.update()
+            except Exception as err:  # pragma: no cover - never kill the worker silently
+                self.message_text.set_text(_wrap(f"update failed: {err}"))
+
+    def wait(self, timeout=10.0):
+        """Block until no request is pending or being drawn (for scripts and tests)."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            with self._cv:
+                busy = self._pending
+            if not busy and self._lock.acquire(timeout=0.01):
+                self._lock.release()
+                with self._cv:
+                    if not self._pending:
+                        return True
+            time.sleep(0.002)
+        return False
 
     def set(self, **values):
         """Set sliders (in their displayed units) and update once."""
@@ -310,6 +379,10 @@ class App(_w.VBox if _w is not None else object):
 
     def update(self):
         """Recompute from the sliders, move the artists, re-render the PNG; returns the result."""
+        with self._lock:
+            return self._update()
+
+    def _update(self):
         t0 = time.perf_counter()
         try:
             res = self._compute(**self.values(), tractor=self._tractor, **self._extra)
@@ -331,6 +404,7 @@ class App(_w.VBox if _w is not None else object):
             else ""
         )
         self.timings.append(time.perf_counter() - t0)
+        self.frames += 1
         return res
 
     def _dynamic(self):
@@ -358,7 +432,9 @@ class App(_w.VBox if _w is not None else object):
                 a.draw(renderer)
         w, h = self.canvas.get_width_height()
         img = Image.frombuffer("RGBA", (w, h), self.canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
-        img = img.convert("RGB")  # opaque figure: a quarter less to encode
+        # opaque figure, 256 colours (fast octree): a third of the time to encode and
+        # of the bytes to send, for line plots that use a dozen colours and their edges
+        img = img.convert("RGB").quantize(256, method=Image.Quantize.FASTOCTREE)
         buf = io.BytesIO()
         img.save(buf, format="png", compress_level=1)
         return buf.getvalue()
@@ -373,11 +449,21 @@ class App(_w.VBox if _w is not None else object):
 
 
 # ==================================================================== helpers
+def _in_kernel():
+    """True inside a running Jupyter kernel (where slider changes come from a browser)."""
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover
+        return False
+    ip = get_ipython()
+    return ip is not None and getattr(ip, "kernel", None) is not None
+
+
 def _wrap(msg, width=90):
     return "\n".join(textwrap.wrap(msg, width)) if msg else ""
 
 
-def _slider(kind, value, lo, hi, step, label, unit, fmt=None, continuous=False):
+def _slider(kind, value, lo, hi, step, label, unit, fmt=None, continuous=True):
     cls = {"float": _w.FloatSlider, "int": _w.IntSlider}[kind]
     kw = dict(
         value=value,

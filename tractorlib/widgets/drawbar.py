@@ -23,6 +23,7 @@ import numpy as np
 
 from .. import drawing
 from .. import statics as _statics
+from ..errors import InputError, PhysicalLimitError
 from ..results import result
 from ._base import (
     DEFAULT_DRAWBAR_ANGLE,
@@ -41,23 +42,32 @@ from ._base import (
 
 __all__ = ["DrawbarResult", "compute_drawbar", "drawbar_app", "static_drawbar"]
 
-#: fine pull grid of the drawbar app, N (0.25 kN steps): one vectorised solve finds the limit
-_DRAWBAR_FINE = np.linspace(0.0, 160e3, 641)
+#: coarse pull grid of the drawbar app's sweep, N (2 kN steps, one vectorised solve)
+_DRAWBAR_GRID = np.linspace(0.0, 160e3, 81)
+#: arrow length per newton of the free-body sketch, m/N: the 155 kN drawbar force of the
+#: slider's top (150 kN at 15 deg) stays inside the axes
+_ARROW_SCALE = 0.9 / 100e3
+#: points of the refinement inside a 2 kN step (0.25 kN resolution of the bounds)
+_REFINE = 9
 
-#: status of the first failed point of the sweep -> the limit it names
+#: status met first past the largest pull -> the limit it names
 _LIMIT_OF = {
     "front_lift": "stability",
+    "rear_lift": "stability",
     "traction": "traction",
     "torque": "power",
-    "rear_lift": "stability",
-    "braking": "braking",
+    "stall": "power",
+    "immobile": "traction",
 }
-_STATUS_OF = {"stability": "front_lift", "traction": "traction", "power": "torque"}
 
 
 @result
 class DrawbarResult(AppResult):
-    """Axle reactions at a pull and the limit on the pull, from :func:`compute_drawbar`.
+    """Axle reactions at a pull and the limits on the pull, from :func:`compute_drawbar`.
+
+    Every number at the asked pull is the direct :func:`~tractorlib.statics.operating_point`
+    call with the same inputs; so is the status, except past the largest pull (see
+    ``status``).
 
     Attributes
     ----------
@@ -67,24 +77,35 @@ class DrawbarResult(AppResult):
     gear : int -- gear of the power limit
     R_f, R_r : float, N -- axle reactions (:func:`~tractorlib.statics.operating_point`;
         NaN when impossible)
-    R_f0, R_r0 : float, N -- the reactions with no pull, same slope
+    R_f0, R_r0 : float, N -- the reactions with no pull, same slope: the operating point
+        at zero pull, or where that is not solvable (a downhill: the wheels would brake)
+        the closed form :func:`~tractorlib.statics.axle_reactions` (eqs 14.18-14.19) with
+        the reactions under the wheel centres
     transfer : float, N -- ``R_f0 - R_f``, the drawbar weight transfer off the front axle
     front_share : float -- ``R_f / R_f0``
     slip : float -- rear-wheel slip
     stability_pull : float, N -- ``P_s cos(alpha)`` (eq. 14.21, with the model's rear
         resistance ratio)
     lift_margin : float, N -- ``stability_pull - drawbar_pull``
-    status : str -- the operating point's (``"ok"``, ``"front_lift"``, ``"traction"``,
-        ``"torque"``, ``"braking"``, ``"rear_lift"``); with the sweep, past the largest
-        pull: the status of the limit met first as the pull rises
+    status : str -- the operating point's (``"ok"``, ``"braking"``, ``"front_lift"``,
+        ``"traction"``, ``"torque"``, ...); past the largest pull (with the sweep) the
+        status of the limit met first as the pull rises, whichever the solver names there
     context : str -- the bound behind a failed status (for ``message``)
-    pulls, R_f_sweep, R_r_sweep : ndarray, N -- the solvable part of the sweep (for the
-        plot); ``None`` without the sweep
-    status_sweep : ndarray of str or None
-    max_pull : float or None, N -- the largest pull on a 0.25 kN grid from 0 to 160 kN
-        (``inf`` if none fails)
-    limited_by : str or None -- ``"stability"``, ``"traction"`` or ``"power"``: the first
-        limit met as the pull rises (``"none in range"`` if none)
+    pulls, R_f_sweep, R_r_sweep : ndarray, N -- the solvable pulls of the sweep (2 kN
+        steps between the two bounds, the bounds included) and the reactions there;
+        ``None`` without the sweep
+    status_sweep : ndarray of str or None -- ``"ok"`` over ``pulls``
+    min_pull : float or None, N -- the smallest solvable pull (0 if the range starts at
+        zero; NaN if no pull from 0 to 160 kN is solvable); below it the status is
+        ``"braking"`` (downhill, or a 4WD front axle that runs faster than the rear)
+    max_pull : float or None, N -- the largest solvable pull (``inf`` if none fails up to
+        160 kN, 0 if none is solvable); both bounds to 0.25 kN
+    lower_limit : str or None -- the status below ``min_pull`` (``"braking"``), ``None``
+        if the range starts at zero
+    limited_by : str or None -- ``"stability"``, ``"traction"`` or ``"power"`` (the
+        engine's torque or its lowest running speed): the first limit met as the pull
+        rises, named as :func:`~tractorlib.statics.max_drawbar_pull` does (``"none in
+        range"`` if none)
     message : str or None -- ``None`` when ``"ok"``; else the status message and the bound
     """
 
@@ -108,10 +129,12 @@ class DrawbarResult(AppResult):
     R_f_sweep: np.ndarray | None
     R_r_sweep: np.ndarray | None
     status_sweep: np.ndarray | None
+    min_pull: float | None
     max_pull: float | None
+    lower_limit: str | None
     limited_by: str | None
 
-    _summary = ("status", "drawbar_pull", "R_f", "R_r", "max_pull", "limited_by")
+    _summary = ("status", "drawbar_pull", "R_f", "R_r", "min_pull", "max_pull", "limited_by")
     _units = {
         "drawbar_pull": "N",
         "slope": "rad",
@@ -127,6 +150,7 @@ class DrawbarResult(AppResult):
         "pulls": "N",
         "R_f_sweep": "N",
         "R_r_sweep": "N",
+        "min_pull": "N",
         "max_pull": "N",
     }
 
@@ -134,9 +158,11 @@ class DrawbarResult(AppResult):
 class _Sweep(NamedTuple):
     """The pull sweep of one setting (independent of the pull slider)."""
 
+    min_pull: float
     max_pull: float
+    lower_limit: str | None
     limited_by: str
-    first_bad: str  # status of the first failed point ("ok" if none)
+    first_bad: str  # status just past the largest pull ("ok" if none fails)
     pulls: np.ndarray
     R_f: np.ndarray
     R_r: np.ndarray
@@ -146,50 +172,151 @@ class _Sweep(NamedTuple):
     zero_rho: float
 
 
+def _zero_pull(t, slope, alpha, op0_R_f, op0_R_r):
+    """(R_f0, R_r0): the operating point at zero pull, else the closed form (14.18-14.19)
+    with the reactions under the wheel centres (the braking wheels' resistance is not
+    defined by the driving model)."""
+    if math.isfinite(op0_R_f) and math.isfinite(op0_R_r):
+        return op0_R_f, op0_R_r
+    try:
+        ar = _statics.axle_reactions(t, 0.0, slope, alpha)
+    except (InputError, PhysicalLimitError):
+        return math.nan, math.nan
+    return float(ar.R_f), float(ar.R_r)
+
+
+#: (gear, drawbar angle, cone index, 4WD) -> the last bounds found, N: the next sweep
+#: (another slope or hitch) also solves the 0.25 kN grid around them, so that one solve
+#: usually places both bounds (pulls past the traction limit are the solver's costly
+#: points: one solve instead of two halves the time). The result does not depend on it.
+_GUESS = {}
+_STEP = (_DRAWBAR_GRID[1] - _DRAWBAR_GRID[0]) / (_REFINE - 1)  # 0.25 kN
+
+
+def _solve(t, pulls, gear, kw):
+    op = _statics.operating_point(t, pulls, gear, **kw)
+    return (
+        np.array(op.status, ndmin=1),
+        np.array(op.R_f, float, ndmin=1),
+        np.array(op.R_r, float, ndmin=1),
+        np.array(op.rho_r, float, ndmin=1),
+    )
+
+
+def _window(x):
+    """The 0.25 kN grid points within 2 kN of ``x`` (inside 0-160 kN)."""
+    k = round(x / _STEP)
+    pts = (np.arange(k - _REFINE + 1, k + _REFINE) * _STEP).astype(float)
+    return pts[(pts >= 0) & (pts <= _DRAWBAR_GRID[-1])]
+
+
+def _run(p, s):
+    """Indices (i0, i1) of the first run of ``"ok"`` in ``s`` (over sorted pulls ``p``)."""
+    ok = np.flatnonzero(s == "ok")
+    if ok.size == 0:
+        return None
+    i0 = int(ok[0])
+    after = np.flatnonzero(s[i0:] != "ok")
+    return i0, (i0 + int(after[0]) - 1 if after.size else s.size - 1)
+
+
 @functools.lru_cache(maxsize=256)
 def _drawbar_sweep(t, slope, gear, drawbar_angle, cone_index):
-    """Reactions over the pull sweep and the first limit met (cached: pull-independent)."""
-    op = _statics.operating_point(
-        t, _DRAWBAR_FINE, gear, slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index
-    )
-    s = np.asarray(op.status)
-    R_f, R_r, rho = (np.asarray(x, dtype=float) for x in (op.R_f, op.R_r, op.rho_r))
-    bad = np.flatnonzero(s != "ok")
-    if bad.size == 0:
-        k, max_pull, limited_by, first_bad = s.size, math.inf, "none in range", "ok"
+    """The solvable pull range and the reactions over it (cached: pull-independent).
+
+    One vectorised solve on the 2 kN grid (plus the 0.25 kN grid around the bounds of the
+    last sweep) finds the first run of ``"ok"`` pulls; where a bound is not yet placed to
+    0.25 kN, one more solve of the 2 kN steps around it does. The lower bound has
+    ``"braking"`` below it, the upper bound the first limit met.
+    """
+    kw = dict(slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index)
+    key = (gear, drawbar_angle, cone_index, t.is_four_wheel_drive)
+    p = _DRAWBAR_GRID
+    for g in _GUESS.get(key, ()):
+        p = np.union1d(p, _window(g))
+    s, R_f, R_r, rho = _solve(t, p, gear, kw)
+    run = _run(p, s)
+    if run is not None:
+        i0, i1 = run
+        extra = []
+        if i0 > 0 and p[i0] - p[i0 - 1] > _STEP * 1.001:
+            extra.append(np.linspace(p[i0 - 1], p[i0], _REFINE)[1:-1])
+        if i1 < p.size - 1 and p[i1 + 1] - p[i1] > _STEP * 1.001:
+            extra.append(np.linspace(p[i1], p[i1 + 1], _REFINE)[1:-1])
+        if extra:
+            q = np.concatenate(extra)
+            qs, qf, qr, qrho = _solve(t, q, gear, kw)
+            order = np.argsort(np.concatenate([p, q]), kind="stable")
+            p = np.concatenate([p, q])[order]
+            s, R_f, R_r, rho = (
+                np.concatenate([x, y])[order]
+                for x, y in ((s, qs), (R_f, qf), (R_r, qr), (rho, qrho))
+            )
+            run = _run(p, s)
+    if run is None:  # no pull in the range is solvable
+        word = next((str(x) for x in s if x != "braking"), str(s[0]))
+        empty = np.array([])
+        lower = "braking" if s[0] == "braking" else None
+        limit = _LIMIT_OF.get(word, word)
+        z = _zero_pull(t, slope, drawbar_angle, math.nan, math.nan)
+        arrays = [empty, empty, empty, np.array([], dtype="<U10")]
+        for a in arrays:
+            a.setflags(write=False)
+        _GUESS.pop(key, None)
+        return _Sweep(math.nan, 0.0, lower, limit, word, *arrays, *z, math.nan)
+    i0, i1 = run
+    min_pull = float(p[i0])
+    lower = str(s[i0 - 1]) if i0 > 0 else None
+    if i1 < p.size - 1:
+        first_bad = str(s[i1 + 1])
+        max_pull, limited_by = float(p[i1]), _LIMIT_OF.get(first_bad, first_bad)
     else:
-        k = int(bad[0])
-        max_pull = float(_DRAWBAR_FINE[k - 1]) if k > 0 else 0.0
-        limited_by, first_bad = _LIMIT_OF.get(str(s[k]), str(s[k])), str(s[k])
-    # the plotted curves: every 8th point (2 kN) of the solvable range plus its last point
-    idx = np.unique(np.concatenate([np.arange(0, k, 8), [k - 1] if k > 0 else []]).astype(int))
-    arrays = [_DRAWBAR_FINE[idx], R_f[idx], R_r[idx], s[idx]]
+        max_pull, limited_by, first_bad = math.inf, "none in range", "ok"
+    _GUESS[key] = tuple(x for x in (min_pull, max_pull) if 0 < x < math.inf)
+    # the plotted curves: the 2 kN grid inside the range and both bounds
+    on_grid = np.isin(p, _DRAWBAR_GRID)
+    idx = [k for k in range(i0, i1 + 1) if on_grid[k] or k in (i0, i1)]
+    arrays = [p[idx], R_f[idx], R_r[idx], np.full(len(idx), "ok")]
     for a in arrays:
         a.setflags(write=False)
-    return _Sweep(
-        max_pull, limited_by, first_bad, *arrays, float(R_f[0]), float(R_r[0]), float(rho[0])
-    )
+    z = _zero_pull(t, slope, drawbar_angle, float(R_f[0]), float(R_r[0]))
+    return _Sweep(min_pull, max_pull, lower, limited_by, first_bad, *arrays, *z, float(rho[i0]))
 
 
-def _context(status, pull, gear, slope, max_pull, limited_by, stability_pull):
+def _why_braking(t, slope):
+    """Why the smallest pulls make the drive wheels brake, in words."""
+    why = []
+    if slope < 0:
+        why.append(f"the {math.degrees(slope):.1f} deg downhill drives the tractor by itself")
+    if t.is_four_wheel_drive:
+        why.append("a driven front axle geared to run faster than the rear pushes on it")
+    return " and ".join(why)
+
+
+def _context(status, pull, gear, slope, sw, stability_pull, t):
     """The bound behind a failed status, in words (for the message)."""
-    bound = (
-        f", max pull {max_pull / kN:.1f} kN"
-        if max_pull is not None and math.isfinite(max_pull)
-        else ""
-    )
+    kN_ = f"{pull / kN:.1f} kN"
+    if sw is not None and not math.isfinite(sw.min_pull):
+        return f"pull {kN_} asked; no pull from 0 to 160 kN is possible in gear {gear}"
+    mp = sw.max_pull if sw is not None else math.nan
+    upper = f", max pull {mp / kN:.1f} kN" if math.isfinite(mp) else ""
+    if status == "braking":
+        why = _why_braking(t, slope)
+        if sw is not None and sw.min_pull > 0:
+            text = f"pull {kN_} asked, below the smallest pull {sw.min_pull / kN:.1f} kN"
+        else:
+            text = f"pull {kN_} asked"
+        return f"{text} ({why})" if why else text
     if status == "front_lift":
-        ps = max_pull if limited_by == "stability" else stability_pull
+        ps = mp if sw is not None and sw.limited_by == "stability" else stability_pull
         return f"max pull P_s cos(alpha) = {ps / kN:.1f} kN"
     if status == "traction":
-        return f"pull {pull / kN:.1f} kN asked{bound}"
-    if status == "torque":
-        return f"engine power limits the pull in gear {gear}{bound}"
-    if status == "braking":
-        return f"slope {math.degrees(slope):.1f} deg (outside this driving model)"
+        return f"pull {kN_} asked{upper}"
+    if status in ("torque", "stall"):
+        return f"engine power limits the pull in gear {gear}{upper}"
     if status == "rear_lift":
         return "the tractor would tip forward"
-    return ""
+    return f"pull {kN_} asked{upper}"
 
 
 def compute_drawbar(
@@ -202,7 +329,7 @@ def compute_drawbar(
     tractor=None,
     sweep=True,
 ):
-    """Axle reactions, weight transfer and the limit on the pull (secs 14.4-14.5).
+    """Axle reactions, weight transfer and the limits on the pull (secs 14.4-14.5).
 
     Parameters
     ----------
@@ -213,10 +340,10 @@ def compute_drawbar(
     gear : int -- gear for the power limit (default 3, as in problem 14.5(c))
     drawbar_angle : float, rad -- alpha (default 15 deg, problems 14.4-14.6)
     cone_index : float, Pa
-    tractor : Tractor, optional -- default the homework tractor
-    sweep : bool -- also solve a sweep of pulls (for the plot) and locate the largest
-        pull and the limit that sets it (0.25 kN grid from 0 to 160 kN, one vectorised
-        call)
+    tractor : Tractor, optional -- default the homework tractor (2WD or 4WD)
+    sweep : bool -- also solve a sweep of pulls (for the plot) and locate the solvable
+        range of pulls: its lower bound (``"braking"`` below it) and its upper bound with
+        the limit that sets it (0.25 kN resolution from 0 to 160 kN)
 
     Returns
     -------
@@ -226,35 +353,32 @@ def compute_drawbar(
     --------
     >>> r = compute_drawbar(30e3, slope=0.0, gear=7)
     >>> r.status, round(r.R_f / 1e3, 1), r.limited_by
-    ('ok', 34.2, 'traction')
-    >>> compute_drawbar(30e3, slope=0.0, gear=1, hitch_height=0.85).status
-    'ok'
+    ('ok', 34.2, 'power')
+    >>> r = compute_drawbar(1e3, slope=-3 * deg)     # downhill: the smallest pulls brake
+    >>> r.status, round(r.min_pull / 1e3, 2), r.lower_limit
+    ('braking', 2.75, 'braking')
     """
     t = _hitch_tractor(_tractor(tractor), hitch_height)
     pull, slope, alpha, gear = float(drawbar_pull), float(slope), float(drawbar_angle), int(gear)
     args = dict(slope=slope, drawbar_angle=alpha, cone_index=cone_index)
-    sw = None
-    if sweep:
-        sw = _drawbar_sweep(t, slope, gear, alpha, float(cone_index))
-        if pull <= sw.max_pull:
-            op = _statics.operating_point(t, pull, gear, **args)
-            R_f, R_r, slip, rho, status = op.R_f, op.R_r, op.s_r, op.rho_r, op.status
-        else:
-            # beyond the first limit met as the pull rises (the sweep found it): the solver
-            # fails there; report that first limit rather than whichever one it names
-            R_f = R_r = slip = rho = math.nan
-            status = _STATUS_OF.get(sw.limited_by, sw.first_bad)
-        zero_R_f, zero_R_r, zero_rho = sw.zero_R_f, sw.zero_R_r, sw.zero_rho
+    op = _statics.operating_point(t, pull, gear, **args)  # the direct library call
+    R_f, R_r, slip = float(op.R_f), float(op.R_r), float(op.s_r)
+    status = str(op.status)
+    sw = _drawbar_sweep(t, slope, gear, alpha, float(cone_index)) if sweep else None
+    if sw is not None:
+        if status != "ok" and pull > sw.max_pull:
+            # past the first limit met as the pull rises: report that limit, whichever
+            # one the solver names at this pull
+            status = sw.first_bad
+        zero_R_f, zero_R_r, rho = sw.zero_R_f, sw.zero_R_r, sw.zero_rho
     else:
-        op = _statics.operating_point(t, np.array([0.0, pull]), gear, **args)
-        R_f, R_r, slip, rho = (float(np.asarray(x)[1]) for x in (op.R_f, op.R_r, op.s_r, op.rho_r))
-        zero_R_f, zero_R_r, zero_rho = (float(np.asarray(x)[0]) for x in (op.R_f, op.R_r, op.rho_r))
-        status = np.asarray(op.status)[1]
-    R_f, R_r, status = float(R_f), float(R_r), str(status)
-    rho = next((float(x) for x in (rho, zero_rho) if math.isfinite(x)), 0.0325)
+        op0 = _statics.operating_point(t, 0.0, gear, **args)
+        rho = float(op0.rho_r)
+        zero_R_f, zero_R_r = _zero_pull(t, slope, alpha, float(op0.R_f), float(op0.R_r))
+    if math.isfinite(float(op.rho_r)):
+        rho = float(op.rho_r)
+    rho = rho if math.isfinite(rho) else 0.0325
     ps = _stability_pull(_statics, t, slope, alpha, rho)
-    max_pull = sw.max_pull if sw is not None else None
-    limited_by = sw.limited_by if sw is not None else None
     return DrawbarResult(
         drawbar_pull=pull,
         slope=slope,
@@ -267,23 +391,34 @@ def compute_drawbar(
         R_r0=zero_R_r,
         transfer=zero_R_f - R_f,
         front_share=R_f / zero_R_f if zero_R_f > 0 else math.nan,
-        slip=float(slip),
+        slip=slip,
         stability_pull=ps,
         lift_margin=ps - pull,
         status=status,
-        context=_context(status, pull, gear, slope, max_pull, limited_by, ps),
+        context=_context(status, pull, gear, slope, sw, ps, t),
         pulls=sw.pulls if sw is not None else None,
         R_f_sweep=sw.R_f if sw is not None else None,
         R_r_sweep=sw.R_r if sw is not None else None,
         status_sweep=sw.status if sw is not None else None,
-        max_pull=max_pull,
-        limited_by=limited_by,
+        min_pull=sw.min_pull if sw is not None else None,
+        max_pull=sw.max_pull if sw is not None else None,
+        lower_limit=sw.lower_limit if sw is not None else None,
+        limited_by=sw.limited_by if sw is not None else None,
+    )
+
+
+def _num(x, unit="kN", scale=kN, fmt="7.1f"):
+    """``x / scale`` formatted, or a dash where it is not defined (never "nan kN")."""
+    return (
+        f"{x / scale:{fmt}} {unit}"
+        if math.isfinite(x)
+        else f"{'--':>{len(format(0.0, fmt))}} {unit}"
     )
 
 
 class _DrawbarPainter(Painter):
     def dynamic_artists(self):
-        arts = [self.lf, self.lr, self.now, self.pf, self.pr, self.span, self.lim, self.info]
+        arts = [self.lf, self.lr, self.now, self.pf, self.pr, self.span, self.low, self.lim]
         arts += self.sketch.artists if self.sketch is not None else []
         for arr, txt in self.arrows.values():
             arts += [arr, txt]
@@ -298,17 +433,22 @@ class _DrawbarPainter(Painter):
         (self.pf,) = ax.plot([], [], "C2o")
         (self.pr,) = ax.plot([], [], "C0o")
         self.span = ax.axvspan(160, 170, color="C3", alpha=0.12)
-        self.lim = ax.text(0.98, 0.97, "", transform=ax.transAxes, ha="right", va="top", fontsize=9)
-        ax.set_xlim(0, _DRAWBAR_FINE[-1] / kN)
+        self.low = ax.axvspan(-2, -1, color="C4", alpha=0.12)
+        # the limits note sits low on the left, clear of the message box at the top
+        self.lim = ax.text(
+            0.02, 0.03, "", transform=ax.transAxes, ha="left", va="bottom", fontsize=9
+        )
+        ax.set_xlim(0, _DRAWBAR_GRID[-1] / kN)
         ax.set_ylim(0, 130)
         ax.set_xlabel("drawbar pull P cos(alpha) (kN)")
         ax.set_ylabel("axle reaction (kN)")
-        ax.legend(loc="upper left", fontsize=8)
+        ax.legend(loc="lower right", fontsize=8)
         ax.grid(alpha=0.3)
         self.sketch = None
         self.arrows = {}
 
     def draw(self, r):
+        top = _DRAWBAR_GRID[-1] / kN
         if r.pulls is not None:
             self.lf.set_data(r.pulls / kN, r.R_f_sweep / kN)
             self.lr.set_data(r.pulls / kN, r.R_r_sweep / kN)
@@ -317,14 +457,23 @@ class _DrawbarPainter(Painter):
         self.pf.set_data([x], [r.R_f / kN])
         self.pr.set_data([x], [r.R_r / kN])
         mp = r.max_pull if r.max_pull is not None else math.inf
-        xm = min(mp, _DRAWBAR_FINE[-1]) / kN
+        lo = r.min_pull if r.min_pull is not None else 0.0
+        lo = lo if math.isfinite(lo) else top * kN  # nothing solvable: all shaded
+        xm = min(mp, top * kN) / kN
         self.span.set_x(xm)
-        self.span.set_width(_DRAWBAR_FINE[-1] / kN - xm + 1)
-        self.lim.set_text(
-            f"max pull {mp / kN:.1f} kN\nlimited by {r.limited_by or '?'}"
-            if math.isfinite(mp)
-            else "no limit in range"
-        )
+        self.span.set_width(top - xm + 1)
+        self.low.set_x(-1.0)
+        self.low.set_width(lo / kN + 1.0 if lo > 0 else 0.0)
+        notes = []
+        if lo > 0 and math.isfinite(r.min_pull or math.nan):
+            notes.append(f"min pull {lo / kN:.1f} kN (below: {r.lower_limit})")
+        if r.min_pull is not None and not math.isfinite(r.min_pull):
+            notes.append(f"no pull possible in gear {r.gear}: {r.limited_by}")
+        elif math.isfinite(mp):
+            notes.append(f"max pull {mp / kN:.1f} kN, limited by {r.limited_by or '?'}")
+        else:
+            notes.append("no upper limit in range")
+        self.lim.set_text("\n".join(notes))
         ax2 = self.ax2
         t = _hitch_tractor(self.tractor, r.hitch_height)
         if self.sketch is None or self.sketch.tractor is not t:
@@ -350,18 +499,18 @@ class _DrawbarPainter(Painter):
             forces,
             drawbar_angle=r.drawbar_angle,
             slope=r.slope,
-            scale=1.2 / 100e3,
+            scale=_ARROW_SCALE,
             sketch=self.sketch,
             fontsize=9,
             math_labels=False,
             values=False,
         )
         lines = [
-            f"R_f  {r.R_f / kN:7.1f} kN   (no pull {r.R_f0 / kN:.1f})",
-            f"R_r  {r.R_r / kN:7.1f} kN   (no pull {r.R_r0 / kN:.1f})",
-            f"transfer off front {r.transfer / kN:6.1f} kN",
-            f"front-lift margin {r.lift_margin / kN:6.1f} kN",
-            f"(P_s cos a = {r.stability_pull / kN:.1f} kN)",
+            f"R_f  {_num(r.R_f)}   (no pull {_num(r.R_f0, fmt='.1f')})",
+            f"R_r  {_num(r.R_r)}   (no pull {_num(r.R_r0, fmt='.1f')})",
+            f"transfer off front {_num(r.transfer, fmt='6.1f')}",
+            f"front-lift margin {_num(r.lift_margin, fmt='6.1f')}",
+            f"(P_s cos a = {_num(r.stability_pull, fmt='.1f')})",
         ]
         self.info.set_text("\n".join(lines))
 

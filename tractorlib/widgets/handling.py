@@ -17,13 +17,22 @@ import math
 
 import numpy as np
 
-from ..errors import PhysicalLimitError
+from .. import stability as _stab
+from ..errors import InputError, PhysicalLimitError
 from ..results import result
+from ..units import GRAVITY
 from ._base import App, AppResult, Painter, _need_widgets, _slider, _static_fig, _tractor, deg
 
-__all__ = ["HandlingResult", "compute_handling", "handling_app", "static_handling"]
+__all__ = ["HandlingResult", "compute_handling", "handling_app", "static_handling", "LINEAR_LIMIT"]
 
 _HANDLING_SPEEDS = np.linspace(0.25, 20.0, 80)
+
+#: lateral acceleration up to which the linear bicycle model (eqs 14.46-14.52) is used,
+#: m/s^2 (0.3 g). The model takes each tyre's side force proportional to its slip angle;
+#: measured tractor and car tyres leave that proportion at a few degrees of slip angle,
+#: which a steady turn reaches near 0.3-0.4 g (Wong, *Theory of Ground Vehicles*, ch. 5;
+#: Gillespie, *Fundamentals of Vehicle Dynamics*, ch. 6). Above it the app says so.
+LINEAR_LIMIT = 0.3 * GRAVITY
 
 
 def _handling():
@@ -55,7 +64,13 @@ class HandlingResult(AppResult):
         (NaN above the critical speed)
     lateral_acceleration : float, m/s^2 -- u r
     radius : float, m -- NaN without a steady turn
-    status : str -- ``"ok"`` or ``"yaw_unstable"`` (above the critical speed)
+    overturn_speed : float, m/s -- 14.9's :func:`~tractorlib.stability.overturn_speed`
+        for a steady turn of this radius (NaN without a steady turn or inside the rear
+        track)
+    status : str -- ``"yaw_unstable"`` (above the critical speed), else ``"overturn"``
+        (the steady turn would tip the tractor sideways: ``speed`` above
+        ``overturn_speed``), else ``"nonlinear"`` (``|lateral_acceleration|`` above
+        :data:`LINEAR_LIMIT`: outside the linear model's range), else ``"ok"``
     context : str -- for ``message``
     message : str or None -- ``None`` when ``"ok"``
     """
@@ -77,6 +92,7 @@ class HandlingResult(AppResult):
     radius_curve: np.ndarray
     lateral_acceleration: float
     radius: float
+    overturn_speed: float
     status: str
     context: str
 
@@ -95,6 +111,7 @@ class HandlingResult(AppResult):
         "radius_curve": "m",
         "lateral_acceleration": "m/s^2",
         "radius": "m",
+        "overturn_speed": "m/s",
     }
 
 
@@ -128,6 +145,12 @@ def compute_handling(
     >>> r = compute_handling(5.0, 0.05)
     >>> r.character, round(r.yaw_rate_gain, 4), r.status
     ('understeer', 1.8012, 'ok')
+    >>> r = compute_handling(6.0, 30 * deg)      # a tight turn: tips above 5.69 m/s
+    >>> r.status, round(r.radius, 2), round(r.overturn_speed, 2)
+    ('overturn', 5.39, 5.69)
+    >>> compute_handling(5.0, 20 * deg).status   # a_y 3.1 m/s^2: past 0.3 g
+    'nonlinear'
+
     >>> compute_handling(15.0, 0.05, rear_stiffness_scale=0.3).status
     'yaw_unstable'
     """
@@ -149,7 +172,31 @@ def compute_handling(
         radius = float(h.turn_radius(m, u, d))
     except PhysicalLimitError:
         radius = math.nan
-    context = "" if stable else f"speed {u:.1f} m/s, critical speed u_c = {critical:.2f} m/s"
+    a_y = u * gain * d
+    u_s = math.nan
+    if math.isfinite(radius) and radius > t.rear_tread / 2:
+        try:
+            u_s = float(_stab.overturn_speed(t, radius))
+        except (InputError, PhysicalLimitError):
+            u_s = math.nan
+    if not stable:
+        status = "yaw_unstable"
+        context = f"speed {u:.1f} m/s, critical speed u_c = {critical:.2f} m/s"
+    elif u > u_s:
+        status = "overturn"
+        context = (
+            f"this steady turn (R = {radius:.1f} m at {u:.1f} m/s) tips the tractor "
+            f"sideways: 14.9 gives an overturn speed u_s = {u_s:.2f} m/s for this radius"
+        )
+    elif abs(a_y) > LINEAR_LIMIT:
+        status = "nonlinear"
+        context = (
+            f"beyond the linear bicycle model: lateral acceleration {abs(a_y):.2f} m/s^2 "
+            f"exceeds {LINEAR_LIMIT:.2f} m/s^2 (0.3 g), where tyre side forces stop "
+            "growing in proportion to slip angle; the numbers are indicative only"
+        )
+    else:
+        status, context = "ok", ""
     return HandlingResult(
         speed=u,
         steer_angle=d,
@@ -166,9 +213,10 @@ def compute_handling(
         r_step=np.asarray(step.r),
         yaw_rate=gain * d,
         radius_curve=radius_curve,
-        lateral_acceleration=u * (gain * d),
+        lateral_acceleration=a_y,
         radius=radius,
-        status="ok" if stable else "yaw_unstable",
+        overturn_speed=u_s,
+        status=status,
         context=context,
     )
 
@@ -221,9 +269,12 @@ class _HandlingPainter(Painter):
         self.rpt.set_data([r.speed], [rad if math.isfinite(rad) else np.nan])
         self.r.set_data(r.t, np.clip(r.r_step / r.steer_angle, -20, 20))
         self.rss.set_ydata([r.yaw_rate_gain] * 2)
+        us = r.overturn_speed
+        tip = f"   tips above {us:.2f} m/s" if math.isfinite(us) else ""
         self.info.set_text(
             f"K_us {r.understeer:+.4f} rad ({r.character})\n"
-            f"radius {rad:6.1f} m   a_y {r.lateral_acceleration:5.2f} m/s2"
+            f"radius {rad:6.1f} m   a_y {r.lateral_acceleration:5.2f} m/s2 "
+            f"(linear model to {LINEAR_LIMIT:.2f}){tip}"
             if math.isfinite(rad)
             else f"K_us {r.understeer:+.4f} rad ({r.character})\nno steady turn"
         )

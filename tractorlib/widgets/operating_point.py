@@ -15,6 +15,7 @@ Examples
 from __future__ import annotations
 
 import functools
+import math
 
 import numpy as np
 
@@ -185,15 +186,21 @@ def compute_operating_point(
         t, pull, gear, slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index
     )
     values = {n: float(getattr(op, _OP_SRC.get(n, n))) for n in _OP_FIELDS}
+    engine = t.drivetrain.engine
     status = str(op.status)
     context = {
         "front_lift": f"pull {pull / kN:.1f} kN in gear {gear}",
         "traction": f"pull {pull / kN:.1f} kN",
         "torque": (
             f"gear {gear}: {values['engine_torque']:.0f} N m needed, "
-            f"{t.drivetrain.engine.max_torque:.0f} N m available"
+            f"{engine.max_torque:.0f} N m available"
         ),
-        "braking": f"pull {pull / kN:.1f} kN on a downhill",
+        "stall": (
+            f"gear {gear}: {values['engine_torque']:.0f} N m needed, at most "
+            f"{getattr(engine, 'max_running_torque', engine.max_torque):.0f} N m at or above "
+            f"the lowest running speed {getattr(engine, 'lowest_speed', 0.0) * 30 / math.pi:.0f} rpm"
+        ),
+        "braking": f"pull {pull / kN:.1f} kN: the slope or a 4WD front lead drives the wheels",
         "rear_lift": "the tractor would tip forward",
     }.get(status, "")
     swept = (
@@ -231,7 +238,8 @@ class _OpPainter(Painter):
         ax.set_xlim(0, _OP_SWEEP[-1] / kN)
         ax.set_ylim(0, 40)
         ax.set_xlabel("drawbar pull (kN)")
-        ax.legend(loc="upper right", fontsize=8)
+        ax.set_ylabel("travel speed (km/h), slip (%)")
+        ax.legend(loc="lower right", fontsize=8)
         ax.grid(alpha=0.3)
         (self.te,) = ax2.plot([], [], "C2-", label="tractive efficiency")
         (self.pde,) = ax2.plot([], [], "C1-", label="power delivery efficiency")
@@ -248,10 +256,12 @@ class _OpPainter(Painter):
     def draw(self, r):
         x = r.pulls / kN
         self.v.set_data(x, r.travel_speed_sweep * 3.6)
-        self.s.set_data(x, r.slip_sweep * 100)
+        feasible = r.status_sweep == "ok"  # curves end where the points stop existing
+        self.s.set_data(x, np.where(feasible, r.slip_sweep * 100, np.nan))
         self.te.set_data(x, r.tractive_efficiency_sweep)
         self.pde.set_data(x, r.power_delivery_efficiency_sweep)
-        p = r.drawbar_pull / kN
+        # the operating-point dots only where the point exists
+        p = r.drawbar_pull / kN if r.status == "ok" else np.nan
         self.pv.set_data([p], [r.travel_speed * 3.6])
         self.ps.set_data([p], [r.slip * 100])
         self.pte.set_data([p], [r.tractive_efficiency])
@@ -347,7 +357,7 @@ def static_operating_point(tractor=None, gears=(3, 5, 7, 9, 11)):
     ax.set_ylabel("travel speed (km/h)")
     ax2.set_xlabel("drawbar pull (kN)")
     ax2.set_ylabel("drawbar power (kW)")
-    ax2.set_title("tractive efficiency depends on the pull only, not on the gear", fontsize=9)
+    ax2.set_title("drawbar power = pull x travel speed: the gear sets the speed", fontsize=9)
     for a in (ax, ax2):
         a.grid(alpha=0.3)
         a.legend(fontsize=8)

@@ -171,7 +171,6 @@ class _OverturnPainter(Painter):
             + self.sk.artists
             + [
                 self.vert,
-                self.ax.title,
                 self.curve,
                 self.pt,
                 self.stat,
@@ -199,7 +198,9 @@ class _OverturnPainter(Painter):
         )
         self.ax.set_xlim(-2.4, t.wheelbase + 1.4)
         self.ax.set_ylim(-1.2, 4.2)
-        self.ax.set_title("slope 0.0 deg, rotation 0.0 deg", fontsize=10)
+        # a fixed title: the slope and rotation are in the readout (text is the costly
+        # part of a frame)
+        self.ax.set_title("rotation about the rear axle (dashed: at rest)", fontsize=10)
         self._hh = None
         ax2 = self.ax2
         (self.curve,) = ax2.plot([], [], "C0-", label="critical pitch rate (14.29)")
@@ -229,25 +230,20 @@ class _OverturnPainter(Painter):
         )
         self.parrow.set_position(tuple(hitch))
         self.parrow.xy = tuple(hitch + 1.0 * d)
-        self.plabel.set_text(
-            f"drawbar force P (orange): the front wheels lift\n"
-            f"at a pull of {r.stability_pull / kN:.1f} kN (eq. 14.21)"
-        )
-        self.ax.set_title(
-            f"slope {math.degrees(r.slope):.1f} deg, "
-            f"rotation {math.degrees(r.rotation_angle):.1f} deg",
-            fontsize=10,
-        )
+        self.plabel.set_text(f"P (orange) lifts the front at {r.stability_pull / kN:.1f} kN")
         self.curve.set_data(np.degrees(r.curve_theta), r.curve_rate)
         ts = math.degrees(r.theta_static)
         self.stat.set_xdata([ts, ts])
         th = math.degrees(r.rotation_angle)
         cr = r.critical_rate
         self.pt.set_data([th], [cr if math.isfinite(cr) else 0.0])
-        lines = [f"margin to static instability {math.degrees(r.margin):6.1f} deg"]
+        lines = [
+            f"slope {math.degrees(r.slope):.1f} deg, rotation {th:.1f} deg",
+            f"margin to static instability {math.degrees(r.margin):6.1f} deg",
+        ]
         if math.isfinite(cr):
             lines.append(f"critical pitch rate {cr:6.3f} rad/s")
-        lines.append(f"front wheels lift at pull {r.stability_pull / kN:6.1f} kN")
+        lines.append(f"front wheels lift at pull {r.stability_pull / kN:6.1f} kN (eq. 14.21)")
         self.info.set_text("\n".join(lines))
 
 

@@ -50,7 +50,7 @@ class RideResult(AppResult):
         out-of-roundness of a front / rear tyre for each mode (problem 14.9(b))
     bounce_gain, pitch_gain : ndarray, m/m -- ``|Z|`` and ``|Theta| L`` of the response to
         a ground wave met by the front then the rear tyre at this speed
-    nearest_lope : float, m/s -- the road-lope speed nearest ``travel_speed``
+    nearest_lope : float, m/s -- the road-lope speed nearest ``travel_speed`` (relatively)
     status : str -- ``"ok"``, ``"resonance"`` (within 5 % of a road-lope speed) or
         ``"unstable"``
     context : str -- for ``message``
@@ -146,7 +146,7 @@ def compute_ride(travel_speed=5.0, stiffness_scale=1.0, damping=4e3, tractor=Non
     front, rear = np.asarray(lope.front), np.asarray(lope.rear)
     fr = _ride.frequency_response(mdl, _RIDE_FREQ, u)
     allv = np.concatenate([front, rear])
-    k = int(np.argmin(np.abs(allv - u)))
+    k = int(np.argmin(np.abs(allv - u) / allv))  # the nearest in relative terms
     status, context = "ok", ""
     if abs(allv[k] - u) <= 0.05 * allv[k]:
         which = "front" if k < 2 else "rear"

@@ -1,27 +1,5 @@
-"""Plots of the analysis results of sections 14.6--14.9: the drawing half of their ``.plot()``.
-
-Computing and drawing live apart (python-control's pattern): a result object's ``.plot()``
-is a two-line delegate to a function here, so ``simulate_rearward_pitch(...).plot()``,
-``natural_frequencies(t).plot()``, ``frequency_response(...).plot()``,
-``ride_response(...).plot()`` and ``step_steer(...).plot()`` all draw with the code below.
-A few sweep plots (the critical pitch rate of eq. 14.29 over the angle, the steer angle of
-eq. 14.52 and the least-stable eigenvalue of eqs 14.48--14.49 over the speed, the overturn
-speed of eq. 14.53 over the radius) call the analyses once and draw the curves.
-
-Every function takes ``ax=None`` (a new figure is made) or the Axes to draw on, and returns
-the matplotlib artists it drew. Every axis label carries its unit.
-
-Examples
---------
->>> import math
->>> import matplotlib.pyplot as plt
->>> from tractorlib import load_tractor, stability
->>> t = load_tractor()
->>> run = stability.simulate_rearward_pitch(t, math.radians(20), 1.6, math.radians(15))
->>> lines = plot_rearward_pitch(run)
->>> lines[0].axes.get_ylabel()
-'pitch angle theta (deg)'
->>> plt.close("all")
+"""Plots of the responses of sections 14.3 and 14.6--14.9: simulated runs, rearward pitch,
+bounce and pitch modes and responses, step steer, and the sweep curves of 14.6--14.9.
 """
 
 from __future__ import annotations
@@ -30,7 +8,8 @@ import math
 
 import numpy as np
 
-from .errors import InputError
+from ..errors import InputError
+from ._common import _DEG, _axes, _axes_column, _axes_pair, _quantity
 
 __all__ = [
     "plot_rearward_pitch",
@@ -43,31 +22,8 @@ __all__ = [
     "steer_angle_curves",
     "stability_curves",
     "overturn_speed_curves",
+    "plot_simulation",
 ]
-
-
-def _axes(ax, figsize=(5.5, 3.2)):
-    """The Axes to draw on: ``ax``, or the single Axes of a new figure."""
-    if ax is not None:
-        return ax
-    import matplotlib.pyplot as plt
-
-    _, ax = plt.subplots(figsize=figsize, layout="constrained")
-    return ax
-
-
-def _axes_pair(ax, figsize, sharex=True):
-    """Two Axes: ``ax`` if it is a pair, else two stacked Axes of a new figure."""
-    if ax is not None:
-        try:
-            first, second = ax
-        except (TypeError, ValueError):
-            raise InputError("ax", type(ax).__name__, "None or a pair of Axes") from None
-        return first, second
-    import matplotlib.pyplot as plt
-
-    _, axes = plt.subplots(2, 1, figsize=figsize, sharex=sharex, layout="constrained")
-    return axes[0], axes[1]
 
 
 # ------------------------------------------------------------ rearward pitch (14.6)
@@ -124,7 +80,7 @@ def critical_rate_curves(tractor, slopes, ax=None, points=141):
     ['slope 0 deg', 'slope 14.9 deg']
     >>> plt.close("all")
     """
-    from .rearward import critical_pitch_rate, static_instability_angle
+    from ..rearward import critical_pitch_rate, static_instability_angle
 
     ax = _axes(ax)
     lines = []
@@ -177,7 +133,7 @@ def plot_natural_modes(modes, ax=None, tractor=None, amplitude=0.15):
     """
     shapes = modes.shapes  # checks: one set, stable
     if tractor is not None:
-        from .drawing import draw_mode_shape
+        from ..drawing import draw_mode_shape
 
         pair = _axes_pair(ax, (7, 6.4), sharex=False)
         return [
@@ -344,6 +300,22 @@ def _systems(systems):
     return [(None, systems)]
 
 
+def _speed_curves(systems, speed, ax, y_of, ylabel):
+    """One curve ``y_of(system, u)`` against the speed ``u`` per system, labelled (with a
+    legend) when ``systems`` is a dict; returns the axes and the lines."""
+    ax = _axes(ax)
+    u = np.asarray(speed, float)
+    named = _systems(systems)
+    lines = []
+    for label, system in named:
+        lines += ax.plot(u, y_of(system, u), label=label)
+    ax.set_xlabel("speed u (m/s)")
+    ax.set_ylabel(ylabel)
+    if any(label for label, _ in named):
+        ax.legend()
+    return ax, lines
+
+
 def steer_angle_curves(systems, speed, radius, ax=None):
     """Steer angle for a steady turn (eq. 14.52) against speed, one curve per system.
 
@@ -367,18 +339,13 @@ def steer_angle_curves(systems, speed, radius, ax=None):
     'steer angle delta_f (deg)'
     >>> plt.close("all")
     """
-    from .handling import steady_state_steer
+    from ..handling import steady_state_steer
 
-    ax = _axes(ax)
-    u = np.asarray(speed, float)
-    lines = []
-    for label, system in _systems(systems):
-        lines += ax.plot(u, np.degrees(steady_state_steer(system, u, radius)), label=label)
-    ax.set_xlabel("speed u (m/s)")
-    ax.set_ylabel("steer angle delta_f (deg)")
+    def steer_deg(system, u):
+        return np.degrees(steady_state_steer(system, u, radius))
+
+    ax, lines = _speed_curves(systems, speed, ax, steer_deg, "steer angle delta_f (deg)")
     ax.set_title(f"holding a {radius:g} m circle (eq. 14.52)")
-    if any(label for label, _ in _systems(systems)):
-        ax.legend()
     return lines
 
 
@@ -406,19 +373,14 @@ def stability_curves(systems, speed, ax=None, yaw_inertia=None):
     'largest real part of the eigenvalues (1/s)'
     >>> plt.close("all")
     """
-    from .handling import eigenvalues
+    from ..handling import eigenvalues
 
-    ax = _axes(ax)
-    u = np.asarray(speed, float)
-    lines = []
-    for label, system in _systems(systems):
-        lam = eigenvalues(system, u, yaw_inertia=yaw_inertia)
-        lines += ax.plot(u, lam.real.max(axis=-1), label=label)
+    def largest_real_part(system, u):
+        return eigenvalues(system, u, yaw_inertia=yaw_inertia).real.max(axis=-1)
+
+    ylabel = "largest real part of the eigenvalues (1/s)"
+    ax, lines = _speed_curves(systems, speed, ax, largest_real_part, ylabel)
     lines.append(ax.axhline(0.0, color="k", lw=0.8))
-    ax.set_xlabel("speed u (m/s)")
-    ax.set_ylabel("largest real part of the eigenvalues (1/s)")
-    if any(label for label, _ in _systems(systems)):
-        ax.legend()
     return lines
 
 
@@ -446,7 +408,7 @@ def overturn_speed_curves(tractor, radius, loaders=None, ax=None):
     'turn radius R (m)'
     >>> plt.close("all")
     """
-    from .lateral import overturn_speed
+    from ..lateral import overturn_speed
 
     ax = _axes(ax)
     r = np.asarray(radius, float)
@@ -456,4 +418,78 @@ def overturn_speed_curves(tractor, radius, loaders=None, ax=None):
     ax.set_xlabel("turn radius R (m)")
     ax.set_ylabel("overturn speed u_s (m/s)")
     ax.legend()
+    return lines
+
+
+# ------------------------------------------------------------ simulated runs (14.3)
+#: channel -> (short label, unit shown, factor from SI) for the channels of a Simulation
+#: that :data:`_QUANTITY` does not give (or gives in a unit foreign to the dynamics)
+_CHANNEL_AXIS = {
+    "x_w": ("x_w", "m", 1.0),
+    "z_w": ("z_w, down", "mm", 1e3),
+    "theta": ("pitch theta", "deg", _DEG),
+    "phi_w": ("phi_w", "rad", 1.0),
+    "phi_wf": ("phi_wf", "rad", 1.0),
+    "travel_speed": ("speed", "m/s", 1.0),
+    "pitch_rate": ("pitch rate", "rad/s", 1.0),
+    "axle_torque": ("T_r", "kN m", 1e-3),
+    "engine_torque": ("T_e", "N m", 1.0),
+    "clutch": ("clutch", "1 = in", 1.0),
+}
+
+
+def plot_simulation(sim, channels=("travel_speed", "theta", "R_f", "R_r"), ax=None):
+    """Channels of a simulated run (section 14.3) against time, one Axes each, with units.
+
+    Forces are drawn in kN, slips in %, the pitch in deg, the engine speed in rpm (the
+    units of the statics plots); the instant the clutch opens is a dotted line and the
+    top Axes' title gives the status (for ``"overturn"`` and ``"deflection"`` the run ends
+    there).
+
+    Parameters
+    ----------
+    sim : Simulation -- from :mod:`tractorlib.dynamics` or
+        :meth:`~tractorlib.planar.PlanarModel.simulate`
+    channels : sequence of str -- names of :data:`tractorlib.simulation.CHANNELS`
+    ax : sequence of Axes, optional -- one per channel (default: a new figure)
+
+    Returns
+    -------
+    list of Line2D -- the data lines, one per channel
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor, dynamics
+    >>> run = dynamics.post_chained(load_tractor(), initial_pitch_rate=1.2)
+    >>> lines = plot_simulation(run, ["theta", "R_f"])
+    >>> [line.axes.get_ylabel() for line in lines]
+    ['pitch theta (deg)', 'R_f (kN)']
+    >>> plt.close("all")
+    """
+    names = [channels] if isinstance(channels, str) else list(channels)
+    for name in names:
+        if name not in sim.channels:
+            raise InputError("channel", repr(name), f"one of {sorted(sim.channels)}")
+    axes = _axes_column(ax, len(names), (7, 1.2 + 1.5 * len(names)))
+    t_open = sim.events.get("declutch_time")
+    if t_open is not None and not t_open > sim.t[0]:
+        t_open = None  # open from the start (a post-chained run started at 14.29's angle)
+    lines = []
+    for a, name in zip(axes, names):
+        label, unit, factor = _CHANNEL_AXIS.get(name) or (name, *_quantity(name)[1:])
+        lines += a.plot(sim.t, factor * np.asarray(sim.channels[name]), label=name)
+        a.set_ylabel(f"{label} ({unit})")
+        a.grid(True, alpha=0.3)
+        if t_open is not None:
+            a.axvline(t_open, color="0.4", ls=":", lw=1)
+    axes[-1].set_xlabel("time t (s)")
+    title = f"status {sim.status!r}"
+    if sim.status == "deflection":
+        title += f": {sim.events.get('deflection_axle', 'a')} tyres at their section height"
+    elif sim.status == "overturn":
+        title += ": the chassis CG passes over the rear axle"
+    if t_open is not None:
+        title += f"; clutch open at {t_open:.2f} s (dotted)"
+    axes[0].set_title(title, fontsize="medium", loc="left")
     return lines

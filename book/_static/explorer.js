@@ -1,0 +1,167 @@
+/* Offline explorers of the tractorlib book (no framework, no network, works from file://).
+ *
+ * Each <div class="tl-explorer" data-explorer="NAME" data-base="URL/"> gets the sliders
+ * of the manifest window.tractorlibExplorers[NAME] (written at build time by
+ * tractorlib.widgets.explorer and loaded by a <script> tag, since a file:// page cannot
+ * fetch JSON). Every slider is an <input type="range"> over the indices of its grid
+ * values (a toggle is a check box); moving one shows the frame the live app rendered at
+ * those values, with its on-figure message and readout. No physics here: only a file name.
+ *
+ * For tests: the root element's data-frame is the frame shown; data-shown-at the
+ * performance.now() at which its image had loaded.
+ */
+(function () {
+  "use strict";
+  var registry = (window.tractorlibExplorers = window.tractorlibExplorers || {});
+
+  function pad(i, n) {
+    var s = String(i);
+    while (s.length < n) s = "0" + s;
+    return s;
+  }
+
+  function valueText(axis, i) {
+    return axis.labels[i] + (axis.unit && axis.kind !== "toggle" ? " " + axis.unit : "");
+  }
+
+  function init(root) {
+    var m = registry[root.getAttribute("data-explorer")];
+    if (!m || root.getAttribute("data-ready")) return;
+    var base = root.getAttribute("data-base");
+    var img = root.querySelector("img.tl-explorer-frame");
+    var box = root.querySelector(".tl-explorer-controls");
+    var message = root.querySelector(".tl-explorer-message");
+    var readout = root.querySelector(".tl-explorer-readout");
+    var state = m.axes.map(function (a) { return a.default; });
+    var strides = [];
+    var stride = 1;
+    for (var k = m.axes.length - 1; k >= 0; k--) {
+      strides[k] = stride;
+      stride *= m.axes[k].values.length;
+    }
+    var cache = {};
+
+    function url(i) { return base + "f" + pad(i, m.pad) + "." + m.ext; }
+    function index(st) {
+      var i = 0;
+      for (var k = 0; k < st.length; k++) i += st[k] * strides[k];
+      return i;
+    }
+    function preload(i) {
+      if (i < 0 || i >= m.frames || cache[i]) return;
+      var im = new Image();
+      im.decoding = "async";
+      im.src = url(i);
+      cache[i] = im;
+    }
+    // the frames one or two steps away along any slider, and its two ends (Home, End),
+    // so that the next key press finds its frame loaded
+    function preloadNeighbours() {
+      for (var k = 0; k < state.length; k++) {
+        var n = m.axes[k].values.length;
+        var steps = [state[k] - 2, state[k] - 1, state[k] + 1, state[k] + 2, 0, n - 1];
+        for (var s = 0; s < steps.length; s++) {
+          var j = steps[s];
+          if (j === state[k] || j < 0 || j >= n) continue;
+          var st = state.slice();
+          st[k] = j;
+          preload(index(st));
+        }
+      }
+    }
+
+    var id = root.id || "tl-explorer-" + m.app;
+    var inputs = [];
+    var outputs = [];
+    m.axes.forEach(function (axis, k) {
+      var row = document.createElement("div");
+      row.className = "tl-explorer-control";
+      var input = document.createElement("input");
+      input.id = id + "-" + axis.name;
+      input.name = axis.name;
+      var label = document.createElement("label");
+      label.htmlFor = input.id;
+      label.textContent = axis.label;
+      var out = document.createElement("output");
+      out.htmlFor = input.id;
+      out.id = input.id + "-value";
+      if (axis.kind === "toggle") {
+        input.type = "checkbox";
+        input.checked = state[k] === 1;
+        input.addEventListener("change", function () {
+          state[k] = input.checked ? 1 : 0;
+          show();
+        });
+        row.appendChild(input);
+        row.appendChild(label);
+      } else {
+        input.type = "range";
+        input.min = 0;
+        input.max = axis.values.length - 1;
+        input.step = 1;
+        input.value = state[k];
+        input.setAttribute("aria-describedby", out.id);
+        input.addEventListener("input", function () {
+          state[k] = Number(input.value);
+          show();
+        });
+        row.appendChild(label);
+        row.appendChild(input);
+      }
+      row.appendChild(out);
+      box.appendChild(row);
+      inputs.push(input);
+      outputs.push(out);
+    });
+    if (m.fixed && m.fixed.length) {
+      var fixed = document.createElement("p");
+      fixed.className = "tl-explorer-fixed";
+      fixed.textContent = "Held fixed: " + m.fixed.map(function (f) {
+        return f[0] + " " + f[1];
+      }).join(", ") + ".";
+      box.appendChild(fixed);
+    }
+
+    img.addEventListener("load", function () {
+      if (img.getAttribute("data-frame") === root.getAttribute("data-frame")) {
+        root.setAttribute("data-shown-at", String(performance.now()));
+        root.setAttribute("data-shown", root.getAttribute("data-frame"));
+      }
+    });
+
+    function show() {
+      var i = index(state);
+      root.setAttribute("data-frame", String(i));
+      m.axes.forEach(function (axis, k) {
+        var text = valueText(axis, state[k]);
+        outputs[k].textContent = text;
+        if (axis.kind !== "toggle") inputs[k].setAttribute("aria-valuetext", text);
+      });
+      var msg = m.texts[m.messages[i]];
+      message.textContent = msg;
+      message.hidden = !msg;
+      readout.textContent = m.texts[m.readouts[i]];
+      img.alt = "The " + m.app.replace(/_/g, " ") + " app at " +
+        m.axes.map(function (a, k) { return a.label + " " + valueText(a, state[k]); }).join(", ") +
+        (msg ? ". " + msg : "");
+      img.setAttribute("data-frame", String(i));
+      var src = url(i);
+      if (img.getAttribute("src") !== src) img.setAttribute("src", src);
+      else if (img.complete) {
+        root.setAttribute("data-shown-at", String(performance.now()));
+        root.setAttribute("data-shown", String(i));
+      }
+      preloadNeighbours();
+    }
+
+    root.setAttribute("data-ready", "1");
+    show();
+  }
+
+  function start() {
+    var roots = document.querySelectorAll(".tl-explorer[data-explorer]");
+    for (var i = 0; i < roots.length; i++) init(roots[i]);
+  }
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
+  else start();
+})();

@@ -1,0 +1,313 @@
+"""App of the design layer (issue 14): front and rear ballast -> efficiency, slip, margins.
+
+:func:`compute_ballast` (the pure logic, a :class:`BallastResult`), the painter, the app
+:func:`ballast_app` and its static twin :func:`static_ballast`.
+
+Examples
+--------
+>>> from tractorlib.widgets.ballast import compute_ballast
+>>> r = compute_ballast(0.0, 500.0, 30e3)
+>>> r.status, round(r.slip, 3)
+('ok', 0.067)
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from .. import design as _design
+from ..errors import InputError
+from ..results import result
+from ._base import (
+    DEFAULT_DRAWBAR_ANGLE,
+    App,
+    AppError,
+    AppResult,
+    Painter,
+    _need_widgets,
+    _slider,
+    _static_fig,
+    _tractor,
+    kN,
+)
+
+__all__ = ["BallastResult", "compute_ballast", "ballast_app", "static_ballast"]
+
+_REAR_SWEEP = np.linspace(0.0, 3000.0, 61)
+_FIELDS = (
+    "slip",
+    "travel_speed",
+    "drawbar_power",
+    "tractive_efficiency",
+    "front_share",
+    "front_share_static",
+    "stability_ratio",
+    "front_load_ratio",
+    "rear_load_ratio",
+    "critical_pitch_rate",
+    "overturn_speed",
+    "f1",
+    "f2",
+)
+
+
+@result
+class BallastResult(AppResult):
+    """One ballast set-up under a duty, from :func:`compute_ballast`.
+
+    Attributes
+    ----------
+    front_mass, rear_mass : float, kg -- front weights, rear-wheel ballast
+    drawbar_pull : float, N
+    gear : int
+    slip, travel_speed, drawbar_power, tractive_efficiency : float -- -, m/s, W, -
+    front_share, front_share_static : float -- front axle's share under the pull, at rest
+    stability_ratio : float -- eq. 14.21's pull over the pull
+    front_load_ratio, rear_load_ratio : float -- one tyre's load over its rating
+    critical_pitch_rate : float, rad/s -- eq. 14.29 at theta = 0
+    overturn_speed : float, m/s -- eq. 14.53 on a 7 m turn
+    f1, f2 : float, Hz -- ride natural frequencies
+    status : str -- the study's status word (``"overload"``, ``"traction"`` ...)
+    context : str
+    rear_sweep : ndarray or None, kg -- rear ballast 0-3000 kg at this front mass
+    te_sweep, slip_sweep, share_sweep : ndarray or None
+    status_sweep : ndarray of str or None
+    """
+
+    front_mass: float
+    rear_mass: float
+    drawbar_pull: float
+    gear: int
+    slip: float
+    travel_speed: float
+    drawbar_power: float
+    tractive_efficiency: float
+    front_share: float
+    front_share_static: float
+    stability_ratio: float
+    front_load_ratio: float
+    rear_load_ratio: float
+    critical_pitch_rate: float
+    overturn_speed: float
+    f1: float
+    f2: float
+    status: str
+    context: str
+    rear_sweep: np.ndarray | None = None
+    te_sweep: np.ndarray | None = None
+    slip_sweep: np.ndarray | None = None
+    share_sweep: np.ndarray | None = None
+    status_sweep: np.ndarray | None = None
+
+    _summary = ("status", "front_mass", "rear_mass", "tractive_efficiency", "slip")
+    _units = {"front_mass": "kg", "rear_mass": "kg", "drawbar_pull": "N"}
+
+
+@functools.lru_cache(maxsize=64)
+def _sweep(t, front_mass, duty):
+    s = _design.ballast_study(t, duty, front_mass, _REAR_SWEEP)
+    out = dict(
+        rear_sweep=_REAR_SWEEP,
+        te_sweep=np.asarray(s.tractive_efficiency, float),
+        slip_sweep=np.asarray(s.slip, float),
+        share_sweep=np.asarray(s.front_share, float),
+        status_sweep=np.asarray(s.status),
+    )
+    for a in out.values():
+        a.setflags(write=False)
+    return out
+
+
+def compute_ballast(
+    front_mass=0.0,
+    rear_mass=0.0,
+    drawbar_pull=30e3,
+    gear=7,
+    slope=0.0,
+    drawbar_angle=DEFAULT_DRAWBAR_ANGLE,
+    cone_index=1750e3,
+    tractor=None,
+    sweep=True,
+):
+    """Operating point and margins with front weights and rear-wheel ballast.
+
+    Parameters
+    ----------
+    front_mass, rear_mass : float, kg
+    drawbar_pull : float, N
+    gear : int
+    slope, drawbar_angle : float, rad
+    cone_index : float, Pa
+    tractor : Tractor, optional
+    sweep : bool -- also the curves over rear ballast 0-3000 kg
+
+    Returns
+    -------
+    BallastResult or AppError
+
+    Examples
+    --------
+    >>> r = compute_ballast(0.0, 0.0, 95e3, gear=1)
+    >>> r.status, r.message.startswith("the tyres cannot")
+    ('traction', True)
+    """
+    t = _tractor(tractor)
+    try:
+        duty = _design.Duty(
+            float(drawbar_pull), int(gear), float(slope), float(drawbar_angle), float(cone_index)
+        )
+        s = _design.ballast_study(t, duty, float(front_mass), float(rear_mass))
+    except InputError as exc:
+        return AppError("error", str(exc))
+    values = {n: float(getattr(s, n)) for n in _FIELDS}
+    status = str(s.status)
+    context = {
+        "overload": (
+            f"front tyres {values['front_load_ratio'] * 100:.0f} %, rear "
+            f"{values['rear_load_ratio'] * 100:.0f} % of rated load"
+        ),
+        "traction": f"pull {drawbar_pull / kN:.0f} kN: add ballast or shift down",
+        "torque": f"gear {gear} cannot pull {drawbar_pull / kN:.0f} kN",
+        "stall": f"gear {gear} stalls the engine at {drawbar_pull / kN:.0f} kN: shift down",
+        "front_lift": "the front axle is unloaded",
+    }.get(status, "")
+    swept = _sweep(t, float(front_mass), duty) if sweep else {}
+    return BallastResult(
+        float(front_mass),
+        float(rear_mass),
+        float(drawbar_pull),
+        int(gear),
+        **values,
+        status=status,
+        context=context,
+        **swept,
+    )
+
+
+class _BallastPainter(Painter):
+    def dynamic_artists(self):
+        return [self.te, self.pt, self.sl, self.ps, self.sh, self.title]
+
+    def setup(self, fig):
+        self.ax, self.ax2 = fig.subplots(1, 2)
+        ax, ax2 = self.ax, self.ax2
+        (self.te,) = ax.plot([], [], "C2-", label="tractive efficiency")
+        (self.pt,) = ax.plot([], [], "C2o")
+        ax.set_xlim(0, _REAR_SWEEP[-1])
+        ax.set_ylim(0.6, 0.9)
+        ax.set_xlabel("rear-wheel ballast (kg)")
+        ax.set_ylabel("tractive efficiency")
+        ax.grid(alpha=0.3)
+        (self.sl,) = ax2.plot([], [], "C3-", label="rear slip (%)")
+        (self.sh,) = ax2.plot([], [], "C0-", label="front share under pull (%)")
+        (self.ps,) = ax2.plot([], [], "C3o")
+        ax2.axhline(20, color="C0", ls=":", lw=1)
+        ax2.set_xlim(0, _REAR_SWEEP[-1])
+        ax2.set_ylim(0, 60)
+        ax2.set_xlabel("rear-wheel ballast (kg)")
+        ax2.legend(loc="upper right", fontsize=8)
+        ax2.grid(alpha=0.3)
+        self.title = ax.set_title("", fontsize=10)
+
+    def draw(self, r):
+        if isinstance(r, AppError) or r.rear_sweep is None:
+            self.info.set_text("")
+            return
+        x = r.rear_sweep
+        self.te.set_data(x, r.te_sweep)
+        self.sl.set_data(x, r.slip_sweep * 100)
+        self.sh.set_data(x, r.share_sweep * 100)
+        self.pt.set_data([r.rear_mass], [r.tractive_efficiency])
+        self.ps.set_data([r.rear_mass], [r.slip * 100])
+        self.title.set_text(
+            f"front weights {r.front_mass:.0f} kg, pull {r.drawbar_pull / kN:.0f} kN"
+        )
+        if np.isfinite(r.slip):
+            self.info.set_text(
+                f"TE {r.tractive_efficiency:.3f}  slip {r.slip * 100:.1f} %  "
+                f"speed {r.travel_speed * 3.6:.2f} km/h\n"
+                f"front share {r.front_share * 100:.0f} % (rest {r.front_share_static * 100:.0f} %)"
+                f"  tyres {r.front_load_ratio * 100:.0f} / {r.rear_load_ratio * 100:.0f} % rated\n"
+                f"14.21 margin x{r.stability_ratio:.2f}  14.29 {r.critical_pitch_rate:.2f} rad/s"
+                f"  14.53 {r.overturn_speed:.2f} m/s  ride {r.f1:.2f}/{r.f2:.2f} Hz"
+            )
+        else:
+            self.info.set_text("")
+
+
+def ballast_app(
+    tractor=None, gear=7, slope=0.0, drawbar_angle=DEFAULT_DRAWBAR_ANGLE, cone_index=1750e3
+):
+    """App: front weights, rear-wheel ballast and pull -> efficiency, slip and margins.
+
+    Returns
+    -------
+    App
+
+    Examples
+    --------
+    >>> app = ballast_app(gear=4)
+    >>> app.set(rear_mass=3000.0, drawbar_pull=80.0)
+    >>> app.result.status
+    'overload'
+    """
+    _need_widgets()
+    controls = {
+        "front_mass": _slider("float", 0.0, 0.0, 2000.0, 50.0, "front weights (kg)", "kg", ".0f"),
+        "rear_mass": _slider("float", 0.0, 0.0, 3000.0, 50.0, "rear ballast (kg)", "kg", ".0f"),
+        "drawbar_pull": _slider("float", 30.0, 0.0, 100.0, 1.0, "drawbar pull (kN)", "kN", ".0f"),
+    }
+
+    def to_si(r):
+        return dict(
+            front_mass=r["front_mass"],
+            rear_mass=r["rear_mass"],
+            drawbar_pull=r["drawbar_pull"] * kN,
+        )
+
+    return App(
+        "ballast",
+        compute_ballast,
+        controls,
+        to_si,
+        _BallastPainter(tractor),
+        (10.5, 3.8),
+        tractor,
+        dict(gear=gear, slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index),
+    )
+
+
+def static_ballast(
+    tractor=None, pulls=(20e3, 30e3, 45e3), gear=7, drawbar_angle=DEFAULT_DRAWBAR_ANGLE
+):
+    """Static twin of :func:`ballast_app`: tractive efficiency and slip against rear
+    ballast, one curve per pull (no front weights).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> len(static_ballast(pulls=(30e3,)).axes[0].lines)
+    1
+    """
+    t = _tractor(tractor)
+    fig, (ax, ax2) = _static_fig()
+    for k, p in enumerate(pulls):
+        r = compute_ballast(0.0, 0.0, p, gear, drawbar_angle=drawbar_angle, tractor=t)
+        ok = np.isin(r.status_sweep, ("ok", "overload"))
+        x = r.rear_sweep[ok]
+        ax.plot(x, r.te_sweep[ok], f"C{k}-", label=f"{p / kN:.0f} kN")
+        ax2.plot(x, r.slip_sweep[ok] * 100, f"C{k}-", label=f"{p / kN:.0f} kN")
+    ax.set_xlabel("rear-wheel ballast (kg)")
+    ax.set_ylabel("tractive efficiency")
+    ax2.set_xlabel("rear-wheel ballast (kg)")
+    ax2.set_ylabel("rear slip (%)")
+    for a in (ax, ax2):
+        a.grid(alpha=0.3)
+        a.legend(fontsize=8)
+    ax.set_title(f"gear {gear}: ballast pays only where the slip is high", fontsize=9)
+    return fig
