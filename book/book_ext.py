@@ -164,6 +164,35 @@ def _tags(cell: dict) -> list[str]:
     return list(cell.get("metadata", {}).get("tags", []))
 
 
+#: Markdown cells of a worked solution (the homework notebook); its code cells are tagged
+#: ``hide-cell``, which myst-nb already collapses.
+SOLUTION_TAG = "solution"
+_SOLUTION_HEAD = re.compile(r"^\s*\*\*Worked solution\*\*[^\n]*\n?")
+
+
+def collapse_solution_text(source) -> str:
+    r"""A solution's markdown wrapped in a closed ``<details>`` element, so the book shows a
+    "click to open" bar instead of the worked text (JupyterLab collapses the same cells through
+    their ``source_hidden`` metadata).
+
+    >>> print(collapse_solution_text("**Worked solution** (collapsed)\n\n**(a)** $l = 1$"))
+    <details class="tl-solution">
+    <summary>Worked solution (click to open)</summary>
+    <BLANKLINE>
+    **(a)** $l = 1$
+    <BLANKLINE>
+    </details>
+    """
+    text = "".join(source) if isinstance(source, list) else source
+    first = _SOLUTION_HEAD.match(text)
+    summary = "Worked solution (click to open)" if first else "Solution, continued (click to open)"
+    body = text[first.end() :] if first else text
+    return (
+        f'<details class="tl-solution">\n<summary>{summary}</summary>\n\n'
+        f"{body.strip()}\n\n</details>"
+    )
+
+
 def preprocess_notebook(
     nb: dict, notebook: str, source_hash: str = "", explorers: dict | None = None
 ) -> tuple[dict, list[str]]:
@@ -209,6 +238,8 @@ def preprocess_notebook(
                 )
         if TWIN_TAG in tags:
             out.append(_markdown_cell(twin_note(notebook), f"book-twin-note-{i}"))
+        if SOLUTION_TAG in tags and cell.get("cell_type") == "markdown":
+            cell["source"] = collapse_solution_text(cell.get("source", ""))
         out.append(cell)
     first = 1 if out and out[0].get("cell_type") == "markdown" else 0
     inserted = [_markdown_cell(page_note(notebook, has_widgets), "book-page-note")]

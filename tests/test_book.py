@@ -415,3 +415,30 @@ def test_browser_tests_skip_without_chromium_but_fail_under_ci(ci):
         assert result.returncode == 1 and "1 error" in out and "CI=true" in out, out
     else:
         assert result.returncode == 0 and "1 skipped" in out, out
+
+
+@pytest.mark.book
+def test_homework_solutions_start_collapsed(book):
+    """Every worked solution of the self-study homework is closed on the page: its words sit
+    in closed ``<details>`` elements and its code in myst-nb's hidden cells, so a student can
+    try a problem before seeing it solved (issue 13)."""
+    page = next(book.glob("notebooks/homework*.html")).read_text(encoding="utf-8")
+    opened = [m.start() for m in re.finditer(r'<details class="tl-solution">', page)]
+    closed = [m.start() for m in re.finditer(r"</details>", page)]
+    assert len(opened) >= 11, "a closed solution per problem 14.1-14.11"
+    assert '<details class="tl-solution" open' not in page
+
+    def inside(pos):
+        return any(o < pos < min(c for c in closed if c > o) for o in opened)
+
+    for words in ("Level weighing, moments about the rear contact", "tag{14.60}"):
+        spots = [m.start() for m in re.finditer(re.escape(words), page)]
+        assert spots and all(inside(p) for p in spots), f"{words!r} shows outside a solution"
+
+
+def test_solution_markdown_is_wrapped_closed():
+    src = "**Worked solution** (collapsed: click to expand)\n\n**(a)** $l = 1$"
+    out = book_ext.collapse_solution_text(src)
+    assert out.startswith('<details class="tl-solution">\n<summary>Worked solution')
+    assert "**(a)** $l = 1$" in out and out.rstrip().endswith("</details>")
+    assert "Solution, continued" in book_ext.collapse_solution_text(["more ", "text"])

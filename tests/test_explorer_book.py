@@ -1,6 +1,6 @@
 """The offline explorers, the phone layout, search and the sizes of the built book (issue 12).
 
-* each of the six app pages carries an explorer; headless Chromium (network cut) moves every
+* each app page (the six of the chapter and the two of 14.13) carries an explorer; headless Chromium (network cut) moves every
   explorer slider with the keyboard to its min, max and a middle value, and checks that the
   frame changes within 100 ms and that the readouts say the slider's value;
 * the frames at three grid points per app are pixel-identical to the live app's PNG;
@@ -43,6 +43,8 @@ APP_PAGES = {
     "ride": "notebooks/14-07-*.html",
     "handling": "notebooks/14-08-*.html",
     "lateral_overturn": "notebooks/14-09-*.html",
+    "ballast": "notebooks/14-13-*.html",
+    "lead": "notebooks/14-13-*.html",
 }
 
 #: Installed before a key press: the time of the last keydown (same clock as performance.now).

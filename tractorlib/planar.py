@@ -596,13 +596,18 @@ class PlanarModel:
 
         Parameters
         ----------
-        duration : float, s
-        y0 : array, optional -- initial state ``[q, u]`` (default: the static state at rest)
-        declutch_angle : float, rad, optional -- open the clutch when the pitch first
-            reaches it
-        stop_at_overturn : bool -- stop at the overturn point (default True)
-        sample_rate : float, 1/s -- output samples per second
-        method, rtol, atol, max_step -- passed to :func:`scipy.integrate.solve_ivp`
+        duration : float
+            Simulated time, s.
+        y0 : array, optional
+            Initial state ``[q, u]`` (default: the static state at rest).
+        declutch_angle : float, optional
+            Open the clutch when the pitch first reaches it, rad.
+        stop_at_overturn : bool
+            Stop at the overturn point (default True).
+        sample_rate : float
+            Output samples per second, 1/s.
+        method, rtol, atol, max_step
+            Passed to :func:`scipy.integrate.solve_ivp`.
 
         Returns
         -------

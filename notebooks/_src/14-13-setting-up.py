@@ -54,7 +54,7 @@ from tractorlib import widgets
 # %% tags=["widget", "nbval-ignore-output"]
 widgets.ballast_app()
 
-# %%
+# %% tags=["static-twin"]
 widgets.static_ballast()
 
 # %% [markdown]
@@ -129,5 +129,5 @@ print(f"recommended lead {ls.lead[ls.ratios == ls.recommended_ratio][0] * 100:.1
 # %% tags=["widget", "nbval-ignore-output"]
 widgets.lead_app()
 
-# %%
+# %% tags=["static-twin"]
 widgets.static_lead()

@@ -23,6 +23,7 @@ import functools
 import html
 import io
 import math
+import re
 import textwrap
 import threading
 import time
@@ -175,6 +176,10 @@ class AppError(AppResult):
 
 
 # ==================================================================== painters
+#: ``nan`` as Python formats a NaN (also ``-nan``), as a whole word
+_NAN_WORD = re.compile(r"-?\bnan\b")
+
+
 class Readout:
     """Numbers shown below the figure (an HTML readout: cheaper than redrawn text)."""
 
@@ -182,8 +187,9 @@ class Readout:
         self.text = ""
 
     def set_text(self, text):
-        """Replace the text."""
-        self.text = text
+        """Replace the text; a number that does not exist at this setting (a NaN formatted
+        as ``nan``) shows as ``--``, never as a plausible-looking ``nan kN``."""
+        self.text = _NAN_WORD.sub("--", text)
 
     def get_text(self):
         """The current text."""

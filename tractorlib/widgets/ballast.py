@@ -230,7 +230,7 @@ class _BallastPainter(Painter):
                 f"speed {r.travel_speed * 3.6:.2f} km/h\n"
                 f"front share {r.front_share * 100:.0f} % (rest {r.front_share_static * 100:.0f} %)"
                 f"  tyres {r.front_load_ratio * 100:.0f} / {r.rear_load_ratio * 100:.0f} % rated\n"
-                f"14.21 margin x{r.stability_ratio:.2f}  14.29 {r.critical_pitch_rate:.2f} rad/s"
+                f"14.21 pull ratio {r.stability_ratio:.2f}  14.29 {r.critical_pitch_rate:.2f} rad/s"
                 f"  14.53 {r.overturn_speed:.2f} m/s  ride {r.f1:.2f}/{r.f2:.2f} Hz"
             )
         else:
