@@ -211,6 +211,7 @@ def _brute(t, duty, objective, fmax, rmax, n, **con):
     return best, gains
 
 
+@pytest.mark.slow
 def test_optimum_ballast_against_brute_force(t):
     rng = np.random.default_rng(14)
     n_duty = 0

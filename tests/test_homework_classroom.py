@@ -14,6 +14,9 @@ from tractorlib.homework.classroom import assign
 from tractorlib.homework.notebook import student_notebook
 from tractorlib.homework.variants import variant
 
+#: assign/grade execute notebooks: part of `make test`, not of the quick `make check`
+pytestmark = pytest.mark.slow
+
 CLI = [sys.executable, "-m", "tractorlib"]
 ANSWER_CELL = re.compile(r'check\("(?P<id>[^"]+)", \.\.\.\)')
 

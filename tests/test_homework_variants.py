@@ -32,6 +32,7 @@ def test_book_variant_is_todays_answers():
     }
 
 
+@pytest.mark.slow
 def test_every_answer_finite_and_every_verdict_boolean(variants):
     for v in variants:
         assert list(v.answers) == BOOK_IDS, v.seed
@@ -45,6 +46,7 @@ def test_every_answer_finite_and_every_verdict_boolean(variants):
                 assert math.isfinite(float(a.computed)), (v.seed, aid)
 
 
+@pytest.mark.slow
 def test_variants_differ_and_are_deterministic(variants):
     assert len({v.inputs for v in variants}) == len(variants)
     for s in (0, 17, 299):
@@ -55,6 +57,7 @@ def test_variants_differ_and_are_deterministic(variants):
         }
 
 
+@pytest.mark.slow
 def test_verdicts_vary_across_variants(variants):
     for aid in ("14.4b.traction_sufficient", "14.8.in_danger", "14.11b.in_danger"):
         assert len({v.value(aid) for v in variants}) == 2, aid
@@ -146,6 +149,7 @@ def test_variant_answers_reproduced_by_library(seed):
     assert got["14.11b.in_danger"] == bool(loaded.in_danger)
 
 
+@pytest.mark.slow
 def test_statements_carry_the_variant_numbers(variants):
     for v in variants:
         text = "\n".join(s.text for s in statements(v))
@@ -160,6 +164,7 @@ def test_every_answer_id_is_named_in_a_statement():
         assert f"`{aid}`" in text, aid
 
 
+@pytest.mark.slow
 def test_cli_variant_json():
     cmd = [sys.executable, "-m", "tractorlib", "homework", "--variant", "42", "--json"]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout

@@ -186,6 +186,7 @@ def test_steep_slope_is_immobile():
     assert lim.status == "immobile"
 
 
+@pytest.mark.slow
 def test_steep_drawbar_angle_traction_is_bounded_or_unbounded_by_name():
     for deg in (33, 38, 45, 60):
         for t in (BASE, BASE.with_hitch("raised")):
