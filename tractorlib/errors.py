@@ -49,8 +49,14 @@ class InputError(ValueError):
 
     def __init__(self, name, value, valid, unit=""):
         self.name, self.value, self.valid = name, value, valid
-        shown = f"{value} {unit}".strip()
+        shown = f"{_show(value)} {unit}".strip()
         super().__init__(f"{name} = {shown} is invalid: must be {valid}")
+
+
+def _show(value):
+    """A value as an error message shows it: strings quoted, None as None, long text cut."""
+    text = repr(value) if isinstance(value, (str, bytes)) else str(value)
+    return text if len(text) <= 80 else text[:77] + "..."
 
 
 class DataFileError(ValueError):
