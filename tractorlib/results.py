@@ -163,6 +163,11 @@ STATUS = {
         "no set-up in the range searched meets every constraint asked for",
         PhysicalLimitError,
     ),
+    "windup": (
+        "a 4WD point where one axle brakes against the other: power circulates through the "
+        "drive line (wind-up); the forces balance but the set-up wastes power",
+        PhysicalLimitError,
+    ),
 }
 
 #: status word -> exception class (every word but ``"ok"``)
