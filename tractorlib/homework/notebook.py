@@ -191,7 +191,11 @@ def _build(student, assignment, problems, feedback, solutions):
         title += " Answers are recorded, not marked, until they are graded."
     nb = nbformat.v4.new_notebook()
     nb.metadata = {
-        "kernelspec": {"display_name": "Python 3", "language": "python", "name": "python3"},
+        "kernelspec": {
+            "display_name": "Python 3 (ipykernel)",
+            "language": "python",
+            "name": "python3",
+        },
         "language_info": {"name": "python"},
         "tractorlib": {
             "student": str(student),
