@@ -1,7 +1,8 @@
 """Wall time of a 20-s simulation of each tractorlib.dynamics scenario (ms).
 
 Prints ONE JSON object. Each figure is the best of ``REPEAT`` runs (after one warm-up), so
-it measures the code, not a busy machine. Target: <= 1000 ms each. ``status`` gives each
+it measures the code, not a busy machine; ``cpu_ms`` gives the same runs' process time,
+steadier than the wall time when other work shares the cores. Target: <= 1000 ms each. ``status`` gives each
 run's outcome: a run ends early at ``"overturn"`` or ``"deflection"`` (a tyre at its section
 height; the chained-post runs of problem 14.8 end there when the chassis falls back onto
 its front tyres), so its time covers less than ``simulated_seconds``.
@@ -22,14 +23,15 @@ DURATION = 20.0
 
 
 def _best(fn):
-    """(best wall time in ms, the run's status and simulated end time)."""
+    """(best wall time in ms, the run's status, simulated end time, best CPU time in ms)."""
     run = fn()
-    best = math.inf
+    best = cpu = math.inf
     for _ in range(REPEAT):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         fn()
         best = min(best, time.perf_counter() - t0)
-    return round(best * 1e3, 1), run.status, round(float(run.t[-1]), 3)
+        cpu = min(cpu, time.process_time() - c0)
+    return round(best * 1e3, 1), run.status, round(float(run.t[-1]), 3), round(cpu * 1e3, 1)
 
 
 def main():
@@ -53,8 +55,8 @@ def main():
         "post_chained_declutched_1.6": lambda: dynamics.post_chained(
             t, initial_pitch_rate=1.6, duration=DURATION
         ),
-        "terrain_bump": lambda: dynamics.terrain(
-            t, 2.0, dynamics.Bump(2.0, 0.3, 0.05), duration=DURATION
+        "terrain_bump": lambda: dynamics.terrain(  # 1 m ahead of the front wheels
+            t, 2.0, dynamics.Bump(t.wheelbase + 1.0, 0.3, 0.05), duration=DURATION
         ),
         "terrain_rough": lambda: dynamics.terrain(
             t, 3.0, dynamics.RoughProfile(rms=0.02), duration=DURATION
@@ -71,6 +73,7 @@ def main():
         "repeat": REPEAT,
         "python": platform.python_version(),
         "timings_ms": {name: r[0] for name, r in results.items()},
+        "cpu_ms": {name: r[3] for name, r in results.items()},
         "status": {name: f"{r[1]} at {r[2]:g} s" for name, r in results.items()},
     }
     out["max_ms"] = max(out["timings_ms"].values())

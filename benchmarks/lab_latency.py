@@ -44,11 +44,15 @@ APPS = {
     "ride": "ride_app",
     "handling": "handling_app",
     "lateral_overturn": "lateral_overturn_app",
+    # beyond the chapter (notebook 14.13, issue 14): the set-up apps
+    "ballast": "ballast_app",
+    "lead": "lead_app",
 }
 STEPS_PER_SLIDER = 6
 #: the slider dragged (index among the app's sliders): the finest one (the gear slider of
-#: the operating-point app has only 15 positions)
-DRAG = {"operating_point": 1}
+#: the operating-point app has only 15 positions, the lead slider 33, the ballast masses
+#: 41 and 61: a drag across 60 % of those crosses too few positions for 15 updates/s)
+DRAG = {"operating_point": 1, "lead": 1, "ballast": 2}
 TIMEOUT = 180_000  # ms, for the notebook to start (the machine may be busy)
 
 _INSTRUMENT = """(sel) => {

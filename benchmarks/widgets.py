@@ -2,10 +2,11 @@
 
 For each app of ``tractorlib.widgets.APPS`` the script builds the app once, then moves each
 control in turn through 8 values spread over its range (possible and impossible states
-alike), so every move runs the app's full update: ``compute_<app>`` (the physics call),
-moving the artists, the Agg rendering of the figure (cached background plus the artists
-that move) and the PNG encoding that is sent to the browser. The time of each update is
-taken from ``App.timings`` (``time.perf_counter`` around the whole update).
+alike; each value on the slider's own step grid, as dragging produces them), so every move
+runs the app's full update: ``compute_<app>`` (the physics call), moving the artists, the
+Agg rendering of the figure (cached background plus the artists that move) and the PNG
+encoding that is sent to the browser. The time of each update is taken from
+``App.timings`` (``time.perf_counter`` around the whole update).
 
 Prints ONE JSON object: app name -> median time in ms. Target (issue 10): <= 20 ms each.
 
@@ -28,12 +29,14 @@ STEPS = 8
 
 
 def _values(control):
+    """STEPS values over the control's range, on its step grid (what the slider can set)."""
     if isinstance(control, ipywidgets.ToggleButton):
         return [True, False] * (STEPS // 2)
     vals = np.linspace(control.min, control.max, STEPS)
     if isinstance(control, ipywidgets.IntSlider):
         return [int(round(x)) for x in vals]
-    return [float(x) for x in vals]
+    steps = np.round((vals - control.min) / control.step)
+    return [round(float(control.min + k * control.step), 10) for k in steps]
 
 
 def bench(name):

@@ -325,3 +325,56 @@ def test_benchmark_functions_small_grid():
 def test_tractor_fields_unchanged_by_zero_ballast(t):
     t2 = d.add_ballast(t, d.Ballast(0.0, 1.0, 1.0))
     assert dataclasses.astuple(t2) == dataclasses.astuple(t)
+
+
+# ------------------------------------------------------------------ hostile input (issue 11)
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        (lambda t: d.Ballast([500.0]), "mass"),
+        (lambda t: d.Ballast("500"), "mass"),
+        (lambda t: d.Ballast(500.0, on_rear_wheels="no"), "on_rear_wheels"),
+        (lambda t: d.Ballast(500.0, x=1.0, on_rear_wheels=True), "on_rear_wheels"),
+        (lambda t: d.Ballast(500.0, name=None), "name"),
+        (lambda t: d.Ballast(1e30), "mass"),
+        (lambda t: d.front_weights(500.0, None), "tractor"),
+        (lambda t: d.front_weights(500.0, t, ahead=None), "ahead"),
+        (lambda t: d.rear_wheel_weights(None), "mass"),
+        (lambda t: d.liquid_ballast(500.0, "t"), "tractor"),
+        (lambda t: d.add_ballast(None, d.rear_wheel_weights(1.0)), "tractor"),
+        (lambda t: d.add_ballast(t, 500.0), "ballast"),
+        (lambda t: d.add_ballast(t, d.rear_wheel_weights(-1e5)), "ballast"),
+        (lambda t: d.check_setup({}), "tractor"),
+        (lambda t: d.mass_properties(t, front_mass=-t.chassis.mass), "front_mass"),
+        (lambda t: d.mass_properties(t, rear_mass=[0.0, -1e4]), "rear_mass"),
+        (lambda t: d.mass_properties(t, [1.0, 2.0, 3.0], [1.0, 2.0]), "rear_mass"),
+        (lambda t: d.mass_properties(t, np.zeros((1001, 1001))), "front_mass, rear_mass"),
+        (lambda t: d.mass_properties(t, front_x="3"), "front_x"),
+        (lambda t: d.Duty(30e3, 7.0), "gear"),
+        (lambda t: d.Duty([30e3], 7), "drawbar_pull"),
+        (lambda t: d.Duty(30e3, 7, slope=None), "slope"),
+        (lambda t: d.Duty(30e3, 7, cone_index=0.0), "cone_index"),
+        (lambda t: d.ballast_study("t", d.Duty()), "tractor"),
+        (lambda t: d.ballast_study(t, d.Duty(30e3, 16)), "duty.gear"),
+        (lambda t: d.ballast_study(t, d.Duty(), radius=0.5), "radius"),
+        (lambda t: d.ballast_study(t, d.Duty(), rated_load_factor=0.0), "rated_load_factor"),
+        (lambda t: d.optimum_ballast(t, d.Duty(), slip=None), "slip"),
+        (lambda t: d.optimum_ballast(t, d.Duty(), slip=(0.3, 0.1)), "slip"),
+        (lambda t: d.optimum_ballast(t, d.Duty(), n=2.5), "n"),
+        (lambda t: d.optimum_ballast(t, d.Duty(), n=10**6), "n"),
+        (lambda t: d.optimum_ballast(t, d.Duty(), refine=100), "refine"),
+        (lambda t: d.optimum_ballast(t, d.Duty(), front_x=[3.0]), "front_x"),
+        (lambda t: d.optimum_ballast(t, d.Duty(), front_max=None), "front_max"),
+        (lambda t: d.optimum_ballast(t, d.Duty(), min_pitch_rate=-1.0), "min_pitch_rate"),
+        (lambda t: d.optimum_ballast(t, d.Duty(), rated_load_factor=np.inf), "rated_load_factor"),
+    ],
+)
+def test_design_inputs_name_the_parameter(t, call, name):
+    with pytest.raises(InputError) as err:
+        call(t)
+    assert str(err.value).startswith(f"{name} = "), str(err.value)
+
+
+def test_study_reports_the_front_position_used(t):
+    s = d.ballast_study(t, d.Duty(30e3, 7, drawbar_angle=ALPHA), front_mass=[0.0, 500.0])
+    assert np.all(s.front_x == d.front_weights(0.0, t).x)

@@ -283,7 +283,7 @@ def test_plot_labels_every_axis_with_its_unit(tractor):
 
     run = dynamics.post_chained(tractor, engine_speed=1800 * rpm)
     names = list(dynamics.CHANNELS)
-    lines = run.plot(names)
+    lines = run.plot(names[:10]) + run.plot(names[10:])  # at most 12 channels a figure
     for line, name in zip(lines, names):
         label = line.axes.get_ylabel()
         assert label.endswith(")") and " (" in label, (name, label)
@@ -337,7 +337,7 @@ def test_simulation_is_a_result_with_the_shared_status_words(tractor):
 
 
 def test_split_modules_keep_every_dynamics_name():
-    from tractorlib import planar, simulation, terrain_profiles
+    from tractorlib import integration, planar, simulation, terrain_profiles
 
     assert dynamics.PlanarModel is planar.PlanarModel
     assert dynamics.Simulation is simulation.Simulation
@@ -349,7 +349,7 @@ def test_split_modules_keep_every_dynamics_name():
     assert set(simulation.CHANNEL_UNITS) == set(dynamics.CHANNELS)
     # each name is defined (and so documented) in exactly one module
     owners = {}
-    for mod in (dynamics, planar, simulation, terrain_profiles):
+    for mod in (dynamics, planar, simulation, terrain_profiles, integration):
         for name in mod.__all__:
             owners.setdefault(name, []).append(mod.__name__)
     assert all(len(v) == 1 for v in owners.values()), owners

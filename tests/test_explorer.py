@@ -66,3 +66,29 @@ def test_frames_are_the_live_apps_pixels(tmp_path):
     js = (tmp_path / "manifest.js").read_text()
     assert js.startswith("window.tractorlibExplorers")
     assert json.loads((tmp_path / "manifest.json").read_text())["frames"] == 4
+
+
+def test_inputs_are_checked():
+    from tractorlib.errors import InputError
+
+    for call, name in (
+        (lambda: ex.ExplorerSpec("bogus"), "app"),
+        (lambda: ex.ExplorerSpec("ride", note=None), "note"),
+        (lambda: ex.ExplorerSpec("ride", grid={"travel_speed": "fast"}), "grid"),
+        (lambda: ex.default_spec("ride", budget=2.5), "budget"),
+        (lambda: ex.explorer_axes(None), "spec"),
+        (lambda: ex.grid_values(ex.explorer_axes(ex.EXPLORERS["ride"]), 4.0), "index"),
+        (lambda: ex.frame_name(3, fmt="gif"), "fmt"),
+        (lambda: ex.frame_name(True), "index"),
+        (lambda: ex.render_frame(None, {}), "app"),
+        (lambda: ex.render_frame("ride", {"travel_speed": 7.0}, fmt="bmp"), "fmt"),
+    ):
+        with pytest.raises(InputError, match=name):
+            call()
+
+
+def test_a_frame_does_not_depend_on_the_frames_before():
+    app = APPS["drawbar"][1]()
+    a = ex.render_frame(app, {"drawbar_pull": 140.0})
+    ex.render_frame(app, {"drawbar_pull": 10.0, "slope": 12.0})
+    assert _pixels(ex.render_frame(app, {"drawbar_pull": 140.0, "slope": 0.0})) == _pixels(a)

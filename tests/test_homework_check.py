@@ -11,6 +11,7 @@ import math
 import pytest
 
 from tractorlib import handling, measurement, stability, statics
+from tractorlib.errors import InputError
 from tractorlib.homework import check, session, solve_all
 from tractorlib.homework.inputs import homework_tractor
 from tractorlib.units import deg, kN, mm, rpm
@@ -59,8 +60,14 @@ def test_garbage_is_wrong_not_an_error():
     assert check("14.6a.Rf", "abc").correct is False
     assert check("14.6a.Rf", float("nan")).correct is False
     assert check("14.8.in_danger", 3.5).correct is False
-    with pytest.raises(KeyError):
+    with pytest.raises(InputError, match="answer_id = '14.99.x'"):
         check("14.99.x", 1.0)
+    # what a student types is a message naming the answer, never a traceback
+    for typed in (None, "abc", "34.18", True, [34.18], 34.18j, {}, float("inf")):
+        r = check("14.6a.Rf", typed)
+        assert r.correct in (None, False) and r.message.startswith("14.6a.Rf: "), typed
+    assert "not the text '34.18'" in check("14.6a.Rf", "34.18").message
+    assert check("14.4b.traction_sufficient", [True]).correct is False
 
 
 def test_no_feedback_session_records_only():

@@ -11,7 +11,7 @@ from tractorlib import handling, load_tractor, measurement, stability, statics
 from tractorlib.homework import answers_by_id, statement, variant
 from tractorlib.homework.inputs import BOOK
 from tractorlib.homework.statements import FORMATS, STATEMENTS, statements
-from tractorlib.homework.variants import variant as cached_variant
+from tractorlib.homework.variants import _variant as cached_variant  # the lru-cached solver
 from tractorlib.tractor import Hitch
 from tractorlib.units import deg, kN, mm
 

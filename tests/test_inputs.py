@@ -70,7 +70,7 @@ CASES = [
     ("mu_g slip 1", lambda: traction.gross_traction_ratio(50.0, 1.0), "slip"),
     ("mu_g negative slip", lambda: traction.gross_traction_ratio(50.0, -0.1), "slip"),
     ("rho NaN slip", lambda: traction.motion_resistance_ratio(50.0, float("nan")), "slip"),
-    ("mu_max negative Bn", lambda: traction.max_traction_ratio(-5.0), "mobility_number"),
+    ("mu_max negative Bn", lambda: traction.max_traction_ratio(-5.0), "mobility"),
     (
         "deflection law zero exponent",
         lambda: traction.PowerLawDeflection(0.01, 1e3, 0.0),
@@ -115,7 +115,7 @@ CASES = [
         lambda: EngineCurve((0.0, 100.0, 200.0, 250.0), (500.0, 800.0, 300.0, 400.0)),
         "engine torques",
     ),
-    ("engine negative speed", lambda: T.drivetrain.engine.torque(-10.0), "engine_speed"),
+    ("engine negative speed", lambda: T.drivetrain.engine.torque(-10.0), "speed"),
     (
         "pendulum period too short",
         lambda: measurement.pendulum_inertia(2.0, 10188.0, 2.0087, GRAVITY),

@@ -76,7 +76,8 @@ def _unloaded_traction_feasible(t, pulls, kw):
     W = t.weight
     R_r = W * math.cos(beta) + pulls * math.tan(alpha)
     slips = np.concatenate([np.linspace(0.0, 0.3, 301), np.linspace(0.3, 1 - 1e-9, 351)])
-    f = AxleTires(t.rear, ci).forces(R_r[:, None], slips[None, :])
+    # the raw relations, unchecked as in the solver (R_r <= 0 rows are dropped below)
+    f = AxleTires(t.rear, ci)._forces(R_r[:, None], slips[None, :])
     surplus = np.max(f.F - f.TF, axis=1) - W * math.sin(beta) - pulls
     return np.where(R_r > 0, surplus >= 0, False)
 

@@ -77,17 +77,17 @@ CASES = [
         "radius_zero",
         lambda: st.overturn_speed_from_geometry(1.2, 1.0, 1.1, AXIS, 0.0),
         "radius",
-        "> 0",
+        "0 < radius <= 1e+06",
     ),
     ("radius_negative_in_sweep", lambda: st.overturn_speed(T, [7.0, -3.0]), "radius", "1 < radius"),
     ("radius_nan", lambda: st.tipping_moment(T, 5.0, float("nan")), "radius", "finite"),
-    ("speed_negative", lambda: st.lateral_overturn(T, -6.2, 7.0), "speed", ">= 0"),
+    ("speed_negative", lambda: st.lateral_overturn(T, -6.2, 7.0), "speed", "0 <= speed <= 1000"),
     ("speed_nan", lambda: st.tipping_moment(T, float("nan"), 7.0), "speed", "finite"),
     (
         "front_tread_wider_than_rear",
         lambda: st.overturn_speed(T.replace(front_tread=2.5), 7.0),
         "front_tread",
-        "<= 2",
+        "rear_tread = 2 m",
     ),
     (
         "front_tread_negative",
@@ -101,11 +101,16 @@ CASES = [
         "tractor.rear_tread",
         "> 0 m",
     ),
-    ("loader_negative_weight", lambda: st.FrontLoader(-4000.0, 2.0, 1.75), "loader.weight", "> 0"),
+    (
+        "loader_negative_weight",
+        lambda: st.FrontLoader(-4000.0, 2.0, 1.75),
+        "weight",
+        "0 < weight <= 1e+08",
+    ),
     (
         "loader_nan_position",
         lambda: st.FrontLoader(4000.0, float("nan"), 1.75),
-        "loader.ahead",
+        "ahead",
         "finite",
     ),
     ("loader_not_a_loader", lambda: st.lateral_cg(T, (9000.0, 2.0, 1.75)), "loader", "FrontLoader"),
@@ -125,22 +130,27 @@ CASES = [
         "cg_below_ground",
         lambda: st.overturn_speed_from_geometry(1.2, 1.0, -0.1, AXIS, 7.0),
         "z_cg",
-        "> 0",
+        "0 < z_cg <= 1000",
     ),
     (
         "negative_pitch_inertia_replace",
         lambda: st.critical_pitch_rate(T.replace(pitch_inertia=-5.0), 0.1),
         "pitch_inertia",
-        "> 0",
+        "pitch_inertia = -5.0 kg m^2",  # the Tractor's own check (its range may change)
     ),
     (
         "negative_wheel_inertia_replace",
         lambda: st.simulate_rearward_pitch(T.replace(rear_wheel_inertia=-1.0), 0.1, 1.0),
         "rear_wheel_inertia",
-        ">= 0",
+        "rear_wheel_inertia = -1.0",
     ),
-    ("wheelbase_zero_axis", lambda: st.TippingAxis(0.0, 0.5), "wheelbase", "> 0"),
-    ("points_too_few", lambda: st.simulate_rearward_pitch(T, 0.1, 1.0, points=1), "points", ">= 2"),
+    ("wheelbase_zero_axis", lambda: st.TippingAxis(0.0, 0.5), "wheelbase", "0 < wheelbase <= 1000"),
+    (
+        "points_too_few",
+        lambda: st.simulate_rearward_pitch(T, 0.1, 1.0, points=1),
+        "points",
+        "2..100000",
+    ),
 ]
 
 

@@ -514,7 +514,7 @@ def test_force_solution_plot_chosen_fields_and_axes(t, plt):
     assert [a.axes for a in art] == [a1, a1, a2]
     assert a2.get_ylabel() == "rear slip s_r (%)"
     np.testing.assert_allclose(_ydata(art[2]), sol.s_r * 100)
-    with pytest.raises(InputError, match="2 Axes"):
+    with pytest.raises(InputError, match="2 (matplotlib )?Axes"):
         sol.plot(y=("F_r", "s_r"), ax=a1)
 
 

@@ -61,8 +61,9 @@ def test_slip_round_trip_over_the_valid_range():
 def test_tractive_efficiency_never_negative():
     bn = np.linspace(5, 300, 120)[:, None]
     s = np.linspace(0, 0.95, 96)[None, :]
-    eff = traction.tractive_efficiency(bn, s)
-    eff2, net2, status = traction.tractive_efficiency(bn, s, full=True)
+    eff, net2, status = traction.tractive_efficiency(bn, s, full=True)
+    with pytest.raises(PhysicalLimitError, match="no net pull.*full=True"):
+        traction.tractive_efficiency(bn, s)  # no NaN without a status
     net = traction.net_traction_ratio(bn, s)
     bad = net <= 0
     assert bad.any() and (~bad).any()  # pairs where the tyre gives no net pull
@@ -70,14 +71,17 @@ def test_tractive_efficiency_never_negative():
     good = ~bad
     assert ((eff[good] > 0) & (eff[good] < 1)).all() and (status[good] == "ok").all()
     np.testing.assert_allclose(net2, net)
-    np.testing.assert_array_equal(eff2, eff)
+    cols = good.all(axis=0)  # slips where every mobility gives a net pull
+    assert cols.any()
+    np.testing.assert_array_equal(traction.tractive_efficiency(bn, s[:, cols]), eff[:, cols])
     # the value itself where defined: (mu_g - rho)(1 - s)/mu_g
     mu = traction.gross_traction_ratio(bn, s)
     np.testing.assert_allclose(eff[good], (net / mu * (1 - s))[good])
 
 
 def test_tractive_efficiency_scalar():
-    assert np.isnan(traction.tractive_efficiency(10.0, 0.0))
+    with pytest.raises(PhysicalLimitError, match="no net pull"):
+        traction.tractive_efficiency(10.0, 0.0)
     eff, net, status = traction.tractive_efficiency(10.0, 0.0, full=True)
     assert status == "no_net_pull" and net < 0 and np.isnan(eff)
     assert traction.tractive_efficiency(40.0, 0.1, full=True)[2] == "ok"

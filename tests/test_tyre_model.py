@@ -14,8 +14,9 @@ import numpy as np
 import pytest
 
 from tractorlib import dynamics, load_tractor, ride
+from tractorlib.errors import InputError
 from tractorlib.results import TyreDeflectionError
-from tractorlib.statics import operating_point, solve_forces, traction_check
+from tractorlib.statics import axle_reactions, operating_point, solve_forces, traction_check
 from tractorlib.traction import AxleTires, DeflectionLaw, PowerLawDeflection
 
 A15 = math.radians(15)
@@ -166,13 +167,14 @@ def test_free_vibration_same_with_user_law(pair):
 
 # ------------------------------------------------------------ beyond the section height
 def _soft_rear(tractor, load_at_rim=19e3, user=False):
-    """Rear tyres that reach their section height at ``load_at_rim`` per tyre."""
+    """Rear tyres that reach their section height at ``load_at_rim`` per tyre (their
+    rated load set below it: a tyre must not bottom at its rated load or the static one)."""
     h = tractor.rear.tire.section_height
     law = (UserPowerLaw if user else PowerLawDeflection)(h, load_at_rim, 0.75)
-    rear = dataclasses.replace(
-        tractor.rear, tire=dataclasses.replace(tractor.rear.tire, deflection_law=law)
+    tire = dataclasses.replace(
+        tractor.rear.tire, deflection_law=law, rated_load=min(0.8 * load_at_rim, 15e3)
     )
-    return tractor.replace(rear=rear)
+    return tractor.replace(rear=dataclasses.replace(tractor.rear, tire=tire))
 
 
 @pytest.mark.parametrize("user", [False, True], ids=["power_law", "user_law"])
@@ -193,10 +195,18 @@ def test_statics_deflection_status(user):
 def test_statics_deflection_status_4wd_front():
     t = load_tractor().four_wheel_drive()
     h = t.front.tire.section_height
-    law = PowerLawDeflection(h, 5e3, 0.75)  # static front tyre load ~11 kN: bottomed
-    front = dataclasses.replace(t.front, tire=dataclasses.replace(t.front.tire, deflection_law=law))
-    op = operating_point(t.replace(front=front), [0.0, 30e3], 7, drawbar_angle=A15)
-    assert op.status.tolist() == ["deflection", "deflection"]
+    w0 = axle_reactions(t, 0.0).R_f / 2  # static load of one front tyre
+    # a front tyre flat on its rim at the static load is no valid tractor (input policy)
+    with pytest.raises(InputError, match="deflection_law"):
+        dataclasses.replace(t.front.tire, deflection_law=PowerLawDeflection(h, 5e3, 0.75))
+    # one that reaches its rim 5 % above the static load: downhill, the front bottoms
+    law = PowerLawDeflection(h, 1.05 * w0, 0.75)
+    tire = dataclasses.replace(t.front.tire, deflection_law=law, rated_load=0.9 * w0)
+    t2 = t.replace(front=dataclasses.replace(t.front, tire=tire))
+    op = operating_point(t2, [20e3, 30e3], 7, slope=np.radians(-10), drawbar_angle=-0.3)
+    assert op.status.tolist() == ["deflection", "ok"]
+    assert np.isnan(op.R_f[0]) and op.R_f[1] / 2 < 1.05 * w0
+    assert operating_point(t2, 30e3, 7, drawbar_angle=A15).status == "ok"
 
 
 def test_dynamics_stops_at_the_section_height():
@@ -208,7 +218,6 @@ def test_dynamics_stops_at_the_section_height():
     m = run.model
     assert m._bottoming(run.states[:, -1]) == pytest.approx(0.0, abs=1e-6)
     assert np.all([m._bottoming(run.states[:, i]) < 1e-6 for i in range(run.t.size)])
-    # already at the rim when the run starts: no integration, the status says so
-    t0 = _soft_rear(load_tractor(), load_at_rim=10e3)
-    run0 = dynamics.free_vibration(t0, duration=1.0)
-    assert run0.status == "deflection" and run0.t.size == 1
+    # already at the rim at the static load: not a valid tractor (input policy)
+    with pytest.raises(InputError, match="rear"):
+        _soft_rear(load_tractor(), load_at_rim=10e3)

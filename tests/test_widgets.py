@@ -21,7 +21,7 @@ import ipywidgets  # noqa: E402
 
 from tractorlib import drawing, handling, load_tractor, ride, stability, statics  # noqa: E402
 from tractorlib import widgets as W  # noqa: E402
-from tractorlib.errors import EngineTorqueLimitError  # noqa: E402
+from tractorlib.errors import EngineTorqueLimitError, InputError  # noqa: E402
 from tractorlib.results import STATUS, message  # noqa: E402
 
 APP_NAMES = sorted(W.APPS)
@@ -368,3 +368,106 @@ def test_live_updates_are_coalesced():
         assert app.result.status == direct.status
     finally:
         app.live = False
+
+
+# ------------------------------------------------------------------ the rendering pipeline
+@pytest.mark.parametrize("name", ["drawbar", "lead"])
+def test_text_masks_draw_what_agg_draws(apps, name):
+    """The apps' renderer reuses each text's mask: the frame is Agg's own picture to within
+    a sub-pixel shift of the text (a few hundred edge pixels of about 200 000), and a
+    text drawn again comes from the cache."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from tractorlib.widgets import _render
+
+    app = apps(name)
+    app.redraw_full()
+    app.update()
+    fast = np.asarray(app.canvas.buffer_rgba())[..., :3].astype(int)
+    for a in app._dynamic():
+        a.set_animated(False)
+    try:
+        ref = FigureCanvasAgg(app.figure)
+        ref.draw()
+        plain = np.asarray(ref.buffer_rgba())[..., :3].astype(int)
+    finally:
+        app.figure.set_canvas(app.canvas)
+        app._dynamic()
+        app.redraw_full()
+        app.update()
+    diff = np.abs(fast - plain).max(axis=2)
+    assert fast.shape == plain.shape
+    assert (diff > 64).mean() < 0.02, (diff > 64).mean()
+    key_count = len(_render._TEXT_MASKS._masks)
+    app.update()  # the same picture again: every text is a cache hit
+    assert len(_render._TEXT_MASKS._masks) == key_count
+
+
+def test_text_mask_of_a_rotated_and_a_math_text():
+    from matplotlib.figure import Figure
+
+    from tractorlib.widgets._render import _Canvas
+
+    fig = Figure(figsize=(3, 2), dpi=72)
+    canvas = _Canvas(fig)
+    fig.text(0.5, 0.5, "rotated 30", rotation=30)
+    fig.text(0.1, 0.1, r"$\alpha_f$ (kN)")
+    canvas.draw()
+    a = np.asarray(canvas.buffer_rgba())[..., :3]
+    assert (a < 128).any()  # ink was drawn
+
+
+def test_app_set_refuses_what_a_slider_cannot_show(apps):
+    app = apps("drawbar")
+    for bad in (None, "20", True, [20.0], 1e6, float("nan")):
+        with pytest.raises(InputError, match="drawbar_pull"):
+            app.set(drawbar_pull=bad)
+    with pytest.raises(InputError, match="gear"):
+        apps("operating_point").set(gear=7.0)
+    app.set(drawbar_pull=20.0)
+    assert app.controls["drawbar_pull"].value == 20.0
+
+
+def test_explain_refuses_unknown_words():
+    with pytest.raises(InputError, match="word"):
+        W.explain("bogus", "x")
+    with pytest.raises(InputError, match="context"):
+        W.explain("torque", None)
+    assert W.explain("resonance", "near 7 m/s") == "near 7 m/s"
+
+
+@pytest.mark.parametrize(
+    "kw, name",
+    [
+        (dict(drawbar_pull=None), "drawbar_pull"),
+        (dict(drawbar_pull="20"), "drawbar_pull"),
+        (dict(drawbar_pull=[1e3, 2e3]), "drawbar_pull"),
+        (dict(hitch_height="1.0"), "hitch_height"),
+        (dict(hitch_height=[1.0, 1.0]), "hitch_height"),
+        (dict(slope=None), "slope"),
+        (dict(slope=1.0), "slope"),
+        (dict(gear=3.0), "gear"),
+        (dict(gear=float("nan")), "gear"),
+        (dict(gear=True), "gear"),
+        (dict(drawbar_angle=b"1"), "drawbar_angle"),
+        (dict(cone_index=[1.75e6, 1.75e6]), "cone_index"),
+        (dict(tractor="homework"), "tractor"),
+        (dict(sweep="no"), "sweep"),
+    ],
+)
+def test_compute_drawbar_checks_its_inputs(kw, name):
+    with pytest.raises(InputError, match=name):
+        W.compute_drawbar(**kw)
+
+
+def test_drawbar_app_and_twin_check_their_inputs():
+    with pytest.raises(InputError, match="gear"):
+        W.drawbar_app(gear=2.5)
+    with pytest.raises(InputError, match="cone_index"):
+        W.drawbar_app(cone_index=None)
+    with pytest.raises(InputError, match="hitch_heights"):
+        W.static_drawbar(hitch_heights=(0.55, "x"))
+    with pytest.raises(InputError, match="slopes_deg"):
+        W.static_drawbar(slopes_deg=(1e300,))
+    with pytest.raises(InputError, match="tractor"):
+        W.Painter("abc")

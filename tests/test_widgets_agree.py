@@ -291,3 +291,91 @@ def test_readouts_never_print_nan(name):
         app.set(**raw)
         text = app.readout.value + app.figure_texts()
         assert "nan" not in text.lower().replace("nans", ""), (name, raw, text)
+
+
+# ------------------------------------------------------------------ hostile input (issue 11)
+#: (compute function, keyword arguments, the public name the error must start with)
+REFUSED = [
+    (W.compute_operating_point, dict(gear=2.5), "gear"),
+    (W.compute_operating_point, dict(gear=True), "gear"),
+    (W.compute_operating_point, dict(gear="7"), "gear"),
+    (W.compute_operating_point, dict(drawbar_pull=None), "drawbar_pull"),
+    (W.compute_operating_point, dict(drawbar_pull=[1e3, 2e3]), "drawbar_pull"),
+    (W.compute_operating_point, dict(cone_index=1e-300), "cone_index"),
+    (W.compute_operating_point, dict(sweep="no"), "sweep"),
+    (W.compute_rearward_overturn, dict(rotation_angle=-0.3), "rotation_angle"),
+    (W.compute_rearward_overturn, dict(hitch_height="0.5"), "hitch_height"),
+    (W.compute_rearward_overturn, dict(slope=float("nan")), "slope"),
+    (W.compute_ride, dict(stiffness_scale=0), "stiffness_scale"),
+    (W.compute_ride, dict(stiffness_scale=1e-300), "stiffness_scale"),
+    (W.compute_ride, dict(damping=-1), "damping"),
+    (W.compute_ride, dict(travel_speed=True), "travel_speed"),
+    (W.compute_handling, dict(rear_stiffness_scale=0), "rear_stiffness_scale"),
+    (W.compute_handling, dict(steer_angle=1e-300), "steer_angle"),
+    (W.compute_handling, dict(duration=1e30), "duration"),
+    (W.compute_handling, dict(yaw_inertia="yaw"), "yaw_inertia"),
+    (W.compute_lateral_overturn, dict(loader="no"), "loader"),
+    (W.compute_lateral_overturn, dict(turn_radius=[7.0]), "turn_radius"),
+    (W.compute_lateral_overturn, dict(loader_spec=None), "loader_spec"),
+    (W.compute_ballast, dict(front_mass=None), "front_mass"),
+    (W.compute_ballast, dict(rear_mass=-1.0), "rear_mass"),
+    (W.compute_ballast, dict(drawbar_pull=1e300), "drawbar_pull"),
+    (W.compute_ballast, dict(gear=7.0), "gear"),
+]
+
+
+@pytest.mark.parametrize("fn, kw, name", REFUSED, ids=[f"{f.__name__}-{k}" for f, k, _ in REFUSED])
+def test_apps_name_the_callers_parameter(fn, kw, name):
+    with pytest.raises(InputError) as err:
+        fn(**kw)
+    assert str(err.value).startswith(f"{name} = "), str(err.value)
+
+
+@pytest.mark.parametrize(
+    "fn",
+    [
+        W.compute_operating_point,
+        W.compute_rearward_overturn,
+        W.compute_ride,
+        W.compute_handling,
+        W.compute_lateral_overturn,
+        W.compute_ballast,
+    ],
+)
+@pytest.mark.parametrize("bad", ["abc", {}, 1.0, T2.front])
+def test_apps_refuse_what_is_not_a_tractor(fn, bad):
+    with pytest.raises(InputError, match="^tractor = .* must be a Tractor"):
+        fn(tractor=bad)
+
+
+@pytest.mark.parametrize(
+    "name", ["operating_point", "rearward_overturn", "ride", "handling", "lateral_overturn"]
+)
+def test_app_constructors_refuse_what_is_not_a_tractor(name):
+    with pytest.raises(InputError, match="^tractor = "):
+        W.APPS[name][1](tractor="abc")
+
+
+def test_handling_caches_agree_with_direct_calls():
+    cf, cr = handling.axle_cornering_stiffness(T2)
+    for u, d, sc in ((5.0, 0.05, 1.0), (12.0, -0.3, 0.4), (3.0, 0.5, 1.7), (5.0, 0.05, 1.0)):
+        r = W.compute_handling(u, d, rear_stiffness_scale=sc)
+        m = handling.bicycle_model(T2, C_af=cf, C_ar=cr * sc, yaw_inertia="pitch")
+        step = handling.step_steer(m, u, d, duration=4.0, sample_rate=50.0)
+        np.testing.assert_allclose(r.r_step, step.r, rtol=1e-9, atol=1e-15)
+        np.testing.assert_allclose(r.gain_curve, handling.yaw_rate_gain(m, r.speeds), rtol=1e-12)
+        below = r.speeds < r.critical_speed
+        np.testing.assert_allclose(
+            r.radius_curve[below], handling.turn_radius(m, r.speeds[below], d), rtol=1e-12
+        )
+
+
+def test_handling_message_does_not_change_while_dragging():
+    # the on-figure text is redrawn from a cache only when it is the same string
+    for kw, speeds in (
+        (dict(steer_angle=20 * DEG), (5.0, 6.0, 7.0)),  # nonlinear
+        (dict(steer_angle=30 * DEG), (6.0, 6.5, 7.0)),  # overturn
+        (dict(steer_angle=0.05, rear_stiffness_scale=0.3), (13.0, 15.0, 17.0)),  # yaw
+    ):
+        words = {W.compute_handling(u, **kw).message for u in speeds}
+        assert len(words) == 1 and None not in words, words

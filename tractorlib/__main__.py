@@ -4,6 +4,10 @@
 * ``python -m tractorlib assign --roster ROSTER.csv --out DIR [--problems 14.4-14.7]
   [--assignment NAME] [--no-feedback]``
 * ``python -m tractorlib grade DIR [--key DIR/answer_key.csv] [--timeout S]``
+
+A bad argument or a missing, unreadable or malformed file prints one line ``error: ...``
+naming it (the library's :class:`~tractorlib.errors.InputError` or
+:class:`~tractorlib.errors.DataFileError`) and exits with status 2, never a traceback.
 """
 
 import argparse
@@ -97,7 +101,13 @@ def main(argv=None):
 
     add_commands(sub)
     args = parser.parse_args(argv)
-    return args.func(args)
+    from .errors import DataFileError, InputError
+
+    try:
+        return args.func(args)
+    except (InputError, DataFileError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

@@ -26,7 +26,8 @@ from matplotlib.animation import FuncAnimation
 from . import _validate as v
 from .drawing import draw_tractor
 from .errors import InputError
-from .mode_shapes import _mode_label, _mode_scale, _mode_tuple
+from .mode_shapes import _amplitude, _mode_label, _mode_scale, _modes
+from .plotting._common import _flags, _frames, _state, _text, _tractor
 
 __all__ = ["animate_modes", "animate_overturn"]
 
@@ -56,8 +57,8 @@ def animate_modes(tractor, modes, amplitude=0.15, frames=40, interval=50):
 
     Each panel shows the dashed static outline and the tractor swinging through one cycle
     of its mode (all modes are shown at the same visual rate; the titles give the true
-    frequencies). Parameters as in :func:`mode_shapes_figure`; ``frames`` per cycle,
-    ``interval`` in ms.
+    frequencies). Parameters as in :func:`mode_shapes_figure`; ``frames`` per cycle (an
+    integer 2 to 1000), ``interval`` in ms (an integer 1 to 10 000).
 
     Returns
     -------
@@ -68,10 +69,10 @@ def animate_modes(tractor, modes, amplitude=0.15, frames=40, interval=50):
     >>> len(anim.to_jshtml()) > 1000
     True
     """
-    ms = [_mode_tuple(m) for m in modes]
-    if not ms:
-        raise InputError("modes", modes, "at least one mode")
-    v.integer_at_least("frames", frames, 2)
+    _tractor(tractor)
+    ms = _modes(modes)
+    amplitude = _amplitude(amplitude)
+    frames, interval = _frames(frames, interval)
     fk = _font_scale()
     with plt.rc_context(_fonts(fk)):
         fig, axes = plt.subplots(
@@ -114,14 +115,17 @@ def animate_overturn(
     Parameters
     ----------
     tractor : Tractor
-    times : array, s -- increasing sample times
-    theta : array, rad -- chassis pitch about the rear axle at those times (nose-up +)
-    slope : float, rad -- ground slope beta
-    frames : int -- frames in the animation (the history is resampled evenly in time)
-    interval : int, ms between frames
+    times : array, s -- increasing sample times (2 to 1 000 000 of them, abs <= 1e6)
+    theta : array, rad -- chassis pitch about the rear axle at those times (nose-up +),
+        abs <= 2 pi
+    slope : float, rad -- ground slope beta, abs < pi/2
+    frames : int -- frames in the animation, 2 to 1000 (the history is resampled evenly in
+        time)
+    interval : int, ms between frames, 1 to 10 000
     chassis : bool -- if True the balance line uses the chassis CG (the body that rotates,
         sec. 14.6); otherwise the tractor CG
-    title : str, optional -- default from the history: "rearward overturn about the rear
+    title : str, optional -- at most 200 characters; default from the history: "rearward
+        overturn about the rear
         axle" if theta reaches the balance angle, else "front lifts ..., no overturn"
         (with the largest pitch and whether it comes back down)
 
@@ -140,17 +144,21 @@ def animate_overturn(
     >>> len(anim.to_jshtml()) > 1000
     True
     """
-    tt = np.asarray(v.finite("times", times, "s"), dtype=float)
-    th = np.asarray(v.finite("theta", theta, "rad"), dtype=float)
-    if tt.ndim != 1 or tt.shape != th.shape or tt.size < 2:
+    _tractor(tractor)
+    tt = np.asarray(v.in_range("times", times, -1e6, 1e6, "s"), dtype=float)
+    th = np.asarray(v.in_range("theta", theta, -2 * math.pi, 2 * math.pi, "rad"), dtype=float)
+    _, _, slope = _state(slope=slope)
+    (chassis,) = _flags(chassis=chassis)
+    _text("title", title)
+    if tt.ndim != 1 or tt.shape != th.shape or not 2 <= tt.size <= 1_000_000:
         raise InputError(
-            "times/theta",
-            f"shapes {tt.shape}, {th.shape}",
-            "two 1-D arrays of the same length >= 2",
+            "theta",
+            v._Shown(f"an array of shape {th.shape}"),
+            f"1-D, of the shape of times {tt.shape}, 2 to 1 000 000 values",
         )
     if np.any(np.diff(tt) <= 0):
-        raise InputError("times", "not increasing", "strictly increasing", "s")
-    v.integer_at_least("frames", frames, 2)
+        raise InputError("times", v._Shown("not increasing"), "strictly increasing", "s")
+    frames, interval = _frames(frames, interval)
     ft = np.linspace(tt[0], tt[-1], frames)
     fth = np.interp(ft, tt, th)
     if chassis and tractor.rear_wheels is not None:

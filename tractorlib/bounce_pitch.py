@@ -3,10 +3,10 @@
 The linear two-degree-of-freedom model of an unsuspended tractor on its tyres
 (:class:`RideModel`, :func:`ride_model`, with the tyre rates of :func:`tire_spring_rates`),
 its natural frequencies and modes (:func:`natural_frequencies`, eq. 14.44--14.45, checked by
-:func:`modes_eigen`), mode-shape frames for drawings (:func:`mode_frames`) and the road-lope
-speeds of problem 14.9(b) (:func:`road_lope_speeds`). The sign conventions and the notes on
-symmetry are in :mod:`tractorlib.ride`, which re-exports every public name of this module;
-the forced responses are in :mod:`tractorlib.ride_forced`.
+:func:`modes_eigen`) and mode-shape frames for drawings (:func:`mode_frames`). The sign
+conventions and the notes on symmetry are in :mod:`tractorlib.ride`, which re-exports every
+public name of this module; the forced responses (and the road-lope speeds of problem
+14.9(b), where the tyres force the modes) are in :mod:`tractorlib.ride_forced`.
 
 Examples
 --------
@@ -27,6 +27,7 @@ from scipy import linalg
 from . import _validate as v
 from .errors import InputError, PhysicalLimitError
 from .results import Result, result, scalar_or_array
+from .tractor import Tractor
 from .units import GRAVITY
 
 __all__ = [
@@ -39,9 +40,32 @@ __all__ = [
     "modes_eigen",
     "mode_frames",
     "ModeFrames",
-    "road_lope_speeds",
-    "RoadLopeSpeeds",
 ]
+
+
+#: Valid ranges of the :class:`RideModel` fields, (lo, hi, unit, lo_open): wide enough for
+#: any wheeled vehicle, narrow enough that every coefficient and frequency stays finite.
+MODEL_RANGES = {
+    "mass": (1.0, 1e7, "kg", False),
+    "pitch_inertia": (1e-3, 1e10, "kg m^2", False),
+    "wheelbase": (0.1, 100.0, "m", False),
+    "cg_height": (-5.0, 5.0, "m", False),
+    "front_drop": (-5.0, 5.0, "m", False),
+    "K_f": (1.0, 1e10, "N/m", False),
+    "K_r": (1.0, 1e10, "N/m", False),
+    "C_f": (0.0, 1e8, "N s/m", False),
+    "C_r": (0.0, 1e8, "N s/m", False),
+    "gravity": (0.0, 30.0, "m/s^2", True),
+}
+
+
+def _tractor(tractor):
+    return v.instance("tractor", tractor, Tractor, "a Tractor")
+
+
+def _field(name, value, scalar=True):
+    lo, hi, unit, lo_open = MODEL_RANGES[name]
+    return v.in_range(name, value, lo, hi, unit, lo_open=lo_open, scalar=scalar)
 
 
 # ------------------------------------------------------------------ tyre spring rates
@@ -104,7 +128,7 @@ def tire_spring_rates(tractor):
     >>> round(k.K_f / 1e3, 1), round(k.K_r / 1e3, 1)     # axle totals, kN/m
     (705.8, 1515.0)
     """
-    r_fs, r_rs = tractor.static_axle_loads
+    r_fs, r_rs = _tractor(tractor).static_axle_loads
     nf, nr = tractor.front.tires, tractor.rear.tires
     return SpringRates(
         float(tractor.front.tire.spring_rate(r_fs / nf)),
@@ -121,15 +145,19 @@ class RideModel:
 
     Parameters
     ----------
-    mass : float, kg -- m_t
-    pitch_inertia : float, kg m^2 -- I_yyt about the tractor CG
-    wheelbase : float, m -- L
+    mass : float, kg -- m_t, 1 to 1e7
+    pitch_inertia : float, kg m^2 -- I_yyt about the tractor CG, 1e-3 to 1e10
+    wheelbase : float, m -- L, 0.1 to 100
     cg_ahead : float, m -- a1 = h1t cos(theta1t), CG ahead of the rear axle, 0 < a1 < L
-    cg_height : float, m -- b1 = h1t sin(theta1t), CG above the rear-axle centre
-    front_drop : float, m -- b2 = h2t sin(theta2t), front-axle centre below the CG
-    K_f, K_r : float, N/m -- axle-total tyre spring rates (> 0)
-    C_f, C_r : float, N s/m -- axle-total damping rates (>= 0, default 0)
-    gravity : float, m/s^2 -- default :data:`tractorlib.units.GRAVITY` (the book's 9.806)
+    cg_height : float, m -- b1 = h1t sin(theta1t), CG above the rear-axle centre, abs <= 5
+    front_drop : float, m -- b2 = h2t sin(theta2t), front-axle centre below the CG, abs <= 5
+    K_f, K_r : float, N/m -- axle-total tyre spring rates, 1 to 1e10
+    C_f, C_r : float, N s/m -- axle-total damping rates, 0 to 1e8 (default 0)
+    gravity : float, m/s^2 -- 0 < g <= 30, default :data:`tractorlib.units.GRAVITY` (the
+        book's 9.806)
+
+    Every field is a single number (not a list or an array), kept as a float; the ranges
+    are those of ``MODEL_RANGES``.
 
     >>> m = RideModel(10000.0, 28000.0, 2.7, 1.2, 0.2, 0.4, 7e5, 1.5e6)
     >>> round(m.coefficients()["K3"], 1)
@@ -149,31 +177,12 @@ class RideModel:
     gravity: float = GRAVITY
 
     def __post_init__(self):
-        v.positive("mass", self.mass, "kg")
-        v.positive("pitch_inertia", self.pitch_inertia, "kg m^2")
-        v.positive("wheelbase", self.wheelbase, "m")
-        v.in_range("cg_ahead", self.cg_ahead, 0.0, self.wheelbase, "m", lo_open=True, hi_open=True)
-        v.in_range("cg_height", self.cg_height, -5.0, 5.0, "m")
-        v.in_range("front_drop", self.front_drop, -5.0, 5.0, "m")
-        v.positive("K_f", self.K_f, "N/m")
-        v.positive("K_r", self.K_r, "N/m")
-        v.nonnegative("C_f", self.C_f, "N s/m")
-        v.nonnegative("C_r", self.C_r, "N s/m")
-        v.in_range("gravity", self.gravity, 0.0, 30.0, "m/s^2", lo_open=True)
-        for name in (
-            "mass",
-            "pitch_inertia",
-            "wheelbase",
-            "cg_ahead",
-            "cg_height",
-            "front_drop",
-            "K_f",
-            "K_r",
-            "C_f",
-            "C_r",
-            "gravity",
-        ):
-            object.__setattr__(self, name, float(getattr(self, name)))
+        for name in MODEL_RANGES:
+            object.__setattr__(self, name, float(_field(name, getattr(self, name))))
+        x = v.finite("cg_ahead", self.cg_ahead, "m", scalar=True)
+        if not 0.0 < x < self.wheelbase:
+            raise InputError("cg_ahead", x, f"0 < cg_ahead < wheelbase = {self.wheelbase:g} m", "m")
+        object.__setattr__(self, "cg_ahead", float(x))
 
     # geometry
     @property
@@ -207,27 +216,37 @@ class RideModel:
         return w * self.a1 / self.wheelbase, w * self.a2 / self.wheelbase
 
     def with_damping(self, C_f=0.0, C_r=0.0):
-        """A copy with other axle damping rates (N s/m)."""
+        """A copy with other axle damping rates (N s/m, single numbers 0 to 1e8)."""
         return replace(self, C_f=C_f, C_r=C_r)
 
     def coefficients(self, z_gf=0.0, z_gr=0.0, zdot_gf=0.0, zdot_gr=0.0):
         """K1..K8 of eqs 14.36--14.37, as a dict.
 
-        K8 includes the static-load terms and, when ground inputs are given (m, m/s,
-        positive downward; scalars or arrays), their parametric terms. With no ground
-        input it is the free-vibration K8.
+        K8 includes the static-load terms and, when ground inputs are given, their
+        parametric terms. With no ground input it is the free-vibration K8.
+
+        Parameters
+        ----------
+        z_gf, z_gr : float or array, m -- ground inputs (positive downward), abs <= 100
+        zdot_gf, zdot_gr : float or array, m/s -- their rates, abs <= 1e4
+
+        The four broadcast together; K8 then has their shape.
 
         >>> m = RideModel(10000.0, 28000.0, 2.7, 1.2, 0.2, 0.4, 7e5, 1.5e6)
         >>> k = m.coefficients()
         >>> round(k["K4"] * m.mass, 6) == round(k["K7"] * m.pitch_inertia, 6)
         True
         """
+        z = {n: v.in_range(n, x, -100.0, 100.0, "m") for n, x in (("z_gf", z_gf), ("z_gr", z_gr))}
+        for n, x in (("zdot_gf", zdot_gf), ("zdot_gr", zdot_gr)):
+            z[n] = v.in_range(n, x, -1e4, 1e4, "m/s")
+        v.broadcast(**z)
         m, i = self.mass, self.pitch_inertia
         a1, a2, b1, b2 = self.a1, self.a2, self.b1, self.b2
         kf, kr, cf, cr = self.K_f, self.K_r, self.C_f, self.C_r
         r_fs, r_rs = self.static_loads
-        ff = r_fs - kf * np.asarray(z_gf, float) - cf * np.asarray(zdot_gf, float)
-        fr = r_rs - kr * np.asarray(z_gr, float) - cr * np.asarray(zdot_gr, float)
+        ff = r_fs - kf * np.asarray(z["z_gf"]) - cf * np.asarray(z["zdot_gf"])
+        fr = r_rs - kr * np.asarray(z["z_gr"]) - cr * np.asarray(z["zdot_gr"])
         k8 = (kf * a2**2 + kr * a1**2 - ff * b2 - fr * b1) / i
         return {
             "K1": (cf + cr) / m,
@@ -296,16 +315,22 @@ def ride_model(tractor, K_f=None, K_r=None, C_f=0.0, C_r=0.0):
     Parameters
     ----------
     tractor : Tractor
-    K_f, K_r : float, N/m, optional -- axle-total spring rates; default from the tyres'
-        load--deflection law at the static loads (:func:`tire_spring_rates`)
-    C_f, C_r : float, N s/m -- axle-total damping rates; default 0 (the book's free,
-        undamped analysis). Radial farm tyres give damping ratios of a few per cent.
+    K_f, K_r : float, N/m, optional -- axle-total spring rates, 1 to 1e10; default from the
+        tyres' load--deflection law at the static loads (:func:`tire_spring_rates`)
+    C_f, C_r : float, N s/m -- axle-total damping rates, 0 to 1e8; default 0 (the book's
+        free, undamped analysis). Radial farm tyres give damping ratios of a few per cent.
+
+    All but ``tractor`` are single numbers (not lists or arrays).
 
     >>> from tractorlib import load_tractor
     >>> m = ride_model(load_tractor())
     >>> round(m.b2 * 1e3, 1)      # front-axle centre below the CG, mm
     406.2
     """
+    _tractor(tractor)
+    for name, value in (("K_f", K_f), ("K_r", K_r), ("C_f", C_f), ("C_r", C_r)):
+        if value is not None or name[0] == "C":
+            _field(name, value)
     if K_f is None or K_r is None:
         rates = tire_spring_rates(tractor)
         K_f = rates.K_f if K_f is None else K_f
@@ -328,9 +353,9 @@ def ride_model(tractor, K_f=None, K_r=None, C_f=0.0, C_r=0.0):
 def _as_model(system):
     if isinstance(system, RideModel):
         return system
-    if hasattr(system, "front_drop") and hasattr(system, "pitch_inertia"):
+    if isinstance(system, Tractor):
         return ride_model(system)
-    raise InputError("system", type(system).__name__, "a RideModel or a Tractor")
+    raise InputError("system", v._describe(system), "a RideModel or a Tractor")
 
 
 # ---------------------------------------------------------------- free vibration
@@ -444,7 +469,8 @@ def natural_frequencies(system, K_f=None, K_r=None):
     ----------
     system : Tractor or RideModel
     K_f, K_r : float or array_like, N/m, optional -- axle-total spring rates replacing
-        the model's; arrays broadcast, so 10 000 pairs cost one call
+        the model's, 1 to 1e10; arrays broadcast (an error names them and their shapes
+        when they do not), so 10 000 pairs cost one call
 
     Returns
     -------
@@ -458,8 +484,9 @@ def natural_frequencies(system, K_f=None, K_r=None):
     [[1.68, 2.45], [2.15, 2.71]]
     """
     mdl = _as_model(system)
-    kf = mdl.K_f if K_f is None else np.asarray(v.positive("K_f", K_f, "N/m"))
-    kr = mdl.K_r if K_r is None else np.asarray(v.positive("K_r", K_r, "N/m"))
+    kf = mdl.K_f if K_f is None else np.asarray(_field("K_f", K_f, scalar=False))
+    kr = mdl.K_r if K_r is None else np.asarray(_field("K_r", K_r, scalar=False))
+    v.broadcast(K_f=kf, K_r=kr)
     kf, kr = np.broadcast_arrays(np.asarray(kf, float), np.asarray(kr, float))
     m, i, a1, a2 = mdl.mass, mdl.pitch_inertia, mdl.a1, mdl.a2
     r_fs, r_rs = mdl.static_loads
@@ -521,6 +548,16 @@ def modes_eigen(system):
 
 
 # ---------------------------------------------------------------- mode frames
+def _points(name, values, bound, most=10_000):
+    """1-D float array of at most ``most`` finite values within +-``bound``."""
+    a = np.atleast_1d(np.asarray(v.in_range(name, values, -bound, bound), float))
+    if a.ndim != 1 or not 1 <= a.size <= most:
+        raise InputError(
+            name, v._Shown(f"an array of shape {a.shape}"), f"1 to {most} values in 1-D"
+        )
+    return a
+
+
 @result
 class ModeFrames(Result):
     """Displacements of points of the tractor in its modes, for drawings and animations.
@@ -586,13 +623,15 @@ def mode_frames(system, phase=None, amplitude=0.05, x=None, t=None):
     Parameters
     ----------
     system : Tractor or RideModel
-    phase : array_like, rad -- default 48 steps over one cycle (``omega t``)
-    amplitude : float, m (> 0)
-    x : array_like, m, optional -- positions ahead of the CG; default (-a1, 0, a2):
-        rear axle, CG, front axle
-    t : array_like, s, optional -- times instead of phases: mode j is then drawn at
-        phase ``omega_j t`` (each at its own frequency; ``phase`` must be None), and
-        ``ModeFrames.phase`` has shape (2, n_t)
+    phase : array_like, rad -- default 48 steps over one cycle (``omega t``); at most
+        10 000 values, each abs <= 1e6
+    amplitude : float, m -- 0 < amplitude <= 10, a single number
+    x : array_like, m, optional -- positions ahead of the CG (at most 1000, abs <= 1000,
+        and at most 200 000 positions x phases in all); default (-a1, 0, a2): rear axle,
+        CG, front axle
+    t : array_like, s, optional -- times instead of phases (at most 10 000, abs <= 1e6):
+        mode j is then drawn at phase ``omega_j t`` (each at its own frequency; ``phase``
+        must be None), and ``ModeFrames.phase`` has shape (2, n_t)
 
     Returns
     -------
@@ -605,23 +644,21 @@ def mode_frames(system, phase=None, amplitude=0.05, x=None, t=None):
     [[0.022, -0.032, -0.1], [-0.022, 0.032, 0.1]]
     """
     mdl = _as_model(system)
-    amp = v.positive("amplitude", amplitude, "m")
+    amp = v.in_range("amplitude", amplitude, 0.0, 10.0, "m", lo_open=True, scalar=True)
     if t is not None and phase is not None:
         raise InputError("phase", "given with t", "None when t is given (one or the other)")
     if t is None:
-        ph = np.atleast_1d(
-            np.asarray(
-                v.finite(
-                    "phase", 2 * np.pi * np.arange(48) / 48 if phase is None else phase, "rad"
-                ),
-                float,
-            )
-        )
+        ph = _points("phase", 2 * np.pi * np.arange(48) / 48 if phase is None else phase, 1e6)
     else:
-        tt = np.atleast_1d(np.asarray(v.finite("t", t, "s"), float))
-    xs = np.atleast_1d(
-        np.asarray(v.finite("x", [-mdl.a1, 0.0, mdl.a2] if x is None else x, "m"), float)
-    )
+        tt = _points("t", t, 1e6)
+    xs = _points("x", [-mdl.a1, 0.0, mdl.a2] if x is None else x, 1e3, 1000)
+    n_p = ph.size if t is None else tt.size
+    if n_p * xs.size > 200_000:
+        raise InputError(
+            "x",
+            v._Shown(f"{xs.size} positions for {n_p} phases or times"),
+            "at most 200 000 points in all (positions x phases)",
+        )
     modes = natural_frequencies(mdl)
     if not np.all(modes.stable):
         raise PhysicalLimitError("a bounce-pitch mode is unstable; it has no vibration shape")
@@ -641,53 +678,3 @@ def mode_frames(system, phase=None, amplitude=0.05, x=None, t=None):
     th = np.asarray(ts)[:, None] * s
     disp = z[..., None] - th[..., None] * xs
     return ModeFrames(xs, ph, z, th, disp, modes.frequency, modes.node)
-
-
-# ---------------------------------------------------------------- road lope
-@result
-class RoadLopeSpeeds(Result):
-    """Travel speeds at which a once-per-revolution tyre out-of-roundness excites each
-    natural frequency (problem 14.9(b)).
-
-    Attributes
-    ----------
-    front, rear : ndarray, m/s -- ``front[j]``, ``rear[j]``: the speed at which the front
-        (rear) tyres excite mode j
-    frequency : ndarray, Hz -- the natural frequencies
-
-    Examples
-    --------
-    >>> RoadLopeSpeeds(np.array([7.13, 10.42]), np.array([9.4, 13.73]), np.array([1.68, 2.45]))
-    RoadLopeSpeeds(front=array(shape=(2,), 7.13..10.42 m/s), rear=array(shape=(2,), 9.4..13.73 m/s), frequency=array(shape=(2,), 1.68..2.45 Hz))
-    """
-
-    _units = {"front": "m/s", "rear": "m/s", "frequency": "Hz"}
-
-    front: np.ndarray
-    rear: np.ndarray
-    frequency: np.ndarray
-
-
-def road_lope_speeds(tractor, frequencies=None):
-    """Speeds ``v = f x rolling circumference`` (no slip) for front and rear tyres
-    (problem 14.9(b)).
-
-    Parameters
-    ----------
-    tractor : Tractor
-    frequencies : array_like, Hz, optional -- default the tractor's natural frequencies
-
-    >>> from tractorlib import load_tractor
-    >>> s = road_lope_speeds(load_tractor())
-    >>> s.front.round(2).tolist(), s.rear.round(2).tolist()
-    ([7.13, 10.42], [9.4, 13.73])
-    """
-    if frequencies is None:
-        f = natural_frequencies(tractor).frequency
-        if not np.all(np.isfinite(f)):
-            raise PhysicalLimitError("a bounce-pitch mode is unstable; no natural frequency")
-    else:
-        f = np.asarray(v.positive("frequencies", frequencies, "Hz"), float)
-    return RoadLopeSpeeds(
-        f * tractor.front.tire.rolling_circumference, f * tractor.rear.tire.rolling_circumference, f
-    )

@@ -19,60 +19,115 @@ True
 from __future__ import annotations
 
 import dataclasses
-import html
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import _validate as v
+from ._summary import _num, _Summary
 from .errors import EngineTorqueLimitError, InputError
 from .results import EngineStallError
 from .traction import DeflectionLaw, PowerLawDeflection, coefficients_for
 
-__all__ = ["Tire", "Axle", "Hitch", "EngineCurve", "Drivetrain"]
+__all__ = [
+    "Tire",
+    "Axle",
+    "Hitch",
+    "EngineCurve",
+    "Drivetrain",
+    "MAX_TIRES_PER_AXLE",
+    "MAX_GEARS",
+    "RATED_POWER_RANGE",
+    "check_deflection",
+]
 
 
-# -------------------------------------------------------------------------- summaries
-def _num(x, unit=""):
-    """A number to 4 significant digits (no trailing zeros, no exponent from 1e-3 to 1e6).
+#: Most gears a drive train may have.
+MAX_GEARS = 64
+#: A rated power lies within these multiples of the engine curve's largest power.
+RATED_POWER_RANGE = (0.5, 1.05)
+#: Most tyres one axle may carry (2 singles, 4 duals, 6 triples, 8 for a quad set).
+MAX_TIRES_PER_AXLE = 8
 
-    >>> _num(0.9070, "m"), _num(10188.3, "kg"), _num(30889.0 / 1e3, "kN"), _num(2.5e-5)
-    ('0.907 m', '10188 kg', '30.89 kN', '2.5e-05')
+_TIRE_LENGTHS = (
+    "section_width",
+    "overall_diameter",
+    "rim_diameter",
+    "static_loaded_radius",
+    "rolling_circumference",
+)
+_UNIT = dict.fromkeys(_TIRE_LENGTHS, "m") | {"rated_load": "N", "inflation_pressure": "Pa"}
+#: Plausible tyre data, SI (m, N, Pa, N/rad): a value outside is a typing or unit mistake.
+TIRE_RANGES = {
+    "section_width": (0.02, 3.0),
+    "overall_diameter": (0.1, 5.0),
+    "rim_diameter": (0.05, 4.0),
+    "rated_load": (10.0, 2.0e6),
+    "inflation_pressure": (1.0e3, 2.0e6),
+    "cornering_stiffness": (1.0, 1.0e7),
+}
+
+
+def _set(obj, name, value):
+    """Store a checked (normalised) value on a frozen dataclass."""
+    object.__setattr__(obj, name, value)
+
+
+def _text(name, value, what):
+    """A non-empty string, or an InputError naming ``name``."""
+    if not isinstance(value, str) or not value.strip():
+        raise InputError(name, v._describe(value), f"a non-empty string ({what})")
+    return value
+
+
+def check_deflection(tire, load, name, what, least=0.0):
+    """Check that ``tire``'s law deflects it by more than 0 and less than its section height
+    under ``load`` (N, one tyre), else raise an InputError naming ``name`` (``what`` says
+    which load it is): a tyre flat on its rim is none the mobility number (14.20) describes.
+    With ``least`` (a fraction) the deflection must also be at least that share of it.
+
+    Examples
+    --------
+    >>> from tractorlib import load_tires
+    >>> tire = load_tires()["18.4R42"]
+    >>> check_deflection(tire, 30e3, "deflection_law", "rated_load")
+    >>> check_deflection(tire, 3e6, "rear", "the static load")
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: rear = a law giving 2747 mm at the static load (3000 kN per tyre) is invalid: must be a law giving less than the section height 397.6 mm there (at or beyond it the tyre is flat on its rim)
     """
-    x = float(x)
-    if x == 0 or not math.isfinite(x) or not 1e-3 <= abs(x) < 1e6:
-        text = f"{x:.4g}"
-    else:
-        text = f"{x:.{max(0, 3 - math.floor(math.log10(abs(x))))}f}"
-        text = text.rstrip("0").rstrip(".") if "." in text else text
-    return f"{text} {unit}".rstrip()
-
-
-class _Summary:
-    """One-line ``repr`` and a small HTML table (``_repr_html_``) for the data classes.
-
-    A subclass gives ``_line()``, the text inside ``Name(...)``, and ``_rows()``, the
-    (label, text) pairs of its table. The dataclasses are declared with ``repr=False`` so
-    that :func:`dataclasses.dataclass` keeps these; equality and hashing are unchanged.
-    """
-
-    def _line(self):
-        raise NotImplementedError
-
-    def _rows(self):
-        return [("", self._line())]
-
-    def __repr__(self):
-        return f"{type(self).__name__}({self._line()})"
-
-    def _repr_html_(self):
-        cells = "".join(
-            f"<tr><td>{html.escape(k)}</td><td>{html.escape(str(val))}</td></tr>"
-            for k, val in self._rows()
+    v.instance("tire", tire, Tire, "a Tire")
+    load = v.positive("load", load, "N", scalar=True)
+    least = v.in_range("least", least, 0.0, 1.0, hi_open=True, scalar=True)
+    _text("name", name, "the parameter an error names")
+    _text("what", what, "which load it is")
+    try:
+        d = float(np.asarray(tire.deflection_law.deflection(load), dtype=float))
+    except InputError:
+        raise
+    except Exception as err:  # a user's own law that fails: say so, naming it
+        raise InputError(
+            name,
+            v._describe(tire.deflection_law),
+            f"a law whose deflection({load:g}) gives a number (it raised "
+            f"{type(err).__name__}: {err})",
+        ) from None
+    h = tire.section_height
+    if least and math.isfinite(d) and 0.0 < d < least * h:
+        raise InputError(
+            name,
+            v._Shown(f"a law giving {d * 1e3:.4g} mm at {what} ({load / 1e3:.4g} kN per tyre)"),
+            f"a law giving at least {least:.0%} of the section height ({least * h * 1e3:.4g} "
+            "mm) there: a tyre that hardly deflects under load is a unit or typing mistake",
         )
-        title = html.escape(type(self).__name__)
-        return f"<table><caption style='text-align:left'><b>{title}</b></caption>{cells}</table>"
+    if not (math.isfinite(d) and 0.0 < d < h):
+        raise InputError(
+            name,
+            v._Shown(f"a law giving {d * 1e3:.4g} mm at {what} ({load / 1e3:.4g} kN per tyre)"),
+            f"a law giving less than the section height {h * 1e3:.4g} mm there (at or beyond "
+            "it the tyre is flat on its rim)",
+        )
 
 
 # ---------------------------------------------------------------------------- parts
@@ -87,7 +142,8 @@ class Tire(_Summary):
     construction : {"radial", "bias"}
         Selects the Brixius coefficients (eqs 14.20--14.22).
     section_width, overall_diameter, rim_diameter : float
-        b, d and the rim diameter, m.
+        b, d and the rim diameter, m (each within :data:`TIRE_RANGES`, as the loads,
+        pressure and cornering stiffness are).
     static_loaded_radius, rolling_circumference : float
         Handbook values, m.
     rated_load : float
@@ -98,7 +154,8 @@ class Tire(_Summary):
         The load--deflection relation (the stand-in for Problem 13.3): any object with
         ``deflection(load)`` and ``spring_rate(load)``, see
         :class:`tractorlib.traction.DeflectionLaw` (the data files give a
-        :class:`~tractorlib.traction.PowerLawDeflection`).
+        :class:`~tractorlib.traction.PowerLawDeflection`). At the rated load it must
+        deflect the tyre by at least 1 % and less than 100 % of its section height.
     cornering_stiffness : float or None
         N/rad per tyre (sec. 14.8).
 
@@ -122,10 +179,14 @@ class Tire(_Summary):
     cornering_stiffness: float | None = None
 
     def __post_init__(self):
-        coefficients_for(self.construction)
-        v.positive("section_width", self.section_width, "m")
-        v.positive("overall_diameter", self.overall_diameter, "m")
-        v.positive("rim_diameter", self.rim_diameter, "m")
+        _text("name", self.name, "the size designation, e.g. '18.4R42'")
+        v.choice("construction", self.construction, ("radial", "bias"))
+        for name in _TIRE_LENGTHS + ("rated_load", "inflation_pressure"):
+            lo, hi = TIRE_RANGES.get(name, (0.0, math.inf))
+            value = v.in_range(
+                name, getattr(self, name), lo, hi, _UNIT[name], lo_open=not lo, scalar=True
+            )
+            _set(self, name, value)
         if self.rim_diameter >= self.overall_diameter:
             raise InputError(
                 "rim_diameter",
@@ -150,10 +211,25 @@ class Tire(_Summary):
             "m",
             lo_open=True,
         )
-        v.positive("rated_load", self.rated_load, "N")
-        v.positive("inflation_pressure", self.inflation_pressure, "Pa")
         if self.cornering_stiffness is not None:
-            v.positive("cornering_stiffness", self.cornering_stiffness, "N/rad")
+            _set(
+                self,
+                "cornering_stiffness",
+                v.in_range(
+                    "cornering_stiffness",
+                    self.cornering_stiffness,
+                    *TIRE_RANGES["cornering_stiffness"],
+                    "N/rad",
+                    scalar=True,
+                ),
+            )
+        v.instance(
+            "deflection_law",
+            self.deflection_law,
+            DeflectionLaw,
+            "a DeflectionLaw (an object with deflection(load) and spring_rate(load))",
+        )
+        check_deflection(self, self.rated_load, "deflection_law", "rated_load", least=0.01)
 
     @property
     def section_height(self):
@@ -195,15 +271,19 @@ class Tire(_Summary):
         return rows
 
     def deflection(self, load):
-        """Deflection (m) of this tyre under a vertical load (N)."""
-        return self.deflection_law.deflection(load)
+        """Deflection (m) of this tyre under a vertical load (N, > 0; vectorised)."""
+        return self.deflection_law.deflection(v.positive("load", load, "N"))
 
     def spring_rate(self, load):
-        """Vertical spring rate (N/m) of this tyre at a load (N): dW/d(delta)."""
-        return self.deflection_law.spring_rate(load)
+        """Vertical spring rate (N/m) of this tyre at a load (N, > 0): dW/d(delta)."""
+        return self.deflection_law.spring_rate(v.positive("load", load, "N"))
 
     def with_handbook_deflection(self, exponent=0.75):
-        """A copy whose deflection law is the handbook rated-point law (no fitted constants)."""
+        """A copy whose deflection law is the handbook rated-point law (no fitted constants).
+
+        ``exponent``: the law's exponent k, 0 < k <= 2 (default 3/4).
+        """
+        exponent = v.finite("exponent", exponent, scalar=True)
         law = PowerLawDeflection.from_handbook(
             self.overall_diameter, self.static_loaded_radius, self.rated_load, exponent
         )
@@ -219,9 +299,10 @@ class Axle(_Summary):
     tire : Tire
         The tyre (all tyres of an axle are alike).
     tires : int
-        Number of tyres on the axle (2 singles, 4 duals), >= 1.
+        Number of tyres on the axle (2 singles, 4 duals), 1 to :data:`MAX_TIRES_PER_AXLE`.
     driven : bool
-        Whether the axle is driven (the rear always is; the front in 4WD, problem 14.7).
+        Whether the axle is driven (the rear always is; the front in 4WD, problem 14.7):
+        ``True`` or ``False`` only.
 
     Examples
     --------
@@ -235,7 +316,10 @@ class Axle(_Summary):
     driven: bool
 
     def __post_init__(self):
-        v.integer_at_least("tires", self.tires, 1)
+        v.instance("tire", self.tire, Tire, "a Tire")
+        v.integer("tires", self.tires, 1, MAX_TIRES_PER_AXLE)
+        _set(self, "tires", int(self.tires))
+        _set(self, "driven", v.flag("driven", self.driven))
 
     def _line(self):
         return f"{self.tires} x {self.tire.name!r}, driven={self.driven}"
@@ -270,8 +354,8 @@ class Hitch(_Summary):
     below: float
 
     def __post_init__(self):
-        v.in_range("hitch.behind", self.behind, 0.0, 5.0, "m")
-        v.in_range("hitch.below", self.below, -5.0, 5.0, "m")
+        _set(self, "behind", v.in_range("hitch.behind", self.behind, 0.0, 5.0, "m", scalar=True))
+        _set(self, "below", v.in_range("hitch.below", self.below, -5.0, 5.0, "m", scalar=True))
 
     def _line(self):
         return f"behind={_num(self.behind, 'm')}, below={_num(self.below, 'm')}"
@@ -310,13 +394,16 @@ class EngineCurve(_Summary):
     Parameters
     ----------
     speeds : tuple of float
-        Engine speeds, rad/s, strictly increasing.
+        Engine speeds, rad/s, strictly increasing, 0 to 1e4.
     torques : tuple of float
-        Full-throttle torques at those speeds, N m, >= 0.
+        Full-throttle torques at those speeds, N m, 0 to 1e6, falling to high idle.
     lowest_speed : float
         Lowest running (lugging) speed, rad/s, from ``speeds[0]`` to below high idle
         (default 0: the whole curve is usable). See ``data/README.md`` for the homework
         engine's 1400 rpm.
+    rated_speed : float or None
+        Rated engine speed, rad/s, between the first speed and high idle and above
+        ``lowest_speed`` (optional; informative, the operating point does not use it).
 
     Attributes
     ----------
@@ -346,31 +433,56 @@ class EngineCurve(_Summary):
     speeds: tuple
     torques: tuple
     lowest_speed: float = 0.0
+    rated_speed: float | None = None
 
     def __post_init__(self):
-        s = np.asarray(self.speeds, dtype=float)
-        t = np.asarray(self.torques, dtype=float)
+        s = np.asarray(v.real("engine speeds", self.speeds, "rad/s"))
+        t = np.asarray(v.real("engine torques", self.torques, "N m"))
         if s.ndim != 1 or s.size < 2 or s.shape != t.shape:
             raise InputError(
                 "engine curve",
-                f"{s.size} speeds, {t.size} torques",
+                v._Shown(f"{s.size} speeds, {t.size} torques"),
                 "two equal-length lists of at least 2 points",
             )
-        v.nonnegative("engine speeds", s, "rad/s")
-        v.nonnegative("engine torques", t, "N m")
+        v.in_range("engine speeds", s, 0.0, 1e4, "rad/s")
+        v.in_range("engine torques", t, 0.0, 1e6, "N m")
         if np.any(np.diff(s) <= 0):
             raise InputError("engine speeds", list(np.round(s, 3)), "strictly increasing", "rad/s")
         k = int(np.argmax(t))
         if np.any(np.diff(t[k:]) > 0):
             raise InputError(
-                "engine torques", list(t), "non-increasing above the peak-torque speed", "N m"
+                "engine torques", t.tolist(), "non-increasing above the peak-torque speed", "N m"
             )
-        object.__setattr__(self, "speeds", tuple(s.tolist()))
-        object.__setattr__(self, "torques", tuple(t.tolist()))
-        lo = float(self.lowest_speed)
+        if not t[-1] < t[k]:
+            raise InputError(
+                "engine torques", t.tolist(), "falling to high idle (the last speed)", "N m"
+            )
+        _set(self, "speeds", tuple(s.tolist()))
+        _set(self, "torques", tuple(t.tolist()))
+        lo = v.finite("lowest_speed", self.lowest_speed, "rad/s", scalar=True)
         if lo != 0.0 or s[0] != 0.0:
             v.in_range("lowest_speed", lo, float(s[0]), float(s[-1]), "rad/s", hi_open=True)
-        object.__setattr__(self, "lowest_speed", lo)
+        _set(self, "lowest_speed", lo)
+        if self.rated_speed is not None:
+            rated = v.in_range(
+                "rated_speed",
+                self.rated_speed,
+                float(s[0]),
+                float(s[-1]),
+                "rad/s",
+                lo_open=True,
+                hi_open=True,
+                scalar=True,
+            )
+            if lo >= rated:
+                raise InputError(
+                    "lowest_speed",
+                    lo,
+                    f"< rated_speed = {rated:.6g} rad/s: the engine must run from its lowest "
+                    "speed up through its rated speed",
+                    "rad/s",
+                )
+            _set(self, "rated_speed", rated)
         # the running branch: from the largest running torque up to high idle
         keep = s > lo
         rs = np.concatenate(([max(lo, s[0])], s[keep]))
@@ -417,13 +529,40 @@ class EngineCurve(_Summary):
     def torque(self, speed):
         """Full-throttle torque (N m) at engine speed (rad/s); zero above high idle (the
         curve as given, also below the lowest running speed)."""
-        s = np.asarray(v.nonnegative("engine_speed", speed, "rad/s"), dtype=float)
+        s = np.asarray(v.nonnegative("speed", speed, "rad/s"), dtype=float)
         out = np.interp(s, self.speeds, self.torques, right=0.0)
         return float(out) if out.ndim == 0 else out
 
     def power(self, speed):
         """Full-throttle power (W) at engine speed (rad/s)."""
-        return np.asarray(self.torque(speed)) * np.asarray(speed)
+        s = np.asarray(v.nonnegative("speed", speed, "rad/s"), dtype=float)
+        out = np.interp(s, self.speeds, self.torques, right=0.0) * s
+        return float(out) if out.ndim == 0 else out
+
+    @property
+    def peak_power(self):
+        """Largest full-throttle power on the curve, W, and the speed (rad/s) where it is.
+
+        Power is a parabola on each linear piece: the largest is at a point of the curve or
+        at a vertex inside a piece.
+
+        >>> from tractorlib.units import rpm
+        >>> e = EngineCurve((0.0, 2150 * rpm, 2400 * rpm), (1360.0, 500.0, 0.0))
+        >>> p, n = e.peak_power
+        >>> round(p / 1e3, 1), round(n / rpm)
+        (121.1, 1700)
+        """
+        s, t = np.asarray(self.speeds), np.asarray(self.torques)
+        cands = list(s)
+        slope = np.diff(t) / np.diff(s)
+        for i in np.flatnonzero(slope < 0):
+            vertex = (t[i] - slope[i] * s[i]) / (-2.0 * slope[i])
+            if s[i] < vertex < s[i + 1]:
+                cands.append(float(vertex))
+        cands = np.asarray(cands)
+        p = np.interp(cands, s, t) * cands
+        j = int(np.argmax(p))
+        return float(p[j]), float(cands[j])
 
     def _speed(self, torque):
         """Speed (rad/s) on the running branch for torques (vectorised, no checks)."""
@@ -441,7 +580,7 @@ class EngineCurve(_Summary):
             (a subclass) if it exceeds :attr:`max_running_torque` only: the curve gives it
             below the lowest running speed alone.
         """
-        t = np.asarray(v.nonnegative("engine_torque", torque, "N m"), dtype=float)
+        t = np.asarray(v.nonnegative("torque", torque, "N m"), dtype=float)
         need = float(np.max(t)) if t.size else 0.0
         if need > self.max_torque * (1 + 1e-12):
             raise EngineTorqueLimitError(
@@ -466,13 +605,15 @@ class Drivetrain(_Summary):
     engine : EngineCurve
         Full-throttle torque curve.
     gear_ratios : tuple of float
-        Overall engine-to-rear-axle ratios G_r, gear 1 first, > 0.
+        Overall engine-to-rear-axle ratios G_r, gear 1 first, 0 < G_r <= 1e4.
     efficiency : float
         Drive-line efficiency, 0 < efficiency <= 1.
     front_to_rear_ratio : float or None
-        G_f/G_r for a driven front axle (problem 14.7).
+        G_f/G_r for a driven front axle (problem 14.7), 0 < G_f/G_r <= 10.
     rated_power : float or None
-        Rated engine power, W.
+        Rated engine power, W, within :data:`RATED_POWER_RANGE` times the largest power
+        of the engine curve (a rated power the curve cannot give, or one far below it, is
+        a typing or unit mistake).
 
     Examples
     --------
@@ -488,14 +629,37 @@ class Drivetrain(_Summary):
     rated_power: float | None = None
 
     def __post_init__(self):
-        g = np.asarray(self.gear_ratios, dtype=float)
-        if g.ndim != 1 or g.size < 1:
-            raise InputError("gear_ratios", self.gear_ratios, "a non-empty list")
-        v.positive("gear_ratios", g)
-        object.__setattr__(self, "gear_ratios", tuple(g.tolist()))
-        v.in_range("efficiency", self.efficiency, 0.0, 1.0, lo_open=True)
+        v.instance("engine", self.engine, EngineCurve, "an EngineCurve")
+        g = np.asarray(v.in_range("gear_ratios", self.gear_ratios, 0.0, 1e4, lo_open=True))
+        if g.ndim != 1 or g.size < 1 or g.size > MAX_GEARS:
+            raise InputError("gear_ratios", self.gear_ratios, f"a list of 1 to {MAX_GEARS} ratios")
+        _set(self, "gear_ratios", tuple(g.tolist()))
+        eff = v.in_range("efficiency", self.efficiency, 0.0, 1.0, lo_open=True, scalar=True)
+        _set(self, "efficiency", eff)
         if self.front_to_rear_ratio is not None:
-            v.positive("front_to_rear_ratio", self.front_to_rear_ratio)
+            ftr = v.in_range(
+                "front_to_rear_ratio",
+                self.front_to_rear_ratio,
+                0.0,
+                10.0,
+                lo_open=True,
+                scalar=True,
+            )
+            _set(self, "front_to_rear_ratio", ftr)
+        if self.rated_power is not None:
+            p = v.positive("rated_power", self.rated_power, "W", scalar=True)
+            peak, at = self.engine.peak_power
+            lo, hi = RATED_POWER_RANGE
+            if not lo * peak <= p <= hi * peak:
+                raise InputError(
+                    "rated_power",
+                    p,
+                    f"{lo:g} to {hi:g} times the {peak / 1e3:.1f} kW the engine curve gives "
+                    f"at most (at {at * 30 / math.pi:.0f} rpm): {lo * peak / 1e3:.1f} to "
+                    f"{hi * peak / 1e3:.1f} kW",
+                    "W",
+                )
+            _set(self, "rated_power", p)
 
     def _line(self):
         g = self.gear_ratios
@@ -518,8 +682,10 @@ class Drivetrain(_Summary):
         return rows
 
     def ratio(self, gear):
-        """Rear ratio G_r of a gear, numbered from 1."""
+        """Rear ratio G_r of a gear, numbered from 1 (an integer, not 3.0 or True)."""
         n = len(self.gear_ratios)
-        if isinstance(gear, bool) or not isinstance(gear, (int, np.integer)) or not 1 <= gear <= n:
+        if isinstance(gear, (bool, np.bool_)) or not isinstance(gear, (int, np.integer)):
+            raise InputError("gear", v._describe(gear), f"an integer 1 <= gear <= {n}")
+        if not 1 <= gear <= n:
             raise InputError("gear", gear, f"an integer 1 <= gear <= {n}")
-        return self.gear_ratios[gear - 1]
+        return self.gear_ratios[int(gear) - 1]

@@ -18,10 +18,11 @@ draw_tractor       draw a sketch on an Axes; returns a :class:`TractorSketch` yo
 draw_forces        labelled free-body arrows (W, R_f, R_r, F_r, TF_f, TF_r, P at alpha)
 free_body_diagram  a figure: sketch plus arrows
 double_exposure    dashed undisturbed outline plus a displaced one (the book's still)
-plan_view_tipping  plan view of the support triangle and tipping axis (sec. 14.9)
 
 Defined in the modules split off this one, and importable from here too:
 
+plan_view_tipping  plan view of the support triangle and tipping axis (sec. 14.9)
+                   (:mod:`tractorlib.plan_view`)
 draw_mode_shape    one bounce--pitch mode as a displaced sketch (:mod:`tractorlib.mode_shapes`)
 mode_shapes_figure small multiples of the modes (:mod:`tractorlib.mode_shapes`)
 animate_modes      FuncAnimation of the bounce--pitch modes (:mod:`tractorlib.animation`)
@@ -54,10 +55,21 @@ from matplotlib.patches import Circle, Polygon
 
 from . import _validate as v
 from .errors import InputError
+from .plotting._common import (
+    DRAW_SIZE,
+    _check_axes,
+    _flags,
+    _shown,
+    _state,
+    _style,
+    _text,
+    _tractor,
+)
 
 if TYPE_CHECKING:  # defined in the modules split off this one; see __getattr__ below
     from .animation import animate_modes, animate_overturn
     from .mode_shapes import draw_mode_shape, mode_shapes_figure
+    from .plan_view import plan_view_tipping
 
 __all__ = [
     "TractorSketch",
@@ -113,6 +125,10 @@ def _body_outline(tractor):
     )
 
 
+def _ax_or_new(ax):
+    return None if ax is None else _check_axes(ax)
+
+
 def sketch_points(tractor):
     """Body-frame reference points of the sketch (origin at the rear-axle centre), m.
 
@@ -127,6 +143,7 @@ def sketch_points(tractor):
     >>> [round(float(c), 4) for c in p["cg"]]
     [1.1965, 0.1913]
     """
+    _tractor(tractor)
     return {
         "rear_axle": np.array([0.0, 0.0]),
         "front_axle": np.array([tractor.wheelbase, tractor.r_f - tractor.r_r]),
@@ -167,8 +184,14 @@ class TractorSketch:
         show_hitch,
         show_ground,
     ):
-        if pivot not in ("rear_axle", "cg"):
-            raise InputError("pivot", repr(pivot), "'rear_axle' or 'cg'")
+        _check_axes(ax)
+        _tractor(tractor)
+        pivot = v.choice("pivot", pivot, ("rear_axle", "cg"))
+        pitch, bounce, slope = _state(pitch, bounce, slope)
+        alpha = _style(color, linestyle, alpha)
+        show_cg, show_hitch, show_ground = _flags(
+            show_cg=show_cg, show_hitch=show_hitch, show_ground=show_ground
+        )
         self.ax, self.tractor, self.pivot = ax, tractor, pivot
         self._pts = sketch_points(tractor)
         kw = dict(ec=color, ls=linestyle, alpha=alpha, lw=1.6)
@@ -240,19 +263,24 @@ class TractorSketch:
         0.2
         >>> plt.close(fig)
         """
-        self.tractor = tractor
         self._pts = sketch_points(tractor)
+        self.tractor = tractor
         self.rear_wheel.set_radius(tractor.r_r)
         self.front_wheel.set_radius(tractor.r_f)
         return self.update(self.pitch, self.bounce, self.slope)
 
     def transform(self, body_xy, pitch=None, bounce=None, slope=None):
-        """Plot coordinates of body-frame points (N x 2) at the given (or current) state."""
+        """Plot coordinates of body-frame points (N x 2, m, abs <= 100, at most 10 000
+        points) at the given (or current) state: ``pitch``, ``bounce``, ``slope`` as
+        :meth:`update`."""
+        pts = np.atleast_2d(np.asarray(v.in_range("body_xy", body_xy, -DRAW_SIZE, DRAW_SIZE, "m")))
+        if pts.ndim != 2 or pts.shape[1] != 2 or not 1 <= pts.shape[0] <= 10_000:
+            raise InputError("body_xy", _shown(body_xy), "1 to 10 000 points (x, y), shape (N, 2)")
+        pitch, bounce, slope = _state(pitch, bounce, slope, optional=("pitch", "bounce", "slope"))
         pitch = self.pitch if pitch is None else pitch
         bounce = self.bounce if bounce is None else bounce
         slope = self.slope if slope is None else slope
         t = self.tractor
-        pts = np.atleast_2d(np.asarray(body_xy, dtype=float))
         if self.pivot == "rear_axle":
             centre = np.zeros(2)
         else:
@@ -262,13 +290,14 @@ class TractorSketch:
         return moved @ _rot(slope).T
 
     def update(self, pitch=0.0, bounce=0.0, slope=None):
-        """Move the sketch to ``pitch`` (rad, nose-up +), ``bounce`` (m, down +), ``slope``.
+        """Move the sketch to ``pitch`` (rad, nose-up +, abs <= 2 pi), ``bounce`` (m, down +,
+        abs <= 100), ``slope`` (rad, abs < pi/2; None keeps the current one).
 
         Returns the list of changed artists.
         """
-        self.pitch, self.bounce = float(pitch), float(bounce)
+        self.pitch, self.bounce, slope = _state(pitch, bounce, slope, optional=("slope",))
         if slope is not None or not hasattr(self, "slope"):
-            self.slope = float(slope or 0.0)
+            self.slope = slope or 0.0
         p = self._pts
         self.body.set_xy(self.transform(p["outline"]))
         ra, fa, cg, hi = self.transform(
@@ -321,14 +350,17 @@ def draw_tractor(
     ----------
     ax : matplotlib Axes
     tractor : Tractor
-    pitch : float, rad -- rotation from the static attitude, nose-up positive (theta)
-    bounce : float, m -- downward displacement (Z, positive down)
-    slope : float, rad -- ground slope beta, positive facing uphill
+    pitch : float, rad -- rotation from the static attitude, nose-up positive (theta),
+        abs(pitch) <= 2 pi
+    bounce : float, m -- downward displacement (Z, positive down), abs(bounce) <= 100
+    slope : float, rad -- ground slope beta, positive facing uphill, abs(slope) < pi/2
     pivot : {"rear_axle", "cg"} -- the point the pitch turns about: the rear-axle centre
         (rearward overturn, sec. 14.6; the rear wheel stays put) or the tractor CG
         (bounce--pitch vibration, sec. 14.7; the whole tractor moves rigidly)
-    color, linestyle, alpha : style; a non-solid line style draws an unfilled outline
-    show_cg, show_hitch, show_ground : bool
+    color, linestyle, alpha : style -- a matplotlib colour, a line style (``"-"``,
+        ``"--"``, ``"-."``, ``":"`` or their names), 0 <= alpha <= 1; a non-solid line
+        style draws an unfilled outline
+    show_cg, show_hitch, show_ground : bool -- True or False
 
     Examples
     --------
@@ -341,9 +373,6 @@ def draw_tractor(
     >>> _ = sk.update(pitch=0.0)
     >>> plt.close(fig)
     """
-    v.finite("pitch", pitch, "rad")
-    v.finite("bounce", bounce, "m")
-    v.in_range("slope", slope, -math.pi / 2, math.pi / 2, "rad", lo_open=True, hi_open=True)
     sk = TractorSketch(
         ax,
         tractor,
@@ -391,13 +420,15 @@ def draw_forces(
         Magnitudes in N under any of the names in :data:`FORCE_NAMES` (``W``, ``R_f``,
         ``R_r``, ``F_r``, ``F_f``, ``TF_f``, ``TF_r``, ``P``), as dict keys or attributes;
         missing or zero forces are not drawn. ``W`` defaults to ``tractor.weight``.
-    drawbar_angle : float, rad -- alpha, the drawbar force's inclination below the ground
+        Each a single real number, abs <= 1e9 N.
+    drawbar_angle : float, rad -- alpha, the drawbar force's inclination below the ground,
+        abs(alpha) <= pi/2
     slope : float, rad -- beta (as in :func:`draw_tractor`)
-    scale : float, m/N, optional -- arrow length per newton; default makes the largest
-        arrow 40 % of the wheelbase
+    scale : float, m/N, optional -- arrow length per newton, 0 < scale <= 1; default makes
+        the largest arrow 40 % of the wheelbase
     sketch : TractorSketch, optional -- where the points of action are (default: the
         tractor at rest on the slope)
-    fontsize : float -- label size
+    fontsize : float -- label size, 1 to 100 pt
     math_labels : bool -- typeset the names with mathtext (``R_f`` as R with subscript f);
         False writes them plainly, which is faster to redraw (the apps use it)
     values : bool -- append the magnitude in kN to each label
@@ -424,8 +455,17 @@ def draw_forces(
     ['P', 'R_f', 'R_r', 'W']
     >>> plt.close(fig)
     """
-    t = tractor
-    v.finite("drawbar_angle", drawbar_angle, "rad")
+    _check_axes(ax)
+    t = _tractor(tractor)
+    half = math.pi / 2
+    drawbar_angle = v.in_range("drawbar_angle", drawbar_angle, -half, half, "rad", scalar=True)
+    _, _, slope = _state(slope=slope)
+    if scale is not None:
+        scale = v.in_range("scale", scale, 0.0, 1.0, "m/N", lo_open=True, scalar=True)
+    if sketch is not None:
+        v.instance("sketch", sketch, TractorSketch, "None or a TractorSketch")
+    fontsize = v.in_range("fontsize", fontsize, 1.0, 100.0, "pt", scalar=True)
+    math_labels, values = _flags(math_labels=math_labels, values=values)
     mags = {}
     for name in FORCE_NAMES:
         val = _get_force(forces, name)
@@ -433,9 +473,7 @@ def draw_forces(
             val = t.weight
         if val is None:
             continue
-        val = float(np.asarray(val))
-        if not math.isfinite(val):
-            raise InputError(name, val, "a finite force", "N")
+        val = float(v.in_range(name, val, -1e9, 1e9, "N", scalar=True))
         if val != 0.0:
             mags[name] = val
     if not mags:
@@ -503,7 +541,8 @@ def _new_fig(ax, figsize=(7, 3.6)):
 def free_body_diagram(tractor, forces, drawbar_angle=0.0, slope=0.0, ax=None, title=None):
     """Figure: the tractor sketch with its free-body arrows (Figs 14.4-14.5).
 
-    Parameters as in :func:`draw_forces`; ``ax`` draws into an existing Axes.
+    Parameters as in :func:`draw_forces`; ``ax`` draws into an existing Axes; ``title``:
+    None or a text of at most 200 characters.
 
     >>> from tractorlib import load_tractor
     >>> fig = free_body_diagram(load_tractor(), {"R_f": 35e3, "R_r": 70e3, "F_r": 25e3,
@@ -511,7 +550,9 @@ def free_body_diagram(tractor, forces, drawbar_angle=0.0, slope=0.0, ax=None, ti
     >>> len(fig.axes[0].texts)      # 7 arrows (annotations) and their 7 labels
     14
     """
-    fig, ax = _new_fig(ax)
+    _tractor(tractor)
+    _text("title", title)
+    fig, ax = _new_fig(_ax_or_new(ax))
     sk = draw_tractor(ax, tractor, slope=slope, alpha=0.6)
     draw_forces(ax, tractor, forces, drawbar_angle=drawbar_angle, slope=slope, sketch=sk)
     ax.set_ylim(
@@ -528,14 +569,19 @@ def double_exposure(
     """The book's "double exposure": dashed undisturbed outline plus the displaced tractor.
 
     Parameters as in :func:`draw_tractor`; ``pivot="rear_axle"`` shows a rearward-overturn
-    rotation (sec. 14.6), ``pivot="cg"`` a bounce--pitch displacement (sec. 14.7).
+    rotation (sec. 14.6), ``pivot="cg"`` a bounce--pitch displacement (sec. 14.7); ``title``:
+    None or a text of at most 200 characters.
 
     >>> from tractorlib import load_tractor
     >>> fig = double_exposure(load_tractor(), pitch=0.05, bounce=0.03, pivot="cg")
     >>> fig.axes[0].get_title()
     'pitch 2.9 deg, bounce 30 mm'
     """
-    fig, ax = _new_fig(ax)
+    _tractor(tractor)
+    pitch, bounce, slope = _state(pitch, bounce, slope)
+    v.choice("pivot", pivot, ("rear_axle", "cg"))
+    _text("title", title)
+    fig, ax = _new_fig(_ax_or_new(ax))
     draw_tractor(
         ax,
         tractor,
@@ -553,95 +599,6 @@ def double_exposure(
     return fig
 
 
-def plan_view_tipping(
-    tractor, cg=None, cg_with_loader=None, front_tread=None, rear_tread=None, ax=None
-):
-    """Plan view of the support polygon and the tipping axis of a tricycle tractor (14.9).
-
-    Axes as in sec. 14.9 (EQUATIONS.md sec. 1.5): origin on the ground under the left rear
-    wheel, x forward (to the right on the page), y to the right of the tractor (down the
-    page). The left rear and left front contacts define the tipping axis for a turn to the
-    right; the arm A (eq. 14.56) is drawn from the CG to the axis.
-
-    Parameters
-    ----------
-    tractor : Tractor
-    cg : (x_cg, y_cg), m, optional -- default (l, rear_tread/2)
-    cg_with_loader : (x_cg, y_cg), m, optional -- a second CG (e.g. with a raised loader)
-    front_tread, rear_tread : float, m -- default the tractor's (a tricycle has a narrow
-        front tread); a front tread of 0 means one front wheel
-
-    Returns
-    -------
-    Figure
-
-    >>> from tractorlib import load_tractor
-    >>> fig = plan_view_tipping(load_tractor())
-    >>> round(fig.arm_A, 3)          # m, horizontal arm of W about the tipping axis
-    0.64
-    """
-    t = tractor
-    T_r = rear_tread if rear_tread is not None else t.rear_tread
-    T_f = front_tread if front_tread is not None else t.front_tread
-    if T_r is None or T_f is None:
-        raise InputError("rear_tread/front_tread", (T_r, T_f), "known treads (m)")
-    v.positive("rear_tread", T_r, "m")
-    v.in_range("front_tread", T_f, 0.0, T_r, "m")
-    L = t.wheelbase
-    y1 = (T_r - T_f) / 2
-    fig, ax = _new_fig(ax, figsize=(6, 3.6))
-    rear = np.array([[0, 0], [0, T_r]])
-    front = np.array([[L, y1], [L, y1 + T_f]])
-    ax.fill([0, L, L, 0], [0, y1, y1 + T_f, T_r], color="C0", alpha=0.12, label="support polygon")
-    for x, y in np.vstack([rear, front]):
-        ax.add_patch(
-            Polygon(
-                [
-                    (x - 0.35, y - 0.12),
-                    (x + 0.35, y - 0.12),
-                    (x + 0.35, y + 0.12),
-                    (x - 0.35, y + 0.12),
-                ],
-                fc="0.3",
-            )
-        )
-    ax.plot(
-        [-0.3, L + 0.3], [-0.3 * y1 / L, (L + 0.3) * y1 / L], "C3-", lw=1.5, label="tipping axis"
-    )
-    B = math.hypot(L, y1)
-    lvec = np.array([L / B, y1 / B])
-    cgs = [("CG", cg if cg is not None else (t.cg_ahead, T_r / 2), "k")]
-    if cg_with_loader is not None:
-        cgs.append(("CG with loader", cg_with_loader, "C1"))
-    arms = []
-    for k, (name, (x, y), col) in enumerate(cgs):
-        p = np.array([x, y], dtype=float)
-        D = (p @ lvec) * lvec
-        A = float(np.linalg.norm(p - D))
-        arms.append(A)
-        ax.plot([x], [y], "o", mfc="w", mec=col, ms=10, mew=1.5)
-        ax.plot([x], [y], "+", color=col, ms=10, mew=1.5)
-        ax.plot([x, D[0]], [y, D[1]], "--", color=col, lw=1)
-        ax.annotate(
-            f"{name}: A = {A:.3f} m",
-            (x, y),
-            (10, 10 + 14 * k),
-            textcoords="offset points",
-            color=col,
-            fontsize=9,
-            va="top",
-        )
-    ax.set_aspect("equal")
-    ax.set_xlim(-0.8, L + 0.8)
-    ax.set_ylim(T_r + 0.5, -0.5)  # y (to the right of the tractor) points down the page
-    ax.set_xlabel("x forward (m)")
-    ax.set_ylabel("y to the right (m)")
-    ax.legend(loc="lower right", fontsize=8)
-    ax.set_title("plan view: tipping axis for a right turn", fontsize=10)
-    fig.arm_A = arms[0]
-    return fig
-
-
 #: names of :data:`__all__` defined in the modules split off this one, imported on first use
 #: (PEP 562) so that those modules can import the sketch from here without a cycle
 _SPLIT_OFF = {
@@ -649,6 +606,7 @@ _SPLIT_OFF = {
     "mode_shapes_figure": "mode_shapes",
     "animate_modes": "animation",
     "animate_overturn": "animation",
+    "plan_view_tipping": "plan_view",
 }
 
 

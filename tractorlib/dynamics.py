@@ -24,7 +24,14 @@ importable from here (``tractorlib.dynamics.PlanarModel`` and so on):
 * :mod:`tractorlib.simulation` -- the result: :class:`~tractorlib.simulation.Simulation`,
   :data:`~tractorlib.simulation.CHANNELS`, :data:`~tractorlib.simulation.CHANNEL_UNITS`;
 * :mod:`tractorlib.terrain_profiles` -- the inputs: ground profiles and
-  :class:`~tractorlib.terrain_profiles.Implement` draft.
+  :class:`~tractorlib.terrain_profiles.Implement` draft;
+* :mod:`tractorlib.integration` -- the stepping of the solver, its events, and the bounds
+  on durations, tolerances and sample counts that keep every run to a few seconds.
+
+Every scenario checks its inputs before it integrates (issue 11's policy, see
+:mod:`tractorlib._validate`): an :class:`~tractorlib.errors.InputError` names the
+parameter, the value and the valid range stated in each docstring. ``**options`` are the
+other keywords of :class:`~tractorlib.planar.PlanarModel`; any other keyword is an error.
 
 Examples
 --------
@@ -42,12 +49,16 @@ Examples
 
 from __future__ import annotations
 
+import inspect
 import math
 from dataclasses import replace
 
 import numpy as np
 
 from . import _validate as v
+from .errors import InputError
+from .integration import DURATION_RANGE
+from .planar import PULL_LIMIT, SPEED_LIMIT, check_ground
 
 # re-exported (the redundant ``as`` marks them so): every ``tractorlib.dynamics.X`` of the
 # module before the split keeps working; each is documented once, in its own module
@@ -58,17 +69,83 @@ from .simulation import Simulation as Simulation
 from .terrain_profiles import Bump as Bump
 from .terrain_profiles import Implement as Implement
 from .terrain_profiles import RoughProfile as RoughProfile
-from .tractor import Hitch
+from .tractor import Hitch, Tractor
 from .units import rpm
 
 # the names defined here (the re-exported ones are listed in their own modules)
-__all__ = ["constant_pull", "front_lift", "post_chained", "terrain", "free_vibration", "HIGH_HITCH"]
+__all__ = [
+    "constant_pull",
+    "front_lift",
+    "post_chained",
+    "terrain",
+    "free_vibration",
+    "HIGH_HITCH",
+    "PITCH_RATE_LIMIT",
+    "FREE_VIBRATION_DURATION",
+    "TERRAIN_STEPS",
+]
 
 #: A hitch point 0.3 m behind and 0.5 m *above* the rear-axle centre (a chain hooked high,
 #: e.g. on the top-link bracket): the classic cause of a rearward overturn, and the default
 #: of :func:`front_lift`. (At the drawbar heights of problems 14.4--14.5 this tractor runs
 #: out of traction before its front wheels lift far, as 14.4(b) shows.)
 HIGH_HITCH = Hitch(behind=0.3, below=-0.5)
+
+
+#: Largest ``|initial_pitch_rate|`` of :func:`post_chained`, rad/s (the book's case: 1.6).
+PITCH_RATE_LIMIT = 10.0
+#: Longest ``duration`` of :func:`free_vibration`, s (its tight default tolerance makes it
+#: the slowest scenario per simulated second).
+FREE_VIBRATION_DURATION = 60.0
+
+#: Most solver steps of a :func:`terrain` run (its step resolves the shortest feature,
+#: and each costs about six evaluations of the equations of motion).
+TERRAIN_STEPS = 10_000
+
+_KEYWORDS = tuple(inspect.signature(PlanarModel).parameters)[1:]
+
+
+def _options(function, options, taken):
+    """Refuse a keyword in ``options`` that :class:`PlanarModel` does not take or that
+    ``function`` sets itself (``taken``: names, or one string of them), naming it."""
+    taken = taken.split() if isinstance(taken, str) else taken
+    free = [k for k in _KEYWORDS if k not in taken]
+    for key, value in options.items():
+        if key not in free:
+            want = f"not passed: {function} takes as options only {', '.join(free)}"
+            raise InputError(key, v._describe(value), want)
+
+
+def _tractor(tractor):
+    return v.instance("tractor", tractor, Tractor, "a Tractor")
+
+
+def _duration(duration, hi=DURATION_RANGE[1]):
+    return v.in_range("duration", duration, DURATION_RANGE[0], hi, "s", scalar=True)
+
+
+def _pull(tractor, drawbar_pull):
+    """The pull ``P cos(alpha)`` (N), 0 to :data:`~tractorlib.planar.PULL_LIMIT` W_t."""
+    p = v.finite("drawbar_pull", drawbar_pull, "N", scalar=True)
+    top = PULL_LIMIT * tractor.weight
+    if not 0.0 <= p <= top:
+        want = f"0 <= drawbar_pull <= {top:.6g} N ({PULL_LIMIT:g} times the tractor's weight)"
+        raise InputError("drawbar_pull", p, want, "N")
+    return p
+
+
+def _start_speed(start_speed):
+    if start_speed is None:
+        return None
+    return v.in_range("start_speed", start_speed, 0.0, SPEED_LIMIT, "m/s", scalar=True)
+
+
+def _declutch(name, angle, m):
+    """A pitch (rad) strictly between 0 and the model's overturn angle, or None."""
+    if angle is None:
+        return None
+    over = m.overturn_angle()
+    return v.in_range(name, angle, 0.0, over, "rad", lo_open=True, hi_open=True, scalar=True)
 
 
 def _ramp(p0, ramp_time):
@@ -105,21 +182,39 @@ def constant_pull(
 ):
     """Constant drawbar pull from a rolling start, settling to the steady operating point.
 
+    The settled state is the operating point of :func:`tractorlib.statics.operating_point`
+    up to the tyres' compliance, which the rigid statics leave out: on its tyres the tractor
+    sits pitched nose-up by about 0.6 deg (level) to 0.9 deg (10 deg slope) at 30 kN, which
+    moves the moment arms of the weight and the pull. For the homework tractor at 30 kN in
+    7th gear the rear slip then differs by 6e-6 (level) to 3.9e-4 (2WD on 10 deg) and the
+    travel speed by 6e-6 to 4.6e-4 relative; the reactions by up to 0.5 %. The gap shrinks
+    in proportion to the tyre compliance (ten times stiffer tyres: ten times smaller), and
+    neither a longer settling time nor a tighter tolerance changes it (see
+    ``tests/test_dynamics_steady.py``).
+
     Parameters
     ----------
     tractor : Tractor -- 2WD or 4WD
-    drawbar_pull : float, N -- ``P cos(alpha)``, reached by a smooth ramp over ``ramp_time`` s
-    gear : int
-    duration : float, s
-    drawbar_angle, slope : float, rad
-    cone_index, cone_index_front : float, Pa
-    start_speed : float, m/s -- initial speed, rolling without slip; default 90 % of the
-        no-slip speed at the engine's peak-power speed
+    drawbar_pull : float, N -- ``P cos(alpha)``, 0 to 5 tractor weights
+        (:data:`~tractorlib.planar.PULL_LIMIT`), reached by a smooth ramp over ``ramp_time``
+    gear : int -- 1 to the number of gears
+    duration : float, s -- 1e-3 to 600
+    drawbar_angle : float, rad -- within +-60 deg
+    slope : float, rad -- within +-60 deg
+    cone_index, cone_index_front : float, Pa -- 10 kPa to 10 MPa
+        (:data:`~tractorlib.planar.CONE_INDEX_RANGE`); the front defaults to ``cone_index``
+    start_speed : float, m/s -- initial speed, rolling without slip, 0 to 20; default 90 %
+        of the no-slip speed at the engine's peak-power speed
+    ramp_time : float, s -- 0 (a step) to 600
     damping_ratio, tire_model, options : passed to :class:`~tractorlib.planar.PlanarModel`
+        (``options``: its other keywords, e.g. ``slip_speed``, ``throttle``)
 
     Returns
     -------
-    Simulation -- its final values are the steady state of 14.4--14.5
+    Simulation -- its final values are the steady state of 14.4--14.5 (above). A run whose
+    integration needs more than its work budget (e.g. undamped tyres,
+    ``damping_ratio=0``, over minutes) ends ``"undetermined"`` where it stopped
+    (:mod:`tractorlib.integration`).
 
     Examples
     --------
@@ -128,11 +223,20 @@ def constant_pull(
     >>> run.status, round(run.final("s_r"), 3)            # settled rear slip (14.13)
     ('ok', 0.094)
     """
-    v.nonnegative("drawbar_pull", drawbar_pull, "N")
+    tractor = _tractor(tractor)
+    _options(
+        "constant_pull",
+        options,
+        "gear drawbar_pull drawbar_angle slope cone_index cone_index_front damping_ratio tire_model",
+    )
+    p0 = _pull(tractor, drawbar_pull)
+    duration = _duration(duration)
+    ramp_time = v.in_range("ramp_time", ramp_time, 0.0, DURATION_RANGE[1], "s", scalar=True)
+    start_speed = _start_speed(start_speed)
     m = PlanarModel(
         tractor,
         gear=gear,
-        drawbar_pull=_ramp(drawbar_pull, ramp_time),
+        drawbar_pull=_ramp(p0, ramp_time),
         drawbar_angle=drawbar_angle,
         slope=slope,
         cone_index=cone_index,
@@ -143,8 +247,7 @@ def constant_pull(
     )
     if start_speed is None:
         start_speed = _rolling_start_speed(tractor, m.G)
-    y0 = m.static_state(v.nonnegative("start_speed", start_speed, "m/s"))
-    return m.simulate(duration, y0)
+    return m.simulate(duration, m.static_state(start_speed))
 
 
 def front_lift(
@@ -171,16 +274,18 @@ def front_lift(
     Parameters
     ----------
     tractor : Tractor
-    drawbar_pull : float, N -- ``P cos(alpha)``, reached by a smooth ramp over ``ramp_time`` s
+    drawbar_pull : float, N -- ``P cos(alpha)``, 0 to 5 tractor weights, reached by a
+        smooth ramp over ``ramp_time`` s
     gear : int
-    declutch_angle : float, rad, optional -- open the clutch when the pitch reaches it
-    duration : float, s
+    declutch_angle : float, rad, optional -- open the clutch when the pitch reaches it;
+        between 0 and the overturn angle (:meth:`~tractorlib.planar.PlanarModel.overturn_angle`)
+    duration : float, s -- 1e-3 to 600
     hitch : Hitch, str or None -- a :class:`~tractorlib.tractor.Hitch`, the name of one in
         the data file, or None for the tractor's own (default :data:`HIGH_HITCH`)
-    drawbar_angle, slope : float, rad
-    cone_index : float, Pa
-    ramp_time : float, s
-    start_speed : float, m/s -- default as in :func:`constant_pull`
+    drawbar_angle, slope : float, rad -- within +-60 deg
+    cone_index : float, Pa -- 10 kPa to 10 MPa
+    ramp_time : float, s -- 0 to 600
+    start_speed : float, m/s -- 0 to 20, default as in :func:`constant_pull`
     damping_ratio, options : passed to :class:`~tractorlib.planar.PlanarModel`
 
     Returns
@@ -194,17 +299,30 @@ def front_lift(
     >>> front_lift(load_tractor(), 95e3, 3).status
     'overturn'
     """
+    tractor = _tractor(tractor)
+    _options(
+        "front_lift",
+        options,
+        ("gear", "drawbar_pull", "drawbar_angle", "slope", "cone_index", "damping_ratio"),
+    )
+    want = "a Hitch, the name of one of the tractor's hitches, or None"
+    v.instance("hitch", hitch, (Hitch, str, type(None)), want)
     t = tractor if hitch is None else tractor.with_hitch(hitch)
+    p0 = _pull(t, drawbar_pull)
+    duration = _duration(duration)
+    ramp_time = v.in_range("ramp_time", ramp_time, 0.0, DURATION_RANGE[1], "s", scalar=True)
+    start_speed = _start_speed(start_speed)
     m = PlanarModel(
         t,
         gear=gear,
-        drawbar_pull=_ramp(v.nonnegative("drawbar_pull", drawbar_pull, "N"), ramp_time),
+        drawbar_pull=_ramp(p0, ramp_time),
         drawbar_angle=drawbar_angle,
         slope=slope,
         cone_index=cone_index,
         damping_ratio=damping_ratio,
         **options,
     )
+    declutch_angle = _declutch("declutch_angle", declutch_angle, m)
     if start_speed is None:
         start_speed = _rolling_start_speed(t, m.G)
     return m.simulate(duration, m.static_state(start_speed), declutch_angle=declutch_angle)
@@ -239,13 +357,16 @@ def post_chained(
     Parameters
     ----------
     tractor : Tractor
-    engine_speed : float, rad/s -- engine speed while the clutch slips (default 2150 rpm)
+    engine_speed : float, rad/s -- engine speed while the clutch slips (default 2150 rpm),
+        0 to high idle
     throttle : float, 0..1
     gear : int
-    slope : float, rad -- beta (default 15 deg)
-    declutch_angle : float, rad -- pitch at which the clutch opens (default 20 deg)
-    duration : float, s
-    initial_pitch_rate : float, rad/s, optional -- start declutched at ``declutch_angle``
+    slope : float, rad -- beta (default 15 deg), within +-60 deg
+    declutch_angle : float, rad -- pitch at which the clutch opens (default 20 deg),
+        between 0 and the overturn angle on that slope
+    duration : float, s -- 1e-3 to 600
+    initial_pitch_rate : float, rad/s, optional -- start declutched at ``declutch_angle``;
+        within +-10 (:data:`PITCH_RATE_LIMIT`)
     damping_ratio, options : passed to :class:`~tractorlib.planar.PlanarModel`
 
     Returns
@@ -264,6 +385,15 @@ def post_chained(
     >>> run.status, run.events["deflection_axle"]
     ('deflection', 'front')
     """
+    tractor = _tractor(tractor)
+    _options(
+        "post_chained",
+        options,
+        ("gear", "slope", "engine_speed", "throttle", "mode", "traction", "damping_ratio"),
+    )
+    duration = _duration(duration)
+    top = tractor.drivetrain.engine.max_speed
+    engine_speed = v.in_range("engine_speed", engine_speed, 0.0, top, "rad/s", scalar=True)
     m = PlanarModel(
         tractor,
         gear=gear,
@@ -275,15 +405,20 @@ def post_chained(
         damping_ratio=damping_ratio,
         **options,
     )
+    declutch_angle = _declutch("declutch_angle", declutch_angle, m)
+    if declutch_angle is None:
+        raise InputError("declutch_angle", None, f"0 < declutch_angle < {m.overturn_angle():g} rad")
     # starts at rest at theta = 0 with the front tyres at their level-ground deflection; the
     # effective slope (the wheels sunk at the rear) is felt only through gravity's direction
     y0 = m.static_state()
     if initial_pitch_rate is not None:
+        lim = PITCH_RATE_LIMIT
+        rate = v.in_range("initial_pitch_rate", initial_pitch_rate, -lim, lim, "rad/s", scalar=True)
         y0[2] = y0[3] = declutch_angle
-        y0[4] = v.finite("initial_pitch_rate", initial_pitch_rate, "rad/s")
+        y0[4] = rate
         m.clutch = False
         run = m.simulate(duration, y0, method="LSODA", rtol=1e-9)
-        events = {**run.events, "declutch_pitch_rate": float(initial_pitch_rate)}
+        events = {**run.events, "declutch_pitch_rate": rate}
         return replace(run, events={**events, "declutch_time": 0.0})
     return m.simulate(duration, y0, declutch_angle=declutch_angle, rtol=1e-9)
 
@@ -301,11 +436,14 @@ def terrain(
     Parameters
     ----------
     tractor : Tractor
-    speed : float, m/s
+    speed : float, m/s -- 0 to 20
     profile : callable -- a :class:`~tractorlib.terrain_profiles.Bump`, a
         :class:`~tractorlib.terrain_profiles.RoughProfile` or any
-        ``f(x) -> (z_g, dz_g/dx)`` (m, book convention: downward positive)
-    duration : float, s
+        ``f(x) -> (z_g, dz_g/dx)`` (m, book convention: downward positive) giving two
+        finite numbers
+    duration : float, s -- 1e-3 to 600, and at most :data:`TERRAIN_STEPS` (10 000) time
+        steps: e.g. 208 s over the default rough field at 3 m/s, 15 s over a 0.3 m bump at
+        2.5 m/s
     damping_ratio, tire_model, options : passed to :class:`~tractorlib.planar.PlanarModel`
 
     Returns
@@ -315,11 +453,29 @@ def terrain(
     Examples
     --------
     >>> from tractorlib import load_tractor
-    >>> run = terrain(load_tractor(), 2.0, Bump(start=1.0, length=0.5, height=0.05), 3.0)
-    >>> run.status, round(run["R_f"].max() / 1e3)           # kN, static 44.7 kN
-    ('ok', 64)
+    >>> t = load_tractor()                  # the bump 0.3 m ahead of the front wheels
+    >>> run = terrain(t, 2.0, Bump(start=t.wheelbase + 0.3, length=0.5, height=0.05), 3.0)
+    >>> run.status, round(run["R_f"].max() / 1e3), round(run["R_r"].max() / 1e3)  # kN
+    ('ok', 73, 118)
     """
-    speed = v.nonnegative("speed", speed, "m/s")
+    tractor = _tractor(tractor)
+    _options("terrain", options, ("ground", "mode", "traction", "damping_ratio", "tire_model"))
+    speed = v.in_range("speed", speed, 0.0, SPEED_LIMIT, "m/s", scalar=True)
+    check_ground("profile", profile)
+    duration = _duration(duration)
+    # the step must resolve the shortest ground feature, or the solver may step over it
+    feature = getattr(profile, "length", getattr(profile, "shortest", None))
+    feature = feature if isinstance(feature, float) and feature > 0 else None
+    max_step = 0.01 if feature is None or speed == 0 else min(0.05, feature / speed / 8)
+    if duration > TERRAIN_STEPS * max_step:
+        most = TERRAIN_STEPS * max_step
+        raise InputError(
+            "duration",
+            duration,
+            f"<= {most:.4g} s at this speed over this profile ({TERRAIN_STEPS} steps of "
+            f"{max_step:.3g} s, 1/8 of the time to cross its shortest feature)",
+            "s",
+        )
     m = PlanarModel(
         tractor,
         ground=profile,
@@ -329,9 +485,6 @@ def terrain(
         tire_model=tire_model,
         **options,
     )
-    # the step must resolve the shortest ground feature, or the solver may step over it
-    feature = getattr(profile, "length", getattr(profile, "shortest", None))
-    max_step = 0.01 if feature is None or speed == 0 else min(0.05, feature / speed / 8)
     return m.simulate(duration, m.static_state(speed), stop_at_overturn=False, max_step=max_step)
 
 
@@ -355,12 +508,15 @@ def free_vibration(
     Parameters
     ----------
     tractor : Tractor
-    bounce : float, m -- initial bounce, downward
-    pitch : float, rad -- initial pitch, nose-up
-    duration : float, s
-    damping_ratio, tire_model, mode, options : passed to
-        :class:`~tractorlib.planar.PlanarModel`
-    method, rtol : passed to :func:`scipy.integrate.solve_ivp`
+    bounce : float, m -- initial bounce, downward; within +- the rear tyres' section height
+    pitch : float, rad -- initial pitch, nose-up; within +- the angle that moves the front
+        axle by the front tyres' section height, ``atan(h_f / wheelbase)``
+    duration : float, s -- 1e-3 to 60 (:data:`FREE_VIBRATION_DURATION`)
+    mode : {"ride", "free"} -- passed to :class:`~tractorlib.planar.PlanarModel`
+    damping_ratio, tire_model, options : passed to :class:`~tractorlib.planar.PlanarModel`
+    method, rtol : the solver (one of :data:`tractorlib.integration.METHODS`) and its
+        relative tolerance, 1e-12 to 1e-2 (default DOP853 at 1e-10); an implicit or low-order
+        solver at a tight tolerance may spend the work budget and end ``"undetermined"``
 
     Returns
     -------
@@ -374,6 +530,14 @@ def free_vibration(
     >>> run.status, round(float(z.max() - z.min()) * 1e3, 1)   # rear axle, mm peak to peak
     ('ok', 24.2)
     """
+    tractor = _tractor(tractor)
+    _options("free_vibration", options, ("mode", "traction", "damping_ratio", "tire_model"))
+    mode = v.choice("mode", mode, ("ride", "free"))
+    duration = _duration(duration, FREE_VIBRATION_DURATION)
+    h_r = tractor.rear.tire.section_height
+    bounce = v.in_range("bounce", bounce, -h_r, h_r, "m", scalar=True)
+    tilt = math.atan(tractor.front.tire.section_height / tractor.wheelbase)
+    pitch = v.in_range("pitch", pitch, -tilt, tilt, "rad", scalar=True)
     m = PlanarModel(
         tractor,
         mode=mode,

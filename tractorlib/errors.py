@@ -19,6 +19,7 @@ Examples
 slip = 1.2 is invalid: must be 0 <= slip < 1
 """
 
+import numbers
 import os
 
 __all__ = [
@@ -49,7 +50,9 @@ class InputError(ValueError):
 
     def __init__(self, name, value, valid, unit=""):
         self.name, self.value, self.valid = name, value, valid
-        shown = f"{_show(value)} {unit}".strip()
+        # a unit only after a number: "None N" or "'abc' m" would read as if they had one
+        number = isinstance(value, numbers.Real) and not isinstance(value, bool)
+        shown = f"{_show(value)} {unit}".strip() if number else _show(value)
         super().__init__(f"{name} = {shown} is invalid: must be {valid}")
 
 

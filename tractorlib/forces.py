@@ -22,17 +22,19 @@ import numpy as np
 
 from . import _validate as v
 from .errors import InputError
-from .reactions import _LIFT_TOL, _moment_arms, _status
+from .reactions import _LIFT_TOL, _moment_arms, _status, _tractor
 from .results import Result, result, scalar_or_array
 from .traction import AxleTires
 
-__all__ = ["ForceSolution", "solve_forces"]
+__all__ = ["ForceSolution", "solve_forces", "MIN_SLIP_LIMIT"]
 
 
 class _System:
     """The reduced equations of 14.20 in the unknowns (R_f, s_r) for broadcast inputs."""
 
-    def __init__(self, tractor, pull, beta, alpha, ci_r, ci_f, rho_r, rho_f, four_wd, ratio):
+    def __init__(
+        self, tractor, pull, beta, alpha, ci_r, ci_f, rho_r, rho_f, four_wd, ratio, min_slip=0.0
+    ):
         t = tractor
         self.front = AxleTires(t.front, ci_f)
         self.rear = AxleTires(t.rear, ci_r)
@@ -51,9 +53,11 @@ class _System:
         self.ci_r, self.ci_f = ci_r, ci_f
         self.rho_r, self.rho_f = rho_r, rho_f
         self.four_wd = four_wd
-        # 4WD speed relation: s_f = 1 - k (1 - s_r), k = G_f r_r / (G_r r_f); both slips >= 0
+        # 4WD speed relation: s_f = 1 - k (1 - s_r), k = G_f r_r / (G_r r_f); both slips
+        # >= min_slip (0: neither axle brakes; down to -0.5 for the design layer's lead study)
         self.k = ratio * rr / rf if four_wd else 0.0
-        self.s_lo = max(0.0, 1.0 - 1.0 / self.k) if four_wd else 0.0
+        m = min_slip
+        self.s_lo = max(m, 1.0 - (1.0 - m) / self.k) if four_wd else m
         self.s_hi = 1.0 - 1e-9
         self.set_pull(pull)
 
@@ -61,9 +65,10 @@ class _System:
         """Set the drawbar pull P cos(alpha) (N): updates N = R_f + R_r, the moment M0 of
         W_t and P about the ground point below the rear-axle centre, and the thrust X0."""
         self.pull = pull
-        self.P = pull / self.cos_a
-        self.N = self._Wcb + pull * self.tan_a  # 14.15
-        self.M0 = self._Mw - pull * self._arm_pull
+        with np.errstate(over="ignore", invalid="ignore"):  # a pull of 1e308 N: no point
+            self.P = pull / self.cos_a
+            self.N = self._Wcb + pull * self.tan_a  # 14.15
+            self.M0 = self._Mw - pull * self._arm_pull
         self.X0 = self._Xw + pull
         self.shape = np.broadcast(
             self.N, self.M0, self.X0, self.ci_r, self.ci_f, self.rho_r, self.rho_f
@@ -86,8 +91,8 @@ class _System:
         rho_r = None if self.rho_r is None else take(self.rho_r)
         s_f = self.slip_front(s_r)
         R_r = N - R_f
-        fr = self.rear.forces(R_r, s_r, take(self.ci_r), rho_r, derivatives=True)
-        ff = self.front.forces(R_f, s_f, take(self.ci_f), rho_f, derivatives=True)
+        fr = self.rear._forces(R_r, s_r, take(self.ci_r), rho_r, derivatives=True)
+        ff = self.front._forces(R_f, s_f, take(self.ci_f), rho_f, derivatives=True)
         F_r, TF_r, dFr_R, dFr_s, dTFr_R, dTFr_s = fr.F, fr.TF, fr.dF_R, fr.dF_s, fr.dTF_R, fr.dTF_s
         F_f, TF_f, dFf_R, dFf_s, dTFf_R, dTFf_s = ff.F, ff.TF, ff.dF_R, ff.dF_s, ff.dTF_R, ff.dTF_s
         if not self.four_wd:  # towed front: no gross traction
@@ -122,32 +127,65 @@ class _System:
             deflection_r=fr.deflection,
         )
 
-    # -- Newton on (R_f, s_r), all points at once --
-    def newton(self, R_f, s_r, iters=40):
+    # -- Newton on (R_f, s_r), every point on its own --
+    def newton_points(self, R_f, s_r, iters=20):
+        """Newton's method on (R_f, s_r), each point of the array iterated on its own.
+
+        A point stops once its steps are below ``1e-13 W`` and ``1e-13`` (converged) or
+        after ``iters`` steps; only the points still running are evaluated. A point's
+        iterates, and whether it converged, therefore never depend on the other points
+        of the array (issue 10: near the traction limit a status used to change with
+        the sweep around it). Returns ``R_f``, ``s_r`` (shaped as given) and the mask of
+        converged points.
+        """
         tolR = 1e-13 * self.W
-        n_conv, stalled = -1, 0
-        for it in range(iters):
+        shape = np.shape(R_f)
+        R_f = np.asarray(R_f, dtype=float)
+        s_r = np.asarray(s_r, dtype=float)
+        it = 0
+        while it < iters:  # while no point has converged: every point, in the given shape
+            it += 1
             e = self.evaluate(R_f, s_r)
-            det = e["g_x"] * e["h_y"] - e["g_y"] * e["h_x"]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                dR = (e["g"] * e["h_y"] - e["g_y"] * e["h"]) / det
-                ds = (e["g_x"] * e["h"] - e["h_x"] * e["g"]) / det
-            dR = np.where(np.isfinite(dR), dR, 0.0)
-            ds = np.where(np.isfinite(ds), np.clip(ds, -0.25, 0.25), 0.25)
-            R_f = R_f - dR
+            dR, ds = self._step(e)
             s_new = np.clip(s_r - ds, self.s_lo, self.s_hi)
-            step = np.abs(s_new - s_r)
-            s_r = s_new
-            conv = (np.abs(dR) <= tolR) & (step <= 1e-13)
-            if np.all(conv):
+            done = (np.abs(dR) <= tolR) & (np.abs(s_new - s_r) <= 1e-13)
+            R_f, s_r = R_f - dR, s_new
+            if done.ndim == 0:  # one point: it has converged, or it goes on alone
+                if done:
+                    return R_f, s_r, done
+            elif done.any():
                 break
-            # points that have not converged once the rest have (quadratically) are left
-            # to the bracketed fallback, which decides whether a solution exists at all
-            count = int(np.count_nonzero(conv))
-            stalled = stalled + 1 if count == n_conv else 0
-            n_conv = count
-            if it >= 10 and stalled >= 3:
+        R = np.array(R_f, dtype=float).reshape(-1)
+        S = np.array(s_r, dtype=float).reshape(-1)
+        conv = np.array(done, dtype=bool).reshape(-1)
+        while it < iters:  # then only the points still running
+            idx = np.flatnonzero(~conv)
+            if idx.size == 0:
                 break
+            it += 1
+            e = self.evaluate(R[idx], S[idx], idx)
+            dR, ds = self._step(e)
+            s_old = S[idx]
+            s_new = np.clip(s_old - ds, self.s_lo, self.s_hi)
+            R[idx] -= dR
+            S[idx] = s_new
+            conv[idx] = (np.abs(dR) <= tolR) & (np.abs(s_new - s_old) <= 1e-13)
+        return R.reshape(shape), S.reshape(shape), conv.reshape(shape)
+
+    @staticmethod
+    def _step(e):
+        """Newton step (dR, ds) from an evaluation; a singular Jacobian gives dR = 0 and
+        the largest slip step."""
+        det = e["g_x"] * e["h_y"] - e["g_y"] * e["h_x"]
+        dR = (e["g"] * e["h_y"] - e["g_y"] * e["h"]) / det
+        ds = (e["g_x"] * e["h"] - e["h_x"] * e["g"]) / det
+        dR = np.where(np.isfinite(dR), dR, 0.0)
+        ds = np.where(np.isfinite(ds), np.clip(ds, -0.25, 0.25), 0.25)
+        return dR, ds
+
+    def newton(self, R_f, s_r, iters=20):
+        """:meth:`newton_points`, then the evaluation at the result: ``(R_f, s_r, e)``."""
+        R_f, s_r, _ = self.newton_points(R_f, s_r, iters)
         return R_f, s_r, self.evaluate(R_f, s_r)
 
     # -- bracketed fallback on the lower branch for a subset of points --
@@ -158,9 +196,13 @@ class _System:
         tol = 1e-12 * W * self.L
         for _ in range(30):
             e = self.evaluate(R_f, s_r, idx)
-            if np.all(np.abs(e["g"]) <= tol):
+            # non-finite residuals (absurd soils or pulls) cannot be improved: they stay
+            # as they are and the statuses say so
+            met = (np.abs(e["g"]) <= tol) | ~np.isfinite(e["g"])
+            if np.all(met):
                 break
-            R_f = R_f - e["g"] / e["g_x"]
+            # points already balanced stay put: each point's answer is its own
+            R_f = np.where(met, R_f, R_f - e["g"] / e["g_x"])
         return R_f, e
 
     @staticmethod
@@ -202,8 +244,7 @@ class _System:
         for it in range(80):
             if not active.any():
                 break
-            with np.errstate(divide="ignore", invalid="ignore"):
-                s = (a * fb - b * fa) / (fb - fa)
+            s = (a * fb - b * fa) / (fb - fa)
             # three bisections first: the slope is nearly flat near full slip, where a
             # secant step alone would crawl
             ok_step = np.isfinite(s) & (s > a) & (s < b) & (it >= 3)
@@ -237,18 +278,19 @@ class _System:
         # Newton from the left inside [a, b] = [s_lo, s_peak]
         a, b = lo.copy(), s_pk.copy()
         s, R, e = lo.copy(), R_lo.copy(), e_lo
+        fin = status != "ok"  # points settled (a converged root, or no root to find)
         for _ in range(60):
             h = e["h"]
             a = np.where(h < 0, s, a)
             b = np.where(h < 0, b, s)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                s_new = s - h / self._slope(e)
+            s_new = s - h / self._slope(e)
             inside = np.isfinite(s_new) & (s_new > a) & (s_new < b)
             s_new = np.where(inside, s_new, 0.5 * (a + b))
             done = np.abs(s_new - s) <= 1e-14
-            s = s_new
+            s = np.where(fin, s, s_new)
+            fin = fin | done
             R, e = self._balance(s, idx, R)
-            if np.all(done | (status != "ok")):
+            if np.all(fin):
                 break
         return R, s, status
 
@@ -324,6 +366,10 @@ class ForceSolution(Result):
         return plot_statics_sweep(self, x=x, y=y, ax=ax)
 
 
+#: Lowest ``min_slip`` of :func:`solve_forces` (a wheel braking at 50 % slip).
+MIN_SLIP_LIMIT = -0.5
+
+
 def _front_ratio(tractor):
     dt = tractor.drivetrain
     if dt.front_to_rear_ratio is None:
@@ -340,67 +386,84 @@ def _system(
     cone_index_front,
     rear_resistance_ratio,
     front_resistance_ratio,
+    min_slip=0.0,
+    scalar=False,
 ):
-    """Validate the inputs and set up the reduced system of eq. 14.20."""
-    beta, alpha = v.slope_and_drawbar_angle(slope, drawbar_angle)
-    ci_r = np.asarray(v.positive("cone_index", cone_index, "Pa"), dtype=float)
+    """Validate the inputs and set up the reduced system of eq. 14.20 (``pull`` already
+    checked; ``scalar=True`` refuses arrays, for :func:`max_drawbar_pull`)."""
+    tractor = _tractor(tractor)
+    s = scalar
+    # plain floats inside their ranges (the common case) skip the general checks
+    lim_b, lim_a = v.SLOPE_LIMIT, v.DRAWBAR_ANGLE_LIMIT
+    beta = slope
+    if not (beta.__class__ is float and -lim_b < beta < lim_b):
+        beta = v.in_range("slope", beta, -lim_b, lim_b, "rad", True, True, scalar=s)
+    alpha = drawbar_angle
+    if not (alpha.__class__ is float and -lim_a <= alpha <= lim_a):
+        alpha = v.in_range("drawbar_angle", alpha, -lim_a, lim_a, "rad", scalar=s)
+    beta, alpha = np.asarray(beta, dtype=float), np.asarray(alpha, dtype=float)
+    ci_r = cone_index
+    if not (ci_r.__class__ is float and 0.0 < ci_r < np.inf):
+        ci_r = v.positive("cone_index", ci_r, "Pa", scalar=s)
+    ci_r = np.asarray(ci_r, dtype=float)
     ci_f = (
         ci_r
         if cone_index_front is None
-        else np.asarray(v.positive("cone_index_front", cone_index_front, "Pa"), dtype=float)
+        else np.asarray(
+            v.positive("cone_index_front", cone_index_front, "Pa", scalar=s), dtype=float
+        )
     )
-    rho_r = (
-        None
-        if rear_resistance_ratio is None
-        else v.resistance_ratio("rear_resistance_ratio", rear_resistance_ratio)
-    )
-    rho_f = (
-        None
-        if front_resistance_ratio is None
-        else v.resistance_ratio("front_resistance_ratio", front_resistance_ratio)
-    )
+    rho = []
+    for name, val in (
+        ("rear_resistance_ratio", rear_resistance_ratio),
+        ("front_resistance_ratio", front_resistance_ratio),
+    ):
+        if val is not None:
+            val = np.asarray(v.in_range(name, val, 0.0, 1.0, hi_open=True, scalar=s), dtype=float)
+        rho.append(val)
+    rho_r, rho_f = rho
+    if not (min_slip.__class__ is float and MIN_SLIP_LIMIT <= min_slip <= 0.0):
+        min_slip = v.in_range("min_slip", min_slip, MIN_SLIP_LIMIT, 0.0, scalar=True)
+    if any(np.ndim(x) for x in (pull, beta, alpha, ci_r, ci_f, rho_r, rho_f)):
+        _shapes(pull, beta, alpha, ci_r, ci_f, rho_r, rho_f)
     four = bool(tractor.front.driven)
     if four and not tractor.rear.driven:
         raise InputError("rear.driven", False, "True (front-only drive is not modelled)")
     ratio = _front_ratio(tractor) if four else 0.0
-    return _System(tractor, pull, beta, alpha, ci_r, ci_f, rho_r, rho_f, four, ratio)
+    return _System(tractor, pull, beta, alpha, ci_r, ci_f, rho_r, rho_f, four, ratio, min_slip)
 
 
-def _solve(
-    tractor,
-    drawbar_pull,
-    slope,
-    drawbar_angle,
-    cone_index,
-    cone_index_front,
-    rear_resistance_ratio,
-    front_resistance_ratio,
-):
-    pull = np.asarray(v.nonnegative("drawbar_pull", drawbar_pull, "N"), dtype=float)
-    sysm = _system(
-        tractor,
-        pull,
-        slope,
-        drawbar_angle,
-        cone_index,
-        cone_index_front,
-        rear_resistance_ratio,
-        front_resistance_ratio,
+def _shapes(pull, beta, alpha, ci_r, ci_f, rho_r, rho_f):
+    """An InputError naming the parameters and their shapes unless they broadcast."""
+    v.broadcast(
+        drawbar_pull=pull,
+        slope=beta,
+        drawbar_angle=alpha,
+        cone_index=ci_r,
+        cone_index_front=ci_f,
+        rear_resistance_ratio=0.0 if rho_r is None else rho_r,
+        front_resistance_ratio=0.0 if rho_f is None else rho_f,
     )
+
+
+def _roots(sysm):
+    """Solve the reduced system at every point: Newton from the closed form, then the
+    bracketed search for the points Newton did not settle on the physical branch.
+    Returns ``R_f``, ``s_r``, the status (``"ok"``, ``"traction"`` or ``"braking"``) and
+    the evaluation there; each point's answer is independent of the other points."""
     shape = sysm.shape
-    # initial guess: the closed form with rho ~ 0.05 on both axles and a small slip
     W = sysm.W
+    # initial guess: the closed form with rho ~ 0.05 on both axles and a small slip
     R_f = np.broadcast_to(
         (sysm.M0 - 0.05 * sysm.N * sysm.rr) / (sysm.L + 0.05 * (sysm.rf - sysm.rr)), shape
     ).astype(float)
     R_f = np.clip(R_f, -W, 2 * W)
     s_r = np.full(shape, max(sysm.s_lo, 0.02))
-    R_f, s_r, e = sysm.newton(R_f, s_r)
-    scale = W
-    conv = (np.abs(e["g"]) <= 1e-9 * scale * sysm.L) & (np.abs(e["h"]) <= 1e-9 * scale)
+    R_f, s_r, conv = sysm.newton_points(R_f, s_r)
+    e = sysm.evaluate(R_f, s_r)
+    conv &= (np.abs(e["g"]) <= 1e-9 * W * sysm.L) & (np.abs(e["h"]) <= 1e-9 * W)
     # physical branch: net thrust rises with slip along the moment balance
-    with np.errstate(divide="ignore", invalid="ignore"):
-        dh_total = e["h_y"] - e["h_x"] * e["g_y"] / e["g_x"]
+    dh_total = e["h_y"] - e["h_x"] * e["g_y"] / e["g_x"]
     good = conv & (dh_total > 0) & (s_r < sysm.s_hi) & np.isfinite(R_f)
     status = np.full(shape, "ok", dtype="<U10")
     if not np.all(good):
@@ -412,7 +475,46 @@ def _solve(
         status.ravel()[idx] = st
         R_f, s_r = R_f.reshape(shape), s_r.reshape(shape)
         e = sysm.evaluate(R_f, s_r)
+        # the bracketed search always converges where it reports a root; a point it
+        # could not settle is not passed off as a solution
+        settled = (
+            np.isfinite(R_f) & (np.abs(e["g"]) <= 1e-9 * W * sysm.L) & (np.abs(e["h"]) <= 1e-9 * W)
+        )
+        status = np.where((status == "ok") & ~settled, "traction", status)
+    return R_f, s_r, status, e
+
+
+def _solve(
+    tractor,
+    drawbar_pull,
+    slope,
+    drawbar_angle,
+    cone_index,
+    cone_index_front,
+    rear_resistance_ratio,
+    front_resistance_ratio,
+    min_slip=0.0,
+):
+    _tractor(tractor)
+    pull = np.asarray(v.nonnegative("drawbar_pull", drawbar_pull, "N"), dtype=float)
+    sysm = _system(
+        tractor,
+        pull,
+        slope,
+        drawbar_angle,
+        cone_index,
+        cone_index_front,
+        rear_resistance_ratio,
+        front_resistance_ratio,
+        min_slip,
+    )
+    # absurd soils and pulls (cone index 1e-300, a pull of 1e300 N) overflow inside the
+    # tyre relations: such points do not converge, the bracketed search finds no root
+    # and they get a status; the overflow itself is expected here, so not warned about
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        R_f, s_r, status, e = _roots(sysm)
     R_r = e["R_r"]
+    W, shape = sysm.W, sysm.shape
     status = np.where((status == "ok") & (R_f < -_LIFT_TOL * W), "front_lift", status)
     status = np.where((status == "ok") & (R_r <= 0), "rear_lift", status)
     # a tyre at or beyond its section height has its rim on the ground: no valid point
@@ -470,6 +572,8 @@ def solve_forces(
     cone_index_front=None,
     rear_resistance_ratio=None,
     front_resistance_ratio=None,
+    *,
+    min_slip=0.0,
 ):
     """Forces, slips and mobility numbers of the steady state: eq. 14.20.
 
@@ -493,11 +597,30 @@ def solve_forces(
     rear_resistance_ratio, front_resistance_ratio : float or array, optional -- fix
         ``TF_i/R_i`` (the simple case of problems 14.4--14.5) instead of the Brixius
         ``0.9/Bn + 0.0325 + 0.5 s/sqrt(Bn)`` of problem 14.6 (``None``, the default)
+    min_slip : float, keyword only, ``-0.5 <= min_slip <= 0`` (default 0)
+        The lowest slip the solution may have on either axle (a single number). With the
+        default 0 neither axle brakes: a request that needs braking wheels is status
+        ``"braking"``. A negative value lets an axle brake down to that slip (the
+        mirrored Brixius relations of :class:`~tractorlib.traction.AxleTires`): a
+        downhill with a small pull, or a 4WD whose front axle runs ahead of the rear and
+        fights it (the design layer's lead study, where such a point is "wind-up").
+        ``"braking"`` then means even ``min_slip`` is not enough.
 
     Returns
     -------
     ForceSolution
-        Arrays broadcast over the arguments, with a ``status`` per point.
+        Arrays broadcast over the arguments, with a ``status`` per point. Each point's
+        result is the same as a call with that point alone (the iteration of each point
+        never depends on the others).
+
+    Raises
+    ------
+    InputError
+        For a ``tractor`` that is not a :class:`~tractorlib.tractor.Tractor`, any number
+        that is not a finite real (or out of its range: ``drawbar_pull >= 0``,
+        ``|slope| < pi/4``, ``|drawbar_angle| <= pi/3``, cone indices > 0, resistance
+        ratios in ``[0, 1)``, ``min_slip`` in ``[-0.5, 0]``), or shapes that do not
+        broadcast together (the message names the parameters and their shapes).
 
     Examples
     --------
@@ -508,6 +631,16 @@ def solve_forces(
     >>> f = solve_forces(t, 30e3, drawbar_angle=np.radians(15))
     >>> round(f.F_f / 1e3, 3), round(f.F_r / 1e3, 3), round(f.s_f, 4), round(f.s_r, 4)
     (11.088, 23.955, 0.0425, 0.0425)
+
+    A front axle geared 6 % ahead, at a light pull: without ``min_slip`` no driving
+    solution exists (the front would have to brake); with it the front brakes:
+
+    >>> lead = t.four_wheel_drive(front_to_rear_ratio=1.06 * t.r_f / t.r_r)
+    >>> solve_forces(lead, 5e3).status
+    'braking'
+    >>> f = solve_forces(lead, 5e3, min_slip=-0.5)
+    >>> f.status, bool(f.s_f < 0 < f.s_r), bool(f.F_f < 0)
+    ('ok', True, True)
     """
     sysm, out, status, residual = _solve(
         tractor,
@@ -518,6 +651,7 @@ def solve_forces(
         cone_index_front,
         rear_resistance_ratio,
         front_resistance_ratio,
+        min_slip,
     )
     return ForceSolution(
         **{k: scalar_or_array(a) for k, a in out.items()},

@@ -24,8 +24,9 @@ the homework tractor's ``yaw_inertia`` is ``None``. Functions that need it take
 ``yaw_inertia``: a number (kg m^2), ``None`` (use ``tractor.yaw_inertia``; an
 :class:`~tractorlib.errors.InputError` explains what to pass when it is missing) or the
 string ``"pitch"``: the *assumption* ``I_zz = I_yy`` (pitch inertia about the CG), a
-rough stand-in only. Steady-state results (K_us, 14.52, critical speed, yaw-rate gain)
-do not depend on it.
+rough stand-in only. Given a :class:`BicycleModel` instead of a tractor, ``"pitch"`` keeps
+the model's own yaw inertia (a model without one is an error: it has no pitch inertia).
+Steady-state results (K_us, 14.52, critical speed, yaw-rate gain) do not depend on it.
 
 Examples
 --------
@@ -51,6 +52,7 @@ from scipy import linalg
 from . import _validate as v
 from .errors import InputError
 from .results import Result, result, scalar_or_array
+from .tractor import Tractor
 from .units import GRAVITY
 
 __all__ = [
@@ -73,6 +75,21 @@ __all__ = [
 
 NEUTRAL_TOL = 1e-9  # abs(K_us) (rad) below which a vehicle is called neutral steer
 
+#: Valid ranges of the :class:`BicycleModel` fields (SI), wide enough for any vehicle and
+#: narrow enough that every matrix entry and eigenvalue stays finite.
+MODEL_RANGES = {
+    "mass": (1.0, 1e7, "kg"),
+    "wheelbase": (0.1, 100.0, "m"),
+    "C_af": (1.0, 1e10, "N/rad"),
+    "C_ar": (1.0, 1e10, "N/rad"),
+    "yaw_inertia": (1e-3, 1e10, "kg m^2"),
+}
+#: Forward speeds of the transient model (``state_matrices``, ``eigenvalues``,
+#: ``step_steer``), m/s: its matrices have 1/u terms, so u = 0 is excluded.
+SPEED_RANGE = (1e-3, 1e3)
+#: Bounds of :func:`step_steer`: duration (s), sample rate (Hz) and number of samples.
+STEP_STEER_LIMITS = {"duration": 600.0, "sample_rate": 1e4, "samples": 200_001}
+
 
 @dataclass(frozen=True)
 class BicycleModel:
@@ -80,12 +97,16 @@ class BicycleModel:
 
     Parameters
     ----------
-    mass : float, kg -- m_t
-    wheelbase : float, m -- L
+    mass : float, kg -- m_t, 1 <= m_t <= 1e7
+    wheelbase : float, m -- L, 0.1 <= L <= 100
     cg_ahead : float, m -- x_cg, rear axle to CG, 0 < x_cg < L
-    C_af, C_ar : float, N/rad -- axle-total cornering stiffnesses (> 0)
-    yaw_inertia : float or None, kg m^2 -- I_zzt (needed only for transients)
-    gravity : float, m/s^2 -- default :data:`tractorlib.units.GRAVITY` (the book's 9.806)
+    C_af, C_ar : float, N/rad -- axle-total cornering stiffnesses, 1 to 1e10
+    yaw_inertia : float or None, kg m^2 -- I_zzt, 1e-3 to 1e10 (needed only for transients)
+    gravity : float, m/s^2 -- 0 < g <= 30, default :data:`tractorlib.units.GRAVITY` (the
+        book's 9.806)
+
+    Every field is a single number (not a list or an array) and is kept as a float; the
+    ranges are those of ``MODEL_RANGES``.
 
     >>> m = BicycleModel(10000.0, 2.7, 1.2, 3.5e5, 6.3e5, 2.8e4)
     >>> round(m.x_fw, 2), round(m.W_f / 1e3, 2)
@@ -101,14 +122,17 @@ class BicycleModel:
     gravity: float = GRAVITY
 
     def __post_init__(self):
-        v.positive("mass", self.mass, "kg")
-        v.positive("wheelbase", self.wheelbase, "m")
-        v.in_range("cg_ahead", self.cg_ahead, 0.0, self.wheelbase, "m", lo_open=True, hi_open=True)
-        v.positive("C_af", self.C_af, "N/rad")
-        v.positive("C_ar", self.C_ar, "N/rad")
-        if self.yaw_inertia is not None:
-            v.positive("yaw_inertia", self.yaw_inertia, "kg m^2")
-        v.in_range("gravity", self.gravity, 0.0, 30.0, "m/s^2", lo_open=True)
+        for name, (lo, hi, unit) in MODEL_RANGES.items():
+            value = getattr(self, name)
+            if value is not None or name != "yaw_inertia":
+                value = float(v.in_range(name, value, lo, hi, unit, scalar=True))
+            object.__setattr__(self, name, value)
+        x = v.finite("cg_ahead", self.cg_ahead, "m", scalar=True)
+        if not 0.0 < x < self.wheelbase:
+            raise InputError("cg_ahead", x, f"0 < cg_ahead < wheelbase = {self.wheelbase:g} m", "m")
+        g = v.in_range("gravity", self.gravity, 0.0, 30.0, "m/s^2", lo_open=True, scalar=True)
+        object.__setattr__(self, "cg_ahead", float(x))
+        object.__setattr__(self, "gravity", float(g))
 
     @property
     def x_cg(self):
@@ -157,6 +181,7 @@ def axle_cornering_stiffness(tractor):
     >>> [round(c / 1e3) for c in axle_cornering_stiffness(load_tractor())]     # kN/rad
     [352, 632]
     """
+    _tractor(tractor)
     out = []
     for name, axle in (("front", tractor.front), ("rear", tractor.rear)):
         c = axle.tire.cornering_stiffness
@@ -176,21 +201,28 @@ def bicycle_model(tractor, C_af=None, C_ar=None, yaw_inertia=None):
     Parameters
     ----------
     tractor : Tractor
-    C_af, C_ar : float, N/rad, optional -- axle totals; default from the tyres' data
-    yaw_inertia : float, None or "pitch" -- see the module notes
+    C_af, C_ar : float, N/rad, optional -- axle totals, 1 to 1e10; default from the tyres'
+        data
+    yaw_inertia : float, None or "pitch" -- see the module notes (a number: 1e-3 to 1e10
+        kg m^2)
 
     >>> from tractorlib import load_tractor
     >>> m = bicycle_model(load_tractor(), yaw_inertia="pitch")
     >>> round(m.yaw_inertia)       # the stated assumption I_zz = I_yy
     28256
     """
+    _tractor(tractor)
+    for name, value in (("C_af", C_af), ("C_ar", C_ar)):
+        if value is not None:
+            lo, hi, unit = MODEL_RANGES[name]
+            v.in_range(name, value, lo, hi, unit, scalar=True)
     if C_af is None or C_ar is None:
         cf, cr = axle_cornering_stiffness(tractor)
         C_af = cf if C_af is None else C_af
         C_ar = cr if C_ar is None else C_ar
     if isinstance(yaw_inertia, str):
         if yaw_inertia != "pitch":
-            raise InputError("yaw_inertia", repr(yaw_inertia), "a number (kg m^2), None or 'pitch'")
+            raise InputError("yaw_inertia", yaw_inertia, "a number (kg m^2), None or 'pitch'")
         yaw_inertia = tractor.pitch_inertia
     elif yaw_inertia is None:
         yaw_inertia = tractor.yaw_inertia
@@ -199,16 +231,39 @@ def bicycle_model(tractor, C_af=None, C_ar=None, yaw_inertia=None):
     )
 
 
+def _tractor(tractor):
+    return v.instance("tractor", tractor, Tractor, "a Tractor")
+
+
 def _as_model(system, yaw_inertia=None):
     if isinstance(system, BicycleModel):
-        if yaw_inertia is not None and not isinstance(yaw_inertia, str):
+        if isinstance(yaw_inertia, str):  # 'pitch' names a Tractor's I_yy; a model has none
+            v.choice("yaw_inertia", yaw_inertia, ("pitch",))
+            if system.yaw_inertia is None:
+                raise InputError(
+                    "yaw_inertia",
+                    yaw_inertia,
+                    "a number (kg m^2): this BicycleModel has no yaw inertia and no pitch "
+                    "inertia to assume ('pitch' needs a Tractor)",
+                )
+            return system  # it keeps the yaw inertia it carries
+        if yaw_inertia is not None:
             from dataclasses import replace
 
             return replace(system, yaw_inertia=yaw_inertia)
         return system
-    if hasattr(system, "front") and hasattr(system, "wheelbase"):
+    if isinstance(system, Tractor):
         return bicycle_model(system, yaw_inertia=yaw_inertia)
-    raise InputError("system", type(system).__name__, "a BicycleModel or a Tractor")
+    raise InputError("system", v._describe(system), "a BicycleModel or a Tractor")
+
+
+def _transient_speed(speed, scalar=False):
+    lo, hi = SPEED_RANGE
+    return v.in_range("speed", speed, lo, hi, "m/s", scalar=scalar)
+
+
+def _steady_speed(speed):
+    return v.in_range("speed", speed, 0.0, SPEED_RANGE[1], "m/s")
 
 
 # ------------------------------------------------------------------ steady state
@@ -224,12 +279,13 @@ def understeer_coefficient(system):
 
 def steer_behaviour(system, tol=NEUTRAL_TOL):
     """``"understeer"``, ``"neutral"`` or ``"oversteer"`` from the sign of K_us
-    (``abs(K_us) <= tol`` rad counts as neutral).
+    (``abs(K_us) <= tol`` rad counts as neutral; ``0 <= tol <= 1``, a single number).
 
     >>> steer_behaviour(BicycleModel(10000.0, 2.7, 1.2, 3.5e5, 2.0e5))
     'oversteer'
     """
     k = understeer_coefficient(system)
+    tol = v.in_range("tol", tol, 0.0, 1.0, "rad", scalar=True)
     if abs(k) <= tol:
         return "neutral"
     return "understeer" if k > 0 else "oversteer"
@@ -269,14 +325,20 @@ def characteristic_speed(system):
 
 
 def ackermann_angle(wheelbase, radius):
-    """Ackermann (low-speed) steer angle L/R, rad. Vectorised.
+    """Ackermann (low-speed) steer angle L/R, rad. Vectorised: ``wheelbase`` (0.1 to 100 m)
+    and ``radius`` (0 < R <= 1e6 m) broadcast together.
 
     >>> round(ackermann_angle(2.675, 10.0), 4)
     0.2675
     """
-    L = v.positive("wheelbase", wheelbase, "m")
-    R = v.positive("radius", radius, "m")
-    return L / R
+    L = v.in_range("wheelbase", wheelbase, *MODEL_RANGES["wheelbase"])
+    R = _radius(radius)
+    v.broadcast(wheelbase=L, radius=R)
+    return scalar_or_array(np.asarray(L) / R)
+
+
+def _radius(radius):
+    return v.in_range("radius", radius, 0.0, 1e6, "m", lo_open=True)
 
 
 def steady_state_steer(system, speed, radius):
@@ -287,23 +349,26 @@ def steady_state_steer(system, speed, radius):
     Parameters
     ----------
     system : Tractor or BicycleModel
-    speed : array_like, m/s, >= 0
-    radius : array_like, m, > 0 -- radius of the CG's circle
+    speed : array_like, m/s, 0 <= u <= 1000
+    radius : array_like, m, 0 < R <= 1e6 -- radius of the CG's circle; broadcasts with
+        ``speed``
 
     >>> from tractorlib import load_tractor
     >>> round(steady_state_steer(load_tractor(), 5.0, 20.0), 5)
     0.1388
     """
     m = _as_model(system)
-    u = v.nonnegative("speed", speed, "m/s")
-    R = v.positive("radius", radius, "m")
+    u = _steady_speed(speed)
+    R = _radius(radius)
+    v.broadcast(speed=u, radius=R)
     out = np.asarray(m.wheelbase / R + m.K_us * np.square(u) / (m.gravity * R))
     return scalar_or_array(out)
 
 
 def turn_radius(system, speed, steer_angle):
     """Radius of the steady turn (m) at speed u and steer angle delta_f (14.52 inverted):
-    ``R = (L + K_us u^2/g) / delta_f``.
+    ``R = (L + K_us u^2/g) / delta_f``. ``speed`` (0 to 1000 m/s) and ``steer_angle``
+    (non-zero, ``abs(delta_f) < pi/2`` rad) broadcast together.
 
     Raises
     ------
@@ -317,8 +382,13 @@ def turn_radius(system, speed, steer_angle):
     from .errors import PhysicalLimitError
 
     m = _as_model(system)
-    u = np.asarray(v.nonnegative("speed", speed, "m/s"), float)
-    d = np.asarray(v.finite("steer_angle", steer_angle, "rad"), float)
+    u = np.asarray(_steady_speed(speed), float)
+    half = math.pi / 2
+    d = np.asarray(
+        v.in_range("steer_angle", steer_angle, -half, half, "rad", lo_open=True, hi_open=True),
+        float,
+    )
+    v.broadcast(speed=u, steer_angle=d)
     if np.any(d == 0):
         raise InputError("steer_angle", 0.0, "non-zero (a zero steer angle drives straight)", "rad")
     num = m.wheelbase + m.K_us * u**2 / m.gravity
@@ -335,14 +405,14 @@ def yaw_rate_gain(system, speed):
     """Steady-state yaw-rate gain r/delta_f = (u/L) / (1 + K_us u^2/(g L)), 1/s. Vectorised.
 
     Infinite at the critical speed of an oversteering vehicle (and negative above it,
-    where no stable steady state exists).
+    where no stable steady state exists). ``speed``: 0 to 1000 m/s.
 
     >>> from tractorlib import load_tractor
     >>> round(yaw_rate_gain(load_tractor(), 5.0), 4)
     1.8012
     """
     m = _as_model(system)
-    u = np.asarray(v.nonnegative("speed", speed, "m/s"), float)
+    u = np.asarray(_steady_speed(speed), float)
     with np.errstate(divide="ignore"):
         out = (u / m.wheelbase) / (1 + m.K_us * u**2 / (m.gravity * m.wheelbase))
     return scalar_or_array(out)
@@ -355,8 +425,9 @@ def state_matrices(system, speed, yaw_inertia=None):
     Parameters
     ----------
     system : Tractor or BicycleModel
-    speed : array_like, m/s, > 0
-    yaw_inertia : float, None or "pitch" (see the module notes)
+    speed : array_like, m/s, 1e-3 <= u <= 1000 (``SPEED_RANGE``; the matrices have 1/u
+        terms)
+    yaw_inertia : float, None or "pitch" (see the module notes; "pitch" needs a Tractor)
 
     Returns
     -------
@@ -370,7 +441,7 @@ def state_matrices(system, speed, yaw_inertia=None):
     """
     m = _as_model(system, yaw_inertia)
     i = m.require_yaw_inertia()
-    u = np.asarray(v.positive("speed", speed, "m/s"), float)
+    u = np.asarray(_transient_speed(speed), float)
     cf, cr, a, b, mass = m.C_af, m.C_ar, m.x_fw, m.x_cg, m.mass
     A = np.empty(u.shape + (2, 2))
     A[..., 0, 0] = -(cf + cr) / (mass * u)
@@ -386,6 +457,16 @@ def state_matrices(system, speed, yaw_inertia=None):
 def eigenvalues(system, speed, yaw_inertia=None):
     """Eigenvalues (1/s, complex) of the bicycle model versus speed, shape (..., 2),
     sorted by real part (the least stable last). Vectorised over speed.
+
+    Parameters
+    ----------
+    system : Tractor or BicycleModel
+    speed : array_like, m/s, 1e-3 <= u <= 1000 (as :func:`state_matrices`)
+    yaw_inertia : float, None or "pitch" (see the module notes; "pitch" needs a Tractor)
+
+    Returns
+    -------
+    ndarray of complex, shape ``speed.shape + (2,)``, 1/s
 
     >>> import numpy as np
     >>> from tractorlib import load_tractor
@@ -477,11 +558,16 @@ def step_steer(system, speed, steer_angle, duration=5.0, sample_rate=100.0, yaw_
     Parameters
     ----------
     system : Tractor or BicycleModel
-    speed : float, m/s, > 0
+    speed : float, m/s, 1e-3 <= u <= 1000
     steer_angle : float, rad, finite, ``abs(delta) < pi/2``
-    duration : float, s, > 0
-    sample_rate : float, Hz, > 0, with at least 2 samples in ``duration``
+    duration : float, s, 0 < duration <= 600
+    sample_rate : float, Hz, 0 < rate <= 1e4, with at least 2 and at most 200 001
+        samples in ``duration`` (``STEP_STEER_LIMITS``: a call takes well under a second)
     yaw_inertia : float, None or "pitch" (see the module notes)
+
+    All but ``system`` are single numbers (not lists or arrays). For an unstable vehicle
+    (status ``"yaw_unstable"``) the history grows exponentially; where it would pass
+    1e150 it is cut off and the rest is NaN, by that status.
 
     Returns
     -------
@@ -493,16 +579,25 @@ def step_steer(system, speed, steer_angle, duration=5.0, sample_rate=100.0, yaw_
     (0.1801, 0.1801)
     """
     m = _as_model(system, yaw_inertia)
-    u = v.positive("speed", speed, "m/s")
+    u = _transient_speed(speed, scalar=True)
+    half = math.pi / 2
     d = v.in_range(
-        "steer_angle", steer_angle, -math.pi / 2, math.pi / 2, "rad", lo_open=True, hi_open=True
+        "steer_angle", steer_angle, -half, half, "rad", lo_open=True, hi_open=True, scalar=True
     )
-    dur = v.positive("duration", duration, "s")
-    fs = v.positive("sample_rate", sample_rate, "Hz")
+    lim = STEP_STEER_LIMITS
+    dur = v.in_range("duration", duration, 0.0, lim["duration"], "s", lo_open=True, scalar=True)
+    fs = v.in_range(
+        "sample_rate", sample_rate, 0.0, lim["sample_rate"], "Hz", lo_open=True, scalar=True
+    )
     n = int(math.floor(dur * fs + 1e-9)) + 1
     if n < 2:
         raise InputError(
             "sample_rate", fs, f">= 1/duration = {1 / dur:.3g} Hz (at least 2 samples)", "Hz"
+        )
+    if n > lim["samples"]:
+        top = (lim["samples"] - 1) / dur
+        raise InputError(
+            "sample_rate", fs, f"<= {top:.4g} Hz (at most {lim['samples']} samples)", "Hz"
         )
     A, B = state_matrices(m, u)
     t = np.arange(n) / fs
@@ -515,9 +610,13 @@ def step_steer(system, speed, steer_angle, duration=5.0, sample_rate=100.0, yaw_
     x[0] = (0.0, 0.0, 1.0)
     for k in range(n - 1):
         x[k + 1] = e1 @ x[k]
+        if abs(x[k + 1, 0]) + abs(x[k + 1, 1]) > 1e150:  # diverging (unstable): cut off
+            x[k + 1 :, :2] = np.nan
+            break
     states = x[:, :2]
-    dx = states @ A.T + B * d
-    lat = dx[:, 0] + u * states[:, 1]
+    with np.errstate(invalid="ignore", over="ignore"):
+        dx = states @ A.T + B * d
+        lat = dx[:, 0] + u * states[:, 1]
     lam = eigenvalues(m, u)
     status = "ok" if bool(np.all(lam.real < 0)) else "yaw_unstable"
     ss = np.linalg.solve(A, -B * d)

@@ -39,6 +39,7 @@ from . import _validate as v
 from .errors import InputError
 from .measurement import Part, combine_parts
 from .results import Result, result, scalar_or_array
+from .tractor import Tractor
 from .units import GRAVITY
 
 __all__ = [
@@ -55,15 +56,30 @@ __all__ = [
 ]
 
 
+#: Largest length accepted here (wheelbase, treads, CG coordinates, turn radius), m: it
+#: keeps every product of the formulas finite.
+_SIZE = 1e3
+
+
+def _tractor(tractor):
+    return v.instance("tractor", tractor, Tractor, "a Tractor")
+
+
+def _length(name, value, scalar=False):
+    return v.in_range(name, value, -_SIZE, _SIZE, "m", scalar=scalar)
+
+
 @dataclass(frozen=True)
 class TippingAxis:
     """The axis through the left rear and left front contacts (eq. 14.54).
 
     Parameters
     ----------
-    wheelbase : float, m -- L > 0
+    wheelbase : float, m -- L, 0 < L <= 1000
     y1 : float, m -- lateral offset of the left front contact to the right of the
-        left rear contact, >= 0
+        left rear contact, 0 <= y1 <= 1000
+
+    Both are single numbers; they are kept as floats.
 
     Examples
     --------
@@ -76,8 +92,10 @@ class TippingAxis:
     y1: float
 
     def __post_init__(self):
-        v.positive("wheelbase", self.wheelbase, "m")
-        v.nonnegative("y1", self.y1, "m")
+        big_l = v.in_range("wheelbase", self.wheelbase, 0.0, _SIZE, "m", lo_open=True, scalar=True)
+        y1 = v.in_range("y1", self.y1, 0.0, _SIZE, "m", scalar=True)
+        object.__setattr__(self, "wheelbase", float(big_l))
+        object.__setattr__(self, "y1", float(y1))
 
     @property
     def B(self):
@@ -95,8 +113,21 @@ class TippingAxis:
         return math.atan2(self.y1, self.wheelbase)
 
     def foot_distance(self, x_cg, y_cg):
-        """E = r_cg . l = (x_cg L + y_cg y1)/B, m (eq. 14.55)."""
-        return (np.asarray(x_cg) * self.wheelbase + np.asarray(y_cg) * self.y1) / self.B
+        """E = r_cg . l = (x_cg L + y_cg y1)/B, m (eq. 14.55).
+
+        ``x_cg``, ``y_cg`` (m, abs <= 1000) broadcast together.
+
+        >>> round(TippingAxis(2.675, 0.75).foot_distance(1.1965, 1.0), 4)
+        1.422
+        """
+        x, y = self._point(x_cg, y_cg)
+        return scalar_or_array((x * self.wheelbase + y * self.y1) / self.B)
+
+    @staticmethod
+    def _point(x_cg, y_cg):
+        x, y = _length("x_cg", x_cg), _length("y_cg", y_cg)
+        v.broadcast(x_cg=x, y_cg=y)
+        return np.asarray(x), np.asarray(y)
 
     def arm(self, x_cg, y_cg):
         """A: horizontal distance from the axis to the CG, m (eq. 14.56, via E and r_t).
@@ -104,17 +135,21 @@ class TippingAxis:
         >>> round(TippingAxis(2.675, 0.75).arm(1.1965, 1.0), 4)
         0.6399
         """
-        e = self.foot_distance(x_cg, y_cg)
-        rx = np.asarray(x_cg) - e * self.wheelbase / self.B
-        ry = np.asarray(y_cg) - e * self.y1 / self.B
+        x, y = self._point(x_cg, y_cg)
+        e = (x * self.wheelbase + y * self.y1) / self.B
+        rx = x - e * self.wheelbase / self.B
+        ry = y - e * self.y1 / self.B
         return scalar_or_array(np.sqrt(rx**2 + ry**2))
 
     def side(self, x_cg, y_cg):
         """Signed lateral offset of a ground point from the axis, m: > 0 to the right
-        (inside the tractor), ``(y L - x y1)/B``."""
-        return scalar_or_array(
-            (np.asarray(y_cg) * self.wheelbase - np.asarray(x_cg) * self.y1) / self.B
-        )
+        (inside the tractor), ``(y L - x y1)/B``.
+
+        >>> round(TippingAxis(2.675, 0.75).side(1.1965, 1.0), 4)
+        0.6399
+        """
+        x, y = self._point(x_cg, y_cg)
+        return scalar_or_array((y * self.wheelbase - x * self.y1) / self.B)
 
 
 def tipping_axis(wheelbase, front_tread, rear_tread):
@@ -122,16 +157,20 @@ def tipping_axis(wheelbase, front_tread, rear_tread):
 
     Parameters
     ----------
-    wheelbase : float, m
+    wheelbase : float, m -- 0 < wheelbase <= 1000
     front_tread : float, m -- 0 for a single front wheel, <= rear_tread
-    rear_tread : float, m
+    rear_tread : float, m -- 0 < rear_tread <= 1000
+
+    Single numbers (not lists or arrays).
 
     >>> tipping_axis(2.675, 0.5, 2.0).y1
     0.75
     """
-    big_l = v.positive("wheelbase", wheelbase, "m")
-    rt = v.positive("rear_tread", rear_tread, "m")
-    ft = v.in_range("front_tread", front_tread, 0.0, rt, "m")
+    big_l = v.in_range("wheelbase", wheelbase, 0.0, _SIZE, "m", lo_open=True, scalar=True)
+    rt = v.in_range("rear_tread", rear_tread, 0.0, _SIZE, "m", lo_open=True, scalar=True)
+    ft = v.finite("front_tread", front_tread, "m", scalar=True)
+    if not 0.0 <= ft <= rt:
+        raise InputError("front_tread", ft, f"0 <= front_tread <= rear_tread = {rt:g} m", "m")
     return TippingAxis(big_l, (rt - ft) / 2)
 
 
@@ -141,9 +180,11 @@ class FrontLoader:
 
     Parameters
     ----------
-    weight : float, N -- loader plus bucket load, > 0
-    ahead : float, m -- combined CG ahead of the rear-axle centre
-    above : float, m -- combined CG above the rear-axle centre
+    weight : float, N -- loader plus bucket load, 0 < weight <= 1e8
+    ahead : float, m -- combined CG ahead of the rear-axle centre, abs <= 1000
+    above : float, m -- combined CG above the rear-axle centre, abs <= 1000
+
+    Single numbers (not lists or arrays); they are kept as floats.
 
     >>> FrontLoader(4000.0 + 5000.0, 2.0, 1.75).weight
     9000.0
@@ -154,9 +195,10 @@ class FrontLoader:
     above: float
 
     def __post_init__(self):
-        v.positive("loader.weight", self.weight, "N")
-        v.finite("loader.ahead", self.ahead, "m")
-        v.finite("loader.above", self.above, "m")
+        w = v.in_range("weight", self.weight, 0.0, 1e8, "N", lo_open=True, scalar=True)
+        object.__setattr__(self, "weight", float(w))
+        for name in ("ahead", "above"):
+            object.__setattr__(self, name, float(_length(name, getattr(self, name), scalar=True)))
 
 
 @result
@@ -211,12 +253,11 @@ def lateral_cg(tractor, loader=None):
     >>> round(cg.x, 4), round(cg.z, 4)
     (1.2629, 1.2115)
     """
-    _, rt = _treads(tractor)
+    _, rt = _treads(_tractor(tractor))
     body = Part(tractor.mass, tractor.cg_ahead, tractor.cg_height)
     weight = tractor.weight
     if loader is not None:
-        if not isinstance(loader, FrontLoader):
-            raise InputError("loader", repr(loader), "a FrontLoader or None")
+        v.instance("loader", loader, FrontLoader, "a FrontLoader or None")
         body = combine_parts(
             body, Part(loader.weight / tractor.gravity, loader.ahead, loader.above)
         )
@@ -225,9 +266,10 @@ def lateral_cg(tractor, loader=None):
 
 
 def _check_cg_inside(axis, x_cg, y_cg, z_cg):
-    v.positive("z_cg", z_cg, "m")
+    z = v.in_range("z_cg", z_cg, 0.0, _SIZE, "m", lo_open=True)
     x = np.asarray(v.in_range("x_cg", x_cg, 0.0, axis.wheelbase, "m", lo_open=True, hi_open=True))
-    y = np.asarray(v.finite("y_cg", y_cg, "m"))
+    y = np.asarray(_length("y_cg", y_cg))
+    v.broadcast(x_cg=x, y_cg=y, z_cg=z)
     lo = x * axis.y1 / axis.wheelbase
     bad = y <= lo
     if np.any(bad):
@@ -247,12 +289,15 @@ def overturn_speed_from_geometry(x_cg, y_cg, z_cg, axis, radius, gravity=GRAVITY
 
     Parameters
     ----------
-    x_cg, y_cg : float, m -- CG in the ground plane (section 14.9 axes); it must lie to
-        the right of the tipping axis (inside the support triangle), 0 < x_cg < L
-    z_cg : float, m -- CG height above the ground, > 0
+    x_cg, y_cg : float or array, m -- CG in the ground plane (section 14.9 axes); it must
+        lie to the right of the tipping axis (inside the support triangle), 0 < x_cg < L
+    z_cg : float or array, m -- CG height above the ground, 0 < z_cg <= 1000
     axis : TippingAxis
-    radius : float or array, m -- R, radius of the CG's circle, > 0
-    gravity : float, m/s^2 -- default :data:`tractorlib.units.GRAVITY` (the book's 9.806)
+    radius : float or array, m -- R, radius of the CG's circle, 0 < R <= 1e6
+    gravity : float, m/s^2 -- 0 < g <= 30, default :data:`tractorlib.units.GRAVITY` (the
+        book's 9.806)
+
+    ``x_cg``, ``y_cg``, ``z_cg`` and ``radius`` broadcast together.
 
     Returns
     -------
@@ -261,21 +306,26 @@ def overturn_speed_from_geometry(x_cg, y_cg, z_cg, axis, radius, gravity=GRAVITY
     >>> round(overturn_speed_from_geometry(1.1965, 1.0, 1.0827, TippingAxis(2.675, 0.75), 7.0), 2)
     6.49
     """
-    if not isinstance(axis, TippingAxis):
-        raise InputError("axis", repr(axis), "a TippingAxis")
+    v.instance("axis", axis, TippingAxis)
     _check_cg_inside(axis, x_cg, y_cg, z_cg)
-    r = np.asarray(v.positive("radius", radius, "m"))
-    g = v.positive("gravity", gravity, "m/s^2")
-    a = np.asarray(axis.arm(x_cg, y_cg))
-    return scalar_or_array(np.sqrt(g * a * r / (np.asarray(z_cg) * math.cos(axis.gamma))))
+    r = np.asarray(v.in_range("radius", radius, 0.0, _RADIUS_MAX, "m", lo_open=True))
+    g = v.in_range("gravity", gravity, 0.0, 30.0, "m/s^2", lo_open=True, scalar=True)
+    x, y, z = (np.asarray(a, float) for a in (x_cg, y_cg, z_cg))
+    v.broadcast(x_cg=x, y_cg=y, z_cg=z, radius=r)
+    a = np.asarray(axis.arm(x, y))
+    return scalar_or_array(np.sqrt(g * a * r / (z * math.cos(axis.gamma))))
+
+
+#: Largest turn radius accepted, m (beyond it the turn is straight running).
+_RADIUS_MAX = 1e6
 
 
 def _tractor_geometry(tractor, radius, loader):
-    ft, rt = _treads(tractor)
+    ft, rt = _treads(_tractor(tractor))
     axis = tipping_axis(tractor.wheelbase, ft, rt)
     cg = lateral_cg(tractor, loader)
     _check_cg_inside(axis, cg.x, cg.y, cg.z)
-    r = np.asarray(v.in_range("radius", radius, rt / 2, math.inf, "m", lo_open=True))
+    r = np.asarray(v.in_range("radius", radius, rt / 2, _RADIUS_MAX, "m", lo_open=True))
     return axis, cg, r
 
 
@@ -286,8 +336,8 @@ def overturn_speed(tractor, radius, loader=None):
     ----------
     tractor : Tractor -- uses ``front_tread``, ``rear_tread``, ``wheelbase``, ``cg_ahead``,
         ``cg_height``, ``r_r`` (rolling radius) and ``gravity``
-    radius : float or array, m -- radius of the CG's circle, > rear_tread/2 (the inner
-        rear wheel must stay on the inside of the turn centre)
+    radius : float or array, m -- radius of the CG's circle, rear_tread/2 < R <= 1e6 (the
+        inner rear wheel must stay on the inside of the turn centre)
     loader : FrontLoader, optional
 
     Returns
@@ -305,6 +355,10 @@ def overturn_speed(tractor, radius, loader=None):
     return overturn_speed_from_geometry(cg.x, cg.y, cg.z, axis, r, tractor.gravity)
 
 
+def _speed(speed):
+    return v.in_range("speed", speed, 0.0, 1e3, "m/s")
+
+
 def tipping_moment(tractor, speed, radius, loader=None):
     """Net moment about the tipping axis in a steady turn, N m (positive = overturning).
 
@@ -315,8 +369,8 @@ def tipping_moment(tractor, speed, radius, loader=None):
     Parameters
     ----------
     tractor : Tractor
-    speed : float or array, m/s -- forward speed u of the CG, >= 0
-    radius : float or array, m -- > rear_tread/2
+    speed : float or array, m/s -- forward speed u of the CG, 0 <= u <= 1000
+    radius : float or array, m -- rear_tread/2 < R <= 1e6
     loader : FrontLoader, optional
 
     Examples
@@ -326,8 +380,9 @@ def tipping_moment(tractor, speed, radius, loader=None):
     >>> tipping_moment(t, 6.2, 7.0) < 0 < tipping_moment(t, 6.2, 7.0, FrontLoader(9000.0, 2.0, 1.75))
     True
     """
-    u = np.asarray(v.nonnegative("speed", speed, "m/s"))
+    u = np.asarray(_speed(speed))
     axis, cg, r = _tractor_geometry(tractor, radius, loader)
+    v.broadcast(speed=u, radius=r)
     a = axis.arm(cg.x, cg.y)
     m = cg.weight / tractor.gravity
     return scalar_or_array(m * u**2 / r * cg.z * math.cos(axis.gamma) - cg.weight * a)
@@ -391,8 +446,8 @@ def lateral_overturn(tractor, speed, radius, loader=None):
     Parameters
     ----------
     tractor : Tractor
-    speed : float or array, m/s -- >= 0
-    radius : float or array, m -- > rear_tread/2
+    speed : float or array, m/s -- 0 <= u <= 1000
+    radius : float or array, m -- rear_tread/2 < R <= 1e6; broadcasts with ``speed``
     loader : FrontLoader, optional
 
     Returns
@@ -406,7 +461,9 @@ def lateral_overturn(tractor, speed, radius, loader=None):
     >>> r.status, r.ok, round(r.speed_margin, 2)
     ('ok', True, 0.29)
     """
-    u = np.asarray(v.nonnegative("speed", speed, "m/s"))
+    u = np.asarray(_speed(speed))
+    _, _, r = _tractor_geometry(tractor, radius, loader)
+    v.broadcast(speed=u, radius=r)
     us = np.asarray(overturn_speed(tractor, radius, loader))
     moment = np.asarray(tipping_moment(tractor, u, radius, loader))
     axis, cg, _ = _tractor_geometry(tractor, radius, loader)
@@ -416,7 +473,7 @@ def lateral_overturn(tractor, speed, radius, loader=None):
         status = str(status)
     return LateralOverturnResult(
         speed=scalar_or_array(np.asarray(u, float)),
-        radius=scalar_or_array(np.asarray(radius, float)),
+        radius=scalar_or_array(r),
         overturn_speed=scalar_or_array(us),
         moment=scalar_or_array(moment),
         restoring_moment=float(cg.weight * axis.arm(cg.x, cg.y)),

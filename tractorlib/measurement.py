@@ -7,6 +7,13 @@ Positions are in the tractor's side view: ``x`` ahead of the rear-axle centre an
 above it (m). Masses in kg, weights and loads in N, inertias in kg m^2 about each part's
 own CG, pitch axis.
 
+The weighing and pendulum relations (:func:`cg_from_level_weighing`,
+:func:`raised_tilt_angle`, :func:`cg_height_from_raised_weighing`,
+:func:`minimum_pendulum_period`, :func:`pendulum_inertia`) are vectorised: their arguments
+broadcast together (a sweep of readings costs one call) and a scalar call returns a float.
+Their ranges keep every product finite: loads and weights up to 1e9 N, masses up to
+1e8 kg, lengths up to 100 m, periods up to 1000 s, gravity 0 < g <= 30 m/s^2.
+
 Examples
 --------
 Problem 14.1 with the homework tractor's weighings:
@@ -22,8 +29,11 @@ Problem 14.1 with the homework tractor's weighings:
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from . import _validate as v
 from .errors import InputError
+from .results import scalar_or_array
 
 __all__ = [
     "cg_from_level_weighing",
@@ -37,24 +47,50 @@ __all__ = [
     "remove_part",
 ]
 
+_LOAD, _MASS, _LENGTH = 1e9, 1e8, 100.0
+
+
+def _load(name, value, positive=False, scalar=False):
+    return v.in_range(name, value, 0.0, _LOAD, "N", lo_open=positive, scalar=scalar)
+
+
+def _length(name, value, positive=True, scalar=False):
+    lo = 0.0 if positive else -_LENGTH
+    return v.in_range(name, value, lo, _LENGTH, "m", lo_open=positive, scalar=scalar)
+
+
+def _gravity(gravity, scalar=False):
+    return v.in_range("gravity", gravity, 0.0, 30.0, "m/s^2", lo_open=True, scalar=scalar)
+
+
+def _first(values, mask):
+    return v.first_where(values, mask)
+
 
 def cg_from_level_weighing(front_axle_load, rear_axle_load, wheelbase):
     """CG distance ahead of the rear axle, ``l = R_f L / W_t`` (eq. 14.57), m.
 
     Parameters
     ----------
-    front_axle_load, rear_axle_load : float, N -- axle loads with the tractor level
-    wheelbase : float, m
+    front_axle_load, rear_axle_load : float or array, N -- axle loads with the tractor
+        level, 0 to 1e9, not both zero
+    wheelbase : float or array, m -- 0 < L <= 100
+
+    The three broadcast together.
 
     >>> round(cg_from_level_weighing(40e3, 60e3, 2.5), 3)
     1.0
+    >>> cg_from_level_weighing([40e3, 50e3], 50e3, 2.5).round(3).tolist()
+    [1.111, 1.25]
     """
-    rf = v.nonnegative("front_axle_load", front_axle_load, "N")
-    rr = v.nonnegative("rear_axle_load", rear_axle_load, "N")
-    big_l = v.positive("wheelbase", wheelbase, "m")
-    if rf + rr <= 0:
-        raise InputError("front_axle_load + rear_axle_load", rf + rr, "> 0 N", "N")
-    return rf * big_l / (rf + rr)
+    rf = np.asarray(_load("front_axle_load", front_axle_load))
+    rr = np.asarray(_load("rear_axle_load", rear_axle_load))
+    big_l = _length("wheelbase", wheelbase)
+    v.broadcast(front_axle_load=rf, rear_axle_load=rr, wheelbase=big_l)
+    total = rf + rr
+    if np.any(total <= 0):
+        raise InputError("front_axle_load + rear_axle_load", 0.0, "> 0 N", "N")
+    return scalar_or_array(rf * big_l / total)
 
 
 def raised_tilt_angle(wheelbase, front_radius, rear_radius, raised_height):
@@ -63,35 +99,47 @@ def raised_tilt_angle(wheelbase, front_radius, rear_radius, raised_height):
     ``tan(lambda1) = (n - r_r)/L'``, ``tan(lambda2) = (r_r - r_f)/L``,
     ``L' = sqrt(L^2 + dr^2 - (n - r_r)^2)``; radii are static loaded radii (m).
 
+    Parameters
+    ----------
+    wheelbase, front_radius, rear_radius : float or array, m -- each 0 < x <= 100
+    raised_height : float or array, m -- n, the raised front wheel-centre height:
+        rear_radius < n < rear_radius + sqrt(L^2 + dr^2)
+
+    All broadcast together.
+
     Returns
     -------
-    float, rad
+    float or ndarray, rad
 
     >>> round(math.degrees(raised_tilt_angle(2.675, 0.632, 0.846, 1.6)), 3)
     20.892
     """
-    big_l = v.positive("wheelbase", wheelbase, "m")
-    rf = v.positive("front_radius", front_radius, "m")
-    rr = v.positive("rear_radius", rear_radius, "m")
-    n = v.finite("raised_height", raised_height, "m")
+    big_l = np.asarray(_length("wheelbase", wheelbase))
+    rf = np.asarray(_length("front_radius", front_radius))
+    rr = np.asarray(_length("rear_radius", rear_radius))
+    n = np.asarray(_length("raised_height", raised_height, positive=False))
+    v.broadcast(wheelbase=big_l, front_radius=rf, rear_radius=rr, raised_height=n)
     dr = rr - rf
     rise = n - rr
-    if rise <= 0:
+    low = rise <= 0
+    if np.any(low):
         raise InputError(
             "raised_height",
-            n,
-            f"> rear_radius = {rr:g} m (front must be raised above the rear axle)",
+            _first(n, low),
+            f"> rear_radius = {_first(rr, low):g} m (front must be raised above the rear axle)",
             "m",
         )
     reach2 = big_l**2 + dr**2 - rise**2
-    if reach2 <= 0:
+    high = reach2 <= 0
+    if np.any(high):
+        top = _first(rr + np.hypot(big_l, dr), high)
         raise InputError(
             "raised_height",
-            n,
-            f"< rear_radius + sqrt(L^2 + dr^2) = {rr + math.hypot(big_l, dr):g} m",
+            _first(n, high),
+            f"< rear_radius + sqrt(wheelbase^2 + dr^2) = {top:g} m",
             "m",
         )
-    return math.atan2(rise, math.sqrt(reach2)) + math.atan2(dr, big_l)
+    return scalar_or_array(np.arctan2(rise, np.sqrt(reach2)) + np.arctan2(dr, big_l))
 
 
 def cg_height_from_raised_weighing(
@@ -104,23 +152,45 @@ def cg_height_from_raised_weighing(
 
     Parameters
     ----------
-    cg_ahead : float, m -- l from :func:`cg_from_level_weighing`
-    weight : float, N -- W_t
-    raised_front_load : float, N -- R'_f = W_t - R'_r
-    wheelbase, front_radius, rear_radius, raised_height : float, m (static loaded radii)
+    cg_ahead : float or array, m -- l from :func:`cg_from_level_weighing`, 0 < l < L
+    weight : float or array, N -- W_t, 0 < W_t <= 1e9
+    raised_front_load : float or array, N -- R'_f = W_t - R'_r, 0 <= R'_f <= W_t
+    wheelbase, front_radius, rear_radius, raised_height : float or array, m (static loaded
+        radii), as :func:`raised_tilt_angle`; the tilt must come out positive
+
+    All broadcast together.
 
     >>> round(cg_height_from_raised_weighing(1.1965, 99.9035e3, 40.7154e3, 2.675, 0.632, 0.846, 1.6), 4)
     0.1913
     """
-    l = v.positive("cg_ahead", cg_ahead, "m")
-    w = v.positive("weight", weight, "N")
-    rfp = v.in_range("raised_front_load", raised_front_load, 0.0, w, "N")
-    big_l = v.positive("wheelbase", wheelbase, "m")
-    if l >= big_l:
-        raise InputError("cg_ahead", l, f"< wheelbase = {big_l:g} m", "m")
-    lam = raised_tilt_angle(big_l, front_radius, rear_radius, raised_height)
-    dr = rear_radius - front_radius
-    return (l * w - rfp * big_l) / (w * math.tan(lam)) - rfp * dr / w
+    l = np.asarray(_length("cg_ahead", cg_ahead))
+    w = np.asarray(_load("weight", weight, positive=True))
+    rfp = np.asarray(_load("raised_front_load", raised_front_load))
+    big_l = np.asarray(_length("wheelbase", wheelbase))
+    v.broadcast(cg_ahead=l, weight=w, raised_front_load=rfp, wheelbase=big_l)
+    heavy = rfp > w
+    if np.any(heavy):
+        raise InputError(
+            "raised_front_load", _first(rfp, heavy), f"<= weight = {_first(w, heavy):g} N", "N"
+        )
+    ahead = l >= big_l
+    if np.any(ahead):
+        raise InputError(
+            "cg_ahead", _first(l, ahead), f"< wheelbase = {_first(big_l, ahead):g} m", "m"
+        )
+    lam = np.asarray(raised_tilt_angle(big_l, front_radius, rear_radius, raised_height))
+    v.broadcast(cg_ahead=l, weight=w, raised_front_load=rfp, tilt=lam)
+    flat = lam <= 1e-6
+    if np.any(flat):
+        raise InputError(
+            "raised_height",
+            _first(np.asarray(raised_height, float), flat),
+            "high enough that the body tilts (lambda > 1e-6 rad; a front_radius smaller "
+            "than the rear_radius can cancel the lift)",
+            "m",
+        )
+    dr = np.asarray(rear_radius, float) - np.asarray(front_radius, float)
+    return scalar_or_array((l * w - rfp * big_l) / (w * np.tan(lam)) - rfp * dr / w)
 
 
 def minimum_pendulum_period(pivot_to_cg, gravity):
@@ -128,12 +198,22 @@ def minimum_pendulum_period(pivot_to_cg, gravity):
 
     A body with its mass spread out (positive inertia about its CG) always swings slower.
 
+    Parameters
+    ----------
+    pivot_to_cg : float or array, m -- R_o, 0 < R_o <= 100
+    gravity : float or array, m/s^2 -- 0 < g <= 30; broadcasts with ``pivot_to_cg``
+
+    Returns
+    -------
+    float or ndarray, s
+
     >>> round(minimum_pendulum_period(2.0087, 9.806), 3)
     2.844
     """
-    ro = v.positive("pivot_to_cg", pivot_to_cg, "m")
-    g = v.positive("gravity", gravity, "m/s^2")
-    return 2 * math.pi * math.sqrt(ro / g)
+    ro = _length("pivot_to_cg", pivot_to_cg)
+    g = _gravity(gravity)
+    v.broadcast(pivot_to_cg=ro, gravity=g)
+    return scalar_or_array(2 * math.pi * np.sqrt(np.asarray(ro) / g))
 
 
 def pendulum_inertia(period, mass, pivot_to_cg, gravity):
@@ -144,28 +224,34 @@ def pendulum_inertia(period, mass, pivot_to_cg, gravity):
 
     Parameters
     ----------
-    period : float, s -- T, must exceed :func:`minimum_pendulum_period`
-    mass : float, kg
-    pivot_to_cg : float, m -- R_o
-    gravity : float, m/s^2
+    period : float or array, s -- T <= 1000, must exceed :func:`minimum_pendulum_period`
+    mass : float or array, kg -- 0 < m <= 1e8
+    pivot_to_cg : float or array, m -- R_o, 0 < R_o <= 100
+    gravity : float or array, m/s^2 -- 0 < g <= 30
+
+    All broadcast together.
 
     >>> round(pendulum_inertia(3.694, 10188.0, 2.0087, 9.806))
     28256
     """
-    t = v.positive("period", period, "s")
-    m = v.positive("mass", mass, "kg")
-    ro = v.positive("pivot_to_cg", pivot_to_cg, "m")
-    t_min = minimum_pendulum_period(ro, gravity)
-    if t <= t_min:
+    t = np.asarray(v.in_range("period", period, 0.0, 1e3, "s", lo_open=True))
+    m = np.asarray(v.in_range("mass", mass, 0.0, _MASS, "kg", lo_open=True))
+    ro = np.asarray(_length("pivot_to_cg", pivot_to_cg))
+    g = np.asarray(_gravity(gravity))
+    v.broadcast(period=t, mass=m, pivot_to_cg=ro, gravity=g)
+    t_min = np.asarray(minimum_pendulum_period(ro, g))
+    fast = t <= t_min
+    if np.any(fast):
         raise InputError(
             "period",
-            t,
-            f"> {t_min:.4g} s (a point mass at R_o = {ro:g} m swings that fast; "
-            "a real body swings slower)",
+            _first(t, fast),
+            f"> {_first(t_min, fast):.4g} s (a point mass at pivot_to_cg = "
+            f"{_first(ro, fast):g} m swings that fast under gravity = {_first(g, fast):g} "
+            "m/s^2; a real body swings slower)",
             "s",
         )
-    io = m * gravity * ro * (t / (2 * math.pi)) ** 2
-    return io - m * ro**2
+    io = m * g * ro * (t / (2 * math.pi)) ** 2
+    return scalar_or_array(io - m * ro**2)
 
 
 def measured_mass_properties(
@@ -198,7 +284,10 @@ def measured_mass_properties(
     rear_wheel : tuple (float, float, int)
         One rear wheel as weighed and swung on its own -- its weight (N) and its inertia
         about the axle (kg m^2) -- and how many the rear axle carries.
-    gravity : float, m/s^2 -- the g used throughout
+    gravity : float, m/s^2 -- the g used throughout, 0 < g <= 30
+
+    Every number is a single number (not a list or an array), within the ranges of the
+    functions that produce it.
 
     Returns
     -------
@@ -214,7 +303,22 @@ def measured_mass_properties(
     >>> round(p["mass"], 1), round(p["rear_wheel_mass"], 1), p["derivation"][0]
     (10187.6, 1223.7, ('weight', 99900.0))
     """
-    wheel_weight, wheel_inertia, wheels = rear_wheel
+    half = math.pi / 2
+    weight = _load("weight", weight, positive=True, scalar=True)
+    cg_ahead = _length("cg_ahead", cg_ahead, scalar=True)
+    raised_front_load = _load("raised_front_load", raised_front_load, scalar=True)
+    tilt_angle = v.in_range("tilt_angle", tilt_angle, 0, half, "rad", True, True, scalar=True)
+    cg_height = _length("cg_height", cg_height, positive=False, scalar=True)
+    pivot_to_cg = _length("pivot_to_cg", pivot_to_cg, scalar=True)
+    pitch_inertia = v.in_range("pitch_inertia", pitch_inertia, 0, 1e12, "kg m^2", True, scalar=True)
+    gravity = _gravity(gravity, scalar=True)
+    if not isinstance(rear_wheel, (tuple, list)) or len(rear_wheel) != 3:
+        raise InputError(
+            "rear_wheel", v._describe(rear_wheel), "a tuple (weight N, inertia kg m^2, count)"
+        )
+    wheel_weight = float(_load("rear_wheel[0] (weight)", rear_wheel[0]))
+    wheel_inertia = float(v.in_range("rear_wheel[1] (inertia)", rear_wheel[1], 0.0, 1e12, "kg m^2"))
+    wheels = v.integer("rear_wheel[2] (count)", rear_wheel[2], 0, 16)
     return dict(
         mass=weight / gravity,
         cg_ahead=cg_ahead,
@@ -237,7 +341,14 @@ def measured_mass_properties(
 
 @dataclass(frozen=True)
 class Part:
-    """A rigid part in the side view: mass (kg), CG position x, z (m), pitch inertia about its CG (kg m^2)."""
+    """A rigid part in the side view: mass (kg), CG position x, z (m), pitch inertia about its CG (kg m^2).
+
+    Single numbers, kept as floats: ``0 < mass <= 1e12``, ``abs(x), abs(z) <= 1e6``,
+    ``0 <= inertia <= 1e24`` (so that every parallel-axis product stays finite).
+
+    >>> Part(500, 3.5, -0.2)
+    Part(mass=500.0, x=3.5, z=-0.2, inertia=0.0)
+    """
 
     mass: float
     x: float
@@ -245,10 +356,15 @@ class Part:
     inertia: float = 0.0
 
     def __post_init__(self):
-        v.positive("mass", self.mass, "kg")
-        v.finite("x", self.x, "m")
-        v.finite("z", self.z, "m")
-        v.nonnegative("inertia", self.inertia, "kg m^2")
+        checks = (
+            ("mass", 0.0, 1e12, "kg", True),
+            ("x", -1e6, 1e6, "m", False),
+            ("z", -1e6, 1e6, "m", False),
+            ("inertia", 0.0, 1e24, "kg m^2", False),
+        )
+        for name, lo, hi, unit, lo_open in checks:
+            value = v.in_range(name, getattr(self, name), lo, hi, unit, lo_open, scalar=True)
+            object.__setattr__(self, name, float(value))
 
 
 def combine_parts(*parts):
@@ -260,6 +376,8 @@ def combine_parts(*parts):
     """
     if not parts:
         raise InputError("parts", "()", "at least one Part")
+    for i, p in enumerate(parts):
+        v.instance(f"parts[{i}]", p, Part)
     m = sum(p.mass for p in parts)
     x = sum(p.mass * p.x for p in parts) / m
     z = sum(p.mass * p.z for p in parts) / m
@@ -277,6 +395,8 @@ def remove_part(whole, part):
     >>> (rest.mass, rest.x, rest.inertia)
     (1.0, 0.0, 0.0)
     """
+    v.instance("whole", whole, Part)
+    v.instance("part", part, Part)
     mr = whole.mass - part.mass
     if mr <= 0:
         raise InputError("part.mass", part.mass, f"< whole.mass = {whole.mass:g} kg", "kg")

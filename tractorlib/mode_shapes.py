@@ -21,18 +21,26 @@ import matplotlib.pyplot as plt
 from . import _validate as v
 from .drawing import draw_tractor
 from .errors import InputError
+from .plotting._common import _check_axes, _shown, _text, _tractor
+
+#: Most modes a figure or an animation draws (one panel each).
+MAX_MODES = 10
 
 __all__ = ["draw_mode_shape", "mode_shapes_figure"]
 
 
+_MODE = "(frequency, Z, Theta), (Z, Theta), or an object or dict with Z and Theta"
+
+
 def _mode_tuple(mode):
-    """(frequency Hz or None, Z, Theta) from a tuple, dict or object."""
+    """(frequency Hz or None, Z, Theta) from a tuple, dict or object, each checked."""
     if isinstance(mode, dict):
         get = mode.get
     elif isinstance(mode, (tuple, list)):
-        if len(mode) == 2:
-            return None, float(mode[0]), float(mode[1])
-        return float(mode[0]), float(mode[1]), float(mode[2])
+        if len(mode) not in (2, 3):
+            raise InputError("modes", _shown(mode), _MODE)
+        f, Z, Th = (None, *mode) if len(mode) == 2 else mode
+        return _mode_numbers(f, Z, Th)
     else:
 
         def get(k):
@@ -42,8 +50,28 @@ def _mode_tuple(mode):
     Z = get("Z") if get("Z") is not None else get("bounce")
     Th = get("Theta") if get("Theta") is not None else get("pitch")
     if Z is None or Th is None:
-        raise InputError("mode", repr(mode), "(frequency, Z, Theta), or fields Z and Theta")
-    return (None if f is None else float(f)), float(Z), float(Th)
+        raise InputError("modes", _shown(mode), _MODE)
+    return _mode_numbers(f, Z, Th)
+
+
+def _mode_numbers(f, Z, Th):
+    if f is not None:
+        f = float(v.in_range("modes (frequency)", f, 0.0, 1e6, "Hz", scalar=True))
+    Z = float(v.in_range("modes (Z)", Z, -1e6, 1e6, scalar=True))
+    return f, Z, float(v.in_range("modes (Theta)", Th, -1e6, 1e6, scalar=True))
+
+
+def _modes(modes):
+    """The checked (frequency, Z, Theta) of 1 to :data:`MAX_MODES` modes."""
+    if isinstance(modes, (str, bytes, dict)) or not hasattr(modes, "__len__"):
+        raise InputError("modes", _shown(modes), "a sequence of modes: " + _MODE)
+    if not 1 <= len(modes) <= MAX_MODES:
+        raise InputError("modes", _shown(modes), f"1 to {MAX_MODES} modes")
+    return [_mode_tuple(m) for m in modes]
+
+
+def _amplitude(amplitude):
+    return v.in_range("amplitude", amplitude, 0.0, 10.0, "m", lo_open=True, scalar=True)
 
 
 def _mode_scale(tractor, Z, Theta, amplitude):
@@ -51,7 +79,7 @@ def _mode_scale(tractor, Z, Theta, amplitude):
     l, a2 = tractor.cg_ahead, tractor.front_arm
     big = max(abs(Z + l * Theta), abs(Z - a2 * Theta))
     if big == 0:
-        raise InputError("mode", (Z, Theta), "a non-zero bounce Z or pitch Theta")
+        raise InputError("modes", (Z, Theta), "a non-zero bounce Z or pitch Theta")
     return amplitude / big
 
 
@@ -63,10 +91,10 @@ def draw_mode_shape(ax, tractor, bounce, pitch, amplitude=0.15, label=None):
     ax : Axes
     tractor : Tractor
     bounce, pitch : float -- the mode's Z (m, down +) and Theta (rad) in any common scale;
-        only their ratio matters
+        only their ratio matters (each abs <= 1e6, not both zero)
     amplitude : float, m -- the larger of the two axle-centre displacements in the drawing
-        (a visual exaggeration)
-    label : str, optional -- axes title
+        (a visual exaggeration), 0 < amplitude <= 10
+    label : str, optional -- axes title (at most 200 characters)
 
     A point ``x`` ahead of the CG moves ``Z - x Theta``, so the mode turns about the node
     ``x = Z/Theta`` ahead of the CG; it is marked when it lies within two wheelbases.
@@ -81,7 +109,14 @@ def draw_mode_shape(ax, tractor, bounce, pitch, amplitude=0.15, label=None):
     >>> ref, disp = draw_mode_shape(ax, load_tractor(), 0.01, 0.02)
     >>> plt.close(fig)
     """
-    v.positive("amplitude", amplitude, "m")
+    _check_axes(ax)
+    _tractor(tractor)
+    bounce = float(v.in_range("bounce", bounce, -1e6, 1e6, scalar=True))
+    pitch = float(v.in_range("pitch", pitch, -1e6, 1e6, scalar=True))
+    amplitude = _amplitude(amplitude)
+    _text("label", label)
+    if bounce == 0 and pitch == 0:
+        raise InputError("pitch", 0.0, "non-zero when bounce = 0 (a mode moves)")
     k = _mode_scale(tractor, bounce, pitch, amplitude)
     ref = draw_tractor(
         ax, tractor, pivot="cg", color="0.5", linestyle="--", show_cg=False, show_hitch=False
@@ -122,18 +157,18 @@ def mode_shapes_figure(tractor, modes, amplitude=0.15):
     Parameters
     ----------
     tractor : Tractor
-    modes : sequence -- per mode ``(frequency_Hz, Z, Theta)`` or ``(Z, Theta)`` or an object
-        / dict with ``Z`` and ``Theta`` (and optionally ``frequency``)
-    amplitude : float, m -- drawn axle displacement (exaggerated)
+    modes : sequence -- 1 to 10 modes, each ``(frequency_Hz, Z, Theta)`` or ``(Z, Theta)``
+        or an object / dict with ``Z`` and ``Theta`` (and optionally ``frequency``)
+    amplitude : float, m -- drawn axle displacement (exaggerated), 0 < amplitude <= 10
 
     >>> from tractorlib import load_tractor
     >>> fig = mode_shapes_figure(load_tractor(), [(1.68, 1.0, -0.2), (2.45, 1.0, 3.0)])
     >>> len(fig.axes)
     2
     """
-    ms = [_mode_tuple(m) for m in modes]
-    if not ms:
-        raise InputError("modes", modes, "at least one mode")
+    _tractor(tractor)
+    ms = _modes(modes)
+    amplitude = _amplitude(amplitude)
     fig, axes = plt.subplots(
         len(ms), 1, figsize=(7, 3.2 * len(ms)), layout="constrained", squeeze=False
     )

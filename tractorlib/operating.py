@@ -23,9 +23,9 @@ import math
 
 import numpy as np
 
-from .errors import InputError
+from . import _validate as v
 from .forces import ForceSolution, _front_ratio, _solve, _system
-from .reactions import _status
+from .reactions import _status, _tractor
 from .results import Result, result, scalar_or_array
 
 __all__ = ["OperatingPoint", "operating_point", "DrawbarPullLimits", "max_drawbar_pull"]
@@ -43,7 +43,7 @@ class OperatingPoint(ForceSolution):
     gear : int
         The gear used.
     G_r, G_f : float
-        Overall engine-to-axle ratios (``G_f`` NaN for a towed front axle)
+        Overall engine-to-axle ratios (``G_f`` None for a towed front axle)
     engine_torque : float or ndarray
         Torque needed, eq. 14.23, N m (kept at ``"torque"`` and ``"stall"``
         points: it is the request the engine cannot meet)
@@ -90,6 +90,12 @@ class OperatingPoint(ForceSolution):
     drawbar_power: object = None
     tractive_efficiency: object = None
     power_delivery_efficiency: object = None
+
+
+def _gear(tractor, gear):
+    """The checked tractor's drive train and the rear ratio of ``gear`` (1 ... n)."""
+    dt = _tractor(tractor).drivetrain
+    return dt, dt.ratio(v.integer("gear", gear, 1, len(dt.gear_ratios)))
 
 
 def _engine_speed(engine, torque):
@@ -159,8 +165,7 @@ def operating_point(
     >>> np.round(op.travel_speed, 3).tolist(), op.status.tolist()
     ([1.977, 1.657], ['ok', 'ok'])
     """
-    dt = tractor.drivetrain
-    G_r = dt.ratio(gear)
+    dt, G_r = _gear(tractor, gear)
     sysm, out, status, residual = _solve(
         tractor,
         drawbar_pull,
@@ -172,7 +177,7 @@ def operating_point(
         front_resistance_ratio,
     )
     four = sysm.four_wd
-    G_f = G_r * dt.front_to_rear_ratio if four else math.nan
+    G_f = G_r * dt.front_to_rear_ratio if four else None
     eta = dt.efficiency
     F_f, F_r = out["F_f"], out["F_r"]
     Te = (F_r * sysm.rr / G_r + (F_f * sysm.rf / G_f if four else 0.0)) / eta  # 14.23
@@ -187,9 +192,14 @@ def operating_point(
     Pe = Te * we
     Pa = eta * Pe
     Pd = np.broadcast_to(sysm.pull, status.shape) * vel
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         te = np.where(Pa > 0, Pd / Pa, np.where(good, 0.0, np.nan))
         pde = np.where(Pe > 0, Pd / Pe, np.where(good, 0.0, np.nan))
+        # the drive line of a valid force solution is finite; should it not be, the
+        # point is not passed off as "ok" (no NaN with status "ok")
+        bad = good & ~np.isfinite(Pe + Pd)
+    if bad.any():
+        status = np.where(bad, "torque", status)
     return OperatingPoint(
         **{k: scalar_or_array(a) for k, a in out.items()},
         P=scalar_or_array(np.broadcast_to(sysm.P, status.shape)),
@@ -269,6 +279,7 @@ class DrawbarPullLimits(Result):
         ``"rear_lift"``; no steady state beyond it)
     """
 
+    _unbounded = ("stability", "traction", "power")  # inf: never reached (see above)
     _summary = ("status", "governing", "max_pull", "min_pull", "stability", "traction", "power")
     _units = {k: "N" for k in ("stability", "traction", "power", "max_pull", "min_pull")}
 
@@ -545,18 +556,7 @@ def max_drawbar_pull(
     >>> round(lim.min_pull / 1e3, 2), lim.status
     (6.0, 'ok')
     """
-    dt = tractor.drivetrain
-    G_r = dt.ratio(gear)
-    for name, val in (
-        ("slope", slope),
-        ("drawbar_angle", drawbar_angle),
-        ("cone_index", cone_index),
-        ("cone_index_front", cone_index_front),
-        ("rear_resistance_ratio", rear_resistance_ratio),
-        ("front_resistance_ratio", front_resistance_ratio),
-    ):
-        if val is not None and np.ndim(val) != 0:
-            raise InputError(name, val, "a scalar (max_drawbar_pull is not vectorised)")
+    dt, G_r = _gear(tractor, gear)
     sysm = _system(
         tractor,
         0.0,
@@ -566,7 +566,16 @@ def max_drawbar_pull(
         cone_index_front,
         rear_resistance_ratio,
         front_resistance_ratio,
+        scalar=True,
     )
+    # absurd soils (cone index 1e-300 or 1e300 Pa) overflow inside the tyre relations:
+    # those slips give no finite pull, which the search below reads as "no steady state"
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore", under="ignore"):
+        return _limits(tractor, dt, G_r, sysm)
+
+
+def _limits(tractor, dt, G_r, sysm):
+    """:func:`max_drawbar_pull` for checked inputs and the system at zero pull."""
     s_lo, s_hi = sysm.s_lo, sysm.s_hi
     br = _Branch(sysm, tractor, G_r)
     nan = math.nan

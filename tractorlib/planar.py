@@ -78,10 +78,14 @@ Steady state versus the rigid statics
 -------------------------------------
 At a steady pull the simulation settles where 14.20 balances, with one difference the
 statics leave out: on its tyres the tractor pitches nose-up under the pull (rear tyres
-compress, front tyres extend; about 0.6 deg at 30 kN for the homework tractor), which
-moves the weight's and the drawbar's moment arms a little. The reactions then differ
-from :func:`tractorlib.statics.operating_point` by about 0.3 % on level ground (0.5 % on
-a 10 deg slope); slip, speeds and engine speed agree to 1e-4 or better.
+compress, front tyres extend; about 0.6 deg at 30 kN for the homework tractor, 0.9 deg on
+a 10 deg slope), which moves the weight's and the drawbar's moment arms a little. The
+reactions then differ from :func:`tractorlib.statics.operating_point` by up to 0.3 % on
+level ground (0.5 % on a 10 deg slope). The slip and the travel speed agree to 1e-5 on
+level ground; for the 2WD tractor on 10 deg the settled rear slip is 3.9e-4 lower and
+the speed 4.6e-4 higher (relative), because the rear axle carries more of the load.
+The gap is this compliance, not numerics: it is proportional to the tyres' compliance and
+unchanged by a longer run or a tighter tolerance (``tests/test_dynamics_steady.py``).
 
 Constraint modes (``PlanarModel.mode``)
 ---------------------------------------
@@ -110,14 +114,59 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from . import _validate as v
 from .errors import InputError
-from .simulation import Simulation
+from .integration import NonFiniteInput, integrate
 from .traction import AxleTires
+from .tractor import Tractor
 
-__all__ = ["PlanarModel"]
+__all__ = ["PlanarModel", "CONE_INDEX_RANGE", "PULL_LIMIT", "SPEED_LIMIT"]
+
+#: Valid cone index of the simulated soil, Pa (10 kPa, a swamp, to 10 MPa, a hard road).
+CONE_INDEX_RANGE = (10e3, 10e6)
+#: Largest drawbar pull ``P cos(alpha)`` of a simulation, in tractor weights ``W_t``.
+PULL_LIMIT = 5.0
+#: Largest travel speed of a simulation's start or of a ride run, m/s (72 km/h).
+SPEED_LIMIT = 20.0
+
+
+def check_ground(name, ground):
+    """``ground`` if it is a callable ``ground(x) -> (z_g, dz_g/dx)`` giving two finite
+    numbers at x = 0 and x = 1 m, and two arrays for an array of positions (the tyre checks
+    and the drawings call it so), else an :class:`~tractorlib.errors.InputError` naming
+    ``name``."""
+    want = "a callable ground(x) -> (z_g, dz_g/dx) of two finite numbers (m, -)"
+    if not callable(ground):
+        raise InputError(name, v._describe(ground), want)
+    for x in (0.0, 1.0, np.array([0.0, 1.0])):
+        try:
+            z, dz = ground(x)
+            ok = all(not v._not_a_number(a) and np.shape(a) in ((), np.shape(x)) for a in (z, dz))
+            ok = ok and bool(np.all(np.isfinite(z)) and np.all(np.isfinite(dz)))
+        except (TypeError, ValueError, ArithmeticError):
+            ok = False
+        if not ok:
+            at = f"x = {x:g} m" if np.ndim(x) == 0 else "an array x, elementwise"
+            raise InputError(name, v._describe(ground), f"{want} (at {at})")
+    return ground
+
+
+def _check_pull(pull, limit):
+    """``pull`` (a number, or a callable ``f(t, speed)``) checked: 0 to ``limit`` N."""
+    want = f"0..{limit:.4g} N ({PULL_LIMIT:g} W_t)"
+    if not callable(pull):
+        return v.in_range("drawbar_pull", pull, 0.0, limit, "N", scalar=True)
+    for t, speed in ((0.0, 0.0), (0.0, 1.0), (10.0, 5.0)):
+        try:
+            out = pull(t, speed)
+            ok = not v._not_a_number(out) and np.ndim(out) == 0 and 0.0 <= float(out) <= limit
+        except (TypeError, ValueError, ArithmeticError):
+            ok = False
+        if not ok:
+            shown = v._describe(pull)
+            raise InputError("drawbar_pull", shown, f"a number or a callable f(t, speed) of {want}")
+    return pull
 
 
 def _flat(x):
@@ -187,23 +236,27 @@ class PlanarModel:
     ----------
     tractor : Tractor -- 2WD or 4WD from ``tractor.front.driven``
     gear : int -- drive gear (ratio ``G_r``), default 1
-    drawbar_pull : float or callable, N -- ``P cos(alpha)``; a callable ``f(t, speed)``
-        returns it as a function of time (s) and travel speed (m/s)
-    drawbar_angle : float, rad -- alpha, toward the ground
-    slope : float, rad -- beta, uphill positive
-    cone_index, cone_index_front : float, Pa -- soil (front defaults to the rear value)
+    drawbar_pull : float or callable, N -- ``P cos(alpha)``, 0 to :data:`PULL_LIMIT` (5)
+        tractor weights; a callable ``f(t, speed)`` returns it as a function of time (s)
+        and travel speed (m/s), checked at three points when the model is built
+    drawbar_angle : float, rad -- alpha, toward the ground, within +-60 deg
+    slope : float, rad -- beta, uphill positive, within +-60 deg
+    cone_index, cone_index_front : float, Pa -- soil, 10 kPa to 10 MPa
+        (:data:`CONE_INDEX_RANGE`; the front defaults to the rear value)
     tire_model : {"nonlinear", "linear"} -- tyre spring law (see module notes)
-    damping_ratio : float -- zeta of the tyre dampers (0 for none)
+    damping_ratio : float -- zeta of the tyre dampers, 0 (none) to 2
     traction : bool -- include F and TF (False: frictionless, e.g. for ride or energy checks)
     throttle : float, 0..1 -- fraction of the full-throttle torque
     clutch : bool -- clutch engaged at the start
-    engine_speed : float or None, rad/s -- if given, the clutch slips and the engine runs
-        at this speed, so the axle receives ``eta G_r T_e(engine_speed)`` whatever the
-        wheel speed (problem 14.8; see :func:`post_chained`)
-    ground : callable or None -- ``ground(x) -> (z_g, dz_g/dx)``, book convention (down +)
+    engine_speed : float or None, rad/s -- if given (0 to high idle), the clutch slips and
+        the engine runs at this speed, so the axle receives ``eta G_r T_e(engine_speed)``
+        whatever the wheel speed (problem 14.8; see :func:`post_chained`)
+    ground : callable or None -- ``ground(x) -> (z_g, dz_g/dx)``, book convention (down +),
+        two finite numbers
     mode : {"free", "ride", "post"} -- constraint set (module notes)
-    slip_speed : float, m/s -- slip regularisation speed v_eps
-    front_wheel_inertia : float, kg m^2 -- spin inertia of all front wheels (4WD only)
+    slip_speed : float, m/s -- slip regularisation speed v_eps, 1e-3 to 1
+    front_wheel_inertia : float, kg m^2 -- spin inertia of all front wheels (4WD only),
+        0 to 1e4
 
     Attributes
     ----------
@@ -243,54 +296,44 @@ class PlanarModel:
         slip_speed=0.02,
         front_wheel_inertia=0.0,
     ):
-        t = tractor
+        t = v.instance("tractor", tractor, Tractor, "a Tractor")
         self.tractor = t
         self.G = t.drivetrain.ratio(gear)
         self.gear = gear
         self.eta = t.drivetrain.efficiency
         self.four = bool(t.front.driven and t.rear.driven)
         self.rho = 1.0 / t.drivetrain.front_to_rear_ratio if self.four else 0.0
-        if callable(drawbar_pull):
-            self.pull = drawbar_pull
-        else:
-            p0 = v.nonnegative("drawbar_pull", drawbar_pull, "N")
-            self.pull = lambda tt, vv, p0=p0: p0
-        self.alpha = v.in_range(
-            "drawbar_angle",
-            drawbar_angle,
-            -math.pi / 2,
-            math.pi / 2,
-            "rad",
-            lo_open=True,
-            hi_open=True,
-        )
-        self.beta = v.in_range("slope", slope, -math.pi / 3, math.pi / 3, "rad")
-        ci = v.positive("cone_index", cone_index, "Pa")
+        p = _check_pull(drawbar_pull, PULL_LIMIT * t.weight)
+        self.pull = p if callable(p) else (lambda tt, vv, p0=p: p0)
+        lim = v.DRAWBAR_ANGLE_LIMIT
+        self.alpha = v.in_range("drawbar_angle", drawbar_angle, -lim, lim, "rad", scalar=True)
+        self.beta = v.in_range("slope", slope, -math.pi / 3, math.pi / 3, "rad", scalar=True)
+        ci = v.in_range("cone_index", cone_index, *CONE_INDEX_RANGE, "Pa", scalar=True)
         cif = (
             ci
             if cone_index_front is None
-            else v.positive("cone_index_front", cone_index_front, "Pa")
+            else v.in_range(
+                "cone_index_front", cone_index_front, *CONE_INDEX_RANGE, "Pa", scalar=True
+            )
         )
-        if tire_model not in ("nonlinear", "linear"):
-            raise InputError("tire_model", repr(tire_model), "'nonlinear' or 'linear'")
-        self.tire_model = tire_model
-        self.zeta = v.nonnegative("damping_ratio", damping_ratio)
-        self.traction_on = bool(traction)
-        self.throttle = v.in_range("throttle", throttle, 0.0, 1.0)
-        self.clutch = bool(clutch)
+        self.tire_model = v.choice("tire_model", tire_model, ("nonlinear", "linear"))
+        self.zeta = v.in_range("damping_ratio", damping_ratio, 0.0, 2.0, scalar=True)
+        self.traction_on = v.flag("traction", traction)
+        self.throttle = v.in_range("throttle", throttle, 0.0, 1.0, scalar=True)
+        self.clutch = v.flag("clutch", clutch)
+        eng = t.drivetrain.engine
         self.engine_speed = (
-            None if engine_speed is None else v.nonnegative("engine_speed", engine_speed, "rad/s")
+            None
+            if engine_speed is None
+            else v.in_range("engine_speed", engine_speed, 0.0, eng.max_speed, "rad/s", scalar=True)
         )
-        self.ground = ground if ground is not None else _flat
-        if mode not in ("free", "ride", "post"):
-            raise InputError("mode", repr(mode), "'free', 'ride' or 'post'")
-        self.mode = mode
-        self.v_eps = v.positive("slip_speed", slip_speed, "m/s")
-        self.I_f = (
-            v.nonnegative("front_wheel_inertia", front_wheel_inertia, "kg m^2")
-            if self.four
-            else 0.0
+        self.ground = _flat if ground is None else check_ground("ground", ground)
+        self.mode = v.choice("mode", mode, ("free", "ride", "post"))
+        self.v_eps = v.in_range("slip_speed", slip_speed, 1e-3, 1.0, "m/s", scalar=True)
+        inertia = v.in_range(
+            "front_wheel_inertia", front_wheel_inertia, 0.0, 1e4, "kg m^2", scalar=True
         )
+        self.I_f = inertia if self.four else 0.0
 
         g = t.gravity
         ch = t.chassis
@@ -318,7 +361,6 @@ class PlanarModel:
         self.c = np.zeros(4)
         self._sb, self._cb = math.sin(self.beta), math.cos(self.beta)
         self._sa, self._ca = math.sin(self.alpha), math.cos(self.alpha)
-        eng = t.drivetrain.engine
         self._eng_speeds, self._eng_torques = eng.speeds, eng.torques
         If, r = self.I_f, self.rho
         self._J = self.I_c + self.m_c * self.h1c2 + self.I_w
@@ -336,7 +378,9 @@ class PlanarModel:
 
     def static_state(self, speed=0.0):
         """State at the static attitude (theta = 0, axles at the rolling radii), moving at
-        ``speed`` (m/s) with rolling (slip-free) rear wheels."""
+        ``speed`` (m/s, ``|speed| <=`` :data:`SPEED_LIMIT`) with rolling (slip-free) rear
+        wheels. In mode ``"ride"`` it also sets the wheel speed the drive line holds."""
+        speed = v.in_range("speed", speed, -SPEED_LIMIT, SPEED_LIMIT, "m/s", scalar=True)
         y = np.zeros(4 + self.nu)
         y[1] = -self.r_r
         qd = np.array([speed, 0.0, 0.0, speed / self.r_r])
@@ -379,6 +423,9 @@ class PlanarModel:
         zg_r, sl_r = self.ground(x)
         Xfd, Zfd = xd + dZf * thd, zd - dXf * thd
         zg_f, sl_f = self.ground(x + dXf)
+        if not (math.isfinite(zg_r + sl_r) and math.isfinite(zg_f + sl_f)):
+            xs = x if not math.isfinite(zg_r + sl_r) else x + dXf
+            raise NonFiniteInput(f"the ground profile is not finite at x = {xs:.4g} m")
         damped = self.zeta > 0
         R_r = rear.normal(rear.free_radius - (zg_r - z), zd - sl_r * xd, damped)
         R_f = front.normal(front.free_radius - (zg_f - (z + dZf)), Zfd - sl_f * Xfd, damped)
@@ -454,6 +501,7 @@ class PlanarModel:
 
     def mass_matrix(self, theta):
         """The 4 x 4 mass matrix of the coordinates (x_w, z_w, theta, phi_w) at pitch theta."""
+        theta = v.finite("theta", theta, "rad", scalar=True)
         cth, sth = math.cos(theta), math.sin(theta)
         dXc, dZc = self._offset((self.a_c, self.b_c), cth, sth)
         mc = self.m_c
@@ -470,16 +518,28 @@ class PlanarModel:
         """All forces at time ``t`` (s) and state ``y``: a dict of the :data:`CHANNELS`
         (floats) plus ``"Q"``, the generalised forces (with the velocity terms) on
         (x_w, z_w, theta, phi_w), and ``"M"``, the mass matrix."""
-        (Q0, Q1, Q2, Q3, _, _), ch = self._eval(t, list(map(float, y)), True)
+        t, y = self._check_time_state(t, y)
+        (Q0, Q1, Q2, Q3, _, _), ch = self._eval(t, y.tolist(), True)
         ch["Q"] = np.array([Q0, Q1, Q2, Q3])
         ch["M"] = self.mass_matrix(float(y[2]))
         return ch
 
+    def _check_time_state(self, t, y):
+        t = v.finite("t", t, "s", scalar=True)
+        y = np.array(v.finite("y", y), dtype=float)
+        if y.shape != (4 + self.nu,):
+            shown = v._Shown(f"an array of shape {y.shape}")
+            raise InputError("y", shown, f"a state of shape ({4 + self.nu},)")
+        return t, y
+
     def rhs(self, t, y):
-        """Time derivative of the state ``[q (4), u (n_u)]``.
+        """Time derivative of the state ``y = [q (4), u (n_u)]`` at time ``t`` (s).
 
         The mass matrix has the structure ``[[m_t, 0, A, 0], [0, m_t, B, 0], [A, B, J, K],
         [0, 0, K, N]]``, so it is solved by elimination in closed form."""
+        return self._rhs(*self._check_time_state(t, y))
+
+    def _rhs(self, t, y):
         yl = y.tolist()
         (Q0, Q1, Q2, Q3, A, Bc), _ = self._eval(t, yl, False)
         mt, J, K, N = self.m_t, self._J, self._K, self._N
@@ -509,6 +569,7 @@ class PlanarModel:
         """Total mechanical energy (J): kinetic + gravity + tyre springs. Gravity's zero
         is the static attitude at the origin, so a system at rest there has only spring
         energy."""
+        _, y = self._check_time_state(0.0, y)
         qd = self._qdot(y)
         ke = 0.5 * qd @ self.mass_matrix(float(y[2])) @ qd
         x, z, th = y[0], y[1], y[2]
@@ -548,26 +609,6 @@ class PlanarModel:
         rear, front = self._margins(y)
         return "front" if front >= rear else "rear"
 
-    def _first_bottoming(self, sol):
-        """Time at which a tyre first reaches its section height in a ``solve_ivp`` result
-        (checked at every integrator step, located in its dense output), or None."""
-        hit = np.flatnonzero(np.atleast_1d(self._bottoming(sol.y)) >= 0.0)
-        if hit.size == 0:
-            return None
-        k = int(hit[0])
-        if k == 0:
-            return float(sol.t[0])
-        a, b = sol.t[k - 1], sol.t[k]
-        for _ in range(60):  # bisection in the dense output: the margin is smooth in t
-            mid = 0.5 * (a + b)
-            if self._bottoming(sol.sol(mid)) >= 0.0:
-                b = mid
-            else:
-                a = mid
-            if b - a <= 1e-12 * max(1.0, abs(b)):
-                break
-        return float(b)
-
     def overturn_angle(self):
         """Pitch (rad) at which the chassis CG is straight above the rear axle (the
         static-instability point of 14.29): ``theta1c + beta + theta = pi/2``."""
@@ -586,98 +627,58 @@ class PlanarModel:
         atol=None,
         max_step=np.inf,
     ):
-        """Integrate the equations of motion for ``duration`` (s).
+        """Integrate the equations of motion for ``duration`` (s), with
+        :func:`tractorlib.integration.integrate`.
 
         The run stops early when the chassis CG passes over the rear axle (status
         ``"overturn"``), or when a tyre's deflection reaches its section height (status
         ``"deflection"``: the rim would touch the ground, beyond the tyre model; checked
         at every integrator step, the instant located in the dense output; also at the
-        start if a tyre is already there).
+        start if a tyre is already there), or -- status ``"undetermined"`` -- when it
+        spends its work budget (:data:`~tractorlib.integration.EVALUATION_BUDGET`
+        evaluations, :data:`~tractorlib.integration.WALL_TIME_LIMIT` s) or the solver fails.
 
         Parameters
         ----------
         duration : float
-            Simulated time, s.
+            Simulated time, s: 1e-3 to 600.
         y0 : array, optional
-            Initial state ``[q, u]`` (default: the static state at rest).
+            Initial state ``[q, u]`` (default: the static state at rest), shape
+            ``(4 + n_u,)``, each entry finite and within +-1e4 (SI units).
         declutch_angle : float, optional
-            Open the clutch when the pitch first reaches it, rad.
+            Open the clutch when the pitch first reaches it, rad (within +-pi).
         stop_at_overturn : bool
             Stop at the overturn point (default True).
         sample_rate : float
-            Output samples per second, 1/s.
-        method, rtol, atol, max_step
-            Passed to :func:`scipy.integrate.solve_ivp`.
+            Output samples per second, 1/s: > 0, at most 1e5 samples in all
+            (``duration * sample_rate <= 99999``).
+        method : str
+            A solver of :func:`scipy.integrate.solve_ivp`: ``"LSODA"`` (default),
+            ``"DOP853"``, ``"RK45"``, ``"RK23"``, ``"Radau"`` or ``"BDF"``.
+        rtol : float
+            Relative tolerance, 1e-12 to 1e-2.
+        atol : float or array, optional
+            Absolute tolerance, a number or one per state, each 1e-13 to 1e-2 (default 1e-8,
+            1e-6 rad on the wheel angle).
+        max_step : float
+            Largest step, s: ``inf`` (default) or at least ``duration / 2e4``.
 
         Returns
         -------
         Simulation
             Its ``events`` hold ``declutch_time``, ``declutch_pitch_rate``,
-            ``overturn_time`` or ``deflection_time`` and ``deflection_axle`` as they happened.
+            ``overturn_time`` or ``deflection_time`` and ``deflection_axle`` (or
+            ``undetermined_time`` and ``undetermined_reason``) as they happened.
         """
-        duration = v.positive("duration", duration, "s")
-        y = self.static_state() if y0 is None else np.asarray(y0, dtype=float)
-        if atol is None:
-            atol = np.full(y.size, 1e-8)
-            atol[3] = 1e-6
-        events, status, t0 = {}, "ok", 0.0
-        ts, ys = [], []
-        clutch0 = self.clutch
-        over = self.overturn_angle()
-
-        def ev_over(t, yy):
-            return yy[2] - over
-
-        ev_over.terminal, ev_over.direction = stop_at_overturn, 1
-
-        def ev_clutch(t, yy):
-            return yy[2] - declutch_angle
-
-        ev_clutch.terminal, ev_clutch.direction = True, 1
-
-        while True:
-            evs = [ev_over]
-            if declutch_angle is not None and self.clutch:
-                evs.append(ev_clutch)
-            sol = solve_ivp(
-                self.rhs,
-                (t0, duration),
-                y,
-                method=method,
-                rtol=rtol,
-                atol=atol,
-                events=evs,
-                dense_output=True,
-                max_step=max_step,
-            )
-            if not sol.success:
-                raise RuntimeError(f"integration failed: {sol.message}")
-            t_hit = self._first_bottoming(sol)  # a tyre at its section height: stop there
-            t_end = sol.t[-1] if t_hit is None else t_hit
-            tt = (
-                np.linspace(t0, t_end, max(2, int(round((t_end - t0) * sample_rate)) + 1))
-                if t_end > t0
-                else np.array([t0])
-            )
-            ts.append(tt)
-            ys.append(sol.sol(tt) if t_end > t0 else y[:, None])
-            if t_hit is not None:
-                status, events["deflection_time"] = "deflection", float(t_hit)
-                events["deflection_axle"] = self._bottomed_axle(ys[-1][:, -1])
-                break
-            if sol.status == 1 and len(sol.t_events) > 1 and sol.t_events[1].size:
-                te_, ye_ = sol.t_events[1][0], sol.y_events[1][0]
-                events["declutch_time"] = float(te_)
-                events["declutch_pitch_rate"] = float(self._qdot(ye_)[2])
-                self.clutch = False
-                t0, y = float(te_), ye_.copy()
-                continue
-            if sol.status == 1 and sol.t_events[0].size:
-                status = "overturn"
-                events["overturn_time"] = float(sol.t_events[0][0])
-            break
-        t_all = np.concatenate(ts)
-        y_all = np.concatenate(ys, axis=1)
-        keep = np.concatenate([[True], np.diff(t_all) > 0])
-        self.clutch = clutch0  # the model is left as it was given
-        return Simulation.from_states(self, t_all[keep], y_all[:, keep], status, events)
+        return integrate(
+            self,
+            duration,
+            y0,
+            declutch_angle,
+            stop_at_overturn,
+            sample_rate,
+            method,
+            rtol,
+            atol,
+            max_step,
+        )

@@ -30,8 +30,10 @@ from typing import NamedTuple
 import numpy as np
 
 from . import _validate as v
+from .brixius import _slip_for
 from .results import Result, result, scalar_or_array
-from .traction import AxleTires, _slip_for
+from .traction import AxleTires
+from .tractor import Tractor
 
 __all__ = [
     "MomentArms",
@@ -50,6 +52,31 @@ _LIFT_TOL = 1e-9
 
 def _status(status):
     return str(status) if status.ndim == 0 else status
+
+
+def _tractor(tractor):
+    """The ``tractor`` argument, checked: a :class:`~tractorlib.tractor.Tractor`."""
+    if tractor.__class__ is Tractor:
+        return tractor
+    return v.instance("tractor", tractor, Tractor, "a Tractor")
+
+
+def _inputs(tractor, slope, drawbar_angle, rear_resistance_ratio, front_resistance_ratio, **more):
+    """Checked ``(tractor, beta, alpha, rho_r, rho_f)`` of the closed forms; ``more`` are
+    further vectorised inputs (already checked numbers) whose shapes must broadcast too."""
+    tractor = _tractor(tractor)
+    beta, alpha = v.slope_and_drawbar_angle(slope, drawbar_angle)
+    rho_r = v.resistance_ratio("rear_resistance_ratio", rear_resistance_ratio)
+    rho_f = v.resistance_ratio("front_resistance_ratio", front_resistance_ratio)
+    shapes = {k: x for k, x in more.items()}
+    shapes.update(
+        slope=beta,
+        drawbar_angle=alpha,
+        rear_resistance_ratio=rho_r,
+        front_resistance_ratio=rho_f,
+    )
+    v.broadcast(**shapes)
+    return tractor, beta, alpha, rho_r, rho_f
 
 
 class MomentArms(NamedTuple):
@@ -109,9 +136,9 @@ def moment_arms(
     >>> round(a.L2, 4), round(a.y_f, 4)
     (1.1675, 1.4626)
     """
-    beta, alpha = v.slope_and_drawbar_angle(slope, drawbar_angle)
-    rho_r = v.resistance_ratio("rear_resistance_ratio", rear_resistance_ratio)
-    rho_f = v.resistance_ratio("front_resistance_ratio", front_resistance_ratio)
+    tractor, beta, alpha, rho_r, rho_f = _inputs(
+        tractor, slope, drawbar_angle, rear_resistance_ratio, front_resistance_ratio
+    )
     arms = np.broadcast_arrays(*_moment_arms(tractor, beta, alpha, rho_r, rho_f))
     return MomentArms(*map(scalar_or_array, arms))
 
@@ -223,19 +250,30 @@ def axle_reactions(
     >>> axle_reactions(t, [0.0, 200e3], drawbar_angle=np.radians(15)).status.tolist()
     ['ok', 'front_lift']
     """
+    tractor = _tractor(tractor)
     pull = np.asarray(v.nonnegative("drawbar_pull", drawbar_pull, "N"), dtype=float)
-    beta, alpha = v.slope_and_drawbar_angle(slope, drawbar_angle)
-    rho_r = v.resistance_ratio("rear_resistance_ratio", rear_resistance_ratio)
-    rho_f = v.resistance_ratio("front_resistance_ratio", front_resistance_ratio)
+    tractor, beta, alpha, rho_r, rho_f = _inputs(
+        tractor,
+        slope,
+        drawbar_angle,
+        rear_resistance_ratio,
+        front_resistance_ratio,
+        drawbar_pull=pull,
+    )
     W = tractor.weight
     L1, L2, y_r, y_f = _moment_arms(tractor, beta, alpha, rho_r, rho_f)
-    P = pull / np.cos(alpha)
-    R_f = (W * L2 - P * y_r) / L1  # 14.18
-    R_r = W * np.cos(beta) - W * L2 / L1 + P * y_f / L1  # 14.19
+    with np.errstate(over="ignore", invalid="ignore"):  # a pull of 1e308 N: inf reactions
+        P = pull / np.cos(alpha)
+        R_f = (W * L2 - P * y_r) / L1  # 14.18
+        R_r = W * np.cos(beta) - W * L2 / L1 + P * y_f / L1  # 14.19
     R_f, R_r, L1, L2, y_r, y_f, P = np.broadcast_arrays(R_f, R_r, L1, L2, y_r, y_f, P)
     status = np.where(
         R_f < -_LIFT_TOL * W, "front_lift", np.where(R_r <= 0, "rear_lift", "ok")
     ).astype("<U10")
+    # a pull so large that the reactions overflow is beyond any limit: the front lifts
+    status = np.where(
+        (status == "ok") & ~(np.isfinite(R_f) & np.isfinite(R_r)), "front_lift", status
+    )
     bad = status != "ok"
     if bad.ndim == 0 and bad:
         vals = (R_f, R_r, P * y_r / L1, P * y_f / L1, L1, L2, y_r, y_f, P)
@@ -262,6 +300,7 @@ class StabilityLimit(Result):
         axle (``y_r <= 0``) the values are ``inf`` with status ``"ok"``.
     """
 
+    _unbounded = ("pull", "P_s")  # inf: never reached (see above)
     _summary = ("status", "pull", "P_s")
     _units = {"pull": "N", "P_s": "N"}
 
@@ -305,11 +344,11 @@ def stability_limited_pull(
     >>> round(s.pull / 1e3, 3)
     144.855
     """
-    beta, alpha = v.slope_and_drawbar_angle(slope, drawbar_angle)
-    rho_r = v.resistance_ratio("rear_resistance_ratio", rear_resistance_ratio)
-    v.resistance_ratio("front_resistance_ratio", front_resistance_ratio)
+    tractor, beta, alpha, rho_r, rho_f = _inputs(
+        tractor, slope, drawbar_angle, rear_resistance_ratio, front_resistance_ratio
+    )
     _, L2, y_r, _ = _moment_arms(tractor, beta, alpha, rho_r, 0.0)
-    L2, y_r, ca = np.broadcast_arrays(L2, y_r, np.cos(alpha))
+    L2, y_r, ca, _ = np.broadcast_arrays(L2, y_r, np.cos(alpha), rho_f)
     with np.errstate(divide="ignore", invalid="ignore"):
         P_s = np.where(y_r > 0, tractor.weight * L2 / np.where(y_r > 0, y_r, 1.0), np.inf)
     status = np.where(L2 <= 0, "front_lift", "ok").astype("<U10")
@@ -338,8 +377,8 @@ class TractionCheck(Result):
     mu_max : float or ndarray
         Largest gross traction ratio (eq. 14.22, ``s -> infinity``)
     sufficient : bool or ndarray of bool
-        ``mu0 <= mu_required < mu_max``: the rear tyres develop it while driving (False
-        where the wheels would have to brake)
+        ``mu0 <= mu_required < mu_max`` with a slip below 1: the rear tyres develop it
+        while driving (False where the wheels would have to brake, or spin)
     slip : float or ndarray
         Slip that develops ``mu_required`` (NaN where ``status != "ok"``)
     status : str or ndarray of str
@@ -406,12 +445,25 @@ def traction_check(
     >>> round(c.mu_required, 3), c.sufficient, c.status
     (-0.33, False, 'braking')
     """
+    tractor = _tractor(tractor)
     pull = np.asarray(v.nonnegative("drawbar_pull", drawbar_pull, "N"), dtype=float)
-    beta, alpha = v.slope_and_drawbar_angle(slope, drawbar_angle)
     ci = np.asarray(v.positive("cone_index", cone_index, "Pa"), dtype=float)
-    rho_r = v.resistance_ratio("rear_resistance_ratio", rear_resistance_ratio)
-    rho_f = v.resistance_ratio("front_resistance_ratio", front_resistance_ratio)
-    t = tractor
+    t, beta, alpha, rho_r, rho_f = _inputs(
+        tractor,
+        slope,
+        drawbar_angle,
+        rear_resistance_ratio,
+        front_resistance_ratio,
+        drawbar_pull=pull,
+        cone_index=ci,
+    )
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore", under="ignore"):
+        # absurd pulls and soils (1e300 N, 1e-300 Pa) overflow in the tyre relations:
+        # the statuses below say so ("traction" or "deflection"), no number is passed off
+        return _traction_check(t, pull, beta, alpha, ci, rho_r, rho_f)
+
+
+def _traction_check(t, pull, beta, alpha, ci, rho_r, rho_f):
     W = t.weight
     L1, L2, y_r, _ = _moment_arms(t, beta, alpha, rho_r, rho_f)
     P = pull / np.cos(alpha)
@@ -420,7 +472,7 @@ def traction_check(
     F_r = pull + W * np.sin(beta) + rho_f * R_f + rho_r * R_r
     mu_req = F_r / R_r
     rear = AxleTires(t.rear, ci)
-    f = rear.forces(R_r, 0.0)
+    f = rear._forces(R_r, 0.0)
     bottomed = f.deflection >= rear.section_height
     braking = mu_req < rear.coefficients.mu0
     sufficient = (mu_req < f.mu_max) & ~braking
@@ -430,10 +482,18 @@ def traction_check(
         slip = np.where(
             usable, _slip_for(rear.coefficients, f.mu_max - rear.coefficients.mu0, mu), np.nan
         )
+    # a ratio within rounding of mu_max needs a slip of 1 or more: the wheels would spin
+    # (the 14.20 solver's slips are below 1), so that is no traction either
+    spin = usable & ~(slip < 1.0)
+    if np.any(spin):
+        sufficient = sufficient & ~spin
+        slip = np.where(spin, np.nan, slip)
     status = np.where(
         bottomed,
         "deflection",
         np.where(braking, "braking", np.where(sufficient, "ok", "traction")),
     ).astype("<U10")
+    # a required ratio that is not a number (a pull of 1e308 N) is no traction either
+    status = np.where((status == "ok") & ~np.isfinite(slip), "traction", status)
     vals = (R_f, R_r, F_r, mu_req, f.Bn, f.mu_max, sufficient, slip)
     return TractionCheck(*map(scalar_or_array, vals), _status(status))

@@ -42,6 +42,7 @@ from scipy.integrate import solve_ivp
 from . import _validate as v
 from .errors import InputError
 from .results import Result, result, scalar_or_array
+from .tractor import Tractor
 
 __all__ = [
     "ChassisPivot",
@@ -55,9 +56,26 @@ __all__ = [
 
 _HALF_PI = math.pi / 2
 
+#: Bounds of :func:`simulate_rearward_pitch` that keep every run well under a second:
+#: ``t_max`` (s), ``points`` (samples per phase), ``rtol`` and ``atol`` (solver tolerances).
+T_MAX_LIMIT = 600.0
+POINTS_LIMIT = 100_000
+RTOL_RANGE = (1e-12, 1e-3)
+ATOL_RANGE = (1e-15, 1e-3)
+#: Largest pitch rate accepted, rad/s (about 160 revolutions per second).
+PITCH_RATE_LIMIT = 1e3
+#: Largest axle torque accepted, N m.
+AXLE_TORQUE_LIMIT = 1e8
 
-def _slope(slope):
-    return v.in_range("slope", slope, -_HALF_PI, _HALF_PI, "rad", lo_open=True, hi_open=True)
+
+def _slope(slope, scalar=False):
+    return v.in_range(
+        "slope", slope, -_HALF_PI, _HALF_PI, "rad", lo_open=True, hi_open=True, scalar=scalar
+    )
+
+
+def _tractor(tractor):
+    return v.instance("tractor", tractor, Tractor, "a Tractor")
 
 
 @result
@@ -102,11 +120,26 @@ class ChassisPivot(Result):
 
         ``1/2 (I_yyc + m_c h1c^2) theta'^2 + W_c h1c sin(theta1c + beta + theta)``; it is
         constant along a free rotation (eq. 14.28), which is how eq. 14.29 follows.
+
+        Parameters
+        ----------
+        theta : float or array, rad -- pitch from the static attitude, abs(theta) <= pi
+        theta_dot : float or array, rad/s -- abs(theta_dot) <= ``PITCH_RATE_LIMIT``
+        slope : float or array, rad -- beta, abs(beta) < pi/2
+
+        The three broadcast together.
+
+        >>> from tractorlib import load_tractor
+        >>> round(chassis_pivot(load_tractor()).energy(0.0, 1.0))      # J
+        40478
         """
-        th = np.asarray(theta, dtype=float)
+        th = v.in_range("theta", theta, -math.pi, math.pi, "rad")
+        w = v.in_range("theta_dot", theta_dot, -PITCH_RATE_LIMIT, PITCH_RATE_LIMIT, "rad/s")
+        beta = _slope(slope)
+        v.broadcast(theta=th, theta_dot=w, slope=beta)
         return scalar_or_array(
-            0.5 * self.inertia_axle * np.asarray(theta_dot, dtype=float) ** 2
-            + self.weight * self.h1c * np.sin(self.theta1c + slope + th)
+            0.5 * self.inertia_axle * np.square(w)
+            + self.weight * self.h1c * np.sin(self.theta1c + np.asarray(beta) + th)
         )
 
 
@@ -128,7 +161,7 @@ def chassis_pivot(tractor):
     >>> round(c.weight / 1e3, 4), round(c.inertia_axle)     # kN, kg m^2
     (85.8635, 42734)
     """
-    c = tractor.chassis
+    c = _tractor(tractor).chassis
     h1c = math.hypot(c.x, c.z)
     if h1c <= 0:
         raise InputError("chassis CG distance from the rear axle", h1c, "> 0 m", "m")
@@ -160,7 +193,7 @@ def chassis_pitch_acceleration(
 
     The chassis properties come from ``tractor.chassis`` and the hitch (h3, phi0) from
     ``tractor.hitch``; the current hitch angle is ``phi0 - theta``. Positive is nose-up.
-    All array arguments broadcast together.
+    All array arguments broadcast together (an error names the ones that do not).
 
     Parameters
     ----------
@@ -195,6 +228,15 @@ def chassis_pitch_acceleration(
     tr = v.finite("axle_torque", axle_torque, "N m")
     xa = v.finite("x_acc", x_acc, "m/s^2")
     za = v.finite("z_acc", z_acc, "m/s^2")
+    v.broadcast(
+        theta=th,
+        slope=beta,
+        drawbar_force=p,
+        drawbar_angle=alpha,
+        axle_torque=tr,
+        x_acc=xa,
+        z_acc=za,
+    )
     c = chassis_pivot(tractor)
     h3, phi0 = tractor.hitch.h3, tractor.hitch.phi0
     th = np.asarray(th)
@@ -228,8 +270,8 @@ def static_instability_angle(tractor, slope=0.0):
     >>> round(math.degrees(static_instability_angle(load_tractor(), math.radians(15))), 2)
     65.92
     """
-    beta = _slope(slope)
     c = chassis_pivot(tractor)
+    beta = _slope(slope)
     return scalar_or_array(_HALF_PI - c.theta1c - np.asarray(beta))
 
 
@@ -267,6 +309,7 @@ def critical_pitch_rate(tractor, theta, slope=0.0):
     """
     th = np.asarray(v.in_range("theta", theta, 0.0, math.pi, "rad"))
     beta = np.asarray(_slope(slope))
+    v.broadcast(theta=th, slope=beta)
     c = chassis_pivot(tractor)
     _check_below_static(c, th, beta, "theta")
     energy = c.weight * c.h1c * (1.0 - np.sin(c.theta1c + beta + th))
@@ -407,13 +450,21 @@ def simulate_rearward_pitch(
     ----------
     tractor : Tractor
     theta0 : float, rad -- initial pitch, 0 <= theta0 < static-instability angle
-    theta_dot0 : float, rad/s -- initial pitch rate (finite)
-    slope : float, rad -- beta
-    axle_torque : float, N m -- T_r during phase 1
-    declutch_angle : float or None, rad -- theta at which the torque is removed
-    t_max : float, s -- give up (status ``"undetermined"``) after this time
-    points : int -- samples per phase in the returned history
-    rtol, atol : float -- solver tolerances (DOP853)
+    theta_dot0 : float, rad/s -- initial pitch rate, abs(theta_dot0) <= 1000
+        (``PITCH_RATE_LIMIT``)
+    slope : float, rad -- beta, abs(beta) < pi/2
+    axle_torque : float, N m -- T_r during phase 1, abs(T_r) <= 1e8 (``AXLE_TORQUE_LIMIT``)
+    declutch_angle : float or None, rad -- theta at which the torque is removed,
+        theta0 < declutch_angle <= pi
+    t_max : float, s -- give up (status ``"undetermined"``) after this time,
+        0 < t_max <= 600 (``T_MAX_LIMIT``)
+    points : int -- samples per phase in the returned history, 2..100 000
+        (``POINTS_LIMIT``)
+    rtol, atol : float -- solver tolerances (DOP853), 1e-12 <= rtol <= 1e-3 and
+        1e-15 <= atol <= 1e-3 (``RTOL_RANGE``, ``ATOL_RANGE``)
+
+    Every parameter but ``tractor`` is a single number (not a list or an array); within
+    these bounds a run takes well under a second.
 
     Returns
     -------
@@ -429,19 +480,21 @@ def simulate_rearward_pitch(
     >>> simulate_rearward_pitch(t, math.radians(20), 1.2, math.radians(15)).status
     'ok'
     """
-    beta = float(_slope(slope))
     c = chassis_pivot(tractor)
-    th0 = float(v.in_range("theta0", theta0, 0.0, math.pi, "rad"))
+    beta = float(_slope(slope, scalar=True))
+    th0 = float(v.in_range("theta0", theta0, 0.0, math.pi, "rad", scalar=True))
     _check_below_static(c, np.asarray(th0), np.asarray(beta), "theta0", strict=True)
-    w0 = float(v.finite("theta_dot0", theta_dot0, "rad/s"))
-    tr = float(v.finite("axle_torque", axle_torque, "N m"))
-    t_end = float(v.positive("t_max", t_max, "s"))
-    n = v.integer_at_least("points", points, 2)
-    v.positive("rtol", rtol)
-    v.positive("atol", atol)
+    lim = PITCH_RATE_LIMIT
+    w0 = float(v.in_range("theta_dot0", theta_dot0, -lim, lim, "rad/s", scalar=True))
+    lim = AXLE_TORQUE_LIMIT
+    tr = float(v.in_range("axle_torque", axle_torque, -lim, lim, "N m", scalar=True))
+    t_end = float(v.in_range("t_max", t_max, 0.0, T_MAX_LIMIT, "s", lo_open=True, scalar=True))
+    n = v.integer("points", points, 2, POINTS_LIMIT)
+    rtol = float(v.in_range("rtol", rtol, *RTOL_RANGE, scalar=True))
+    atol = float(v.in_range("atol", atol, *ATOL_RANGE, scalar=True))
     th_s = _HALF_PI - c.theta1c - beta
     if declutch_angle is not None:
-        dc = float(v.in_range("declutch_angle", declutch_angle, 0.0, math.pi, "rad"))
+        dc = float(v.in_range("declutch_angle", declutch_angle, 0.0, math.pi, "rad", scalar=True))
         if tr == 0.0:
             raise InputError(
                 "declutch_angle", dc, "None when axle_torque = 0 (nothing to release)", "rad"

@@ -241,10 +241,19 @@ class Result:
         names of the fields shown by ``repr`` (default: ``status`` and the first five fields);
     ``_units``
         field name -> unit string, shown after values in ``repr`` and the HTML table.
+
+    A third declares the one exception to "no non-finite number with status ``"ok"``":
+
+    ``_unbounded``
+        names of the fields whose value is ``+inf`` by definition where a limit is never
+        reached (a pull that never lifts the front wheels, say); each class documents
+        when. NaN (and ``-inf``) are never valid values of an ``"ok"`` result; the
+        hostile-input tests hold every result to that.
     """
 
     _summary: tuple = ()
     _units: dict = {}
+    _unbounded: tuple = ()
 
     # -- status -------------------------------------------------------------------------
     @property

@@ -5,11 +5,11 @@ public name of both is re-exported here, so ``tractorlib.ride.X`` works for all 
 
 * :mod:`tractorlib.bounce_pitch` -- the model and its free vibration: tyre spring rates,
   :class:`~tractorlib.bounce_pitch.RideModel`, natural frequencies and modes
-  (:class:`~tractorlib.bounce_pitch.NaturalModes`, with ``.plot()``), mode-shape frames and
-  the road-lope speeds;
+  (:class:`~tractorlib.bounce_pitch.NaturalModes`, with ``.plot()``) and mode-shape frames;
 * :mod:`tractorlib.ride_forced` -- the forced responses: a ground wave
   (:class:`~tractorlib.ride_forced.FrequencyResponse`) and a terrain profile
-  (:class:`~tractorlib.ride_forced.RideResponse`), both with ``.plot()``.
+  (:class:`~tractorlib.ride_forced.RideResponse`), both with ``.plot()``, and the road-lope
+  speeds at which the tyres' out-of-roundness forces the modes.
 
 The tractor is a rigid body on two tyre "axles", each a linear spring (rate ``K_f``,
 ``K_r``, summed over the tyres of the axle) in parallel with a viscous damper (``C_f``,

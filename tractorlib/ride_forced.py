@@ -4,7 +4,9 @@
   tyres meet ``L/u`` after the front ones (:class:`FrequencyResponse`, with ``.plot()``);
 * :func:`ride_response` -- time response to travel over a terrain profile, integrated
   exactly for the linear model or with the parametric K8 terms (:class:`RideResponse`,
-  with ``.plot()``).
+  with ``.plot()``);
+* :func:`road_lope_speeds` -- the travel speeds at which a once-per-revolution tyre
+  out-of-roundness forces each natural frequency (problem 14.9(b), :class:`RoadLopeSpeeds`).
 
 Both use the linear model of :mod:`tractorlib.bounce_pitch` (eqs 14.36--14.37) with the
 sign conventions of :mod:`tractorlib.ride`, which re-exports every public name here.
@@ -26,15 +28,30 @@ import numpy as np
 from scipy import linalg
 
 from . import _validate as v
-from .bounce_pitch import _as_model, natural_frequencies
+from .bounce_pitch import _as_model, _field, _tractor, natural_frequencies
 from .errors import InputError, PhysicalLimitError
 from .results import Result, result
+
+#: Bounds of :func:`ride_response` that keep a call within a few seconds: duration (s),
+#: sample rate (Hz), samples (exact / parametric RK4 integration), speed (m/s), and the
+#: largest ground displacement (m) and profile position (m) accepted.
+RIDE_LIMITS = {
+    "duration": 3600.0,
+    "sample_rate": 1e4,
+    "samples": 500_001,
+    "samples_parametric": 20_001,
+    "speed": 100.0,
+    "ground": 100.0,
+    "position": 1e7,
+}
 
 __all__ = [
     "frequency_response",
     "FrequencyResponse",
     "ride_response",
     "RideResponse",
+    "road_lope_speeds",
+    "RoadLopeSpeeds",
 ]
 
 
@@ -105,8 +122,9 @@ def frequency_response(system, frequency, speed):
     Parameters
     ----------
     system : Tractor or RideModel
-    frequency : array_like, Hz, >= 0
-    speed : array_like, m/s, > 0 -- broadcast against ``frequency``
+    frequency : array_like, Hz, 0 <= f <= 1000
+    speed : array_like, m/s, 0 < u <= 1000 -- broadcast against ``frequency`` (an error
+        names both and their shapes when they do not)
 
     Returns
     -------
@@ -120,8 +138,9 @@ def frequency_response(system, frequency, speed):
     [1.0, 0.132]
     """
     mdl = _as_model(system)
-    f = np.asarray(v.nonnegative("frequency", frequency, "Hz"), float)
-    u = np.asarray(v.positive("speed", speed, "m/s"), float)
+    f = np.asarray(v.in_range("frequency", frequency, 0.0, 1e3, "Hz"), float)
+    u = np.asarray(v.in_range("speed", speed, 0.0, 1e3, "m/s", lo_open=True), float)
+    v.broadcast(frequency=f, speed=u)
     f, u = np.broadcast_arrays(f, u)
     w = 2 * math.pi * f
     m, k, c = mdl.mass_matrix, mdl.stiffness_matrix, mdl.damping_matrix
@@ -191,8 +210,9 @@ class RideResponse(Result):
     method: str = "exact"
 
     def at(self, x):
-        """Downward displacement of the point ``x`` m ahead of the CG: ``z - x theta``."""
-        return self.z - float(x) * self.theta
+        """Downward displacement of the point ``x`` m ahead of the CG: ``z - x theta``
+        (``x`` a single number, abs(x) <= 1000 m)."""
+        return self.z - v.in_range("x", x, -1e3, 1e3, "m", scalar=True) * self.theta
 
     @property
     def front_axle(self):
@@ -216,10 +236,11 @@ def _profile_function(profile):
     """Return f(x) -> z for a callable or a sampled (x, z) profile, and its x range."""
     if callable(profile):
         return profile, (-math.inf, math.inf)
+    lim = RIDE_LIMITS
     try:
         xs, zs = profile
-        xs = np.asarray(v.finite("profile x", xs, "m"), float)
-        zs = np.asarray(v.finite("profile z", zs, "m"), float)
+        xs = np.asarray(v.in_range("profile x", xs, -lim["position"], lim["position"], "m"))
+        zs = np.asarray(v.in_range("profile z", zs, -lim["ground"], lim["ground"], "m"))
     except (TypeError, ValueError) as err:
         if isinstance(err, InputError):
             raise
@@ -235,12 +256,41 @@ def _profile_function(profile):
     return (lambda x: np.interp(x, xs, zs)), (xs[0], xs[-1])
 
 
-def _eval_profile(fn, x):
-    z = np.asarray(fn(x), float)
-    if z.shape != x.shape:
-        z = np.asarray([float(fn(xi)) for xi in x])
-    if not np.all(np.isfinite(z)):
-        raise InputError("profile", "non-finite values", "finite ground displacements", "m")
+def _height(out):
+    """z_g from a profile's value: z_g itself, or the first of a ``(z_g, dz_g/dx)`` pair
+    (the form of the :mod:`tractorlib.terrain_profiles` inputs)."""
+    return out[0] if isinstance(out, tuple) and len(out) == 2 else out
+
+
+def _eval_profile(fn, x, sampled):
+    """z_g at the positions ``x``; a sampled profile was checked once (its interpolated
+    values lie between its checked samples), a function's values are checked here."""
+    if sampled:
+        return fn(x)
+    bad = InputError(
+        "profile",
+        v._Shown("a function that returned no array of real numbers"),
+        "a vectorised function z_g(x) returning real numbers (m)",
+    )
+    try:
+        z = np.asarray(_height(fn(x)))
+        if z.shape != x.shape:
+            z = np.asarray([np.asarray(_height(fn(float(xi)))).item() for xi in x])
+    except (TypeError, ValueError) as err:
+        if isinstance(err, InputError):
+            raise
+        raise bad from None
+    if z.dtype.kind not in "iuf":
+        raise bad
+    z = np.asarray(z, dtype=float)
+    top = RIDE_LIMITS["ground"]
+    if not np.all(np.abs(z) <= top):  # also False for NaN
+        what = "finite ground displacements" if np.all(np.isfinite(z)) else "finite values"
+        raise InputError(
+            "profile",
+            v._Shown("a function with values beyond 100 m or not finite"),
+            f"{what}, abs(z_g) <= {top:g} m",
+        )
     return z
 
 
@@ -291,6 +341,25 @@ def _recur(ad, x0, forcing):
     return out
 
 
+def _damping(damping):
+    """(C_f, C_r) from the ``damping`` pair, each checked; errors name ``damping``."""
+    try:
+        pair = tuple(damping) if isinstance(damping, (tuple, list, np.ndarray)) else None
+    except TypeError:
+        pair = None
+    if pair is None or len(pair) != 2:
+        raise InputError("damping", v._describe(damping), "a pair (C_f, C_r) in N s/m")
+    out = []
+    for name, c in zip(("C_f", "C_r"), pair):
+        try:
+            out.append(_field(name, c))
+        except InputError as err:
+            raise InputError(
+                "damping", v._describe(damping), f"a pair (C_f, C_r) with {err.valid}"
+            ) from None
+    return out
+
+
 def ride_response(
     system,
     speed,
@@ -310,16 +379,20 @@ def ride_response(
     Parameters
     ----------
     system : Tractor or RideModel
-    speed : float, m/s, > 0 -- u
-    profile : callable or (x, z) -- ground displacement (m, **positive downward**) versus
-        position (m): a vectorised function ``z_g(x)`` or sampled arrays (linearly
-        interpolated; must cover every position the tyres reach)
-    duration : float, s, > 0
-    sample_rate : float, Hz -- output rate; must exceed twice the highest natural
-        frequency and give at least 2 samples
-    damping : (C_f, C_r), N s/m, optional -- replaces the model's damping
-    x0 : float, m, optional -- front-tyre position at t = 0; default 0 for a callable
-        profile, the first sample + L for a sampled one (both tyres on the profile)
+    speed : float, m/s, 0 < u <= 100 -- u
+    profile : callable or (x, z) -- ground displacement (m, **positive downward**,
+        abs <= 100) versus position (m): a vectorised function ``z_g(x)`` (one returning
+        ``(z_g, dz_g/dx)``, as the :mod:`tractorlib.terrain_profiles` inputs do, is taken
+        too) or sampled arrays (linearly interpolated; must cover every position the tyres
+        reach)
+    duration : float, s, 0 < duration <= 3600
+    sample_rate : float, Hz -- output rate, <= 1e4; must exceed twice the highest natural
+        frequency and give at least 2 samples and at most 500 001 (20 001 with
+        ``parametric=True``, whose integration is a Python loop): ``RIDE_LIMITS``
+    damping : (C_f, C_r), N s/m, optional -- replaces the model's damping (each 0 to 1e8)
+    x0 : float, m, optional -- front-tyre position at t = 0, abs <= 1e7; default 0 for a
+        callable profile, the first sample + L for a sampled one (both tyres on the
+        profile)
     parametric : bool -- False (default): the linear time-invariant model, integrated
         exactly (matrix exponential with the ground input linearly interpolated between
         samples; exact for a piecewise-linear profile). True: keep the ground-input
@@ -328,6 +401,8 @@ def ride_response(
         1 s for 60 s at 200 Hz).
     initial : {"static", "zero"} -- start at rest in equilibrium on the initial ground
         heights (default), or with z = theta = 0
+
+    All but ``system``, ``profile`` and ``damping`` are single values (not lists or arrays).
 
     Returns
     -------
@@ -342,16 +417,15 @@ def ride_response(
     """
     mdl = _as_model(system)
     if damping is not None:
-        try:
-            cf, cr = damping
-        except (TypeError, ValueError):
-            raise InputError("damping", damping, "a pair (C_f, C_r) in N s/m, each >= 0") from None
-        mdl = mdl.with_damping(v.nonnegative("C_f", cf, "N s/m"), v.nonnegative("C_r", cr, "N s/m"))
-    u = v.positive("speed", speed, "m/s")
-    dur = v.positive("duration", duration, "s")
-    fs = v.positive("sample_rate", sample_rate, "Hz")
-    if initial not in ("static", "zero"):
-        raise InputError("initial", repr(initial), "'static' or 'zero'")
+        mdl = mdl.with_damping(*_damping(damping))
+    lim = RIDE_LIMITS
+    u = v.in_range("speed", speed, 0.0, lim["speed"], "m/s", lo_open=True, scalar=True)
+    dur = v.in_range("duration", duration, 0.0, lim["duration"], "s", lo_open=True, scalar=True)
+    fs = v.in_range(
+        "sample_rate", sample_rate, 0.0, lim["sample_rate"], "Hz", lo_open=True, scalar=True
+    )
+    initial = v.choice("initial", initial, ("static", "zero"))
+    parametric = v.flag("parametric", parametric)
     modes = natural_frequencies(mdl)
     if not np.all(modes.stable):
         raise PhysicalLimitError("a bounce-pitch mode is unstable; no ride response")
@@ -365,11 +439,16 @@ def ride_response(
         raise InputError(
             "sample_rate", fs, f">= 1/duration = {1 / dur:.3g} Hz (at least 2 samples)", "Hz"
         )
+    most = lim["samples_parametric" if parametric else "samples"]
+    if n > most:
+        raise InputError(
+            "sample_rate", fs, f"<= {(most - 1) / dur:.4g} Hz (at most {most} samples)", "Hz"
+        )
     fn, (xlo, xhi) = _profile_function(profile)
     L = mdl.wheelbase
     if x0 is None:
         x0 = 0.0 if callable(profile) else xlo + L
-    x0 = v.finite("x0", x0, "m")
+    x0 = v.in_range("x0", x0, -lim["position"], lim["position"], "m", scalar=True)
     t = np.arange(n) / fs
     xf = x0 + u * t
     xr = xf - L
@@ -381,7 +460,8 @@ def ride_response(
             "front tyre at the end)",
             "",
         )
-    zg = np.stack([_eval_profile(fn, xf), _eval_profile(fn, xr)], axis=-1)  # (n, 2)
+    sampled = not callable(profile)
+    zg = np.stack([_eval_profile(fn, xf, sampled), _eval_profile(fn, xr, sampled)], axis=-1)
     a, b0, b1 = mdl.state_space()
     kmat, kg = mdl.stiffness_matrix, mdl.ground_stiffness_matrix
     x_init = np.zeros(4)
@@ -456,4 +536,56 @@ def ride_response(
         mdl.a1,
         mdl.a2,
         method,
+    )
+
+
+# ---------------------------------------------------------------- road lope
+@result
+class RoadLopeSpeeds(Result):
+    """Travel speeds at which a once-per-revolution tyre out-of-roundness excites each
+    natural frequency (problem 14.9(b)).
+
+    Attributes
+    ----------
+    front, rear : ndarray, m/s -- ``front[j]``, ``rear[j]``: the speed at which the front
+        (rear) tyres excite mode j
+    frequency : ndarray, Hz -- the natural frequencies
+
+    Examples
+    --------
+    >>> RoadLopeSpeeds(np.array([7.13, 10.42]), np.array([9.4, 13.73]), np.array([1.68, 2.45]))
+    RoadLopeSpeeds(front=array(shape=(2,), 7.13..10.42 m/s), rear=array(shape=(2,), 9.4..13.73 m/s), frequency=array(shape=(2,), 1.68..2.45 Hz))
+    """
+
+    _units = {"front": "m/s", "rear": "m/s", "frequency": "Hz"}
+
+    front: np.ndarray
+    rear: np.ndarray
+    frequency: np.ndarray
+
+
+def road_lope_speeds(tractor, frequencies=None):
+    """Speeds ``v = f x rolling circumference`` (no slip) for front and rear tyres
+    (problem 14.9(b)).
+
+    Parameters
+    ----------
+    tractor : Tractor
+    frequencies : array_like, Hz, optional -- 0 < f <= 1000; default the tractor's
+        natural frequencies
+
+    >>> from tractorlib import load_tractor
+    >>> s = road_lope_speeds(load_tractor())
+    >>> s.front.round(2).tolist(), s.rear.round(2).tolist()
+    ([7.13, 10.42], [9.4, 13.73])
+    """
+    _tractor(tractor)
+    if frequencies is None:
+        f = natural_frequencies(tractor).frequency
+        if not np.all(np.isfinite(f)):
+            raise PhysicalLimitError("a bounce-pitch mode is unstable; no natural frequency")
+    else:
+        f = np.asarray(v.in_range("frequencies", frequencies, 0.0, 1e3, "Hz", lo_open=True), float)
+    return RoadLopeSpeeds(
+        f * tractor.front.tire.rolling_circumference, f * tractor.rear.tire.rolling_circumference, f
     )

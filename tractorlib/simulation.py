@@ -9,7 +9,11 @@ run and its ``status``, a word of :data:`tractorlib.results.STATUS`:
 * ``"overturn"`` -- the chassis CG passed over the rear axle (the static-instability point
   of eq. 14.29); ``overturned`` is True;
 * ``"deflection"`` -- a tyre reached its section height (the rim would touch the ground,
-  beyond the tyre model); ``events["deflection_axle"]`` says which axle.
+  beyond the tyre model); ``events["deflection_axle"]`` says which axle;
+* ``"undetermined"`` -- the run stopped before its end without either outcome: its work
+  budget was spent, the solver failed, or a value stopped being finite
+  (``events["undetermined_reason"]`` says which, ``events["undetermined_time"]`` when; see
+  :mod:`tractorlib.integration`). The samples up to there are kept, all finite.
 
 It is a :class:`~tractorlib.results.Result`: ``.ok``, ``.message``, ``raise_for_status()``,
 a one-line ``repr`` and an HTML table in notebooks. ``.plot()`` draws channels against time
@@ -29,10 +33,13 @@ Simulation(status='overturn', mode='post', t_end=0.7043 s, theta_max=1.15 rad)
 from __future__ import annotations
 
 import html
+import math
 
 import numpy as np
 
-from .results import Result, message, result
+from . import _validate as v
+from .errors import InputError
+from .results import STATUS, Result, message, result
 
 __all__ = ["Simulation", "CHANNELS", "CHANNEL_UNITS"]
 
@@ -78,9 +85,10 @@ class Simulation(Result):
     states : ndarray, shape (n_state, n_t) -- ``[q, u]`` of
         :class:`~tractorlib.planar.PlanarModel`
     channels : dict of ndarray -- every entry of :data:`CHANNELS`, SI units
-    status : str -- ``"ok"``, ``"overturn"`` (the chassis CG passed over the rear axle) or
+    status : str -- ``"ok"``, ``"overturn"`` (the chassis CG passed over the rear axle),
         ``"deflection"`` (a tyre reached its section height: the run stops there, see
-        :meth:`~tractorlib.planar.PlanarModel.simulate`)
+        :meth:`~tractorlib.planar.PlanarModel.simulate`) or ``"undetermined"`` (stopped
+        early, ``events["undetermined_reason"]`` says why)
     events : dict -- e.g. ``declutch_time`` (s), ``declutch_pitch_rate`` (rad/s),
         ``overturn_time`` (s), ``deflection_time`` (s) and ``deflection_axle``
         (``"front"`` or ``"rear"``)
@@ -114,23 +122,56 @@ class Simulation(Result):
     @classmethod
     def from_states(cls, model, t, y, status, events):
         """Evaluate every channel of ``model`` at the sampled states ``y`` (shape
-        (n_state, n_t)) at times ``t`` (s); the clutch opens at ``events["declutch_time"]``."""
+        (n_state, n_t)) at times ``t`` (s); the clutch opens at ``events["declutch_time"]``.
+
+        Samples from the first non-finite one on are dropped and the status becomes
+        ``"undetermined"`` (``events["undetermined_reason"]`` says so): a run never returns
+        NaN or inf as a valid result."""
+        from .planar import PlanarModel
+
+        v.instance("model", model, PlanarModel, "a PlanarModel")
+        t = np.array(v.real("t", t, "s"), dtype=float, ndmin=1)
+        y = np.array(v.real("y", y), dtype=float, ndmin=2)
+        if t.ndim != 1 or t.size == 0 or y.shape != (4 + model.nu, t.size):
+            shown = v._Shown(f"arrays of shapes {t.shape} and {y.shape}")
+            raise InputError("t, y", shown, f"t of shape (n,) and y of shape ({4 + model.nu}, n)")
+        status = v.choice("status", status, tuple(STATUS))
+        events = dict(v.instance("events", events, dict, "a dict"))
         clutch_open_at = events.get("declutch_time")
         keep_clutch = model.clutch
         rows = []
-        for i in range(t.size):
-            model.clutch = keep_clutch if clutch_open_at is None else t[i] < clutch_open_at
-            rows.append(model.forces(t[i], y[:, i]))
+        evaluate = model._eval
+        for ti, yi in zip(t.tolist(), y.T.tolist()):
+            model.clutch = keep_clutch if clutch_open_at is None else ti < clutch_open_at
+            try:
+                rows.append(evaluate(ti, yi, True)[1])
+            except ArithmeticError:  # a non-finite input: dropped below
+                rows.append(dict.fromkeys(CHANNELS, math.nan))
         model.clutch = keep_clutch
-        ch = {k: np.array([r[k] for r in rows]) for k in CHANNELS}
+        ch = {k: np.array([r[k] for r in rows], dtype=float) for k in CHANNELS}
+        good = np.isfinite(t) & np.all(np.isfinite(y), axis=0)
+        for x in ch.values():
+            good &= np.isfinite(x)
+        if not good.all():
+            n = max(1, int(np.argmin(good)))  # keep the finite start (at least the first)
+            status = "undetermined"
+            events["undetermined_time"] = float(t[n - 1])
+            events["undetermined_reason"] = "the state or a force stopped being finite"
+            t, y = t[:n], y[:, :n]
+            ch = {k: x[:n] for k, x in ch.items()}
         return cls(t, y, ch, status, events, model)
 
+    def _channel(self, name):
+        if isinstance(name, str) and name in self.channels:
+            return self.channels[name]
+        raise InputError("name", name, "one of the channels " + ", ".join(CHANNELS))
+
     def __getitem__(self, name):
-        return self.channels[name]
+        return self._channel(name)
 
     def final(self, name):
         """Last value of a channel (float, SI unit of :data:`CHANNEL_UNITS`)."""
-        return float(self.channels[name][-1])
+        return float(self._channel(name)[-1])
 
     @property
     def overturned(self):
@@ -159,6 +200,9 @@ class Simulation(Result):
 
     def _explain(self, word):
         text = message(word)
+        if word == "undetermined" and "undetermined_reason" in self.events:
+            at = self.events.get("undetermined_time", self.t_end)
+            text += f" (stopped at t = {at:.4g} s: {self.events['undetermined_reason']})"
         if word == "deflection" and "deflection_time" in self.events:
             axle = self.events.get("deflection_axle", "a")
             text += f" ({axle} tyres, at t = {self.events['deflection_time']:.3f} s)"
@@ -201,6 +245,7 @@ class Simulation(Result):
         ``chassis_cg``, ``hitch``, and ``ground_rear``/``ground_front`` (the ground points
         below the axles), plus ``t`` (s) and ``theta`` (rad), shape (n,)
         """
+        step = v.integer("step", step, 1)
         m = self.model
         x, z, th = self.states[0, ::step], self.states[1, ::step], self.states[2, ::step]
         c, s = np.cos(th), np.sin(th)
@@ -230,8 +275,8 @@ class Simulation(Result):
 
         Parameters
         ----------
-        channels : sequence of str -- names of :data:`CHANNELS`
-        axes : sequence of Axes, optional -- one per channel (default: a new figure)
+        channels : str or sequence of str -- 1 to 12 names of :data:`CHANNELS`
+        axes : Axes or sequence of Axes, optional -- one per channel (default: a new figure)
 
         Returns
         -------
@@ -239,4 +284,18 @@ class Simulation(Result):
         """
         from .plotting import plot_simulation
 
+        if axes is not None:  # named as this method spells it (the channels are checked there)
+            n = (
+                1
+                if isinstance(channels, str)
+                else len(channels)
+                if hasattr(channels, "__len__")
+                else 0
+            )
+            one = n == 1 and hasattr(axes, "plot")
+            many = isinstance(axes, (list, tuple, np.ndarray)) and np.size(axes) == n
+            if not (one or many) or not all(hasattr(a, "plot") for a in np.ravel(axes)):
+                raise InputError(
+                    "axes", v._describe(axes), "None or one matplotlib Axes per channel"
+                )
         return plot_simulation(self, channels, ax=axes)

@@ -40,8 +40,12 @@ Two residuals remain -- the moment balance about the ground point below the rear
 centre (the 4WD force system of eq. 14.20: reactions and motion resistances through the
 wheel centres, gross traction at the ground) and the horizontal balance. They are solved
 by Newton's method with an analytic Jacobian (the tyre model's derivatives, with
-``d(delta)/dW = 1/spring_rate``), **all points of an array at once**. Slip is kept in
-``[s_lo, 1)`` where ``s_lo`` makes every slip non-negative. A point whose Newton
+``d(delta)/dW = 1/spring_rate``), **all points of an array at once**, each point
+iterating on its own: a converged point leaves the iteration and a point is accepted
+only once its own steps have converged, so an element of an array call equals the
+scalar call of that element (status and numbers). Slip is kept in ``[s_lo, 1)`` where
+``s_lo`` makes every slip non-negative (or at least ``min_slip`` of :func:`solve_forces`,
+down to -0.5, when an axle may brake). A point whose Newton
 iteration does not settle on the physical (lower) branch of the net-traction curve is
 re-solved by a bracketed search on that branch: the slip of peak net thrust is located
 as the root of d(thrust)/d(slip) along the moment balance by the Illinois variant of

@@ -35,6 +35,11 @@ from . import _validate as v
 __all__ = ["Bump", "RoughProfile", "Implement"]
 
 
+def _keep(obj, name, value):
+    """Store a checked value (as a plain float or int) in a frozen dataclass."""
+    object.__setattr__(obj, name, value)
+
+
 @dataclass(frozen=True)
 class Bump:
     """A single (1 - cos) bump on flat ground, the ride input of section 14.7.
@@ -60,9 +65,9 @@ class Bump:
     height: float
 
     def __post_init__(self):
-        v.finite("start", self.start, "m")
-        v.positive("length", self.length, "m")
-        v.finite("height", self.height, "m")
+        _keep(self, "start", v.in_range("start", self.start, -1e4, 1e4, "m", scalar=True))
+        _keep(self, "length", v.in_range("length", self.length, 0.01, 1e3, "m", scalar=True))
+        _keep(self, "height", v.in_range("height", self.height, -1.0, 1.0, "m", scalar=True))
 
     def __call__(self, x):
         if isinstance(x, float):  # scalar fast path (inside the ODE)
@@ -74,7 +79,7 @@ class Bump:
                 -0.5 * self.height * (1 - math.cos(a)),
                 -0.5 * self.height * (2 * math.pi / self.length) * math.sin(a),
             )
-        u = (np.asarray(x, dtype=float) - self.start) / self.length
+        u = (np.asarray(v.finite("x", x, "m"), dtype=float) - self.start) / self.length
         inside = (u > 0) & (u < 1)
         w = 2 * math.pi / self.length
         z = np.where(inside, -0.5 * self.height * (1 - np.cos(2 * math.pi * u)), 0.0)
@@ -114,10 +119,13 @@ class RoughProfile:
     _table: tuple = field(default=(), init=False, repr=False, compare=False)
 
     def __post_init__(self):
-        v.nonnegative("rms", self.rms, "m")
-        v.positive("shortest", self.shortest, "m")
-        v.in_range("longest", self.longest, self.shortest, math.inf, "m", lo_open=True)
-        v.integer_at_least("components", self.components, 1)
+        _keep(self, "rms", v.in_range("rms", self.rms, 0.0, 1.0, "m", scalar=True))
+        shortest = v.in_range("shortest", self.shortest, 0.01, 1e3, "m", scalar=True)
+        _keep(self, "shortest", shortest)
+        longest = v.in_range("longest", self.longest, shortest, 1e4, "m", lo_open=True, scalar=True)
+        _keep(self, "longest", longest)
+        _keep(self, "components", v.integer("components", self.components, 1, 200))
+        _keep(self, "seed", v.integer("seed", self.seed, 0))
         rng = np.random.default_rng(self.seed)
         lam = np.geomspace(self.shortest, self.longest, self.components)
         amp = lam / np.sqrt(np.sum(lam**2) / 2) * self.rms
@@ -130,7 +138,7 @@ class RoughProfile:
         if isinstance(x, float):  # scalar fast path (inside the ODE)
             arg = k * x + ph
             return float(amp @ np.sin(arg)), float((amp * k) @ np.cos(arg))
-        xx = np.asarray(x, dtype=float)[..., None]
+        xx = np.asarray(v.finite("x", x, "m"), dtype=float)[..., None]
         arg = k * xx + ph
         return np.sum(amp * np.sin(arg), axis=-1), np.sum(amp * k * np.cos(arg), axis=-1)
 
@@ -158,8 +166,14 @@ class Implement:
     speed_coefficient: float = 0.0
 
     def __post_init__(self):
-        v.nonnegative("draft", self.draft, "N")
-        v.nonnegative("speed_coefficient", self.speed_coefficient, "N s^2/m^2")
+        _keep(self, "draft", v.in_range("draft", self.draft, 0.0, 1e7, "N", scalar=True))
+        c = v.in_range(
+            "speed_coefficient", self.speed_coefficient, 0.0, 1e6, "N s^2/m^2", scalar=True
+        )
+        _keep(self, "speed_coefficient", c)
 
     def __call__(self, t, speed):
+        if not (isinstance(t, float) and isinstance(speed, float)):  # the ODE passes floats
+            v.finite("t", t, "s")
+            speed = v.finite("speed", speed, "m/s")
         return self.draft + self.speed_coefficient * speed * speed

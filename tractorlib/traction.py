@@ -10,7 +10,8 @@ number of tyres on the axle (homework rule, ch. 14).
   (eq. 14.20, problem 14.6);
 * maximum gross traction ratio :math:`\\mu_{max} = a(1-e^{-kB_n}) + \\mu_0` (s -> infinity, 14.5).
 
-Two coefficient sets from Brixius (1987) are provided: :data:`RADIAL` (the one the
+The relations live in :mod:`tractorlib.brixius` (re-exported here). Two coefficient
+sets from Brixius (1987) are provided: :data:`RADIAL` (the one the
 chapter prints: 0.88, 0.1, 9.5, 0.0325; 0.9, 0.0325, 0.5) and :data:`BIAS`
 (0.88, 0.1, 7.5, 0.04; 1.0, 0.04, 0.5).
 
@@ -60,8 +61,24 @@ from typing import NamedTuple, Protocol, runtime_checkable
 import numpy as np
 
 from . import _validate as v
-from .errors import InputError, TractionLimitError
-from .results import BrakingRequiredError, scalar_or_array
+from .brixius import (
+    BIAS,
+    RADIAL,
+    TractionCoefficients,
+    _mobility,
+    _ratios,
+    _soil,
+    coefficients_for,
+    gross_traction_ratio,
+    max_traction_ratio,
+    mobility_number,
+    motion_resistance_ratio,
+    net_traction_ratio,
+    slip_for_gross_traction,
+    tractive_efficiency,
+)
+from .errors import InputError
+from .results import scalar_or_array
 
 __all__ = [
     "TractionCoefficients",
@@ -80,247 +97,6 @@ __all__ = [
     "AxleTires",
     "TireForces",
 ]
-
-
-@dataclass(frozen=True)
-class TractionCoefficients:
-    """Coefficients of the Brixius gross-traction and motion-resistance relations.
-
-    ``mu_g = a (1 - exp(-k Bn)) (1 - exp(-c s)) + mu0`` and
-    ``rho = rho1 / Bn + rho0 + rho2 s / sqrt(Bn)`` (dimensionless).
-
-    Attributes
-    ----------
-    name : str -- ``"radial"`` or ``"bias"``
-    a, k, c, mu0 : float
-        Gross-traction coefficients (eq. 14.22)
-    rho1, rho0, rho2 : float
-        Motion-resistance coefficients (eq. 14.20)
-
-    Examples
-    --------
-    >>> RADIAL.a, BIAS.c
-    (0.88, 7.5)
-    """
-
-    name: str
-    a: float
-    k: float
-    c: float
-    mu0: float
-    rho1: float
-    rho0: float
-    rho2: float
-
-
-#: Radial-ply tyres, Brixius (1987); the form printed in eqs 14.20 and 14.22.
-RADIAL = TractionCoefficients("radial", 0.88, 0.1, 9.5, 0.0325, 0.9, 0.0325, 0.5)
-#: Bias-ply tyres, Brixius (1987).
-BIAS = TractionCoefficients("bias", 0.88, 0.1, 7.5, 0.04, 1.0, 0.04, 0.5)
-
-
-def coefficients_for(construction):
-    """Return the coefficient set for ``"radial"`` or ``"bias"`` construction.
-
-    >>> coefficients_for("radial").c
-    9.5
-    """
-    table = {"radial": RADIAL, "bias": BIAS}
-    try:
-        return table[construction]
-    except KeyError:
-        raise InputError("construction", repr(construction), "'radial' or 'bias'") from None
-
-
-# ------------------------------------------------------------ the relations, written once
-def _soil(cone_index, width, diameter):
-    """``CI b d / (1 + 3 b/d)``: the load-independent part of the mobility number, N."""
-    return cone_index * (width * diameter / (1.0 + 3.0 * width / diameter))
-
-
-def _mobility(soil, load, deflection, section_height):
-    """Mobility number B_n of one tyre (eq. 14.20) from :func:`_soil` (floats or arrays)."""
-    return soil * (1.0 + 5.0 * deflection / section_height) / load
-
-
-def _ratios(co, bn, s, xp, signed=True):
-    """mu_g (14.22) and rho (14.20) of one tyre at mobility ``bn`` and slip ``s`` of any
-    sign (``signed=False`` promises ``s >= 0``), with the pieces of their derivatives;
-    ``xp`` is ``numpy`` or ``math``.
-
-    Returns mu_g, rho, A = a (1 - exp(-k Bn)), E = exp(-k Bn), es = exp(-c |s|),
-    S = sign(s) (1 - es), |s|, 1/Bn, 1/sqrt(Bn).
-    """
-    E = xp.exp(-co.k * bn)
-    A = co.a * (1.0 - E)
-    sa = abs(s) if signed else s
-    es = xp.exp(-co.c * sa)
-    S = xp.copysign(1.0 - es, s) if signed else 1.0 - es
-    u = 1.0 / bn
-    ru = xp.sqrt(u)
-    return A * S + co.mu0, co.rho1 * u + co.rho0 + co.rho2 * sa * ru, A, E, es, S, sa, u, ru
-
-
-def _slip_for(co, span, mu):
-    """Slip at which ``mu_g = mu`` for ``span = mu_max - mu0`` (arrays; ``mu < mu_max``)."""
-    frac = np.maximum((mu - co.mu0) / span, 0.0)
-    return -np.log1p(-frac) / co.c
-
-
-# ------------------------------------------------------------------ public functions
-def mobility_number(cone_index, width, diameter, load, deflection, section_height):
-    """Brixius mobility number :math:`B_n` of one tyre (used in eq. 14.20).
-
-    Parameters
-    ----------
-    cone_index : float or array, Pa
-    width : float, m -- tyre section width b
-    diameter : float, m -- overall unloaded diameter d
-    load : float or array, N -- vertical load on this tyre W
-    deflection : float or array, m -- tyre deflection delta under that load
-    section_height : float, m -- h = (d - rim diameter)/2
-
-    Returns
-    -------
-    float or ndarray, dimensionless
-
-    Raises
-    ------
-    InputError
-        for a deflection at or beyond the section height (the rim on the ground).
-
-    Examples
-    --------
-    >>> round(mobility_number(1750e3, 0.386, 1.417, 17.089e3, 0.0709, 0.3275), 2)
-    64.19
-    """
-    ci = v.positive("cone_index", cone_index, "Pa")
-    b = v.positive("width", width, "m")
-    d = v.positive("diameter", diameter, "m")
-    w = v.positive("load", load, "N")
-    dl = v.nonnegative("deflection", deflection, "m")
-    h = v.positive("section_height", section_height, "m")
-    if np.any(np.asarray(dl) >= h):
-        raise InputError("deflection", np.max(dl), f"< section_height = {h:g} m", "m")
-    return scalar_or_array(_mobility(_soil(np.asarray(ci), b, d), np.asarray(w), dl, h))
-
-
-def _bn(bn):
-    return np.asarray(v.positive("mobility_number", bn), dtype=float)
-
-
-def _slip(s):
-    return np.asarray(v.fraction("slip", s), dtype=float)
-
-
-def gross_traction_ratio(mobility, slip, coeffs=RADIAL):
-    """Gross traction ratio :math:`\\mu_g = F/R` (eq. 14.22).
-
-    Parameters
-    ----------
-    mobility : float or array -- B_n
-    slip : float or array -- 0 <= s < 1
-    coeffs : TractionCoefficients, default RADIAL
-
-    Returns
-    -------
-    float or ndarray, dimensionless
-
-    Examples
-    --------
-    >>> round(gross_traction_ratio(40.0, 0.2), 4)
-    0.7672
-    """
-    return scalar_or_array(_ratios(coeffs, _bn(mobility), _slip(slip), np, False)[0])
-
-
-def motion_resistance_ratio(mobility, slip, coeffs=RADIAL):
-    """Motion-resistance ratio :math:`\\rho = TF/R` (eq. 14.20, problem 14.6); arguments
-    and return as :func:`gross_traction_ratio`.
-
-    >>> round(motion_resistance_ratio(40.0, 0.0), 4)
-    0.055
-    """
-    return scalar_or_array(_ratios(coeffs, _bn(mobility), _slip(slip), np, False)[1])
-
-
-def net_traction_ratio(mobility, slip, coeffs=RADIAL):
-    """Net traction ratio :math:`(F - TF)/R = \\mu_g - \\rho` (arguments as
-    :func:`gross_traction_ratio`).
-
-    >>> round(net_traction_ratio(40.0, 0.2), 4)
-    0.6964
-    """
-    mu, rho = _ratios(coeffs, _bn(mobility), _slip(slip), np, False)[:2]
-    return scalar_or_array(mu - rho)
-
-
-def max_traction_ratio(mobility, coeffs=RADIAL):
-    """Largest gross traction ratio, :math:`\\mu_{max}` (eq. 14.22 with s -> infinity).
-
-    >>> round(max_traction_ratio(40.0), 4)
-    0.8964
-    """
-    return scalar_or_array(_ratios(coeffs, _bn(mobility), 0.0, np, False)[2] + coeffs.mu0)
-
-
-def slip_for_gross_traction(mobility, mu_g, coeffs=RADIAL):
-    """Slip at which the gross traction ratio equals ``mu_g`` (inverse of eq. 14.22).
-
-    Parameters
-    ----------
-    mobility : float or array -- B_n
-    mu_g : float or array -- ``mu0 <= mu_g < mu_max`` (less than ``mu0`` needs braking)
-    coeffs : TractionCoefficients, default RADIAL
-
-    Returns
-    -------
-    float or ndarray -- the slip, ``0 <= s < 1``
-
-    Raises
-    ------
-    TractionLimitError
-        If ``mu_g`` is at or above :math:`\\mu_{max}`: the tyre cannot develop it.
-    BrakingRequiredError
-        If ``mu_g`` is below ``mu0`` (status ``"braking"``).
-
-    Examples
-    --------
-    >>> round(slip_for_gross_traction(40.0, 0.7672), 3)
-    0.2
-    """
-    bn = _bn(mobility)
-    mu = np.asarray(v.finite("mu_g", mu_g), dtype=float)
-    span = _ratios(coeffs, bn, 0.0, np, False)[2]
-    top = float(np.min(span + coeffs.mu0))
-    if np.any(mu >= span + coeffs.mu0):
-        msg = f"required gross traction ratio {np.max(mu):.4f} >= mu_max {top:.4f}"
-        raise TractionLimitError(msg + ": the tyre cannot develop it")
-    if np.any(mu < coeffs.mu0):
-        msg = f"gross traction ratio {np.min(mu):.4f} < mu0 = {coeffs.mu0:g}: the wheel must brake"
-        raise BrakingRequiredError(msg)
-    return scalar_or_array(_slip_for(coeffs, span, mu))
-
-
-def tractive_efficiency(mobility, slip, coeffs=RADIAL, full=False):
-    """Tractive efficiency of one tyre, :math:`(\\mu_g-\\rho)(1-s)/\\mu_g`; NaN (status
-    ``"no_net_pull"``) where motion resistance >= gross traction, never negative. Arguments
-    as :func:`gross_traction_ratio`; ``full=True`` returns ``(efficiency, net ratio, status)``.
-
-    >>> round(tractive_efficiency(40.0, 0.1), 3)
-    0.799
-    >>> eff, net, status = tractive_efficiency(10.0, [0.0, 0.1], full=True)
-    >>> status.tolist(), np.round(eff, 3).tolist()
-    (['no_net_pull', 'ok'], [nan, 0.567])
-    """
-    s = _slip(slip)
-    mu, rho = _ratios(coeffs, _bn(mobility), s, np, False)[:2]
-    net = mu - rho
-    eff = np.where(net > 0, net / mu * (1 - s), np.nan)
-    status = np.where(net > 0, "ok", "no_net_pull")
-    if not full:
-        return scalar_or_array(eff)
-    return scalar_or_array(eff), scalar_or_array(net), scalar_or_array(status)
 
 
 # --------------------------------------------------------------- load--deflection laws
@@ -379,9 +155,14 @@ class PowerLawDeflection:
     provenance: str = ""
 
     def __post_init__(self):
-        v.positive("reference_deflection", self.reference_deflection, "m")
-        v.positive("reference_load", self.reference_load, "N")
-        v.in_range("exponent", self.exponent, 0.0, 2.0, lo_open=True)
+        for name, check, unit in (
+            ("reference_deflection", v.positive, "m"),
+            ("reference_load", v.positive, "N"),
+        ):
+            object.__setattr__(self, name, check(name, getattr(self, name), unit, scalar=True))
+        k = v.in_range("exponent", self.exponent, 0.0, 2.0, lo_open=True, scalar=True)
+        object.__setattr__(self, "exponent", k)
+        v.instance("provenance", self.provenance, str, "a string (where the constants come from)")
 
     @classmethod
     def from_handbook(
@@ -394,14 +175,16 @@ class PowerLawDeflection:
         >>> round(law.reference_deflection * 1e3, 1)
         85.0
         """
-        d = v.positive("overall_diameter", overall_diameter, "m")
-        r = v.positive("static_loaded_radius", static_loaded_radius, "m")
+        d = v.positive("overall_diameter", overall_diameter, "m", scalar=True)
+        r = v.positive("static_loaded_radius", static_loaded_radius, "m", scalar=True)
         if r >= d / 2:
             raise InputError("static_loaded_radius", r, f"< overall_diameter/2 = {d / 2:g} m", "m")
+        if provenance is not None:
+            v.instance("provenance", provenance, str, "None or a string")
         return cls(
             d / 2 - r,
-            v.positive("rated_load", rated_load, "N"),
-            exponent,
+            v.positive("rated_load", rated_load, "N", scalar=True),
+            v.in_range("exponent", exponent, 0.0, 2.0, lo_open=True, scalar=True),
             provenance
             or "handbook rated-point law: deflection at rated load = "
             "d/2 - static loaded radius, exponent 3/4",
@@ -422,15 +205,27 @@ class PowerLawDeflection:
     def load_at(self, deflection):
         """Inverse: load (N) that gives a deflection (m); zero for zero deflection."""
         dl = np.asarray(v.nonnegative("deflection", deflection, "m"))
-        return scalar_or_array(
-            self.reference_load * (dl / self.reference_deflection) ** (1 / self.exponent)
-        )
+        with np.errstate(over="ignore"):
+            w = self.reference_load * (dl / self.reference_deflection) ** (1 / self.exponent)
+        return scalar_or_array(_finite_result("deflection", dl, w, "m"))
 
     def energy(self, deflection):
         """Spring energy (J) of one tyre deflected by ``deflection`` (m) from unloaded:
         ``W_ref delta_ref (delta/delta_ref)^(1+1/k) / (1+1/k)``."""
         dl = np.asarray(v.nonnegative("deflection", deflection, "m"))
-        return scalar_or_array(dl * np.asarray(self.load_at(dl)) / (1.0 + 1.0 / self.exponent))
+        with np.errstate(over="ignore"):
+            e = dl * np.asarray(self.load_at(dl)) / (1.0 + 1.0 / self.exponent)
+        return scalar_or_array(_finite_result("deflection", dl, e, "m"))
+
+
+def _finite_result(name, value, out, unit=""):
+    """``out``, or an InputError naming the input where it overflowed (absurd input such
+    as a deflection of 1e300 m)."""
+    bad = ~np.isfinite(out)
+    if np.any(bad):
+        first = v.first_where(value, bad)
+        raise InputError(name, first, "small enough for a finite result", unit)
+    return out
 
 
 # ------------------------------------------------------------------- the tyre model
@@ -447,6 +242,8 @@ class TireForces(NamedTuple):
     dF_R, dF_s, dTF_R, dTF_s : ndarray or None -- ``dF/dR``, ``dF/ds``, ``dTF/dR``,
         ``dTF/ds`` (``None`` unless asked for)
     """
+
+    _unbounded = ("Bn",)  # inf off the ground (see above)
 
     F: object
     TF: object
@@ -507,18 +304,21 @@ class AxleTires:
     """
 
     def __init__(self, axle, cone_index=1750e3):
-        tire = getattr(axle, "tire", axle)
+        from .components import Axle, Tire  # components builds on this module
+
+        if axle.__class__ is Axle:
+            tire, n = axle.tire, axle.tires
+        else:
+            tire, n = v.instance("axle", axle, (Axle, Tire), "an Axle or a Tire"), 1
         self.tire = tire
-        self.tires = n = int(getattr(axle, "tires", 1))
+        self.tires = n = int(n)
         self.law = tire.deflection_law
         self.coefficients = tire.coefficients
         self.section_height = tire.section_height
         self._geometry = _soil(1.0, tire.section_width, tire.overall_diameter)
-        ci = np.asarray(cone_index, dtype=float)
-        ci = float(ci) if ci.ndim == 0 else ci
-        lo, hi = (ci, ci) if ci.__class__ is float else (np.min(ci), np.max(ci))
-        if not 0.0 < lo <= hi < math.inf:
-            v.positive("cone_index", ci, "Pa")  # raises, naming the bad value
+        ci = cone_index
+        if not (ci.__class__ is float and 0.0 < ci < math.inf):  # the common case first
+            ci = v.positive("cone_index", ci, "Pa")
         self.cone_index = ci
         self._soil = ci * self._geometry
         co, fh = self.coefficients, 5.0 / self.section_height
@@ -569,15 +369,17 @@ class AxleTires:
         >>> round(rear.load_at(rear.deflection(13.8e3)))
         13800
         """
-        if self._p is not None and isinstance(deflection, float):
+        if self._p is not None and deflection.__class__ is float and abs(deflection) < 1e3:
             return (deflection / self._c) ** self._p if deflection > 0.0 else 0.0
         pos, dp = _positive(deflection)
-        if self._p is not None:
-            w = (dp / self._c) ** self._p
-        elif hasattr(self.law, "load_at"):
-            w = np.asarray(self.law.load_at(dp), dtype=float)
-        else:
-            w = self._invert(dp)
+        with np.errstate(over="ignore"):
+            if self._p is not None:
+                w = (dp / self._c) ** self._p
+            elif hasattr(self.law, "load_at"):
+                w = np.asarray(self.law.load_at(dp), dtype=float)
+            else:
+                w = self._invert(dp)
+        w = _finite_result("deflection", dp, w, "m")
         return scalar_or_array(np.where(pos, w, 0.0))
 
     def _invert(self, dl):
@@ -606,19 +408,21 @@ class AxleTires:
         >>> round(rear.energy(0.05), 1)          # J
         307.0
         """
-        if self._p is not None and isinstance(deflection, float):
+        if self._p is not None and deflection.__class__ is float and abs(deflection) < 1e3:
             if deflection <= 0.0:
                 return 0.0
             return deflection * (deflection / self._c) ** self._p / (self._p + 1.0)
         pos, dp = _positive(deflection)
-        if self._p is not None:
-            e = dp * (dp / self._c) ** self._p / (self._p + 1.0)
-        elif hasattr(self.law, "energy"):
-            e = np.asarray(self.law.energy(dp), dtype=float)
-        else:
-            w = np.asarray(self.load_at(dp), dtype=float)
-            nodes = np.asarray(self.law.deflection(w[..., None] * _GL_T4), dtype=float)
-            e = w * dp - w * np.sum(nodes * _GL_K, axis=-1)
+        with np.errstate(over="ignore", invalid="ignore"):
+            if self._p is not None:
+                e = dp * (dp / self._c) ** self._p / (self._p + 1.0)
+            elif hasattr(self.law, "energy"):
+                e = np.asarray(self.law.energy(dp), dtype=float)
+            else:
+                w = np.asarray(self.load_at(dp), dtype=float)
+                nodes = np.asarray(self.law.deflection(w[..., None] * _GL_T4), dtype=float)
+                e = w * dp - w * np.sum(nodes * _GL_K, axis=-1)
+        e = _finite_result("deflection", dp, e, "m")
         return scalar_or_array(np.where(pos, e, 0.0))
 
     # -- traction -------------------------------------------------------------------
@@ -627,8 +431,10 @@ class AxleTires:
 
         Parameters
         ----------
-        R : float or array, N -- normal reaction of the axle (the tyres share it equally);
-            where ``R <= 0`` the axle is off the ground (forces 0, ``Bn`` inf)
+        R : float or array, N -- normal reaction of the axle (the tyres share it equally),
+            >= 0; where ``R = 0`` the axle is off the ground (forces 0, ``Bn`` inf: the
+            mobility number's limit for a vanishing load); the statics' own iteration
+            (:meth:`_forces`) also passes ``R < 0``, treated the same
         slip : float or array -- s; negative slip (braking) mirrors the slip terms
         cone_index : float or array, Pa, optional -- replaces the model's soil
         resistance_ratio : float or array, optional -- a fixed ``TF/R`` instead of the
@@ -639,9 +445,53 @@ class AxleTires:
         Returns
         -------
         TireForces
-            Arrays (or 0-d arrays) broadcast over the arguments; no input checks (the
-            callers check their own inputs).
+            Arrays (or 0-d arrays) broadcast over the arguments.
+
+        Raises
+        ------
+        InputError
+            for a non-finite or non-numeric load or slip, a cone index that is not > 0,
+            a resistance ratio outside ``[0, 1)``, shapes that do not broadcast, or a
+            ``derivatives`` that is not True/False.
+
+        Examples
+        --------
+        >>> from tractorlib import load_tractor
+        >>> f = AxleTires(load_tractor().rear).forces([60e3, 80e3], 0.1)
+        >>> np.round(f.F / 1e3, 2).tolist()
+        [34.33, 45.76]
         """
+        R = v.nonnegative("R", R, "N")
+        slip = v.finite("slip", slip)
+        if cone_index is not None:
+            cone_index = v.positive("cone_index", cone_index, "Pa")
+        if resistance_ratio is not None:
+            resistance_ratio = v.resistance_ratio("resistance_ratio", resistance_ratio)
+        derivatives = v.flag("derivatives", derivatives)
+        v.broadcast(
+            R=R,
+            slip=slip,
+            cone_index=self.cone_index if cone_index is None else cone_index,
+            resistance_ratio=0.0 if resistance_ratio is None else resistance_ratio,
+        )
+        with np.errstate(over="ignore", under="ignore", invalid="ignore", divide="ignore"):
+            out = self._forces(R, slip, cone_index, resistance_ratio, derivatives)
+        rim = out.deflection >= self.section_height
+        if np.any(rim):  # the rim on the ground: the relations of 14.20 do not hold
+            valid = f"a load at which the tyres deflect less than {self.section_height:g} m"
+            raise InputError("R", v.first_where(R, rim), valid, "N")
+        on = np.asarray(R) > 0
+        bad = on & ~(np.isfinite(out.F) & np.isfinite(out.TF) & np.isfinite(out.Bn))
+        if np.any(bad):  # only a vanishing soil gets here (cone index 1e-300 Pa)
+            ci = self.cone_index if cone_index is None else cone_index
+            valid = "large enough for finite tyre forces"
+            raise InputError("cone_index", v.first_where(ci, bad), valid, "Pa")
+        return out
+
+    def _forces(self, R, slip, cone_index=None, resistance_ratio=None, derivatives=False):
+        """:meth:`forces` without input checks (the statics' inner loop: its callers
+        check their own inputs)."""
+
         co = self.coefficients
         soil = self._soil if cone_index is None else cone_index * self._geometry
         R = np.asarray(R, dtype=float)[()]  # [()]: a 0-d array becomes a (fast) numpy scalar
@@ -682,7 +532,25 @@ class AxleTires:
         (the same relations written with ``math`` on cached floats: measured 3.7 times
         faster per simulation than :meth:`forces`). ``TF`` is multiplied by ``direction``
         (the sign of travel, -1..1); ``F`` is 0 unless ``driven``; ``(0.0, 0.0)`` where
-        ``R <= 0``."""
+        ``R <= 0``. ``R`` and ``slip`` are finite real numbers, ``direction`` in
+        ``[-1, 1]``, ``driven`` True or False (checked: a float fast path first).
+
+        >>> from tractorlib import load_tractor
+        >>> F, TF = AxleTires(load_tractor().rear).traction(60e3, 0.1)
+        >>> round(F / 1e3, 2), round(TF / 1e3, 3)
+        (34.33, 2.815)
+        """
+        if not (
+            R.__class__ is float
+            and slip.__class__ is float
+            and math.isfinite(R + slip)
+            and (direction.__class__ is float and -1.0 <= direction <= 1.0)
+            and (driven is True or driven is False)
+        ):
+            R = v.finite("R", R, "N", scalar=True)
+            slip = v.finite("slip", slip, scalar=True)
+            direction = v.in_range("direction", direction, -1.0, 1.0, scalar=True)
+            driven = v.flag("driven", driven)
         if R <= 0.0:
             return 0.0, 0.0
         a, k, c, mu0, rho1, rho0, rho2, soil, five_h, n = self._floats

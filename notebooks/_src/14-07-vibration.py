@@ -135,8 +135,9 @@ _ = ride.ride_response(damped, 2.0, step_up, 6.0).plot()
 # %% [markdown]
 # ## Try it: the ride app
 #
-# Travel speed, tyre-stiffness factor and damping ratio: see how the frequencies and the
-# response move.
+# Travel speed, a factor on both axles' tyre stiffness, and the damping coefficient of each
+# axle in kN s/m (a damping rate, force per unit velocity, not a damping ratio: the default
+# 4 kN s/m is a few per cent of critical): see how the frequencies and the response move.
 
 # %% tags=["widget", "nbval-ignore-output"]
 widgets.ride_app()

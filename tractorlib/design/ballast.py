@@ -44,6 +44,7 @@ from .. import _validate as v
 from ..errors import InputError
 from ..measurement import Part, combine_parts, remove_part
 from ..results import STATUS_ERRORS, Result, message, result
+from ..tractor import Tractor
 
 __all__ = [
     "Ballast",
@@ -62,6 +63,26 @@ __all__ = [
 FRONT_OVERHANG = 0.9
 #: Radius of gyration of cast-iron rear-wheel weights about the axle by default, m.
 WHEEL_WEIGHT_RADIUS = 0.45
+#: Largest ballast mass (either sign), kg, position (m) and radius of gyration (m) taken.
+MASS_LIMIT, POSITION_LIMIT, GYRATION_LIMIT = 1e5, 100.0, 10.0
+#: Most set-ups :func:`mass_properties` (and so a study) evaluates at once.
+GRID_LIMIT = 1_000_000
+
+
+def _tractor(tractor):
+    return v.instance("tractor", tractor, Tractor, "a Tractor")
+
+
+def _mass(name, value, scalar=True):
+    return v.in_range(name, value, -MASS_LIMIT, MASS_LIMIT, "kg", scalar=scalar)
+
+
+def _position(name, value, scalar=True):
+    return v.in_range(name, value, -POSITION_LIMIT, POSITION_LIMIT, "m", scalar=scalar)
+
+
+def _gyration(name, value):
+    return v.in_range(name, value, 0.0, GYRATION_LIMIT, "m", scalar=True)
 
 
 @dataclass(frozen=True)
@@ -71,17 +92,20 @@ class Ballast:
     Parameters
     ----------
     mass : float
-        kg; negative takes that ballast off again.
+        kg, ``|mass| <= 1e5``; negative takes that ballast off again.
     x : float
-        Its CG ahead of the rear-axle centre, m.
+        Its CG ahead of the rear-axle centre, m, ``|x| <= 100``.
     z : float
-        Its CG above the rear-axle centre, m.
+        Its CG above the rear-axle centre, m, ``|z| <= 100``.
     inertia : float
-        Pitch inertia about its own CG, kg m^2 (>= 0).
+        Pitch inertia about its own CG, kg m^2 (0 ... 1e8).
     on_rear_wheels : bool
         Carried (and turned) by the rear wheels; then ``x = z = 0``.
     name : str
         What it is (for summaries).
+
+    Every number is a single real number (:mod:`tractorlib._validate`); the fields are
+    kept as floats.
 
     Examples
     --------
@@ -97,13 +121,22 @@ class Ballast:
     name: str = "ballast"
 
     def __post_init__(self):
-        v.finite("mass", self.mass, "kg")
-        v.finite("x", self.x, "m")
-        v.finite("z", self.z, "m")
-        v.nonnegative("inertia", self.inertia, "kg m^2")
+        for name, value in (
+            ("mass", _mass("mass", self.mass)),
+            ("x", _position("x", self.x)),
+            ("z", _position("z", self.z)),
+            ("inertia", v.in_range("inertia", self.inertia, 0.0, 1e8, "kg m^2", scalar=True)),
+            ("on_rear_wheels", v.flag("on_rear_wheels", self.on_rear_wheels)),
+        ):
+            object.__setattr__(self, name, value)
+        if not isinstance(self.name, str):
+            raise InputError("name", v._describe(self.name), "a string")
         if self.on_rear_wheels and (self.x != 0.0 or self.z != 0.0):
             raise InputError(
-                "x, z", (self.x, self.z), "(0, 0) m for ballast on the rear wheels", "m"
+                "on_rear_wheels",
+                True,
+                f"False for ballast off the axle (x, z = ({self.x:g}, {self.z:g}) m; "
+                "ballast on the rear wheels sits at x = z = 0)",
             )
 
     @property
@@ -130,7 +163,9 @@ def front_weights(mass, tractor, ahead=FRONT_OVERHANG, above=None):
     >>> round(b.x, 3), round(b.z, 4)
     (3.575, -0.2149)
     """
-    z = tractor.r_f - tractor.r_r if above is None else above
+    _tractor(tractor)
+    ahead = _position("ahead", ahead)
+    z = tractor.r_f - tractor.r_r if above is None else _position("above", above)
     return Ballast(mass, tractor.wheelbase + ahead, z, 0.0, False, "front weights")
 
 
@@ -142,7 +177,8 @@ def rear_wheel_weights(mass, radius_of_gyration=WHEEL_WEIGHT_RADIUS):
     >>> rear_wheel_weights(400.0).inertia
     81.0
     """
-    k = v.nonnegative("radius_of_gyration", radius_of_gyration, "m")
+    mass = _mass("mass", mass)
+    k = _gyration("radius_of_gyration", radius_of_gyration)
     return Ballast(mass, 0.0, 0.0, abs(mass) * k * k, True, "rear wheel weights")
 
 
@@ -159,13 +195,14 @@ def liquid_ballast(mass, tractor=None, radius_of_gyration=None):
     >>> round(liquid_ballast(500.0, load_tractor()).inertia, 1)
     287.8
     """
+    mass = _mass("mass", mass)
     if radius_of_gyration is None:
         if tractor is None:
             raise InputError("tractor", None, "a Tractor (or give radius_of_gyration)")
-        tire = tractor.rear.tire
+        tire = _tractor(tractor).rear.tire
         k2 = ((tire.rim_diameter / 2) ** 2 + (tire.overall_diameter / 2) ** 2) / 2
     else:
-        k2 = v.nonnegative("radius_of_gyration", radius_of_gyration, "m") ** 2
+        k2 = _gyration("radius_of_gyration", radius_of_gyration) ** 2
     return Ballast(mass, 0.0, 0.0, abs(mass) * k2, True, "liquid ballast")
 
 
@@ -177,7 +214,7 @@ def _items(ballast):
         elif isinstance(b, Ballast):
             items.append(b)
         else:
-            raise InputError("ballast", repr(b), "Ballast objects (see front_weights)")
+            raise InputError("ballast", v._describe(b), "Ballast objects (see front_weights)")
     return items
 
 
@@ -218,10 +255,18 @@ def add_ballast(tractor, *ballast):
     >>> round(t.rear_wheel_mass), round(t.rear_wheel_inertia)
     (2432, 683)
     """
+    _tractor(tractor)
     whole = tractor.whole
     m_w, i_w = tractor.rear_wheel_mass, tractor.rear_wheel_inertia
     for b in _items(ballast):
-        whole = _apply(whole, b, 1.0)
+        try:
+            whole = _apply(whole, b, 1.0)
+        except InputError as err:  # named after the internal parts: say which ballast
+            raise InputError(
+                "ballast",
+                v._Shown(f"{b.name} of {b.mass:g} kg"),
+                f"no more mass or inertia off than the tractor has ({err})",
+            ) from None
         if b.on_rear_wheels:
             m_w += b.mass
             i_w += math.copysign(b.inertia, b.mass)
@@ -259,6 +304,7 @@ def remove_ballast(tractor, *ballast):
     >>> abs(remove_ballast(add_ballast(t, b), b).cg_ahead - t.cg_ahead) < 1e-12
     True
     """
+    _tractor(tractor)
     items = _items(ballast)[::-1]
     neg = [Ballast(-b.mass, b.x, b.z, b.inertia, b.on_rear_wheels, b.name) for b in items]
     return add_ballast(tractor, *neg)
@@ -321,7 +367,9 @@ def mass_properties(
     The arithmetic of :func:`add_ballast` (eq. 14.62) for every combination at once:
     ``front_mass`` kg at ``(front_x, front_z)`` on the chassis (default the nose position
     of :func:`front_weights`), ``rear_mass`` kg on the rear wheels with radius of gyration
-    ``rear_radius_of_gyration``. All four arrays broadcast.
+    ``rear_radius_of_gyration``. All four arrays broadcast, to at most
+    :data:`GRID_LIMIT` (10^6) set-ups; masses within +-1e5 kg, positions +-100 m, the
+    radius of gyration 0 ... 10 m.
 
     Returns
     -------
@@ -337,20 +385,30 @@ def mass_properties(
     True
     """
     fb = front_weights(0.0, tractor)
-    fx = fb.x if front_x is None else front_x
-    fz = fb.z if front_z is None else front_z
-    mf, mr, fx, fz = np.broadcast_arrays(
-        *(np.asarray(a, dtype=float) for a in (front_mass, rear_mass, fx, fz))
+    named = dict(
+        front_mass=_mass("front_mass", front_mass, scalar=False),
+        rear_mass=_mass("rear_mass", rear_mass, scalar=False),
+        front_x=fb.x if front_x is None else _position("front_x", front_x, scalar=False),
+        front_z=fb.z if front_z is None else _position("front_z", front_z, scalar=False),
     )
-    k = v.nonnegative("rear_radius_of_gyration", rear_radius_of_gyration, "m")
-    ch = tractor.chassis
-    c = _combine(ch.mass, ch.x, ch.z, ch.inertia, mf, fx, fz, 0.0)
-    m_w = tractor.rear_wheel_mass + mr
-    i_w = tractor.rear_wheel_inertia + np.abs(mr) * k * k
-    if np.any(m_w < 0) or np.any(c[0] <= 0):
+    shape = v.broadcast(**named)
+    if math.prod(shape) > GRID_LIMIT:
         raise InputError(
-            "front_mass, rear_mass", "too negative", "no more mass off than the tractor has", "kg"
+            "front_mass, rear_mass", v._Shown(f"a grid of shape {shape}"), "at most 10^6 set-ups"
         )
+    mf, mr, fx, fz = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in named.values()))
+    k = _gyration("rear_radius_of_gyration", rear_radius_of_gyration)
+    ch = tractor.chassis
+    m_w = tractor.rear_wheel_mass + mr
+    if np.any(ch.mass + mf <= 0):
+        bad = v.first_where(mf, ch.mass + mf <= 0)
+        raise InputError("front_mass", bad, f"> -{ch.mass:g} kg (the chassis' mass)", "kg")
+    if np.any(m_w < 0):
+        bad = v.first_where(mr, m_w < 0)
+        rng = f">= -{tractor.rear_wheel_mass:g} kg (the rear wheels' mass)"
+        raise InputError("rear_mass", bad, rng, "kg")
+    c = _combine(ch.mass, ch.x, ch.z, ch.inertia, mf, fx, fz, 0.0)
+    i_w = tractor.rear_wheel_inertia + np.abs(mr) * k * k
     w = _combine(*c, m_w, 0.0, 0.0, i_w)
     weight = w[0] * tractor.gravity
     R_fs = weight * w[1] / tractor.wheelbase
@@ -399,6 +457,7 @@ def check_setup(tractor):
     >>> round(check_setup(add_ballast(load_tractor(), rear_wheel_weights(800.0))).rear_load_ratio, 3)
     0.51
     """
+    _tractor(tractor)
     R_fs, R_rs = tractor.static_axle_loads
     wf, wr = R_fs / tractor.front.tires, R_rs / tractor.rear.tires
     qf, qr = wf / tractor.front.tire.rated_load, wr / tractor.rear.tire.rated_load

@@ -18,9 +18,9 @@ of the other analyses,
   new static loads.
 
 The grid is solved as arrays: the ballasted tractors differ only in weight and CG, so one
-duck-typed stand-in carrying those as arrays goes through the library's vectorised
-solver in one call (or, where its bracketed fallback needs a scalar weight, one call per
-distinct weight). :func:`optimum_ballast` searches a grid of front and rear ballast,
+stand-in tractor carrying those as arrays goes through the library's vectorised solver in
+one call (or, where its bracketed fallback needs a scalar weight, one call per distinct
+weight; :mod:`tractorlib.design._grid`). :func:`optimum_ballast` searches a grid of front and rear ballast,
 refines it around the best feasible point and reports which constraints bind.
 
 Examples
@@ -40,13 +40,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _validate as v
-from ..bounce_pitch import RideModel, natural_frequencies
+from ..bounce_pitch import natural_frequencies
 from ..errors import InputError
 from ..lateral import overturn_speed_from_geometry, tipping_axis
 from ..rearward import ChassisPivot
 from ..results import Result, message, result
-from ..statics import operating_point, stability_limited_pull
-from .ballast import WHEEL_WEIGHT_RADIUS, mass_properties
+from ..statics import stability_limited_pull
+from ..tractor import Tractor
+from ._grid import _op_duty, _RideGrid, _TractorGrid
+from .ballast import MASS_LIMIT, POSITION_LIMIT, WHEEL_WEIGHT_RADIUS, front_weights, mass_properties
 
 __all__ = ["Duty", "BallastStudy", "ballast_study", "OptimumBallast", "optimum_ballast"]
 
@@ -55,12 +57,17 @@ __all__ = ["Duty", "BallastStudy", "ballast_study", "OptimumBallast", "optimum_b
 class Duty:
     """What the tractor has to do, and where.
 
+    Every number is a single real number and the gear an ``int``
+    (:mod:`tractorlib._validate`); the fields are kept as floats (the gear as an int).
+
     Parameters
     ----------
     drawbar_pull : float or None
-        P cos(alpha), N. ``None`` with ``drawbar_power``: the pull that gives that power.
+        P cos(alpha), N, >= 0. ``None`` with ``drawbar_power``: the pull that gives that
+        power.
     gear : int or None
-        ``None`` with ``travel_speed``: at each set-up, the gear whose speed is nearest.
+        >= 1 (and at most the tractor's gears, checked by the study). ``None`` with
+        ``travel_speed``: at each set-up, the gear whose speed is nearest.
     travel_speed : float or None
         Target forward speed, m/s (chooses the gear).
     drawbar_power : float or None
@@ -87,20 +94,27 @@ class Duty:
     drawbar_power: float | None = None
 
     def __post_init__(self):
+        def keep(name, value):
+            object.__setattr__(self, name, value)
+
+        if self.gear is not None:
+            keep("gear", v.integer("gear", self.gear, 1))
+        for name, unit in (("drawbar_power", "W"), ("travel_speed", "m/s")):
+            if getattr(self, name) is not None:
+                keep(name, v.positive(name, getattr(self, name), unit, scalar=True))
+        if self.drawbar_pull is not None:
+            keep("drawbar_pull", v.nonnegative("drawbar_pull", self.drawbar_pull, "N", scalar=True))
         if self.drawbar_power is not None:
-            v.positive("drawbar_power", self.drawbar_power, "W")
             if self.gear is None:
                 raise InputError("gear", None, "a gear for a target drawbar power")
         elif self.drawbar_pull is None:
             raise InputError("drawbar_pull", None, ">= 0 N (or give drawbar_power)", "N")
-        else:
-            v.nonnegative("drawbar_pull", self.drawbar_pull, "N")
         if self.gear is None and self.travel_speed is None:
             raise InputError("gear", None, "a gear (or give travel_speed)")
-        if self.travel_speed is not None:
-            v.positive("travel_speed", self.travel_speed, "m/s")
+        keep("slope", v.finite("slope", self.slope, "rad", scalar=True))
+        keep("drawbar_angle", v.finite("drawbar_angle", self.drawbar_angle, "rad", scalar=True))
         v.slope_and_drawbar_angle(self.slope, self.drawbar_angle)
-        v.positive("cone_index", self.cone_index, "Pa")
+        keep("cone_index", v.positive("cone_index", self.cone_index, "Pa", scalar=True))
 
     @property
     def mode(self):
@@ -110,94 +124,18 @@ class Duty:
         return "speed" if self.gear is None else "pull"
 
 
-class _TractorGrid:
-    """The base tractor with array weight and CG: what the statics read of a tractor."""
-
-    def __init__(self, t, weight, cg_ahead, cg_height):
-        for name in ("wheelbase", "r_r", "r_f", "hitch", "front", "rear", "drivetrain"):
-            setattr(self, name, getattr(t, name))
-        self.gravity = t.gravity
-        self.weight, self.cg_ahead, self.cg_height = weight, cg_ahead, cg_height
+def _radius(t, radius):
+    """The turn radius of the overturn margin: outside the rear track, at most 1e4 m."""
+    lo = t.rear_tread / 2 if t.rear_tread is not None else 0.0
+    return v.in_range("radius", radius, lo, 1e4, "m", lo_open=True, scalar=True)
 
 
-_OP_FIELDS = (
-    "R_f",
-    "R_r",
-    "s_r",
-    "s_f",
-    "rho_r",
-    "travel_speed",
-    "drawbar_power",
-    "tractive_efficiency",
-    "power_delivery_efficiency",
-    "engine_power",
-)
-
-
-def _op_flat(t, weight, l, h, pull, gear, duty):
-    """Operating points of flat arrays of set-ups; dict of flat arrays and status."""
-    kw = dict(slope=duty.slope, drawbar_angle=duty.drawbar_angle, cone_index=duty.cone_index)
-    try:  # one call for every set-up
-        op = operating_point(_TractorGrid(t, weight, l, h), pull, gear, **kw)
-        return {k: np.asarray(getattr(op, k), float) for k in _OP_FIELDS} | {
-            "status": np.asarray(op.status)
-        }
-    except InputError:
-        raise
-    except ValueError:  # the bracketed fallback took a scalar weight: one call per weight
-        pass
-    out = {k: np.full(weight.shape, np.nan) for k in _OP_FIELDS}
-    out["status"] = np.empty(weight.shape, dtype="<U10")
-    pull = np.broadcast_to(pull, weight.shape)
-    for w in np.unique(weight):
-        i = np.flatnonzero(weight == w)
-        op = operating_point(_TractorGrid(t, float(w), l[i], h[i]), pull[i], gear, **kw)
-        for k in _OP_FIELDS:
-            out[k][i] = getattr(op, k)
-        out["status"][i] = op.status
-    return out
-
-
-def _op_duty(t, weight, l, h, duty):
-    """The operating point under the duty's mode (pull, target speed or target power)."""
-    if duty.mode == "pull":
-        out = _op_flat(t, weight, l, h, float(duty.drawbar_pull), duty.gear, duty)
-        out["gear"] = np.full(weight.shape, duty.gear)
-        out["pull"] = np.full(weight.shape, float(duty.drawbar_pull))
-        return out
-    if duty.mode == "power":
-        pull = np.full(weight.shape, duty.drawbar_power / 2.0)  # a first guess at 2 m/s
-        for _ in range(8):  # fixed point P = power / v(P): v changes slowly with P
-            out = _op_flat(t, weight, l, h, pull, duty.gear, duty)
-            ok = out["status"] == "ok"
-            new = np.where(ok, duty.drawbar_power / out["travel_speed"], pull * 0.7)
-            if np.all(np.abs(new - pull) <= 1e-9 * pull):
-                break
-            pull = new
-        out = _op_flat(t, weight, l, h, pull, duty.gear, duty)
-        out["gear"] = np.full(weight.shape, duty.gear)
-        out["pull"] = pull
-        return out
-    best, err = None, np.full(weight.shape, np.inf)
-    for g in range(1, len(t.drivetrain.gear_ratios) + 1):
-        o = _op_flat(t, weight, l, h, float(duty.drawbar_pull), g, duty)
-        e = np.where(o["status"] == "ok", np.abs(o["travel_speed"] - duty.travel_speed), np.inf)
-        o["gear"] = np.full(weight.shape, g)
-        if best is None:
-            best = o
-        take = e < err
-        for k in best:
-            best[k] = np.where(take, o[k], best[k])
-        err = np.minimum(err, e)
-    best["pull"] = np.full(weight.shape, float(duty.drawbar_pull))
-    return best
-
-
-class _RideGrid(RideModel):
-    """A :class:`RideModel` holding arrays (one model per set-up), for eq. 14.44."""
-
-    def __post_init__(self):  # the fields were checked where they were computed
-        pass
+def _load_factor(value):
+    """A tyre-load factor: > 0, ``inf`` for "never overloaded"."""
+    f = v.real("rated_load_factor", value, scalar=True)
+    if not f > 0:  # NaN too
+        raise InputError("rated_load_factor", f, "> 0 (inf: no tyre-load limit)")
+    return f
 
 
 @result
@@ -292,9 +230,14 @@ def ballast_study(
     front_x, front_z : float or array, m, optional -- the front weights' CG ahead of and
         above the rear-axle centre (default the nose of :func:`front_weights`); any
         ``x`` is allowed, so a weight between the axles is a "position" study
-    radius : float, m -- turn radius for the lateral overturn speed (> rear tread / 2)
+    radius : float, m -- turn radius for the lateral overturn speed (> rear tread / 2,
+        <= 1e4 m)
     rated_load_factor : float -- a tyre above this times its rated load is ``"overload"``
-    rear_radius_of_gyration : float, m -- of the rear-wheel ballast
+        (> 0; ``inf``: no limit)
+    rear_radius_of_gyration : float, m -- of the rear-wheel ballast (0 ... 10 m)
+
+    The ballast arguments broadcast to at most 10^6 set-ups, with the ranges of
+    :func:`~tractorlib.design.ballast.mass_properties`.
 
     Returns
     -------
@@ -308,9 +251,13 @@ def ballast_study(
     >>> s.status.shape, np.round(s.tractive_efficiency, 3).tolist()
     ((2, 2), [[0.792, 0.791], [0.773, 0.773]])
     """
-    if not isinstance(duty, Duty):
-        raise InputError("duty", repr(duty), "a Duty")
-    t = tractor
+    t = v.instance("tractor", tractor, Tractor, "a Tractor")
+    duty = v.instance("duty", duty, Duty, "a Duty")
+    n_gears = len(t.drivetrain.gear_ratios)
+    if duty.gear is not None and duty.gear > n_gears:
+        raise InputError("duty.gear", duty.gear, f"an integer 1..{n_gears} (this tractor's gears)")
+    radius = _radius(t, radius)
+    rated_load_factor = _load_factor(rated_load_factor)
     mp = mass_properties(t, front_mass, rear_mass, front_x, front_z, rear_radius_of_gyration)
     shape = mp.mass.shape
     L = t.wheelbase
@@ -392,7 +339,7 @@ def ballast_study(
     fm, rm, fx = np.broadcast_arrays(
         np.asarray(front_mass, float),
         np.asarray(rear_mass, float),
-        np.asarray(front_x if front_x is not None else np.nan, float),
+        np.asarray(front_weights(0.0, t).x if front_x is None else front_x, float),
     )
     return BallastStudy(
         fm,
@@ -465,6 +412,8 @@ class OptimumBallast(Result):
 
 
 _OBJECTIVES = ("tractive_efficiency", "drawbar_power", "power_delivery_efficiency")
+#: Largest grid size ``n`` and number of refinement rounds of :func:`optimum_ballast`.
+N_LIMIT, REFINE_LIMIT = 201, 10
 
 
 def _margins(
@@ -532,7 +481,12 @@ def optimum_ballast(
     min_front_share, rated_load_factor, min_stability_ratio, min_pitch_rate, min_overturn_speed, radius
         The constraints, as above.
     front_x : float, m, optional -- where the front weights sit (default the nose)
-    n, refine : int -- grid size and refinement rounds
+    n, refine : int -- grid size (3 ... 201) and refinement rounds (0 ... 10): at most
+        201 x 201 + 10 x 81 set-ups, about a second here
+
+    The masses are single real numbers within +-1e5 kg, the slip band a pair in [0, 1],
+    ``min_front_share`` in [0, 1], ``rated_load_factor`` finite and > 0, the other minimums
+    >= 0 (or None) and ``radius`` as in :func:`ballast_study`.
 
     Returns
     -------
@@ -547,17 +501,41 @@ def optimum_ballast(
     >>> [k for k, b in o.binding.items() if b]      # none: an interior optimum
     []
     """
-    if objective not in _OBJECTIVES:
-        raise InputError("objective", repr(objective), f"one of {_OBJECTIVES}")
+    t = v.instance("tractor", tractor, Tractor, "a Tractor")
+    v.instance("duty", duty, Duty, "a Duty")
+    objective = v.choice("objective", objective, _OBJECTIVES)
+    lims = {}
+    for name, value in (
+        ("front_min", front_min),
+        ("front_max", front_max),
+        ("rear_min", rear_min),
+        ("rear_max", rear_max),
+    ):
+        lims[name] = v.in_range(name, value, -MASS_LIMIT, MASS_LIMIT, "kg", scalar=True)
+    front_min, front_max, rear_min, rear_max = lims.values()
     for name, lo, hi in (("front", front_min, front_max), ("rear", rear_min, rear_max)):
-        v.finite(f"{name}_min", lo, "kg")
         if not hi >= lo:
             raise InputError(f"{name}_max", hi, f">= {name}_min = {lo:g} kg", "kg")
-    v.integer_at_least("n", n, 3)
-    v.integer_at_least("refine", refine, 0)
-    lo_s, hi_s = slip
-    v.in_range("slip", lo_s, 0.0, 1.0)
-    v.in_range("slip", hi_s, lo_s, 1.0)
+    n = v.integer("n", n, 3, N_LIMIT)
+    refine = v.integer("refine", refine, 0, REFINE_LIMIT)
+    if not isinstance(slip, (tuple, list)) or len(slip) != 2:
+        raise InputError("slip", v._describe(slip), "a (low, high) pair of slips")
+    lo_s = v.in_range("slip", slip[0], 0.0, 1.0, scalar=True)
+    hi_s = v.in_range("slip", slip[1], lo_s, 1.0, scalar=True)
+    slip = (lo_s, hi_s)
+    min_front_share = v.in_range("min_front_share", min_front_share, 0.0, 1.0, scalar=True)
+    rated_load_factor = v.positive("rated_load_factor", rated_load_factor, scalar=True)
+    if min_stability_ratio is not None:
+        min_stability_ratio = v.nonnegative("min_stability_ratio", min_stability_ratio, scalar=True)
+    if min_pitch_rate is not None:
+        min_pitch_rate = v.nonnegative("min_pitch_rate", min_pitch_rate, "rad/s", scalar=True)
+    if min_overturn_speed is not None:
+        min_overturn_speed = v.nonnegative(
+            "min_overturn_speed", min_overturn_speed, "m/s", scalar=True
+        )
+    radius = _radius(t, radius)
+    if front_x is not None:
+        front_x = v.in_range("front_x", front_x, -POSITION_LIMIT, POSITION_LIMIT, "m", scalar=True)
     args = (
         slip,
         min_front_share,

@@ -27,9 +27,12 @@ says why (see ``data/TIRE_DEFLECTION.md``).
 from __future__ import annotations
 
 import importlib
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from decimal import Decimal
+
+from ..errors import InputError
 
 __all__ = [
     "Answer",
@@ -139,9 +142,15 @@ class Answer:
 
 
 def problem(number):
-    """Decorator: register a solver for problem ``number`` (e.g. ``"14.6"``)."""
+    """Decorator: register a solver for problem ``number`` (``"14.1"`` ... ``"14.11"``)."""
+    if not isinstance(number, str) or not re.fullmatch(r"14\.(?:[1-9]|1[01])", number):
+        from .. import _validate as v
+
+        raise InputError("number", v._describe(number), "a problem number '14.1' ... '14.11'")
 
     def deco(fn):
+        if not callable(fn):
+            raise InputError("fn", repr(fn)[:60], "a solver function (tractor, inputs)")
         _REGISTRY.append((number, fn))
         return fn
 
@@ -169,9 +178,22 @@ def solve_all(tractor=None, deflection=None, inputs=None):
     tractor : Tractor, optional -- default the homework tractor built from ``inputs``
     deflection : {None, "handbook"} -- load the tractor with the handbook deflection law
     inputs : HomeworkInputs, optional -- the problems' given data; default the book's
-    """
-    from .inputs import BOOK, homework_tractor
 
+    Raises
+    ------
+    InputError
+        An argument of the wrong type (names it).
+    """
+    from .. import _validate as v
+    from ..tractor import Tractor
+    from .inputs import BOOK, HomeworkInputs, homework_tractor
+
+    if tractor is not None:
+        v.instance("tractor", tractor, Tractor, "a Tractor")
+    if deflection is not None:
+        v.choice("deflection", deflection, ("handbook",))
+    if inputs is not None:
+        v.instance("inputs", inputs, HomeworkInputs, "a HomeworkInputs")
     _load_modules()
     inputs = BOOK if inputs is None else inputs
     if tractor is None:

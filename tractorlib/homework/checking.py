@@ -10,8 +10,15 @@ Tolerance rule, for a numeric answer with computed value ``x`` (in the book's un
   :mod:`~tractorlib.homework.mistakes` (within the same tolerance) the message names it.
 
 A qualitative answer (a verdict) is a bool (``True``/``False`` or "yes"/"no") or a word
-("understeer"); it must equal the computed one. ``...`` (the notebook's placeholder) gives
-"no answer yet" and no error.
+("understeer"); it must equal the computed one. ``...`` (the notebook's placeholder) or
+``None`` gives "no answer yet" and no error.
+
+What a student types is never a traceback: a numeric answer must be a real number (an
+``int``, ``float`` or numpy number), and anything else -- text such as ``"abc"`` or even
+``"34.18"`` (the library takes no numbers as text), a bool, a list, a complex number,
+NaN or inf -- is marked wrong with a message that names the answer and what to give.
+Only the *caller's* mistakes raise :class:`~tractorlib.errors.InputError`: an answer id
+that does not exist (with the nearest ids), a variant that is not a seed.
 
 >>> r = check("14.6a.Rf", 34.18)
 >>> r.correct, r.close
@@ -26,12 +33,18 @@ False
 
 from __future__ import annotations
 
+import difflib
 import hashlib
 import json
 import math
+import numbers
 import os
 from dataclasses import dataclass, field
 
+import numpy as np
+
+from .. import _validate as _v
+from ..errors import InputError
 from ..traction import RADIAL
 from .mistakes import mistaken_answers
 from .variants import Variant, variant
@@ -46,6 +59,8 @@ __all__ = [
     "REL_TOL",
     "CLOSE_TOL",
     "RECORD_ENV",
+    "check_student",
+    "check_assignment",
 ]
 
 #: relative tolerance of a correct answer
@@ -91,15 +106,68 @@ class CheckResult:
 
 
 def tolerance(answer, value):
-    """Absolute tolerance for a correct answer around ``value`` (see the module notes)."""
+    """Absolute tolerance for a correct answer around ``value`` (see the module notes).
+
+    Parameters
+    ----------
+    answer : tractorlib.homework.Answer
+        The printed answer (its rounding sets the absolute part).
+    value : float
+        The value the tolerance is centred on, in the answer's unit.
+    """
+    from . import Answer  # the package imports this module
+
+    _v.instance("answer", answer, Answer, "a homework Answer")
+    value = _v.finite("value", value, scalar=True)
     digits = answer.abs_tol if answer.is_numeric else 0.0
     return max(REL_TOL * abs(value), digits)
 
 
-def _as_variant(v):
+def _as_variant(v, name="variant"):
     if isinstance(v, Variant):
         return v
+    if v is not None:
+        _v.integer(name, v)  # named as the caller spelled it
     return variant(v)
+
+
+def _answer(v, answer_id):
+    """The Answer ``answer_id`` of variant ``v``, or an error naming the nearest ids."""
+    if not isinstance(answer_id, str):
+        raise InputError(
+            "answer_id", _v._describe(answer_id), "an answer id (text) such as '14.6a.Rf'"
+        )
+    if answer_id not in v.answers:
+        same = [a for a in v.answers if a.lower() == answer_id.strip().lower()]
+        near = same or difflib.get_close_matches(answer_id, list(v.answers), n=3, cutoff=0.5)
+        hint = f" (did you mean {', '.join(map(repr, near))}?)" if near else ""
+        raise InputError(
+            "answer_id",
+            answer_id,
+            "an answer id of problems 14.1-14.11 such as '14.6a.Rf'"
+            + hint
+            + "; python -m tractorlib homework lists them",
+        )
+    return v.answers[answer_id]
+
+
+def _number(value):
+    """``value`` as a float if it is a real number (not text, a bool, a list ...), else None."""
+    if isinstance(value, (bool, np.bool_, str, bytes)):
+        return None
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, numbers.Real):
+        return float(value)
+    return None
+
+
+def _what_was_given(value):
+    if isinstance(value, (str, bytes)):
+        return f"the text {value!r}"
+    if isinstance(value, (bool, np.bool_)):
+        return f"{bool(value)} (a yes/no)"
+    return f"a {type(value).__name__}"
 
 
 def _verdict(value, expected):
@@ -109,8 +177,8 @@ def _verdict(value, expected):
             return value
         if isinstance(value, str) and value.strip().lower() in _YES | _NO:
             return value.strip().lower() in _YES
-        if hasattr(value, "__bool__") and not isinstance(value, (str, float, int)):
-            return bool(value)  # numpy bool
+        if isinstance(value, np.bool_):
+            return bool(value)
         return None
     if isinstance(value, str):
         return value.strip().lower()
@@ -139,9 +207,7 @@ _VERDICT_HINTS = {
 
 
 def _check(v, answer_id, value):
-    if answer_id not in v.answers:
-        raise KeyError(f"no answer {answer_id!r}; one of {sorted(v.answers)}")
-    ans = v.answers[answer_id]
+    ans = _answer(v, answer_id)
     if value is Ellipsis or value is None:
         return CheckResult(answer_id, None, None, message=f"{answer_id}: no answer yet")
     expected = ans.computed
@@ -156,16 +222,16 @@ def _check(v, answer_id, value):
             "correct" if ok else "not right" + (f"; hint: {hint}" if hint else "")
         )
         return CheckResult(answer_id, value, ok, message=msg, hint=hint)
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
+    x = _number(value)
+    unit = f" {ans.unit}" if ans.unit else ""
+    if x is None:
         return CheckResult(
             answer_id,
             value,
             False,
-            message=f"{answer_id}: give a number in {ans.unit or '(no unit)'}",
+            message=f"{answer_id}: give a number in {ans.unit or '(no unit)'}, "
+            f"not {_what_was_given(value)}",
         )
-    unit = f" {ans.unit}" if ans.unit else ""
     if not math.isfinite(x):
         return CheckResult(
             answer_id, value, False, message=f"{answer_id}: {x} is not a finite number"
@@ -206,6 +272,22 @@ def check(answer_id, value, variant=None):
     Returns
     -------
     CheckResult
+        Never an exception for what the student typed (see the module notes).
+
+    Raises
+    ------
+    InputError
+        ``answer_id`` is not an answer id, or ``variant`` not a seed (an int), a Variant
+        or None.
+
+    Examples
+    --------
+    >>> print(check("14.6a.Rf", "34.18").message)
+    14.6a.Rf: give a number in kN, not the text '34.18'
+    >>> check("14.6a.RF", 34.18)
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: answer_id = '14.6a.RF' is invalid: must be an answer id of problems 14.1-14.11 such as '14.6a.Rf' (did you mean '14.6a.Rf'?); python -m tractorlib homework lists them
     """
     return _check(_as_variant(variant), answer_id, value)
 
@@ -217,8 +299,40 @@ def seed_for(student, assignment):
     >>> seed_for("alice", "hw14") == seed_for("alice", "hw14") != seed_for("bob", "hw14")
     True
     """
+    student = check_student(student)
+    assignment = check_assignment(assignment)
     digest = hashlib.sha256(f"{assignment}\x1f{student}".encode()).hexdigest()
     return int(digest[:12], 16)
+
+
+#: Longest student id and assignment name accepted (characters).
+NAME_LIMIT = 200
+
+
+def _name(name, value, what):
+    if not isinstance(value, str) or not value.strip() or len(value) > NAME_LIMIT:
+        raise InputError(
+            name, _v._describe(value), f"{what}: non-empty text of at most 200 characters"
+        )
+    if any(ord(c) < 32 for c in value):
+        raise InputError(name, value, f"{what} without control characters (newlines, tabs)")
+    return value
+
+
+def check_student(student):
+    """A student id: non-empty text (at most 200 characters, no control characters).
+
+    >>> check_student(None)
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: student = None is invalid: must be a student id: non-empty text of at most 200 characters
+    """
+    return _name("student", student, "a student id")
+
+
+def check_assignment(assignment):
+    """An assignment name: non-empty text (at most 200 characters, no control characters)."""
+    return _name("assignment", assignment, "an assignment name")
 
 
 @dataclass
@@ -257,13 +371,13 @@ class Session:
         return statement(number, self.variant)
 
     def _record(self, answer_id, value):
+        x = _number(value)
         if isinstance(value, (bool, str)):
             stored = value
+        elif x is not None and math.isfinite(x):
+            stored = x
         else:
-            try:
-                stored = float(value)
-            except (TypeError, ValueError):
-                stored = repr(value)
+            stored = repr(value)[:200]
         row = {
             "student": self.student,
             "assignment": self.assignment,
@@ -282,10 +396,22 @@ def session(student=None, assignment=None, feedback=True, seed=None):
     """Start a :class:`Session`. A student and assignment give the seed of
     :func:`seed_for`; neither gives the book's data (or ``seed`` if given).
 
+    Parameters
+    ----------
+    student, assignment : str or None -- both or neither (each non-empty text)
+    feedback : bool
+    seed : int or None -- the variant without a student (ignored with one)
+
     >>> s = session("alice", "hw14", feedback=False)
     >>> print(s.check("14.1a.l", 1.0).message)
     14.1a.l: recorded
     """
-    if student is not None:
-        seed = seed_for(str(student), str(assignment))
+    feedback = _v.flag("feedback", feedback)
+    if seed is not None:
+        seed = _v.integer("seed", seed)
+    if student is not None or assignment is not None:
+        if student is None:
+            raise InputError("student", None, "a student id with an assignment name")
+        student, assignment = check_student(student), check_assignment(assignment)
+        seed = seed_for(student, assignment)
     return Session(student, assignment, seed, feedback)

@@ -21,6 +21,12 @@ writes ``DIR/grades.csv`` (``student,answer_id,submitted,key,correct``). A noteb
 setup cell or statements were altered, whose answer cells were removed, or whose checks
 ran under another variant is reported as TAMPERED and not graded (``correct`` empty).
 
+Files that are missing, unreadable or malformed (the roster, ``assignment.json``, the
+key, a returned notebook) raise :class:`~tractorlib.errors.DataFileError` naming the path
+(a returned notebook that cannot be read is reported in the grades instead, so one broken
+file does not stop the class); other bad arguments raise
+:class:`~tractorlib.errors.InputError` naming the argument.
+
 >>> safe_name("Ann O'Neil/2")
 'Ann_O_Neil_2'
 """
@@ -30,46 +36,147 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
 import re
 import tempfile
 import time
 from pathlib import Path
 
-__all__ = ["assign", "grade", "add_commands", "safe_name", "grade_value"]
+from .. import _validate as _v
+from ..errors import DataFileError, InputError
+
+__all__ = ["assign", "grade", "add_commands", "safe_name", "grade_value", "TIMEOUT_RANGE"]
+
+#: Time limit per notebook that ``grade`` accepts, s.
+TIMEOUT_RANGE = (1.0, 3600.0)
 
 
 def safe_name(student):
     """A file name for a student id."""
-    return re.sub(r"[^A-Za-z0-9._-]+", "_", str(student)).strip("_") or "student"
+    from .checking import check_student
+
+    return re.sub(r"[^A-Za-z0-9._-]+", "_", check_student(student)).strip("_") or "student"
+
+
+def _path(name, value):
+    """A path argument (text or path-like) as a Path."""
+    if isinstance(value, (str, os.PathLike)) and str(value).strip():
+        return Path(value)
+    raise InputError(name, _v._describe(value), "a path (text or a pathlib.Path)")
+
+
+def _read_text(path, what, hint=""):
+    """The UTF-8 text of ``path``, or a DataFileError naming it."""
+    if not path.is_file():
+        raise DataFileError.not_found(path, what, hint)
+    try:
+        return path.read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        raise DataFileError(
+            path, "(file)", "UTF-8 text", message=f"{path}: {what} is not UTF-8 text"
+        ) from None
+    except OSError as err:
+        raise DataFileError(
+            path,
+            "(file)",
+            "a readable file",
+            message=f"{path}: cannot read the {what}: {err.strerror}",
+        ) from None
+
+
+def _csv_rows(path, what, columns):
+    text = _read_text(path, what)
+    try:
+        rows = list(csv.DictReader(text.splitlines()))
+    except csv.Error as err:
+        raise DataFileError(
+            path, "(file)", "a CSV file", message=f"{path}: {what} is not valid CSV ({err})"
+        ) from None
+    missing = [c for c in columns if not rows or c not in rows[0]]
+    if missing:
+        raise DataFileError(
+            path,
+            "(header)",
+            "columns " + ", ".join(columns),
+            message=f"{path}: {what} needs the column(s) {', '.join(map(repr, missing))} and one row or more",
+        )
+    for k, r in enumerate(rows, start=2):
+        if any(r.get(c) is None for c in columns):
+            raise DataFileError(
+                path,
+                f"line {k}",
+                "a value in every column",
+                message=f"{path}: line {k} of the {what} has missing values",
+            )
+    return rows
 
 
 def _read_roster(path):
-    with open(path, newline="", encoding="utf-8") as fh:
-        rows = list(csv.DictReader(fh))
-    if not rows or "student" not in rows[0]:
-        raise SystemExit(f"{path}: a CSV with a 'student' column is needed")
+    path = _path("roster", path)
+    rows = _csv_rows(path, "roster", ["student"])
     students = [r["student"].strip() for r in rows if r["student"].strip()]
+    if not students:
+        raise DataFileError(
+            path,
+            "student",
+            "at least one student id",
+            message=f"{path}: the roster lists no student",
+        )
+    from .checking import check_student
+
+    for k, s in enumerate(students):
+        try:
+            check_student(s)
+        except InputError as err:
+            raise DataFileError(
+                path, "student", "student ids", message=f"{path}: student {k + 1}: {err}"
+            ) from None
     if len(set(map(safe_name, students))) != len(students):
-        raise SystemExit(f"{path}: student ids must be unique (after making file names)")
+        raise DataFileError(
+            path,
+            "student",
+            "unique ids",
+            message=f"{path}: student ids must be unique (after making file names)",
+        )
     return students
 
 
 def assign(roster, out, problems=None, assignment=None, feedback=True):
     """Write the notebooks, the key and ``assignment.json`` (see the module notes).
 
+    Parameters
+    ----------
+    roster : path -- CSV file with a ``student`` column (UTF-8)
+    out : path -- output directory (created; must not be a file)
+    problems : str or list of str, optional -- ``"14.4-14.7"``; default all
+    assignment : str, optional -- the assignment name (part of every seed)
+    feedback : bool
+
     Returns
     -------
     dict -- the contents of ``assignment.json``
+
+    Raises
+    ------
+    DataFileError
+        The roster is missing, unreadable or malformed (names the path).
+    InputError
+        Another argument is invalid (names it).
     """
     import nbformat
 
-    from .checking import seed_for
-    from .notebook import answer_ids, instructor_notebook, parse_problems, student_notebook
+    from .checking import check_assignment, seed_for
+    from .notebook import _problems, answer_ids, instructor_notebook, student_notebook
     from .variants import variant
 
-    out = Path(out)
+    out = _path("out", out)
+    if out.exists() and not out.is_dir():
+        raise InputError("out", str(out), "a directory (this is a file)")
+    feedback = _v.flag("feedback", feedback)
+    problems = _problems(problems)
+    if assignment is not None:
+        assignment = check_assignment(assignment)
     students = _read_roster(roster)
-    problems = parse_problems(problems)
     assignment = assignment or f"ch14-{problems[0]}-{problems[-1]}"
     (out / "students").mkdir(parents=True, exist_ok=True)
     (out / "instructor").mkdir(parents=True, exist_ok=True)
@@ -109,27 +216,66 @@ def grade_value(answer_id, submitted, key):
     >>> grade_value("14.6a.Rf", 34.5, "34.178"), grade_value("14.4b.traction_sufficient", "no", "False")
     (True, True)
     """
-    from .checking import _verdict, tolerance
+    from .checking import _answer, _number, _verdict, tolerance
     from .variants import variant
 
-    book = variant(None).answers[answer_id]
+    book = _answer(variant(None), answer_id)
+    if not isinstance(key, str):
+        raise InputError("key", _v._describe(key), "the key's value as text (from answer_key.csv)")
     if isinstance(book.computed, bool):
         return _verdict(submitted, True) is (key == "True")
     if isinstance(book.computed, str):
         return isinstance(submitted, str) and submitted.strip().lower() == key
+    x = _number(submitted)
     try:
-        x, k = float(submitted), float(key)
-    except (TypeError, ValueError):
+        k = float(key)
+    except ValueError:
+        raise InputError("key", key, f"a number for the numeric answer {answer_id}") from None
+    if x is None or not math.isfinite(x) or not math.isfinite(k):
         return False
-    return math.isfinite(x) and abs(x - k) <= tolerance(book, k) * (1 + 1e-9)
+    return abs(x - k) <= tolerance(book, k) * (1 + 1e-9)
 
 
 def _read_key(path):
+    from .checking import _answer
+    from .variants import variant
+
     key = {}
-    with open(path, newline="", encoding="utf-8") as fh:
-        for r in csv.DictReader(fh):
-            key.setdefault(r["student"], {})[r["answer_id"]] = r["value"]
+    book = variant(None)
+    for k, r in enumerate(_csv_rows(path, "answer key", ["student", "answer_id", "value"]), 2):
+        try:
+            _answer(book, r["answer_id"])
+        except InputError:
+            raise DataFileError(
+                path,
+                f"line {k}",
+                "an answer id",
+                message=f"{path}: line {k}: no answer {r['answer_id']!r}",
+            ) from None
+        key.setdefault(r["student"], {})[r["answer_id"]] = r["value"]
     return key
+
+
+def _read_meta(directory):
+    path = directory / "assignment.json"
+    hint = "pass the directory written by 'python -m tractorlib assign'"
+    text = _read_text(path, "assignment file", hint)
+    try:
+        meta = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise DataFileError(
+            path, "(file)", "JSON", message=f"{path}: not valid JSON ({err.msg}, line {err.lineno})"
+        ) from None
+    ok = isinstance(meta, dict) and isinstance(meta.get("assignment"), str)
+    ok = ok and isinstance(meta.get("problems"), list) and isinstance(meta.get("students"), dict)
+    if not ok or not isinstance(meta.get("feedback"), bool):
+        raise DataFileError(
+            path,
+            "(file)",
+            "keys assignment, problems, feedback, students",
+            message=f"{path}: expected the keys 'assignment', 'problems', 'feedback' and 'students' written by assign",
+        )
+    return meta
 
 
 def _tampering(nb, expected):
@@ -196,19 +342,50 @@ def _execute(nb, record, timeout, workdir):
 def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, echo=print):
     """Execute and grade every student's returned notebook; writes ``grades.csv``.
 
+    Parameters
+    ----------
+    directory : path -- the directory written by :func:`assign`
+    key_path : path, optional -- default ``directory/answer_key.csv``
+    submissions : path, optional -- folder of returned notebooks (default
+        ``directory/students``)
+    timeout : float, s -- time limit per notebook, 1 ... 3600 s
+    out : path, optional -- the grades file (default ``directory/grades.csv``)
+    echo : callable -- called with one line per student (``print``; ``None``: silent)
+
     Returns
     -------
     dict student -> {"correct": int, "total": int, "no_answer": int, "status": str}
+
+    Raises
+    ------
+    DataFileError
+        ``assignment.json`` or the key is missing, unreadable or malformed (names the
+        path). A returned notebook that cannot be read is graded 0 with the reason.
+    InputError
+        Another argument is invalid (names it).
     """
-    import nbformat
 
     from .checking import seed_for
     from .notebook import student_notebook
 
-    directory = Path(directory)
-    meta = json.loads((directory / "assignment.json").read_text(encoding="utf-8"))
-    key = _read_key(key_path or directory / "answer_key.csv")
-    subs = Path(submissions) if submissions else directory / "students"
+    directory = _path("directory", directory)
+    if not directory.is_dir():
+        raise DataFileError.not_found(
+            directory, "assignment directory", "pass the directory written by assign"
+        )
+    timeout = _v.in_range("timeout", timeout, *TIMEOUT_RANGE, "s", scalar=True)
+    if echo is None:
+        echo = _silent
+    elif not callable(echo):
+        raise InputError("echo", _v._describe(echo), "a function of one line (or None)")
+    meta = _read_meta(directory)
+    key = _read_key(
+        _path("key_path", key_path) if key_path is not None else directory / "answer_key.csv"
+    )
+    subs = _path("submissions", submissions) if submissions is not None else directory / "students"
+    if not subs.is_dir():
+        raise DataFileError.not_found(subs, "folder of returned notebooks")
+    out = _path("out", out) if out is not None else None
     rows, summary = [], {}
     for student, expected_key in key.items():
         info = meta["students"].get(student)
@@ -217,8 +394,9 @@ def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, ec
         status, notes, submitted = "", [], {}
         if info is None or not path.exists():
             status = "no notebook returned" if info else "not in assignment.json"
+        elif (nb := _read_notebook(path)) is None:
+            status = f"unreadable notebook {path} (not a Jupyter notebook)"
         else:
-            nb = nbformat.read(path, as_version=4)
             expected = student_notebook(
                 student, meta["assignment"], meta["problems"], meta["feedback"]
             )
@@ -282,6 +460,20 @@ def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, ec
         w.writeheader()
         w.writerows(rows)
     return summary
+
+
+def _silent(line):
+    """``echo`` that prints nothing."""
+
+
+def _read_notebook(path):
+    """The returned notebook, or None if it cannot be read as one."""
+    import nbformat
+
+    try:
+        return nbformat.read(path, as_version=4)
+    except Exception:  # any malformed file: reported in the grades, never a traceback
+        return None
 
 
 def _need_jupyter():

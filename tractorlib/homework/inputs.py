@@ -16,13 +16,15 @@ agree field for field.
 from __future__ import annotations
 
 import dataclasses
+import difflib
 from dataclasses import dataclass, fields
 from functools import lru_cache
 
+from .. import _validate as v
 from .. import measurement
 from ..errors import InputError
 from ..stability import FrontLoader
-from ..tractor import Hitch, load_tractor
+from ..tractor import Hitch, Tractor, load_tractor
 from ..units import deg, kN, kPa, mm
 
 __all__ = ["HomeworkInputs", "BOOK", "homework_tractor", "mass_properties"]
@@ -34,6 +36,14 @@ class HomeworkInputs:
 
     Field names end in their unit (``_kN``, ``_mm``, ``_deg``, ``_s``, ``_kPa``,
     ``_kN_per_rad``, ``_m``, ``_N``); plain names are ratios, gears or kg m^2.
+
+    Every value is a single real number kept as a float (the gears ``int`` 1 ... 15);
+    their physical ranges are checked where they are used, by the library's functions.
+
+    >>> HomeworkInputs(gear_14_5=3.5)
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: gear_14_5 = 3.5 is invalid: must be an integer 1..15
     """
 
     # 14.1 weighing (static loaded radii)
@@ -79,6 +89,15 @@ class HomeworkInputs:
     loader_ahead_m: float = 2.0
     loader_above_m: float = 1.75
 
+    def __post_init__(self):
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name in _GEARS:
+                value = v.integer(f.name, value, 1, 15)
+            else:
+                value = v.finite(f.name, value, scalar=True)
+            object.__setattr__(self, f.name, value)
+
     # -- SI views used by the solvers --
     @property
     def drawbar_angle(self):
@@ -109,8 +128,17 @@ class HomeworkInputs:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
     def replace(self, **changes):
-        """A copy with some inputs changed."""
+        """A copy with some inputs changed (an unknown name is an error naming it)."""
+        names = [f.name for f in fields(self)]
+        for name in changes:
+            if name not in names:
+                near = difflib.get_close_matches(name, names, n=1)
+                hint = f" (did you mean {near[0]!r}?)" if near else ""
+                raise InputError(name, changes[name], "an input of HomeworkInputs" + hint)
         return dataclasses.replace(self, **changes)
+
+
+_GEARS = ("gear_14_5", "gear_14_6")
 
 
 #: The book's inputs (the default variant).
@@ -133,6 +161,8 @@ def mass_properties(inputs, base):
     >>> round(p["cg_height"] * 1e3, 1)
     191.3
     """
+    v.instance("inputs", inputs, HomeworkInputs, "a HomeworkInputs")
+    v.instance("base", base, Tractor, "a Tractor")
     g, big_l = base.gravity, base.wheelbase
     rf, rr = inputs.level_front_kN * kN, inputs.level_rear_kN * kN
     weight = rf + rr
@@ -174,6 +204,9 @@ def homework_tractor(inputs=BOOK, deflection=None):
     >>> homework_tractor() == load_tractor()
     True
     """
+    v.instance("inputs", inputs, HomeworkInputs, "a HomeworkInputs")
+    if deflection is not None:
+        v.choice("deflection", deflection, ("handbook",))
     base = _base_tractor(deflection)
     std = Hitch(inputs.hitch_behind_mm * mm, inputs.hitch_below_mm * mm)
     raised = Hitch(

@@ -160,8 +160,22 @@ UNIT_SLIPS = {
 
 
 def solve_each(tractor, inputs):
-    """Every problem solved on its own (a problem that cannot be solved is left out)."""
+    """Every problem solved on its own (a problem that cannot be solved is left out).
+
+    Parameters
+    ----------
+    tractor : Tractor
+        The tractor the problems are set on.
+    inputs : tractorlib.homework.inputs.HomeworkInputs
+        Each problem's inputs.
+    """
+    from .. import _validate
+    from ..tractor import Tractor
     from . import _REGISTRY, _load_modules
+    from .inputs import HomeworkInputs
+
+    _validate.instance("tractor", tractor, Tractor, "a Tractor")
+    _validate.instance("inputs", inputs, HomeworkInputs, "HomeworkInputs")
 
     _load_modules()
     out = {}
@@ -318,5 +332,15 @@ def _keep_axles(built, t0, t):
 
 
 def mistaken_answers(v):
-    """answer_id -> [(mistaken value, hint), ...] for the variant ``v`` (cached)."""
+    """answer_id -> [(mistaken value, hint), ...] for the variant ``v`` (cached).
+
+    Parameters
+    ----------
+    v : tractorlib.homework.variants.Variant
+        The variant (from :func:`~tractorlib.homework.variants.variant`).
+    """
+    from .. import _validate
+    from .variants import Variant
+
+    _validate.instance("v", v, Variant, "a homework Variant (from variants.variant)")
     return _mistaken(v)

@@ -25,7 +25,9 @@ import re
 
 import nbformat
 
-from .checking import seed_for
+from .. import _validate as _v
+from ..errors import InputError
+from .checking import _answer, check_assignment, check_student, seed_for
 from .statements import STATEMENTS, statement, vehicle
 from .variants import variant
 
@@ -46,32 +48,55 @@ PLACEHOLDER = "..."
 _ORDER = sorted(STATEMENTS, key=lambda n: int(n.split(".")[1]))
 
 
-def parse_problems(spec=None):
+def parse_problems(problems=None):
     """Problem numbers from ``"14.4-14.7"``, ``"14.1,14.3"`` or None (all).
 
     >>> parse_problems("14.4-14.7")
     ['14.4', '14.5', '14.6', '14.7']
     >>> parse_problems("14.10, 14.2")
     ['14.2', '14.10']
+    >>> parse_problems("14.4-14.x")
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: problems = '14.4-14.x' is invalid: must be problems of 14.1 ... 14.11 such as '14.4-14.7' or '14.1,14.3'
     """
-    if not spec:
+    if problems is None:
         return list(_ORDER)
+    if not isinstance(problems, str):
+        raise InputError("problems", _v._describe(problems), _SPEC)
     out = set()
-    for part in str(spec).split(","):
+    for part in problems.split(","):
         part = part.strip()
-        if "-" in part:
-            lo, hi = (int(x.split(".")[1]) for x in part.split("-"))
-            out.update(f"14.{i}" for i in range(lo, hi + 1))
-        elif part:
-            out.add(part if part.startswith("14.") else f"14.{part}")
+        try:
+            if "-" in part:
+                lo, hi = (_number_of(x) for x in part.split("-"))
+                out.update(f"14.{i}" for i in range(lo, hi + 1))
+            elif part:
+                out.add(f"14.{_number_of(part)}")
+        except ValueError:
+            raise InputError("problems", problems, _SPEC) from None
     bad = sorted(out - set(_ORDER))
-    if bad:
-        raise ValueError(f"no problem {bad}; problems are {_ORDER[0]} ... {_ORDER[-1]}")
+    if bad or not out:
+        raise InputError("problems", problems, _SPEC)
     return [n for n in _ORDER if n in out]
+
+
+_SPEC = "problems of 14.1 ... 14.11 such as '14.4-14.7' or '14.1,14.3'"
+
+
+def _number_of(text):
+    """11 from "14.11" or "11" (ValueError otherwise)."""
+    text = text.strip()
+    if text.startswith("14."):
+        text = text[3:]
+    if not text.isdigit() or len(text) > 2:
+        raise ValueError(text)
+    return int(text)
 
 
 def answer_ids(number):
     """The answer ids of problem ``number`` in order ("14.6" -> 14.6a.Rf, ...)."""
+    number = _v.choice("number", number, tuple(_ORDER))
     pat = re.compile(rf"^{re.escape(number)}[a-z]?\.")
     return [a for a in variant(None).answers if pat.match(a)]
 
@@ -178,7 +203,9 @@ def _setup_source(student, assignment, feedback):
 
 
 def _build(student, assignment, problems, feedback, solutions):
-    seed = seed_for(str(student), str(assignment))
+    student, assignment = check_student(student), check_assignment(assignment)
+    feedback = _v.flag("feedback", feedback)
+    seed = seed_for(student, assignment)
     v = variant(seed)
     title = (
         f"# Homework {assignment}: {student}\n\n"
@@ -244,8 +271,15 @@ def key_table(v, ids=None):
     | 14.1a.l | 1196.5 | mm |
     """
     from .statements import Statement
+    from .variants import Variant
 
-    ids = list(v.answers) if ids is None else ids
+    v = _v.instance("v", v, Variant, "a Variant (tractorlib.homework.variant(seed))")
+    if ids is None:
+        ids = list(v.answers)
+    elif not isinstance(ids, (list, tuple)) or not all(isinstance(a, str) for a in ids):
+        raise InputError("ids", _v._describe(ids), "a list of answer ids")
+    for aid in ids:
+        _answer(v, aid)
     rows = ["| answer | value | unit |", "|---|---|---|"]
     for aid in ids:
         a = v.answers[aid]
@@ -265,6 +299,8 @@ def collapse_solutions(nb):
     >>> collapse_solutions(nb).cells[0].metadata["jupyter"]
     {'source_hidden': True, 'outputs_hidden': True}
     """
+    if not isinstance(nb, nbformat.NotebookNode) or not isinstance(nb.get("cells"), list):
+        raise InputError("nb", _v._describe(nb), "a notebook (nbformat.NotebookNode)")
     for cell in nb.cells:
         tags = cell.metadata.get("tags", [])
         if {"hide-cell", "hide-input", "solution"} & set(tags):
@@ -279,6 +315,8 @@ def collapse_solutions(nb):
 def _problems(problems):
     if problems is None or isinstance(problems, str):
         return parse_problems(problems)
+    if not isinstance(problems, (list, tuple)) or not all(isinstance(p, str) for p in problems):
+        raise InputError("problems", _v._describe(problems), _SPEC + " (or a list of them)")
     return parse_problems(",".join(problems))
 
 
@@ -287,9 +325,16 @@ def student_notebook(student, assignment, problems=None, feedback=True):
 
     Parameters
     ----------
-    student, assignment : str -- the variant seed is :func:`seed_for` of the two
-    problems : str or list, optional -- ``"14.4-14.7"``; default all
+    student, assignment : str -- non-empty text; the variant seed is :func:`seed_for` of
+        the two
+    problems : str or list of str, optional -- ``"14.4-14.7"``; default all
     feedback : bool -- False: ``check`` records without marking
+
+    Raises
+    ------
+    InputError
+        Naming the argument (see :func:`~tractorlib.homework.checking.check_student`,
+        :func:`parse_problems`).
     """
     return _build(student, assignment, _problems(problems), feedback, False)
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .. import _validate as v
 from ..units import kN, mm
 
 __all__ = ["Statement", "statement", "statements", "vehicle", "FORMATS", "STATEMENTS"]
@@ -216,9 +217,9 @@ class Statement:
 
 
 def _fields(v):
-    from .variants import variant as get
+    from .checking import _as_variant
 
-    v = get(None) if v is None else v if hasattr(v, "inputs") else get(v)
+    v = _as_variant(v)
     inp, t = v.inputs, v.tractor
     out = {k: format(getattr(inp, k), spec) for k, spec in FORMATS.items()}
     ratios = t.drivetrain.gear_ratios
@@ -246,12 +247,23 @@ def statement(number, variant=None):
     Returns
     -------
     Statement
+
+    Raises
+    ------
+    InputError
+        ``number`` is not a problem of the chapter, or ``variant`` not a seed (an int),
+        a Variant or None.
+
+    >>> statement("14.12")
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: number = '14.12' is invalid: must be one of '14.1', '14.2', '14.3', '14.4', '14.5', '14.6', '14.7', '14.8', '14.9', '14.10', '14.11', 'vehicle'
     """
-    v, f = _fields(variant)
+    order = sorted(STATEMENTS, key=lambda n: int(n.split(".")[1]))
+    number = v.choice("number", number, (*order, "vehicle"))
+    var, f = _fields(variant)
     if number == "vehicle":
-        return vehicle(v)
-    if number not in STATEMENTS:
-        raise KeyError(f"no problem {number!r}; one of {sorted(STATEMENTS)} or 'vehicle'")
+        return vehicle(var)
     return Statement(number, STATEMENTS[number].format(**f))
 
 

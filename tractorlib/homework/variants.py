@@ -30,6 +30,7 @@ import warnings
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 
+from .. import _validate as _v
 from .. import handling, measurement, stability, statics
 from ..errors import PhysicalLimitError
 from ..tractor import load_tractor
@@ -70,8 +71,11 @@ class Variant:
         return homework_tractor(self.inputs)
 
     def value(self, answer_id):
-        """The computed answer (float, bool or str) for ``answer_id``."""
-        return self.answers[answer_id].computed
+        """The computed answer (float, bool or str) for ``answer_id`` (an
+        :class:`~tractorlib.errors.InputError` naming the nearest ids if there is none)."""
+        from .checking import _answer
+
+        return _answer(self, answer_id).computed
 
     def rows(self):
         """JSON-ready answer rows: id, computed value, unit."""
@@ -128,7 +132,20 @@ def _simulated_measurements(rng, base):
 
 
 def draw_inputs(rng, base=None):
-    """One unchecked draw of every input (see the module notes for the ranges)."""
+    """One unchecked draw of every input (see the module notes for the ranges).
+
+    Parameters
+    ----------
+    rng : random.Random
+        The generator the draw uses (seeded by :func:`variant`).
+    base : Tractor, optional
+        The tractor whose measurements are simulated (default: the homework tractor).
+    """
+    from ..tractor import Tractor
+
+    _v.instance("rng", rng, random.Random, "a random.Random generator")
+    if base is not None:
+        _v.instance("base", base, Tractor, "a Tractor")
     base = load_tractor() if base is None else base
     d = _simulated_measurements(rng, base)
     below = _pick(rng, 250.0, 420.0, 1.0)
@@ -205,17 +222,30 @@ def _solve(inp):
         return answers_by_id(inputs=inp)
 
 
-@lru_cache(maxsize=256)
 def variant(seed=None):
     """The variant for ``seed`` (an int; ``None`` for the book's data). Deterministic.
 
+    Raises
+    ------
+    InputError
+        ``seed`` is not an int (``7.0``, ``"7"`` and ``True`` are refused) or None.
+
     >>> variant(None).value("14.1a.l") == variant().answers["14.1a.l"].computed
     True
+    >>> variant("7")
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: seed = '7' is invalid: must be an integer
     """
+    if seed is not None:
+        seed = _v.integer("seed", seed)  # before the cache: 7 and np.int64(7) are one
+    return _variant(seed)
+
+
+@lru_cache(maxsize=256)
+def _variant(seed):
     if seed is None:
         return Variant(None, BOOK, _solve(BOOK))
-    if isinstance(seed, bool) or not isinstance(seed, int):
-        raise TypeError(f"seed must be an int or None, not {seed!r}")
     rng = random.Random(f"tractorlib-homework-{seed}")
     base = load_tractor()
     for _ in range(MAX_DRAWS):

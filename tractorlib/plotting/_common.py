@@ -10,9 +10,17 @@ import numpy as np
 from ..errors import InputError
 
 
+def _is_axes(ax):
+    from matplotlib.axes import Axes
+
+    return isinstance(ax, Axes)
+
+
 def _axes(ax, figsize=(5.5, 3.2)):
     """The Axes to draw on: ``ax``, or the single Axes of a new figure."""
     if ax is not None:
+        if not _is_axes(ax):
+            raise InputError("ax", _shown(ax), "None or a matplotlib Axes")
         return ax
     import matplotlib.pyplot as plt
 
@@ -26,7 +34,9 @@ def _axes_pair(ax, figsize, sharex=True):
         try:
             first, second = ax
         except (TypeError, ValueError):
-            raise InputError("ax", type(ax).__name__, "None or a pair of Axes") from None
+            first = second = None
+        if not (_is_axes(first) and _is_axes(second)):
+            raise InputError("ax", _shown(ax), "None or a pair of matplotlib Axes")
         return first, second
     import matplotlib.pyplot as plt
 
@@ -89,7 +99,118 @@ def _axes_column(ax, n, figsize):
 
         _, axes = plt.subplots(n, 1, figsize=figsize, sharex=True, layout="constrained")
         return list(np.atleast_1d(axes))
-    axes = [ax] if n == 1 and hasattr(ax, "plot") else list(np.atleast_1d(ax))
-    if len(axes) != n or not all(hasattr(a, "plot") for a in axes):
-        raise InputError("ax", type(ax).__name__, f"None or {n} Axes (one per unit of y)")
+    if n == 1 and _is_axes(ax):
+        return [ax]
+    try:
+        axes = list(np.atleast_1d(np.asarray(ax, dtype=object)))
+    except (TypeError, ValueError):
+        axes = []
+    if len(axes) != n or not all(_is_axes(a) for a in axes):
+        raise InputError("ax", _shown(ax), f"None or {n} matplotlib Axes (one per unit of y)")
     return axes
+
+
+def _shown(value):
+    """``value`` as an error message shows it (short repr or its type)."""
+    from .._validate import _describe
+
+    return _describe(value)
+
+
+def _instance(name, value, paths, what):
+    """``value`` if it is an instance of one of the classes ``paths`` ("module:Class",
+    imported on first use so the plotting modules stay light), else an InputError."""
+    import importlib
+
+    classes = tuple(
+        getattr(importlib.import_module(f"tractorlib.{mod}"), cls)
+        for mod, cls in (p.split(":") for p in paths)
+    )
+    from .._validate import instance
+
+    return instance(name, value, classes, what)
+
+
+def _tractor(tractor, optional=False):
+    if optional and tractor is None:
+        return None
+    return _instance("tractor", tractor, ("tractor:Tractor",), "a Tractor")
+
+
+def _count(name, value, lo, hi):
+    from .._validate import integer
+
+    return integer(name, value, lo, hi)
+
+
+def _sweep(name, values, unit="", most=100_000):
+    """A 1-D array of 1 to ``most`` finite values (the x values of a curve)."""
+    from .._validate import finite
+
+    a = np.atleast_1d(np.asarray(finite(name, values, unit), dtype=float))
+    if a.ndim != 1 or not 1 <= a.size <= most:
+        raise InputError(name, _shown(a), f"1 to {most} values in a 1-D sequence")
+    return a
+
+
+# ------------------------------------------------ inputs of the drawings and animations
+#: Largest drawn displacement, length or coordinate accepted by the sketches, m.
+DRAW_SIZE = 100.0
+#: Most frames an animation may have (each is a rendered image in ``to_jshtml``).
+MAX_FRAMES = 1000
+
+
+def _check_axes(ax):
+    """``ax`` if it is a matplotlib Axes, else an InputError naming ``ax``."""
+    if not _is_axes(ax):
+        raise InputError("ax", _shown(ax), "a matplotlib Axes")
+    return ax
+
+
+def _state(pitch=0.0, bounce=0.0, slope=0.0, optional=()):
+    """Checked pose of a sketch (floats; None stays None for the names in ``optional``):
+    abs(pitch) <= 2 pi rad, abs(bounce) <= 100 m, abs(slope) < pi/2 rad."""
+    from .. import _validate as v
+
+    out = []
+    for name, value, lo, hi, unit, open_ in (
+        ("pitch", pitch, -2 * math.pi, 2 * math.pi, "rad", False),
+        ("bounce", bounce, -DRAW_SIZE, DRAW_SIZE, "m", False),
+        ("slope", slope, -math.pi / 2, math.pi / 2, "rad", True),
+    ):
+        if value is not None or name not in optional:
+            value = float(v.in_range(name, value, lo, hi, unit, open_, open_, scalar=True))
+        out.append(value)
+    return out
+
+
+def _style(color, linestyle, alpha):
+    """Checked line style of a sketch: a matplotlib colour, a line style, 0 <= alpha <= 1."""
+    from matplotlib.colors import is_color_like
+
+    from .. import _validate as v
+
+    if isinstance(color, (bool, np.bool_)) or not is_color_like(color):
+        raise InputError("color", _shown(color), "a matplotlib colour ('C0', 'k', '0.5', ...)")
+    v.choice("linestyle", linestyle, ("-", "--", "-.", ":", "solid", "dashed", "dashdot", "dotted"))
+    return float(v.in_range("alpha", alpha, 0.0, 1.0, scalar=True))
+
+
+def _text(name, value):
+    """None or a string of at most 200 characters (a title, a label)."""
+    if value is None or (isinstance(value, str) and len(value) <= 200):
+        return value
+    raise InputError(name, _shown(value), "None or a text of at most 200 characters")
+
+
+def _flags(**named):
+    from .. import _validate as v
+
+    return [v.flag(name, value) for name, value in named.items()]
+
+
+def _frames(frames, interval):
+    """Checked frame count (2..MAX_FRAMES) and frame interval (an integer 1 to 10 000 ms)."""
+    from .. import _validate as v
+
+    return v.integer("frames", frames, 2, MAX_FRAMES), v.integer("interval", interval, 1, 10_000)

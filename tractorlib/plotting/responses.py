@@ -8,8 +8,19 @@ import math
 
 import numpy as np
 
+from .. import _validate as v
 from ..errors import InputError
-from ._common import _DEG, _axes, _axes_column, _axes_pair, _quantity
+from ._common import (
+    _DEG,
+    _axes,
+    _axes_column,
+    _axes_pair,
+    _count,
+    _instance,
+    _quantity,
+    _sweep,
+    _tractor,
+)
 
 __all__ = [
     "plot_rearward_pitch",
@@ -40,6 +51,7 @@ def plot_rearward_pitch(res, ax=None):
     list of Artist -- the history line, the static-instability line and (if the clutch was
     released) the release line
     """
+    _instance("res", res, ("rearward:RearwardPitchResult",), "a RearwardPitchResult")
     ax = _axes(ax)
     lines = ax.plot(res.t, np.degrees(res.theta), label="pitch angle")
     lines.append(
@@ -63,9 +75,9 @@ def critical_rate_curves(tractor, slopes, ax=None, points=141):
     Parameters
     ----------
     tractor : Tractor
-    slopes : sequence of float, rad
+    slopes : sequence of float, rad -- 1 to 50 slopes, each abs < pi/2
     ax : Axes, optional
-    points : int -- points per curve
+    points : int -- points per curve, 2 to 10 000
 
     Returns
     -------
@@ -82,9 +94,14 @@ def critical_rate_curves(tractor, slopes, ax=None, points=141):
     """
     from ..rearward import critical_pitch_rate, static_instability_angle
 
+    _tractor(tractor)
+    betas = _sweep("slopes", slopes, "rad", most=50)
+    half = math.pi / 2
+    v.in_range("slopes", betas, -half, half, "rad", lo_open=True, hi_open=True)
+    points = _count("points", points, 2, 10_000)
     ax = _axes(ax)
     lines = []
-    for beta in np.atleast_1d(np.asarray(slopes, float)):
+    for beta in betas:
         top = max(float(static_instability_angle(tractor, beta)), 0.0)
         theta = np.linspace(0.0, top, points)
         rate = critical_pitch_rate(tractor, theta, beta)
@@ -116,7 +133,7 @@ def plot_natural_modes(modes, ax=None, tractor=None, amplitude=0.15):
     modes : NaturalModes -- one set (from scalar spring rates), every mode stable
     ax : Axes (or a pair with ``tractor``), optional
     tractor : Tractor, optional
-    amplitude : float, m -- drawn displacement (a visual exaggeration)
+    amplitude : float, m -- drawn displacement (a visual exaggeration), 0 < amplitude <= 10
 
     Returns
     -------
@@ -131,6 +148,9 @@ def plot_natural_modes(modes, ax=None, tractor=None, amplitude=0.15):
     'position ahead of the CG x (m)'
     >>> plt.close("all")
     """
+    _instance("modes", modes, ("bounce_pitch:NaturalModes",), "a NaturalModes")
+    _tractor(tractor, optional=True)
+    amplitude = v.in_range("amplitude", amplitude, 0.0, 10.0, "m", lo_open=True, scalar=True)
     shapes = modes.shapes  # checks: one set, stable
     if tractor is not None:
         from ..drawing import draw_mode_shape
@@ -180,6 +200,7 @@ def plot_mode_frames(frames, ax=None):
     6
     >>> plt.close("all")
     """
+    _instance("frames", frames, ("bounce_pitch:ModeFrames",), "a ModeFrames")
     pair = _axes_pair(ax, (6, 5))
     lines = []
     for j, a in enumerate(pair):
@@ -212,6 +233,7 @@ def plot_frequency_response(resp, ax=None):
     'excitation frequency f (Hz)'
     >>> plt.close("all")
     """
+    _instance("resp", resp, ("ride_forced:FrequencyResponse",), "a FrequencyResponse")
     f, u = np.asarray(resp.frequency), np.asarray(resp.speed)
     if f.ndim != 1:
         raise InputError("response", f"a sweep of shape {f.shape}", "a 1-D sweep to plot")
@@ -251,6 +273,7 @@ def plot_ride_response(resp, ax=None):
     ['rise (mm)', 'pitch, nose-up (deg)']
     >>> plt.close("all")
     """
+    _instance("resp", resp, ("ride_forced:RideResponse",), "a RideResponse")
     top, bottom = _axes_pair(ax, (6, 4.4))
     lines = top.plot(resp.t, -resp.z * 1e3, label="CG")
     lines += top.plot(resp.t, -resp.z_gf * 1e3, ls="--", color="0.4", lw=1, label="ground, front")
@@ -281,6 +304,7 @@ def plot_step_steer(resp, ax=None):
     'yaw rate r (rad/s)'
     >>> plt.close("all")
     """
+    _instance("resp", resp, ("handling:StepSteerResponse",), "a StepSteerResponse")
     ax = _axes(ax, (5.5, 3))
     lines = ax.plot(resp.t, resp.r, label="yaw rate r")
     lines.append(ax.axhline(resp.r_ss, ls="--", color="k", lw=0.8, label="steady state (14.52)"))
@@ -294,18 +318,27 @@ def plot_step_steer(resp, ax=None):
     return lines
 
 
+_SYSTEMS = ("tractor:Tractor", "handling:BicycleModel")
+_SYSTEM = "a Tractor, a BicycleModel or a dict label -> one of those"
+
+
 def _systems(systems):
-    if isinstance(systems, dict):
-        return list(systems.items())
-    return [(None, systems)]
+    named = list(systems.items()) if isinstance(systems, dict) else [(None, systems)]
+    if not named or len(named) > 20:
+        raise InputError("systems", v._describe(systems), "1 to 20 systems")
+    for label, system in named:
+        if label is not None and not isinstance(label, str):
+            raise InputError("systems", v._describe(systems), "labels that are strings")
+        _instance("systems", system, _SYSTEMS, _SYSTEM)
+    return named
 
 
 def _speed_curves(systems, speed, ax, y_of, ylabel):
     """One curve ``y_of(system, u)`` against the speed ``u`` per system, labelled (with a
     legend) when ``systems`` is a dict; returns the axes and the lines."""
-    ax = _axes(ax)
-    u = np.asarray(speed, float)
     named = _systems(systems)
+    u = _sweep("speed", speed, "m/s")
+    ax = _axes(ax)
     lines = []
     for label, system in named:
         lines += ax.plot(u, y_of(system, u), label=label)
@@ -321,9 +354,9 @@ def steer_angle_curves(systems, speed, radius, ax=None):
 
     Parameters
     ----------
-    systems : Tractor, BicycleModel, or dict label -> either
-    speed : array_like, m/s
-    radius : float, m -- the CG's circle
+    systems : Tractor, BicycleModel, or dict label -> either (1 to 20)
+    speed : array_like, m/s -- 1-D, 0 <= u <= 1000
+    radius : float, m -- the CG's circle, 0 < R <= 1e6 (a single number)
     ax : Axes, optional
 
     Returns
@@ -341,6 +374,8 @@ def steer_angle_curves(systems, speed, radius, ax=None):
     """
     from ..handling import steady_state_steer
 
+    radius = v.in_range("radius", radius, 0.0, 1e6, "m", lo_open=True, scalar=True)
+
     def steer_deg(system, u):
         return np.degrees(steady_state_steer(system, u, radius))
 
@@ -355,8 +390,8 @@ def stability_curves(systems, speed, ax=None, yaw_inertia=None):
 
     Parameters
     ----------
-    systems : Tractor, BicycleModel, or dict label -> either
-    speed : array_like, m/s, > 0
+    systems : Tractor, BicycleModel, or dict label -> either (1 to 20)
+    speed : array_like, m/s -- 1-D, 1e-3 <= u <= 1000
     ax : Axes, optional
     yaw_inertia : float, None or "pitch" -- see :mod:`tractorlib.handling`
 
@@ -391,8 +426,9 @@ def overturn_speed_curves(tractor, radius, loaders=None, ax=None):
     Parameters
     ----------
     tractor : Tractor
-    radius : array_like, m
+    radius : array_like, m -- 1-D, rear_tread/2 < R <= 1e6
     loaders : dict label -> FrontLoader or None, optional -- default ``{"no loader": None}``
+        (1 to 20 entries)
     ax : Axes, optional
 
     Returns
@@ -410,10 +446,20 @@ def overturn_speed_curves(tractor, radius, loaders=None, ax=None):
     """
     from ..lateral import overturn_speed
 
+    _tractor(tractor)
+    r = _sweep("radius", radius, "m")
+    loaders = {"no loader": None} if loaders is None else loaders
+    if not isinstance(loaders, dict) or not 1 <= len(loaders) <= 20:
+        raise InputError("loaders", v._describe(loaders), "None or a dict label -> FrontLoader")
+    for label, loader in loaders.items():
+        if not isinstance(label, str):
+            raise InputError("loaders", v._describe(loaders), "labels that are strings")
+        if loader is not None:
+            _instance("loaders", loader, ("lateral:FrontLoader",), "FrontLoader or None values")
+    overturn_speed(tractor, r)  # checks the radii
     ax = _axes(ax)
-    r = np.asarray(radius, float)
     lines = []
-    for label, loader in (loaders or {"no loader": None}).items():
+    for label, loader in loaders.items():
         lines += ax.plot(r, overturn_speed(tractor, r, loader), label=label)
     ax.set_xlabel("turn radius R (m)")
     ax.set_ylabel("overturn speed u_s (m/s)")
@@ -467,10 +513,16 @@ def plot_simulation(sim, channels=("travel_speed", "theta", "R_f", "R_r"), ax=No
     ['pitch theta (deg)', 'R_f (kN)']
     >>> plt.close("all")
     """
-    names = [channels] if isinstance(channels, str) else list(channels)
+    _instance("sim", sim, ("simulation:Simulation",), "a Simulation")
+    try:
+        names = [channels] if isinstance(channels, str) else list(channels)
+    except TypeError:
+        names = None
+    if not names or len(names) > 12:
+        raise InputError("channels", v._describe(channels), "1 to 12 channel names")
     for name in names:
-        if name not in sim.channels:
-            raise InputError("channel", repr(name), f"one of {sorted(sim.channels)}")
+        if not isinstance(name, str) or name not in sim.channels:
+            raise InputError("channels", v._describe(name), f"names from {sorted(sim.channels)}")
     axes = _axes_column(ax, len(names), (7, 1.2 + 1.5 * len(names)))
     t_open = sim.events.get("declutch_time")
     if t_open is not None and not t_open > sim.t[0]:

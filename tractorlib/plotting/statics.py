@@ -13,8 +13,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import _validate as v
 from ..errors import InputError
-from ._common import _LIMIT, _UNIT_WORD, _axes, _axes_column, _quantity
+from ._common import _LIMIT, _UNIT_WORD, _axes, _axes_column, _instance, _quantity, _sweep
+
+_SWEEPS = (
+    "reactions:AxleReactions",
+    "reactions:StabilityLimit",
+    "forces:ForceSolution",
+    "operating:OperatingPoint",
+)
 
 __all__ = [
     "plot_statics_sweep",
@@ -76,6 +84,9 @@ def plot_statics_sweep(res, x="drawbar_pull", y=None, ax=None):
     ['front reaction R_f', 'rear reaction R_r', 'traction exhausted (eq. 14.22)']
     >>> plt.close("all")
     """
+    _instance(
+        "res", res, _SWEEPS, "an AxleReactions, StabilityLimit, ForceSolution or OperatingPoint"
+    )
     status = np.asarray(getattr(res, "status", "ok"))
     kind = type(res).__name__
     if status.ndim != 1:
@@ -85,16 +96,32 @@ def plot_statics_sweep(res, x="drawbar_pull", y=None, ax=None):
             "a 1-D array sweep to plot (e.g. drawbar_pull=np.linspace(0, 100e3, 51)); "
             "draw a single point with tractorlib.drawing.free_body_diagram(tractor, result)",
         )
-    xname, xs = (x, getattr(res, x, None)) if isinstance(x, str) else x
+    if isinstance(x, str):
+        xname, xs = x, getattr(res, x, None)
+    elif isinstance(x, (tuple, list)) and len(x) == 2 and isinstance(x[0], str):
+        xname, xs = x
+    else:
+        xname, xs = None, None
+    try:
+        xs = None if xs is None else np.asarray(v.finite("x", xs), dtype=float)
+    except InputError:
+        xs = None
     if xs is None or np.shape(xs) != status.shape:
-        raise InputError("x", repr(x), f"a field of {kind} or (name, {status.size} values)")
-    xs = np.asarray(xs, dtype=float)
+        raise InputError("x", v._describe(x), f"a field of {kind} or (name, {status.size} values)")
     if np.ptp(xs) == 0:
         raise InputError("x", f"{xname} (constant here)", "the swept input, e.g. ('slope', s)")
     xlabel, xunit, kx = _quantity(xname)
     xs = xs * kx
     groups = {}
-    for name in [y] if isinstance(y, str) else list(y or _default_y(res)):
+    try:
+        names = [y] if isinstance(y, str) else list(_default_y(res) if y is None else y)
+    except TypeError:
+        names = []
+    fields = set(vars(res)) | {n for n in dir(type(res)) if not n.startswith("_")}
+    good = [n for n in names if isinstance(n, str) and n in fields]
+    if not names or len(good) != len(names) or len(names) > 12:
+        raise InputError("y", v._describe(y), f"None or 1 to 12 field names of {kind}")
+    for name in names:
         groups.setdefault(_quantity(name)[1], []).append(name)
     axes = _axes_column(ax, len(groups), (6, 1.2 + 1.9 * len(groups)))
     ok = status == "ok"
@@ -135,8 +162,8 @@ def traction_ratio_curves(mobility_numbers, slip=None, ax=None):
 
     Parameters
     ----------
-    mobility_numbers : sequence of float -- B_n
-    slip : array_like, optional -- default 0 to 0.6
+    mobility_numbers : sequence of float -- B_n, 1 to 20 values, each 0 < B_n <= 1e6
+    slip : array_like, optional -- 1-D, 0 <= s < 1; default 0 to 0.6
     ax : Axes, optional
 
     Returns
@@ -152,10 +179,13 @@ def traction_ratio_curves(mobility_numbers, slip=None, ax=None):
     """
     from ..traction import gross_traction_ratio
 
+    bns = _sweep("mobility_numbers", mobility_numbers, most=20)
+    v.in_range("mobility_numbers", bns, 0.0, 1e6, lo_open=True)
+    s = np.linspace(0.0, 0.6, 61) if slip is None else _sweep("slip", slip)
+    v.fraction("slip", s)
     ax = _axes(ax)
-    s = np.linspace(0.0, 0.6, 61) if slip is None else np.asarray(slip, dtype=float)
     lines = []
-    for j, bn in enumerate(mobility_numbers):
+    for j, bn in enumerate(bns):
         lines += ax.plot(s * 100, gross_traction_ratio(bn, s), color=f"C{j}", label=f"B_n = {bn:g}")
         top = gross_traction_ratio(bn, 1.0 - 1e-12)
         lines.append(ax.axhline(top, color=f"C{j}", ls=":", lw=0.8))
@@ -174,8 +204,8 @@ def raised_weighing_error_curve(
 
     The rear-axle reading is taken ``scale_error`` too high (so ``R'_f`` that much too low);
     arguments as :func:`tractorlib.measurement.cg_height_from_raised_weighing`, with
-    ``heights`` (m) the front wheel-centre heights ``n`` to try. Keywords: ``scale_error``
-    (N, default 50) and ``ax``.
+    ``heights`` (m, 1 to 1000 values) the front wheel-centre heights ``n`` to try.
+    Keywords: ``scale_error`` (N, 0 to 1e6, default 50) and ``ax``; no others.
 
     Returns
     -------
@@ -191,11 +221,27 @@ def raised_weighing_error_curve(
     """
     from ..measurement import cg_height_from_raised_weighing as h_of
 
-    err, ax = kw.get("scale_error", 50.0), _axes(kw.get("ax"))
+    unknown = sorted(set(kw) - {"scale_error", "ax"})
+    if unknown:
+        raise InputError(
+            unknown[0], v._describe(kw[unknown[0]]), "not a keyword here (scale_error, ax)"
+        )
+    err = v.in_range("scale_error", kw.get("scale_error", 50.0), 0.0, 1e6, "N", scalar=True)
     args = (cg_ahead, weight, raised_front_load, wheelbase, front_radius, rear_radius)
-    n = np.asarray(heights, dtype=float)
-    dh = [h_of(*args[:2], args[2] - err, *args[3:], nn) - h_of(*args, nn) for nn in n]
-    lines = ax.plot(n, np.array(dh) * 1e3, "o-")
+    for name, value in zip(("cg_ahead", "weight", "raised_front_load"), args[:3]):
+        v.real(name, value, scalar=True)
+    for name, value in zip(("wheelbase", "front_radius", "rear_radius"), args[3:]):
+        v.real(name, value, scalar=True)
+    n = _sweep("heights", heights, "m", most=1000)
+    try:
+        h0 = h_of(*args, n)
+        dh = h_of(*args[:2], max(raised_front_load - err, 0.0), *args[3:], n) - h0
+    except InputError as e:
+        if e.name != "raised_height":
+            raise
+        raise InputError("heights", e.value, e.valid, "m") from None
+    ax = _axes(kw.get("ax"))
+    lines = ax.plot(n, np.asarray(dh) * 1e3, "o-")
     ax.set_xlabel("front wheel-centre height n (m)")
     ax.set_ylabel("error in h (mm)")
     ax.set_title(f"effect of a {err:g} N scale error on the CG height (eq. 14.60)", fontsize=10)
@@ -204,8 +250,10 @@ def raised_weighing_error_curve(
 
 def pendulum_inertia_curve(mass, pivot_to_cg, gravity, measured_period, periods=None, ax=None):
     """Inertia about the CG (eqs 14.61--14.62) against the pendulum period, the measured
-    period marked. ``periods`` (s) default from just above the shortest possible period
-    (:func:`tractorlib.measurement.minimum_pendulum_period`) to 4.5 s.
+    period marked. ``periods`` (s, 1 to 1000 values) default from just above the shortest
+    possible period (:func:`tractorlib.measurement.minimum_pendulum_period`) to 4.5 s;
+    ``mass``, ``pivot_to_cg``, ``gravity`` and ``measured_period`` (0 < T <= 1000 s) are
+    single numbers, as :func:`tractorlib.measurement.pendulum_inertia` takes them.
 
     Returns
     -------
@@ -221,11 +269,32 @@ def pendulum_inertia_curve(mass, pivot_to_cg, gravity, measured_period, periods=
     """
     from ..measurement import minimum_pendulum_period, pendulum_inertia
 
-    ax = _axes(ax)
+    for name, value in (("mass", mass), ("pivot_to_cg", pivot_to_cg), ("gravity", gravity)):
+        v.real(name, value, scalar=True)
+    measured_period = v.in_range(
+        "measured_period", measured_period, 0.0, 1e3, "s", lo_open=True, scalar=True
+    )
     t_min = minimum_pendulum_period(pivot_to_cg, gravity)
-    T = np.linspace(t_min + 0.05, 4.5, 60) if periods is None else np.asarray(periods, float)
-    inertia = [pendulum_inertia(p, mass, pivot_to_cg, gravity) for p in T]
-    lines = ax.plot(T, np.array(inertia) / 1e3)
+    if t_min > 999.0:
+        raise InputError(
+            "gravity",
+            gravity,
+            f"large enough that the shortest period (here {t_min:.3g} s, with pivot_to_cg = "
+            f"{pivot_to_cg:g} m) is under 1000 s",
+            "m/s^2",
+        )
+    if periods is None:
+        T = np.linspace(t_min + 0.05, max(4.5, t_min + 0.1), 60)
+    else:
+        T = _sweep("periods", periods, "s", most=1000)
+    try:
+        inertia = pendulum_inertia(T, mass, pivot_to_cg, gravity)
+    except InputError as e:
+        if e.name != "period":
+            raise
+        raise InputError("periods", e.value, e.valid, "s") from None
+    ax = _axes(ax)
+    lines = ax.plot(T, np.asarray(inertia) / 1e3)
     lines.append(
         ax.axvline(
             measured_period, color="k", lw=0.8, ls="--", label=f"measured, {measured_period:g} s"

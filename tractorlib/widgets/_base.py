@@ -4,7 +4,8 @@ An app is an :class:`App` (an ``ipywidgets.VBox``): sliders above an ``ipywidget
 holding a PNG rendered from a matplotlib Agg figure, and an HTML readout below it. A
 :class:`Painter` draws the figure once (:meth:`Painter.setup`) and moves its artists for
 each new result (:meth:`Painter.draw`); the App re-renders only the moving artists over a
-cached background (blitting) and encodes the PNG.
+cached background (blitting) and encodes the PNG, on the canvas of
+:mod:`tractorlib.widgets._render` (texts and glyphs drawn once, the PNG palette kept).
 
 Sliders update continuously while they are dragged. In a Jupyter kernel a slider change
 only *requests* an update: one background thread per app draws, and requests that arrive
@@ -21,7 +22,6 @@ from __future__ import annotations
 
 import functools
 import html
-import io
 import math
 import re
 import textwrap
@@ -29,13 +29,14 @@ import threading
 import time
 
 import matplotlib
-from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from .. import _validate as v
 from ..errors import InputError, PhysicalLimitError
 from ..results import STATUS, Result, result
 from ..results import message as status_message
-from ..tractor import Hitch, load_tractor
+from ..tractor import Hitch, Tractor, load_tractor
+from ._render import encode_png, new_canvas
 
 try:
     import ipywidgets as _w
@@ -50,6 +51,7 @@ __all__ = [
     "Readout",
     "explain",
     "DEFAULT_DRAWBAR_ANGLE",
+    "APP_WORDS",
 ]
 
 #: Drawbar angle alpha used by the homework (problems 14.4-14.6), rad.
@@ -76,7 +78,10 @@ def _homework_tractor():
 
 
 def _tractor(tractor):
-    return _homework_tractor() if tractor is None else tractor
+    """``tractor``, or the homework tractor for ``None``; anything else is refused."""
+    if tractor is None:
+        return _homework_tractor()
+    return v.instance("tractor", tractor, Tractor, "a Tractor")
 
 
 @functools.lru_cache(maxsize=64)
@@ -89,6 +94,7 @@ def _hitch_tractor(tractor, hitch_height):
     if hitch_height is None:
         return tractor
     lo, hi = 0.05, tractor.r_r + 1.0
+    v.real("hitch_height", hitch_height, "m", scalar=True)  # a number before its range
     if not lo <= hitch_height <= hi:
         raise InputError("hitch_height", hitch_height, f"{lo:g} <= hitch_height <= {hi:.3g} m", "m")
     return _with_hitch_height(tractor, round(float(hitch_height), 6))
@@ -106,15 +112,20 @@ def _stability_pull(statics, t, slope, drawbar_angle, rho):
 
 
 # ==================================================================== results
+#: The apps' own status words, beside those of :data:`tractorlib.results.STATUS`: their
+#: message is the app's context alone.
+APP_WORDS = ("error", "resonance", "nonlinear", "radius")
+
+
 def explain(word, context=""):
     """The message of an app's status: :func:`tractorlib.results.message` plus context.
 
     Parameters
     ----------
-    word : str -- the status word (``"ok"`` gives ``None``)
-    context : str -- the app's particulars (which bound, which value); for a word that
-        is not in :data:`tractorlib.results.STATUS` (an app's own, like ``"resonance"``)
-        the context is the whole message
+    word : str -- the status word (``"ok"`` gives ``None``): one of
+        :data:`tractorlib.results.STATUS` or of :data:`APP_WORDS` (an app's own, like
+        ``"resonance"``, whose message is the context alone)
+    context : str -- the app's particulars (which bound, which value)
 
     Returns
     -------
@@ -127,6 +138,13 @@ def explain(word, context=""):
     >>> explain("ok") is None
     True
     """
+    v.choice("word", word, (*STATUS, *APP_WORDS))
+    v.instance("context", context, str, "a string")
+    return _explain(word, context)
+
+
+def _explain(word, context):
+    """:func:`explain` without the checks (results built by the apps themselves)."""
     if word == "ok":
         return None
     if word not in STATUS:
@@ -150,10 +168,10 @@ class AppResult(Result):
     @property
     def message(self):
         """``None`` when all is well, else what limits the request (see :func:`explain`)."""
-        return explain(self.status, self.context)
+        return _explain(self.status, self.context)
 
     def _explain(self, word):
-        return explain(word, self.context) or status_message(word)
+        return _explain(word, self.context) or status_message(word)
 
 
 @result
@@ -281,12 +299,13 @@ class App(_w.VBox if _w is not None else object):
         self._tractor, self._extra = tractor, extra
         self.controls = controls
         self.figure = Figure(figsize=figsize, dpi=_DPI, layout="constrained")
-        self.canvas = FigureCanvasAgg(self.figure)
+        self.canvas = new_canvas(self.figure)
         painter.setup(self.figure)
         self.figure.canvas.draw()  # fix the constrained layout once
         self.figure.set_layout_engine("none")
         self.message_text = self.figure.text(0.5, 0.985, "", **_MSG_KW)
         self._background = None
+        self._palette = None  # the PNG palette of the last frame (see encode_png)
         self.image = _w.Image(format="png", layout=_w.Layout(max_width="100%"))
         self.image.add_class("tractorlib-figure")
         self.readout = _w.HTML()
@@ -375,6 +394,8 @@ class App(_w.VBox if _w is not None else object):
         unknown = set(values) - set(self.controls)
         if unknown:
             raise InputError("control", sorted(unknown), f"one of {sorted(self.controls)}")
+        for k, val in values.items():  # what the slider could show, or an error
+            _check_control(k, self.controls[k], val)
         self._hold = True
         try:
             for k, val in values.items():
@@ -423,9 +444,8 @@ class App(_w.VBox if _w is not None else object):
         return sorted(arts, key=lambda a: a.get_zorder())
 
     def _render(self):
-        """PNG bytes of the figure: a cached background plus the moving artists (blitting)."""
-        from PIL import Image
-
+        """PNG bytes of the figure: a cached background plus the moving artists (blitting),
+        drawn by the apps' canvas and encoded by :func:`~tractorlib.widgets._render.encode_png`."""
         arts = self._dynamic()
         if self._background is None:
             self.canvas.draw()  # animated artists are left out
@@ -436,14 +456,8 @@ class App(_w.VBox if _w is not None else object):
         for a in arts:
             if a.get_visible():
                 a.draw(renderer)
-        w, h = self.canvas.get_width_height()
-        img = Image.frombuffer("RGBA", (w, h), self.canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
-        # opaque figure, 256 colours (fast octree): a third of the time to encode and
-        # of the bytes to send, for line plots that use a dozen colours and their edges
-        img = img.convert("RGB").quantize(256, method=Image.Quantize.FASTOCTREE)
-        buf = io.BytesIO()
-        img.save(buf, format="png", compress_level=1)
-        return buf.getvalue()
+        png, self._palette = encode_png(self.canvas, self._palette)
+        return png
 
     def redraw_full(self):
         """Drop the cached background (after changing static parts of the figure)."""
@@ -455,6 +469,17 @@ class App(_w.VBox if _w is not None else object):
 
 
 # ==================================================================== helpers
+def _check_control(name, control, value):
+    """Refuse a value the control cannot show (sliders would clamp it silently)."""
+    if isinstance(control, _w.ToggleButton):
+        v.flag(name, value)
+    elif isinstance(control, _w.IntSlider):
+        v.integer(name, value, control.min, control.max)
+    else:
+        unit = getattr(control, "unit", "")
+        v.in_range(name, value, control.min, control.max, unit, scalar=True)
+
+
 def _in_kernel():
     """True inside a running Jupyter kernel (where slider changes come from a browser)."""
     try:

@@ -17,6 +17,7 @@ import functools
 
 import numpy as np
 
+from .. import _validate as v
 from .. import design as _design
 from ..errors import InputError
 from ..results import result
@@ -29,13 +30,15 @@ from ._base import (
     _need_widgets,
     _slider,
     _static_fig,
-    _tractor,
     kN,
 )
+from .operating_point import PULL_RANGE, _checked, _checked_tractor
 
 __all__ = ["BallastResult", "compute_ballast", "ballast_app", "static_ballast"]
 
 _REAR_SWEEP = np.linspace(0.0, 3000.0, 61)
+#: Largest front or rear ballast :func:`compute_ballast` takes, kg.
+MASS_MAX = 20000.0
 _FIELDS = (
     "slip",
     "travel_speed",
@@ -135,30 +138,45 @@ def compute_ballast(
 
     Parameters
     ----------
-    front_mass, rear_mass : float, kg
-    drawbar_pull : float, N
-    gear : int
-    slope, drawbar_angle : float, rad
-    cone_index : float, Pa
+    front_mass, rear_mass : float, kg -- 0 ... 20000 kg each
+    drawbar_pull : float, N -- 0 ... 1e7 N
+    gear : int -- 1 ... number of gears
+    slope, drawbar_angle : float, rad -- as in :class:`~tractorlib.design.Duty`
+    cone_index : float, Pa -- 1 kPa ... 100 MPa
     tractor : Tractor, optional
     sweep : bool -- also the curves over rear ballast 0-3000 kg
+
+    Each number is a single real number (:mod:`tractorlib._validate`).
 
     Returns
     -------
     BallastResult or AppError
+        An :class:`AppError` where the design layer refuses the set-up itself.
+
+    Raises
+    ------
+    InputError
+        For an argument of the wrong type or outside its range, naming it.
 
     Examples
     --------
     >>> r = compute_ballast(0.0, 0.0, 95e3, gear=1)
     >>> r.status, r.message.startswith("the tyres cannot")
     ('traction', True)
+    >>> compute_ballast(None)
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: front_mass = None is invalid: must be a real number
     """
-    t = _tractor(tractor)
+    front_mass = v.in_range("front_mass", front_mass, 0.0, MASS_MAX, "kg", scalar=True)
+    rear_mass = v.in_range("rear_mass", rear_mass, 0.0, MASS_MAX, "kg", scalar=True)
+    t, gear, drawbar_pull, slope, drawbar_angle, cone_index = _checked(
+        tractor, gear, drawbar_pull, slope, drawbar_angle, cone_index
+    )
+    sweep = v.flag("sweep", sweep)
+    duty = _design.Duty(drawbar_pull, gear, slope, drawbar_angle, cone_index)
     try:
-        duty = _design.Duty(
-            float(drawbar_pull), int(gear), float(slope), float(drawbar_angle), float(cone_index)
-        )
-        s = _design.ballast_study(t, duty, float(front_mass), float(rear_mass))
+        s = _design.ballast_study(t, duty, front_mass, rear_mass)
     except InputError as exc:
         return AppError("error", str(exc))
     values = {n: float(getattr(s, n)) for n in _FIELDS}
@@ -173,12 +191,12 @@ def compute_ballast(
         "stall": f"gear {gear} stalls the engine at {drawbar_pull / kN:.0f} kN: shift down",
         "front_lift": "the front axle is unloaded",
     }.get(status, "")
-    swept = _sweep(t, float(front_mass), duty) if sweep else {}
+    swept = _sweep(t, front_mass, duty) if sweep else {}
     return BallastResult(
-        float(front_mass),
-        float(rear_mass),
-        float(drawbar_pull),
-        int(gear),
+        front_mass,
+        rear_mass,
+        drawbar_pull,
+        gear,
         **values,
         status=status,
         context=context,
@@ -242,6 +260,13 @@ def ballast_app(
 ):
     """App: front weights, rear-wheel ballast and pull -> efficiency, slip and margins.
 
+    Parameters
+    ----------
+    tractor : Tractor, optional -- default the homework tractor
+    gear : int -- fixed setting
+    slope, drawbar_angle : float, rad -- fixed settings
+    cone_index : float, Pa -- fixed setting
+
     Returns
     -------
     App
@@ -254,6 +279,10 @@ def ballast_app(
     'overload'
     """
     _need_widgets()
+    _, gear, _, slope, drawbar_angle, cone_index = _checked(
+        tractor, gear, 0.0, slope, drawbar_angle, cone_index
+    )
+    _design.Duty(0.0, gear, slope, drawbar_angle, cone_index)  # the ranges
     controls = {
         "front_mass": _slider("float", 0.0, 0.0, 2000.0, 50.0, "front weights (kg)", "kg", ".0f"),
         "rear_mass": _slider("float", 0.0, 0.0, 3000.0, 50.0, "rear ballast (kg)", "kg", ".0f"),
@@ -285,6 +314,13 @@ def static_ballast(
     """Static twin of :func:`ballast_app`: tractive efficiency and slip against rear
     ballast, one curve per pull (no front weights).
 
+    Parameters
+    ----------
+    tractor : Tractor, optional
+    pulls : sequence of float, N -- 1 to 10 pulls, each 0 ... 1e7 N
+    gear : int
+    drawbar_angle : float, rad
+
     Returns
     -------
     matplotlib.figure.Figure
@@ -294,9 +330,12 @@ def static_ballast(
     >>> len(static_ballast(pulls=(30e3,)).axes[0].lines)
     1
     """
-    t = _tractor(tractor)
+    t = _checked_tractor(tractor)
+    pulls = v.in_range("pulls", pulls, *PULL_RANGE, "N")
+    if np.ndim(pulls) != 1 or not 1 <= np.size(pulls) <= 10:
+        raise InputError("pulls", v._describe(pulls), "a list of 1 to 10 pulls")
     fig, (ax, ax2) = _static_fig()
-    for k, p in enumerate(pulls):
+    for k, p in enumerate(pulls.tolist()):
         r = compute_ballast(0.0, 0.0, p, gear, drawbar_angle=drawbar_angle, tractor=t)
         ok = np.isin(r.status_sweep, ("ok", "overload"))
         x = r.rear_sweep[ok]

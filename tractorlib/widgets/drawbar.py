@@ -21,6 +21,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .. import _validate as v
 from .. import drawing
 from .. import statics as _statics
 from ..errors import InputError, PhysicalLimitError
@@ -39,6 +40,7 @@ from ._base import (
     deg,
     kN,
 )
+from .operating_point import PULL_RANGE, _checked_settings
 
 __all__ = ["DrawbarResult", "compute_drawbar", "drawbar_app", "static_drawbar"]
 
@@ -203,10 +205,19 @@ def _solve(t, pulls, gear, kw):
     )
 
 
+#: half-width of the refined window around each bound of the last sweep, N: wide enough
+#: that a slider step (PageUp moves the hitch 0.1 m, the slope 4.5 deg) usually keeps the
+#: new bound inside it, so one solve places both bounds
+_WINDOW = 8e3
+
+
 def _window(x):
-    """The 0.25 kN grid points within 2 kN of ``x`` (inside 0-160 kN)."""
-    k = round(x / _STEP)
-    pts = (np.arange(k - _REFINE + 1, k + _REFINE) * _STEP).astype(float)
+    """The 0.25 kN grid points of the 2 kN steps within :data:`_WINDOW` of ``x`` (whole
+    steps only, inside 0-160 kN: the bounds found never depend on where the window is)."""
+    big = _DRAWBAR_GRID[1] - _DRAWBAR_GRID[0]
+    j0, j1 = math.floor((x - _WINDOW) / big), math.ceil((x + _WINDOW) / big)
+    n = _REFINE - 1
+    pts = np.arange(j0 * n, j1 * n + 1) * _STEP
     return pts[(pts >= 0) & (pts <= _DRAWBAR_GRID[-1])]
 
 
@@ -319,6 +330,16 @@ def _context(status, pull, gear, slope, sw, stability_pull, t):
     return f"pull {kN_} asked{upper}"
 
 
+def _checked(tractor, drawbar_pull, slope, gear, drawbar_angle, cone_index):
+    """The inputs of :func:`compute_drawbar` checked with their public names:
+    ``(tractor, pull, slope, drawbar_angle, gear, cone_index)``."""
+    t = _tractor(tractor)
+    pull = v.in_range("drawbar_pull", drawbar_pull, *PULL_RANGE, "N", scalar=True)
+    gear = v.integer("gear", gear, 1, len(t.drivetrain.gear_ratios))
+    slope, alpha, cone_index = _checked_settings(slope, drawbar_angle, cone_index)
+    return t, pull, slope, alpha, gear, cone_index
+
+
 def compute_drawbar(
     drawbar_pull=20e3,
     hitch_height=None,
@@ -333,17 +354,22 @@ def compute_drawbar(
 
     Parameters
     ----------
-    drawbar_pull : float, N -- ``P cos(alpha)``
-    hitch_height : float, m, optional -- hitch above the ground (default the tractor's
-        hitch; the setback behind the axle is kept)
-    slope : float, rad -- beta, uphill positive
-    gear : int -- gear for the power limit (default 3, as in problem 14.5(c))
-    drawbar_angle : float, rad -- alpha (default 15 deg, problems 14.4-14.6)
-    cone_index : float, Pa
+    drawbar_pull : float, N -- ``P cos(alpha)``, 0 ... 1e7
+    hitch_height : float, m, optional -- hitch above the ground, 0.05 m ... ``r_r + 1``
+        m (default the tractor's hitch; the setback behind the axle is kept)
+    slope : float, rad -- beta, uphill positive, ``|slope| < 45 deg``
+    gear : int -- gear for the power limit, 1 ... number of gears (default 3, as in
+        problem 14.5(c))
+    drawbar_angle : float, rad -- alpha, ``|alpha| <= 60 deg`` (default 15 deg, problems
+        14.4-14.6)
+    cone_index : float, Pa -- 1 kPa ... 100 MPa
     tractor : Tractor, optional -- default the homework tractor (2WD or 4WD)
     sweep : bool -- also solve a sweep of pulls (for the plot) and locate the solvable
         range of pulls: its lower bound (``"braking"`` below it) and its upper bound with
         the limit that sets it (0.25 kN resolution from 0 to 160 kN)
+
+    Every argument is a single value; anything else raises
+    :class:`~tractorlib.errors.InputError` naming the argument.
 
     Returns
     -------
@@ -358,8 +384,11 @@ def compute_drawbar(
     >>> r.status, round(r.min_pull / 1e3, 2), r.lower_limit
     ('braking', 2.75, 'braking')
     """
-    t = _hitch_tractor(_tractor(tractor), hitch_height)
-    pull, slope, alpha, gear = float(drawbar_pull), float(slope), float(drawbar_angle), int(gear)
+    t, pull, slope, alpha, gear, cone_index = _checked(
+        tractor, drawbar_pull, slope, gear, drawbar_angle, cone_index
+    )
+    t = _hitch_tractor(t, hitch_height)
+    sweep = v.flag("sweep", sweep)
     args = dict(slope=slope, drawbar_angle=alpha, cone_index=cone_index)
     op = _statics.operating_point(t, pull, gear, **args)  # the direct library call
     R_f, R_r, slip = float(op.R_f), float(op.R_r), float(op.s_r)
@@ -476,9 +505,7 @@ class _DrawbarPainter(Painter):
         self.lim.set_text("\n".join(notes))
         ax2 = self.ax2
         t = _hitch_tractor(self.tractor, r.hitch_height)
-        if self.sketch is None or self.sketch.tractor is not t:
-            for a in list(ax2.patches) + list(ax2.lines):
-                a.remove()
+        if self.sketch is None:
             self.sketch = drawing.draw_tractor(ax2, t, slope=r.slope, alpha=0.7)
             ax2.set_xlim(-2.6, t.wheelbase + 1.4)
             ax2.set_ylim(-1.0, 3.6)
@@ -486,8 +513,9 @@ class _DrawbarPainter(Painter):
             ax2.set_yticks([])
             ax2.set_xlabel("")
             ax2.set_ylabel("")
-        else:
-            self.sketch.update(0.0, 0.0, r.slope)
+        elif self.sketch.tractor is not t:  # another hitch: the same artists, moved
+            self.sketch.set_tractor(t)
+        self.sketch.update(0.0, 0.0, r.slope)
         for arr, txt in self.arrows.values():
             arr.remove()
             txt.remove()
@@ -527,6 +555,7 @@ def drawbar_app(tractor=None, gear=3, drawbar_angle=DEFAULT_DRAWBAR_ANGLE, cone_
     ----------
     tractor : Tractor, optional -- default the homework tractor
     gear, drawbar_angle, cone_index : fixed settings passed to :func:`compute_drawbar`
+        (checked here, with the ranges given there)
 
     Returns
     -------
@@ -540,7 +569,9 @@ def drawbar_app(tractor=None, gear=3, drawbar_angle=DEFAULT_DRAWBAR_ANGLE, cone_
     'ok'
     """
     _need_widgets()
-    t = _tractor(tractor)
+    t, _, _, drawbar_angle, gear, cone_index = _checked(
+        tractor, 0.0, 0.0, gear, drawbar_angle, cone_index
+    )
     hh = round(t.r_r - t.hitch.below, 3)
     controls = {
         "drawbar_pull": _slider("float", 20.0, 0.0, 150.0, 1.0, "drawbar pull (kN)", "kN", ".0f"),
@@ -567,6 +598,14 @@ def drawbar_app(tractor=None, gear=3, drawbar_angle=DEFAULT_DRAWBAR_ANGLE, cone_
     )
 
 
+def _sequence(name, values, lo, hi, unit, open_ends=False, most=6):
+    """``values`` as a list of 1 to ``most`` floats within [lo, hi] (or open)."""
+    a = np.asarray(v.in_range(name, values, lo, hi, unit, open_ends, open_ends))
+    if a.ndim != 1 or not 1 <= a.size <= most:
+        raise InputError(name, values, f"a sequence of 1 to {most} values in {unit}")
+    return [float(x) for x in a]
+
+
 def static_drawbar(tractor=None, hitch_heights=(0.55, 0.85), slopes_deg=(0.0, 10.0), gear=3):
     """Static twin of :func:`drawbar_app`: R_f and R_r against the pull, small multiples.
 
@@ -576,8 +615,9 @@ def static_drawbar(tractor=None, hitch_heights=(0.55, 0.85), slopes_deg=(0.0, 10
     Parameters
     ----------
     tractor : Tractor, optional
-    hitch_heights : sequence of float, m
-    slopes_deg : sequence of float, deg -- one panel each
+    hitch_heights : sequence of float, m -- 1 to 6 of them, each 0.05 m ... ``r_r + 1`` m
+    slopes_deg : sequence of float, deg -- one panel each, 1 to 6 of them, each within
+        +-45 deg
     gear : int
 
     Returns
@@ -590,7 +630,9 @@ def static_drawbar(tractor=None, hitch_heights=(0.55, 0.85), slopes_deg=(0.0, 10
     >>> len(fig.axes)
     2
     """
-    t = _tractor(tractor)
+    t, _, _, _, gear, _ = _checked(tractor, 0.0, 0.0, gear, DEFAULT_DRAWBAR_ANGLE, 1750e3)
+    hitch_heights = _sequence("hitch_heights", hitch_heights, 0.05, t.r_r + 1.0, "m")
+    slopes_deg = _sequence("slopes_deg", slopes_deg, -45.0, 45.0, "deg", open_ends=True)
     fig, axes = _static_fig(ncols=len(slopes_deg))
     axes = np.atleast_1d(axes)
     for ax, sd in zip(axes, slopes_deg):

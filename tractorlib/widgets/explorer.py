@@ -41,6 +41,9 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .. import _validate as v
+from ..errors import InputError
+
 __all__ = [
     "Axis",
     "ExplorerSpec",
@@ -65,6 +68,9 @@ FRAME_FORMAT = "webp"
 DEFAULT_BUDGET = 150
 #: Digits of the frame number in file names (``f0042.webp``).
 PAD = 4
+#: The frame formats, and the most frames one explorer may have (a few minutes to render).
+FORMATS = ("webp", "png")
+MAX_FRAMES = 5000
 
 
 @dataclass(frozen=True)
@@ -83,6 +89,17 @@ class ExplorerSpec:
     app: str
     grid: dict = field(default_factory=dict)
     note: str = ""
+
+    def __post_init__(self):
+        _app_name(self.app)
+        v.instance("grid", self.grid, dict, "a dict of slider name -> values")
+        for name, values in self.grid.items():
+            v.instance("grid", name, str, "a dict keyed by slider names (str)")
+            if isinstance(values, (str, bytes)) or not hasattr(values, "__len__"):
+                raise InputError(f"grid[{name!r}]", values, "a sequence of slider values")
+            if not 1 <= len(values) <= MAX_FRAMES:
+                raise InputError(f"grid[{name!r}]", values, f"1 to {MAX_FRAMES} values")
+        v.instance("note", self.note, str, "a string")
 
 
 @dataclass(frozen=True)
@@ -116,6 +133,35 @@ def _steps(lo, hi, step):
     return tuple(round(lo + i * step, digits) for i in range(n + 1))
 
 
+def _apps():
+    from . import APPS
+
+    return APPS
+
+
+def _app_name(name):
+    """``name`` if it names an app of :data:`tractorlib.widgets.APPS`, else an error."""
+    return v.choice("app", name, tuple(sorted(_apps())))
+
+
+def _make_app(name):
+    return _apps()[_app_name(name)][1]()
+
+
+def _spec(spec):
+    return v.instance("spec", spec, ExplorerSpec, "an ExplorerSpec")
+
+
+def _controls(spec, controls):
+    if controls is None:
+        return _make_app(spec.app).controls
+    return v.instance("controls", controls, dict, "a dict of the app's controls")
+
+
+def _fmt_name(fmt):
+    return v.choice("fmt", fmt, FORMATS)
+
+
 #: The six apps of the book, each with the sliders that matter most at the finest steps.
 EXPLORERS: dict[str, ExplorerSpec] = {}
 
@@ -138,6 +184,10 @@ def register_explorer(app, grid=None, note=""):
     >>> register_explorer("ride", EXPLORERS["ride"].grid, EXPLORERS["ride"].note).app
     'ride'
     """
+    _app_name(app)
+    v.instance("note", note, str, "a string")
+    if grid is not None:
+        v.instance("grid", grid, dict, "a dict of slider name -> values")
     spec = default_spec(app) if grid is None else ExplorerSpec(app, dict(grid), note)
     if grid is None and note:
         spec = ExplorerSpec(app, spec.grid, note)
@@ -187,21 +237,6 @@ register_explorer(
 )
 
 
-def _apps():
-    from . import APPS
-
-    return APPS
-
-
-def _make_app(name):
-    apps = _apps()
-    if name not in apps:
-        from ..errors import InputError
-
-        raise InputError("app", name, f"one of {sorted(apps)}")
-    return apps[name][1]()
-
-
 def _is_toggle(control):
     return not hasattr(control, "min")
 
@@ -231,7 +266,7 @@ def default_spec(app, budget=DEFAULT_BUDGET):
     Parameters
     ----------
     app : str -- name in :data:`tractorlib.widgets.APPS`
-    budget : int -- most frames
+    budget : int -- most frames, 1 ... :data:`MAX_FRAMES`
 
     Returns
     -------
@@ -243,6 +278,7 @@ def default_spec(app, budget=DEFAULT_BUDGET):
     >>> len(spec.grid["speed"]), spec.grid["steer_angle"]
     (22, (0.5, 3.0, 30.0))
     """
+    budget = v.integer("budget", budget, 1, MAX_FRAMES)
     controls = _make_app(app).controls
     grid, count = {}, 1
     first = True
@@ -271,7 +307,7 @@ def explorer_spec(app):
     >>> explorer_spec("drawbar").grid["slope"]
     (0.0, 15.0)
     """
-    return EXPLORERS.get(app) or default_spec(app)
+    return EXPLORERS.get(_app_name(app)) or default_spec(app)
 
 
 def explorer_axes(spec, controls=None):
@@ -292,11 +328,9 @@ def explorer_axes(spec, controls=None):
     >>> a.kind, a.labels, a.default
     ('toggle', ('off', 'on'), 0)
     """
-    controls = _make_app(spec.app).controls if controls is None else controls
+    controls = _controls(_spec(spec), controls)
     unknown = set(spec.grid) - set(controls)
     if unknown:
-        from ..errors import InputError
-
         raise InputError("grid", sorted(unknown), f"slider names of {spec.app}: {list(controls)}")
     axes = []
     for name, c in controls.items():
@@ -326,7 +360,7 @@ def fixed_controls(spec, controls=None):
     >>> fixed_controls(EXPLORERS["ride"])
     [('damping per axle (kN s/m)', '4.0')]
     """
-    controls = _make_app(spec.app).controls if controls is None else controls
+    controls = _controls(_spec(spec), controls)
     return [(c.description, _label(c, c.value)) for n, c in controls.items() if n not in spec.grid]
 
 
@@ -350,6 +384,9 @@ def grid_values(axes, index):
     >>> grid_values(axes, 4)
     {'travel_speed': 0.75, 'stiffness_scale': 1.0}
     """
+    if not isinstance(axes, (list, tuple)) or not all(isinstance(a, Axis) for a in axes):
+        raise InputError("axes", f"a {type(axes).__name__}", "a list of Axis (explorer_axes)")
+    index = v.integer("index", index, 0, frame_count(axes) - 1)
     values = {}
     for a in reversed(axes):
         index, i = divmod(index, len(a.values))
@@ -365,6 +402,8 @@ def frame_name(index, fmt=FRAME_FORMAT):
     >>> frame_name(42)
     'f0042.webp'
     """
+    index = v.integer("index", index, 0, 10**PAD - 1)
+    fmt = _fmt_name(fmt)
     return f"f{index:0{PAD}d}.{fmt}"
 
 
@@ -397,7 +436,16 @@ def render_frame(app, values, fmt="png"):
     >>> render_frame("ride", {"travel_speed": 7.0})[:4]
     b'\\x89PNG'
     """
-    app = _make_app(app) if isinstance(app, str) else app
+    from ._base import App
+
+    app = (
+        _make_app(app)
+        if isinstance(app, str)
+        else v.instance("app", app, App, "an App or an app name")
+    )
+    v.instance("values", values, dict, "a dict of slider name -> value")
+    fmt = _fmt_name(fmt)
+    app._palette = None  # a fresh PNG palette: the frame never depends on the ones before
     app.set(**values)
     return _encode(bytes(app.image.value), fmt)
 
@@ -445,11 +493,18 @@ def start_explorer(spec, folder, fmt=FRAME_FORMAT, executor=None, chunk=60):
     ...     finish()["frames"]
     1
     """
-    folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
+    _spec(spec)
+    fmt = _fmt_name(fmt)
+    chunk = v.integer("chunk", chunk, 1, MAX_FRAMES)
+    if not isinstance(folder, (str, os.PathLike)):
+        raise InputError("folder", f"a {type(folder).__name__}", "a path (str or Path)")
     controls = _make_app(spec.app).controls
     axes = explorer_axes(spec, controls)
     n = frame_count(axes)
+    if n > MAX_FRAMES:
+        raise InputError("spec", f"a grid of {n} frames", f"at most {MAX_FRAMES} frames")
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
     args = [(spec.app, spec.grid, part, str(folder), fmt) for part in _chunks(n, chunk)]
     futures = None if executor is None else [executor.submit(_render_chunk, *a) for a in args]
 
@@ -549,7 +604,7 @@ def describe_grid(spec):
     'travel speed (m/s) 0.50 to 15.00 (59 values); tyre stiffness factor 0.50 to 2.00
     (3 values); fixed: damping per axle (kN s/m) 4.0.'
     """
-    controls = _make_app(spec.app).controls
+    controls = _make_app(_spec(spec).app).controls
     parts = []
     for a in explorer_axes(spec, controls):
         if a.kind == "toggle":

@@ -7,21 +7,24 @@ Examples
 --------
 >>> from tractorlib.widgets.handling import compute_handling
 >>> r = compute_handling(15.0, 0.05, rear_stiffness_scale=0.3)
->>> r.status, r.message.endswith("; speed 15.0 m/s, critical speed u_c = 12.64 m/s")
+>>> r.status, r.message.endswith("; above the critical speed u_c = 12.64 m/s")
 ('yaw_unstable', True)
 """
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
 
+from .. import _validate as v
 from .. import stability as _stab
 from ..errors import InputError, PhysicalLimitError
 from ..results import result
 from ..units import GRAVITY
-from ._base import App, AppResult, Painter, _need_widgets, _slider, _static_fig, _tractor, deg
+from ._base import App, AppResult, Painter, _need_widgets, _slider, _static_fig, deg
+from .operating_point import _checked_tractor
 
 __all__ = ["HandlingResult", "compute_handling", "handling_app", "static_handling", "LINEAR_LIMIT"]
 
@@ -96,6 +99,7 @@ class HandlingResult(AppResult):
     status: str
     context: str
 
+    _unbounded = ("critical_speed",)  # inf: no critical speed (see above)
     _summary = ("status", "speed", "character", "yaw_rate_gain", "critical_speed")
     _units = {
         "speed": "m/s",
@@ -115,6 +119,68 @@ class HandlingResult(AppResult):
     }
 
 
+#: Valid ranges of :func:`compute_handling`: the factor on the rear cornering stiffness
+#: and the step-steer duration (s, sampled at 50 Hz: at most 3001 samples).
+REAR_SCALE_RANGE, DURATION_RANGE = (1e-3, 100.0), (0.02, 60.0)
+#: Speeds (m/s) and the smallest steer angle (rad) of :func:`compute_handling`: beyond
+#: them the steady turn is wider than 14.9's overturn analysis takes (1e6 m).
+SPEED_RANGE, STEER_MIN = (1e-3, 100.0), 1e-3
+_SAMPLE_RATE = 50.0
+
+
+@functools.lru_cache(maxsize=32)
+def _model(t, rear_stiffness_scale, yaw_inertia):
+    """What does not depend on the speed or the steer angle (cached: a speed or steer
+    slider moves without rebuilding it): the model, u_c, K_us and the gain curve."""
+    h = _handling()
+    cf, cr = h.axle_cornering_stiffness(t)
+    m = h.bicycle_model(t, C_af=cf, C_ar=cr * rear_stiffness_scale, yaw_inertia=yaw_inertia)
+    gain_curve = np.asarray(h.yaw_rate_gain(m, _HANDLING_SPEEDS), dtype=float)
+    gain_curve.setflags(write=False)
+    under = float(h.understeer_coefficient(m))
+    return m, float(h.critical_speed(m)), under, h.steer_behaviour(m), gain_curve
+
+
+@functools.lru_cache(maxsize=64)
+def _unit_step(m, u, duration):
+    """Step-steer yaw rate per radian of steer (the model is linear in the steer angle,
+    so a steer slider moves without a new matrix exponential); read-only arrays."""
+    step = _handling().step_steer(m, u, 1.0, duration=duration, sample_rate=_SAMPLE_RATE)
+    t, r = np.asarray(step.t, dtype=float), np.asarray(step.r, dtype=float)
+    for a in (t, r):
+        a.setflags(write=False)
+    return t, r
+
+
+@functools.lru_cache(maxsize=64)
+def _radius_curve(m, critical, d):
+    """Steady turn radius over the speed grid at steer ``d`` (NaN above u_c), read-only."""
+    below = _HANDLING_SPEEDS < critical  # a steady turn exists
+    out = np.full(_HANDLING_SPEEDS.shape, np.nan)
+    if np.any(below):
+        out[below] = _handling().turn_radius(m, _HANDLING_SPEEDS[below], d)
+    out.setflags(write=False)
+    return out
+
+
+def _checked(speed, steer_angle, rear_stiffness_scale, yaw_inertia, duration):
+    u = v.in_range("speed", speed, *SPEED_RANGE, "m/s", scalar=True)
+    d = v.in_range(
+        "steer_angle", steer_angle, -math.pi / 2, math.pi / 2, "rad", True, True, scalar=True
+    )
+    if abs(d) < STEER_MIN:
+        raise InputError(
+            "steer_angle", d, "at least 1e-3 rad either way (nearer zero drives straight)", "rad"
+        )
+    scale = v.in_range("rear_stiffness_scale", rear_stiffness_scale, *REAR_SCALE_RANGE, scalar=True)
+    if isinstance(yaw_inertia, str):
+        yaw_inertia = v.choice("yaw_inertia", yaw_inertia, ("pitch",))
+    elif yaw_inertia is not None:
+        yaw_inertia = v.in_range("yaw_inertia", yaw_inertia, 1e-3, 1e10, "kg m^2", scalar=True)
+    dur = v.in_range("duration", duration, *DURATION_RANGE, "s", scalar=True)
+    return u, d, scale, yaw_inertia, dur
+
+
 def compute_handling(
     speed=5.0,
     steer_angle=0.05,
@@ -127,18 +193,28 @@ def compute_handling(
 
     Parameters
     ----------
-    speed : float, m/s -- u, forward speed of the CG (> 0)
-    steer_angle : float, rad -- front-wheel steer angle delta_f (non-zero)
-    rear_stiffness_scale : float -- factor on the rear axle's cornering stiffness (below
-        about 0.45 the homework tractor oversteers: try it)
+    speed : float, m/s -- u, forward speed of the CG, 1e-3 ... 100
+    steer_angle : float, rad -- front-wheel steer angle delta_f,
+        ``1e-3 <= |steer_angle| < pi/2``
+    rear_stiffness_scale : float -- factor on the rear axle's cornering stiffness, 1e-3 ...
+        100 (below about 0.45 the homework tractor oversteers: try it)
     tractor : Tractor, optional -- needs tyre cornering stiffnesses
-    yaw_inertia : float or "pitch" -- I_zz for the transient (the data has none; "pitch"
-        is the stated stand-in I_zz = I_yy of :mod:`tractorlib.handling`)
-    duration : float, s -- length of the step-steer response
+    yaw_inertia : float, None or "pitch" -- I_zz for the transient, 1e-3 ... 1e10 kg m^2
+        (the data has none; "pitch" is the stated stand-in I_zz = I_yy of
+        :mod:`tractorlib.handling`)
+    duration : float, s -- length of the step-steer response, 0.02 ... 60 s (50 samples
+        a second)
+
+    Each number is a single real number (:mod:`tractorlib._validate`).
 
     Returns
     -------
     HandlingResult
+
+    Raises
+    ------
+    InputError
+        Naming the argument as spelled here (``rear_stiffness_scale``, not C_ar).
 
     Examples
     --------
@@ -153,21 +229,21 @@ def compute_handling(
 
     >>> compute_handling(15.0, 0.05, rear_stiffness_scale=0.3).status
     'yaw_unstable'
+    >>> compute_handling(rear_stiffness_scale=0)
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: rear_stiffness_scale = 0.0 is invalid: must be 0.001 <= rear_stiffness_scale <= 100
     """
     h = _handling()
-    t = _tractor(tractor)
-    u, d = float(speed), float(steer_angle)
-    cf, cr = h.axle_cornering_stiffness(t)
-    m = h.bicycle_model(t, C_af=cf, C_ar=cr * rear_stiffness_scale, yaw_inertia=yaw_inertia)
-    critical = float(h.critical_speed(m))
+    t = _checked_tractor(tractor)
+    u, d, scale, yaw_inertia, duration = _checked(
+        speed, steer_angle, rear_stiffness_scale, yaw_inertia, duration
+    )
+    m, critical, under, character, gain_curve = _model(t, scale, yaw_inertia)
     gain = float(h.yaw_rate_gain(m, u))
     lam = np.asarray(h.eigenvalues(m, u))
     stable = bool(np.all(lam.real < 0))
-    step = h.step_steer(m, u, d, duration=duration, sample_rate=50.0)
-    below = _HANDLING_SPEEDS < critical  # a steady turn exists
-    radius_curve = np.full(_HANDLING_SPEEDS.shape, np.nan)
-    if np.any(below):
-        radius_curve[below] = h.turn_radius(m, _HANDLING_SPEEDS[below], d)
+    times, unit_rate = _unit_step(m, u, duration)
     try:
         radius = float(h.turn_radius(m, u, d))
     except PhysicalLimitError:
@@ -179,40 +255,38 @@ def compute_handling(
             u_s = float(_stab.overturn_speed(t, radius))
         except (InputError, PhysicalLimitError):
             u_s = math.nan
+    # the contexts hold no number the speed or steer slider changes (those are in the
+    # readout): a message that stays the same while a slider is dragged
     if not stable:
         status = "yaw_unstable"
-        context = f"speed {u:.1f} m/s, critical speed u_c = {critical:.2f} m/s"
+        context = f"above the critical speed u_c = {critical:.2f} m/s"
     elif u > u_s:
         status = "overturn"
-        context = (
-            f"this steady turn (R = {radius:.1f} m at {u:.1f} m/s) tips the tractor "
-            f"sideways: 14.9 gives an overturn speed u_s = {u_s:.2f} m/s for this radius"
-        )
+        context = "this steady turn tips the tractor sideways (faster than 14.9's u_s)"
     elif abs(a_y) > LINEAR_LIMIT:
         status = "nonlinear"
         context = (
-            f"beyond the linear bicycle model: lateral acceleration {abs(a_y):.2f} m/s^2 "
-            f"exceeds {LINEAR_LIMIT:.2f} m/s^2 (0.3 g), where tyre side forces stop "
-            "growing in proportion to slip angle; the numbers are indicative only"
+            f"beyond the linear bicycle model (a_y above 0.3 g = {LINEAR_LIMIT:.2f} m/s^2): "
+            "indicative only"
         )
     else:
         status, context = "ok", ""
     return HandlingResult(
         speed=u,
         steer_angle=d,
-        rear_stiffness_scale=float(rear_stiffness_scale),
-        understeer=float(h.understeer_coefficient(m)),
-        character=h.steer_behaviour(m),
+        rear_stiffness_scale=scale,
+        understeer=under,
+        character=character,
         critical_speed=critical,
         speeds=_HANDLING_SPEEDS,
-        gain_curve=np.asarray(h.yaw_rate_gain(m, _HANDLING_SPEEDS)),
+        gain_curve=gain_curve,
         yaw_rate_gain=gain,
         eigenvalues=lam,
         stable=stable,
-        t=np.asarray(step.t),
-        r_step=np.asarray(step.r),
+        t=times,
+        r_step=unit_rate * d,
         yaw_rate=gain * d,
-        radius_curve=radius_curve,
+        radius_curve=_radius_curve(m, critical, d),
         lateral_acceleration=a_y,
         radius=radius,
         overturn_speed=u_s,
@@ -306,6 +380,7 @@ def handling_app(tractor=None):
     'yaw_unstable'
     """
     _need_widgets()
+    _checked_tractor(tractor)
     controls = {
         "speed": _slider("float", 5.0, 0.5, 20.0, 0.1, "speed (m/s)", "m/s", ".1f"),
         "steer_angle": _slider("float", 3.0, 0.5, 30.0, 0.5, "steer angle (deg)", "deg", ".1f"),
@@ -341,7 +416,8 @@ def static_handling(tractor=None, scales=(1.0, 0.6, 0.45, 0.3)):
     Parameters
     ----------
     tractor : Tractor, optional
-    scales : sequence of float -- factors on the rear cornering stiffness
+    scales : sequence of float -- 1 to 10 factors on the rear cornering stiffness, each
+        1e-3 ... 100
 
     Returns
     -------
@@ -353,9 +429,12 @@ def static_handling(tractor=None, scales=(1.0, 0.6, 0.45, 0.3)):
     >>> len(fig.axes)
     2
     """
-    t = _tractor(tractor)
+    t = _checked_tractor(tractor)
+    scales = v.in_range("scales", scales, *REAR_SCALE_RANGE)
+    if np.ndim(scales) != 1 or not 1 <= np.size(scales) <= 10:
+        raise InputError("scales", v._describe(scales), "a list of 1 to 10 factors")
     fig, (ax, ax2) = _static_fig()
-    for k, sc in enumerate(scales):
+    for k, sc in enumerate(scales.tolist()):
         r = compute_handling(5.0, 3 * deg, rear_stiffness_scale=sc, tractor=t)
         g = np.where(np.abs(r.gain_curve) < 50, r.gain_curve, np.nan)
         ax.plot(r.speeds, g, f"C{k}-", label=f"rear C x {sc:g}: {r.character}")

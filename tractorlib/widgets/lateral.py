@@ -20,10 +20,13 @@ import math
 
 import numpy as np
 
+from .. import _validate as v
 from .. import drawing
 from .. import stability as _stab
+from ..errors import InputError
 from ..results import result
-from ._base import App, AppResult, Painter, _need_widgets, _slider, _static_fig, _tractor, _w
+from ._base import App, AppResult, Painter, _need_widgets, _slider, _static_fig, _w
+from .operating_point import _checked_tractor
 
 __all__ = [
     "DEFAULT_LOADER",
@@ -38,6 +41,8 @@ __all__ = [
 DEFAULT_LOADER = _stab.FrontLoader(9000.0, 2.0, 1.75)
 
 _LAT_R = np.linspace(2.0, 20.0, 91)
+#: Valid ranges of :func:`compute_lateral_overturn`: speed and turn radius (m/s, m).
+SPEED_MAX, RADIUS_MAX = 100.0, 1e4
 
 
 @result
@@ -95,15 +100,23 @@ def compute_lateral_overturn(
 
     Parameters
     ----------
-    speed : float, m/s -- u
-    turn_radius : float, m -- R of the CG's circle (> rear tread / 2)
+    speed : float, m/s -- u, ``0 <= speed <= 100``
+    turn_radius : float, m -- R of the CG's circle, ``0 < turn_radius <= 1e4`` (at or
+        inside rear tread / 2 the status is ``"radius"``)
     loader : bool -- with the raised, loaded front-end loader (:data:`DEFAULT_LOADER`)
-    tractor : Tractor, optional
+    tractor : Tractor, optional -- needs its front and rear treads
     loader_spec : FrontLoader -- the loader used when ``loader`` is True
+
+    The numbers are single real numbers (:mod:`tractorlib._validate`).
 
     Returns
     -------
     LateralOverturnAppResult
+
+    Raises
+    ------
+    InputError
+        Naming the argument as spelled here.
 
     Examples
     --------
@@ -112,11 +125,22 @@ def compute_lateral_overturn(
     (6.49, 'ok')
     >>> compute_lateral_overturn(6.2, 7.0, loader=True).status
     'overturn'
+    >>> compute_lateral_overturn(6.2, 7.0, loader="yes")
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: loader = 'yes' is invalid: must be True or False
     """
-    t = _tractor(tractor)
+    t = _checked_tractor(tractor)
+    u = v.in_range("speed", speed, 0.0, SPEED_MAX, "m/s", scalar=True)
+    turn_radius = v.in_range(
+        "turn_radius", turn_radius, 0.0, RADIUS_MAX, "m", lo_open=True, scalar=True
+    )
+    loader = v.flag("loader", loader)
+    loader_spec = v.instance("loader_spec", loader_spec, _stab.FrontLoader, "a FrontLoader")
+    if t.rear_tread is None or t.front_tread is None:
+        raise InputError("tractor", v._describe(t), "a Tractor with front and rear treads")
     ld = loader_spec if loader else None
     other = None if loader else loader_spec
-    u = float(speed)
     rmin = t.rear_tread / 2
     radii = _LAT_R[_LAT_R > rmin]
     common = dict(
@@ -138,7 +162,7 @@ def compute_lateral_overturn(
             context=f"turn radius {turn_radius:.2f} m is inside the rear track: "
             f"must exceed rear tread / 2 = {rmin:.2f} m",
         )
-    r = _stab.lateral_overturn(t, speed, turn_radius, ld)
+    r = _stab.lateral_overturn(t, u, turn_radius, ld)
     us = float(r.overturn_speed)
     status = "ok" if r.status == "ok" else "overturn"
     context = (
@@ -214,6 +238,7 @@ def lateral_overturn_app(tractor=None):
     'overturn'
     """
     _need_widgets()
+    _checked_tractor(tractor)
     controls = {
         "speed": _slider("float", 4.0, 0.0, 12.0, 0.1, "speed (m/s)", "m/s", ".1f"),
         "turn_radius": _slider("float", 7.0, 1.5, 20.0, 0.1, "turn radius (m)", "m", ".1f"),
@@ -253,7 +278,7 @@ def static_lateral_overturn(tractor=None):
     >>> len(fig.axes)
     2
     """
-    t = _tractor(tractor)
+    t = _checked_tractor(tractor)
     fig, (ax, ax2) = _static_fig(figsize=(10, 3.8))
     r0 = compute_lateral_overturn(0.0, 7.0, loader=False, tractor=t)
     ax.plot(r0.radii, r0.curve, "C0-", label="no loader")

@@ -19,8 +19,11 @@ import math
 
 import numpy as np
 
+from .. import _validate as v
 from .. import statics as _statics
+from ..errors import InputError
 from ..results import result
+from ..tractor import Tractor
 from ._base import (
     DEFAULT_DRAWBAR_ANGLE,
     App,
@@ -145,6 +148,46 @@ def _op_sweep(t, gear, slope, drawbar_angle, cone_index):
     return out
 
 
+def _checked_tractor(tractor):
+    """The tractor (default the homework one), refused unless it is a Tractor."""
+    return _tractor(
+        None if tractor is None else v.instance("tractor", tractor, Tractor, "a Tractor")
+    )
+
+
+#: Ranges the apps take beyond the statics' own: the drawbar pull (N) and the cone index
+#: (Pa; 1 kPa is softer than any soil a tractor stands on, 100 MPa harder than concrete).
+PULL_RANGE, CONE_INDEX_RANGE = (0.0, 1e7), (1e3, 1e8)
+
+
+def _checked_settings(slope, drawbar_angle, cone_index):
+    """The fixed settings as floats (single real numbers; slope and drawbar angle within
+    the statics' limits, the cone index within :data:`CONE_INDEX_RANGE`)."""
+    beta = v.in_range(
+        "slope",
+        slope,
+        -v.SLOPE_LIMIT,
+        v.SLOPE_LIMIT,
+        "rad",
+        lo_open=True,
+        hi_open=True,
+        scalar=True,
+    )
+    lim = v.DRAWBAR_ANGLE_LIMIT
+    alpha = v.in_range("drawbar_angle", drawbar_angle, -lim, lim, "rad", scalar=True)
+    ci = v.in_range("cone_index", cone_index, *CONE_INDEX_RANGE, "Pa", scalar=True)
+    return beta, alpha, ci
+
+
+def _checked(tractor, gear, drawbar_pull, slope, drawbar_angle, cone_index):
+    """Tractor, gear, pull and settings of an app's compute, checked with their public
+    names (shared by the operating-point and ballast apps)."""
+    t = _checked_tractor(tractor)
+    gear = v.integer("gear", gear, 1, len(t.drivetrain.gear_ratios))
+    pull = v.in_range("drawbar_pull", drawbar_pull, *PULL_RANGE, "N", scalar=True)
+    return (t, gear, pull, *_checked_settings(slope, drawbar_angle, cone_index))
+
+
 _NO_SWEEP = dict.fromkeys(("pulls", "status_sweep", *(n + "_sweep" for n in _SWEPT)))
 
 
@@ -159,6 +202,12 @@ def compute_operating_point(
 ):
     """Slip, travel speed, powers and efficiencies at a gear and pull (sec. 14.5).
 
+    Every argument is a single value (the policy of :mod:`tractorlib._validate`): the gear
+    an ``int`` (not ``2.5``, ``True`` or ``"7"``), the numbers real and finite, ``sweep`` a
+    bool. Ranges: pull 0 ... 1e7 N, ``|slope| < pi/4``, ``|drawbar_angle| <= pi/3``, cone
+    index 1 kPa ... 100 MPa. The sweep's arrays are NaN where ``status_sweep`` is not
+    ``"ok"`` (no operating point there).
+
     Parameters
     ----------
     gear : int -- 1 ... number of gears
@@ -172,6 +221,11 @@ def compute_operating_point(
     -------
     OperatingPointResult
 
+    Raises
+    ------
+    InputError
+        Naming the argument as spelled here, e.g. ``gear = 2.5 is invalid``.
+
     Examples
     --------
     >>> r = compute_operating_point(7, 30e3)
@@ -179,9 +233,15 @@ def compute_operating_point(
     ('ok', 0.074, 1.977)
     >>> compute_operating_point(1, 95e3).status, compute_operating_point(15, 30e3).status
     ('traction', 'torque')
+    >>> compute_operating_point(2.5, 30e3)
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: gear = 2.5 is invalid: must be an integer 1..15
     """
-    t = _tractor(tractor)
-    pull, gear = float(drawbar_pull), int(gear)
+    t, gear, pull, slope, drawbar_angle, cone_index = _checked(
+        tractor, gear, drawbar_pull, slope, drawbar_angle, cone_index
+    )
+    sweep = v.flag("sweep", sweep)
     op = _statics.operating_point(
         t, pull, gear, slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index
     )
@@ -203,11 +263,7 @@ def compute_operating_point(
         "braking": f"pull {pull / kN:.1f} kN: the slope or a 4WD front lead drives the wheels",
         "rear_lift": "the tractor would tip forward",
     }.get(status, "")
-    swept = (
-        _op_sweep(t, gear, float(slope), float(drawbar_angle), float(cone_index))
-        if sweep
-        else _NO_SWEEP
-    )
+    swept = _op_sweep(t, gear, slope, drawbar_angle, cone_index) if sweep else _NO_SWEEP
     return OperatingPointResult(
         gear=gear, drawbar_pull=pull, **values, status=status, context=context, **swept
     )
@@ -304,7 +360,8 @@ def operating_point_app(
     'torque'
     """
     _need_widgets()
-    t = _tractor(tractor)
+    t = _checked_tractor(tractor)
+    slope, drawbar_angle, cone_index = _checked_settings(slope, drawbar_angle, cone_index)
     n = len(t.drivetrain.gear_ratios)
     controls = {
         "gear": _slider("int", min(7, n), 1, n, 1, "gear", ""),
@@ -333,7 +390,7 @@ def static_operating_point(tractor=None, gears=(3, 5, 7, 9, 11)):
     Parameters
     ----------
     tractor : Tractor, optional
-    gears : sequence of int
+    gears : sequence of int -- each 1 ... number of gears (at most 15 curves)
 
     Returns
     -------
@@ -345,7 +402,11 @@ def static_operating_point(tractor=None, gears=(3, 5, 7, 9, 11)):
     >>> len(fig.axes[0].lines)
     2
     """
-    t = _tractor(tractor)
+    t = _checked_tractor(tractor)
+    n = len(t.drivetrain.gear_ratios)
+    if not isinstance(gears, (list, tuple, range, np.ndarray)) or not 1 <= len(gears) <= 15:
+        raise InputError("gears", v._describe(gears), "a list of 1 to 15 gears")
+    gears = [v.integer("gears", g, 1, n) for g in gears]
     fig, (ax, ax2) = _static_fig()
     for k, g in enumerate(gears):
         r = compute_operating_point(g, 0.0, tractor=t)

@@ -18,9 +18,11 @@ import math
 
 import numpy as np
 
+from .. import _validate as v
 from .. import drawing
 from .. import stability as _stab
 from .. import statics as _statics
+from ..errors import InputError
 from ..results import result
 from ._base import (
     DEFAULT_DRAWBAR_ANGLE,
@@ -32,10 +34,10 @@ from ._base import (
     _slider,
     _stability_pull,
     _static_fig,
-    _tractor,
     deg,
     kN,
 )
+from .operating_point import _checked_settings, _checked_tractor
 
 __all__ = [
     "RearwardOverturnResult",
@@ -56,7 +58,8 @@ class RearwardOverturnResult(AppResult):
     theta_static : float, rad -- the static-instability angle for this slope
     margin : float, rad -- ``theta_static - rotation_angle``
     stability_pull : float, N -- ``P_s cos(alpha)`` (eq. 14.21): the pull that lifts the
-        front wheels; 0 if they lift with no pull
+        front wheels; 0 if they lift with no pull, ``inf`` if no pull lifts them (a
+        drawbar pulling upward steeply enough)
     critical_rate : float, rad/s -- eq. 14.29: the pitch rate at ``rotation_angle`` that
         just carries the chassis over; NaN past the balance point
     curve_theta, curve_rate : ndarray, rad and rad/s -- the critical rate over
@@ -79,6 +82,7 @@ class RearwardOverturnResult(AppResult):
     status: str
     context: str
 
+    _unbounded = ("stability_pull",)  # inf: never reached (see above)
     _summary = ("status", "rotation_angle", "theta_static", "critical_rate", "stability_pull")
     _units = {
         "slope": "rad",
@@ -105,15 +109,24 @@ def compute_rearward_overturn(
 
     Parameters
     ----------
-    slope : float, rad -- beta, uphill positive
-    hitch_height : float, m, optional -- hitch above the ground
-    drawbar_angle : float, rad -- alpha
-    rotation_angle : float, rad -- theta, the chassis' nose-up rotation about the rear axle
+    slope : float, rad -- beta, uphill positive, ``|slope| < pi/4`` (45 deg)
+    hitch_height : float, m, optional -- hitch above the ground, 0.05 m ... r_r + 1 m
+    drawbar_angle : float, rad -- alpha, ``|drawbar_angle| <= pi/3`` (60 deg)
+    rotation_angle : float, rad -- theta, the chassis' nose-up rotation about the rear
+        axle, ``0 <= rotation_angle <= pi/2`` (past the static-instability angle the
+        status is ``"overturn"``)
     tractor : Tractor, optional
+
+    Each is a single real number (:mod:`tractorlib._validate`).
 
     Returns
     -------
     RearwardOverturnResult
+
+    Raises
+    ------
+    InputError
+        Naming the argument as spelled here (``rotation_angle``, not the library's theta).
 
     Examples
     --------
@@ -123,9 +136,17 @@ def compute_rearward_overturn(
     (1.31, 65.92)
     >>> compute_rearward_overturn(rotation_angle=math.radians(85)).status
     'overturn'
+    >>> compute_rearward_overturn(rotation_angle=-0.3)
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: rotation_angle = -0.3 rad is invalid: must be 0 <= rotation_angle <= 1.5708 rad
     """
-    t = _hitch_tractor(_tractor(tractor), hitch_height)
-    th = float(rotation_angle)
+    t = _checked_tractor(tractor)
+    slope, drawbar_angle, _ = _checked_settings(slope, drawbar_angle, 1e6)
+    th = v.in_range("rotation_angle", rotation_angle, 0.0, math.pi / 2, "rad", scalar=True)
+    if hitch_height is not None:
+        hitch_height = v.finite("hitch_height", hitch_height, "m", scalar=True)
+    t = _hitch_tractor(t, hitch_height)
     ts = float(_stab.static_instability_angle(t, slope))
     status, context = "ok", ""
     if ts <= 0:
@@ -230,7 +251,12 @@ class _OverturnPainter(Painter):
         )
         self.parrow.set_position(tuple(hitch))
         self.parrow.xy = tuple(hitch + 1.0 * d)
-        self.plabel.set_text(f"P (orange) lifts the front at {r.stability_pull / kN:.1f} kN")
+        ps = r.stability_pull
+        self.plabel.set_text(
+            f"P (orange) lifts the front at {ps / kN:.1f} kN"
+            if math.isfinite(ps)
+            else "P (orange) never lifts the front (it pulls upward)"
+        )
         self.curve.set_data(np.degrees(r.curve_theta), r.curve_rate)
         ts = math.degrees(r.theta_static)
         self.stat.set_xdata([ts, ts])
@@ -243,7 +269,11 @@ class _OverturnPainter(Painter):
         ]
         if math.isfinite(cr):
             lines.append(f"critical pitch rate {cr:6.3f} rad/s")
-        lines.append(f"front wheels lift at pull {r.stability_pull / kN:6.1f} kN (eq. 14.21)")
+        lines.append(
+            f"front wheels lift at pull {ps / kN:6.1f} kN (eq. 14.21)"
+            if math.isfinite(ps)
+            else "no pull lifts the front wheels (eq. 14.21)"
+        )
         self.info.set_text("\n".join(lines))
 
 
@@ -272,7 +302,7 @@ def rearward_overturn_app(tractor=None):
     'overturn'
     """
     _need_widgets()
-    t = _tractor(tractor)
+    t = _checked_tractor(tractor)
     controls = {
         "slope": _slider("float", 0.0, -10.0, 30.0, 0.5, "slope (deg)", "deg", ".1f"),
         "hitch_height": _slider(
@@ -312,7 +342,7 @@ def static_rearward_overturn(tractor=None, slopes_deg=(0.0, 10.0, 15.0, 20.0)):
     Parameters
     ----------
     tractor : Tractor, optional
-    slopes_deg : sequence of float, deg
+    slopes_deg : sequence of float, deg -- 1 to 10 slopes, each ``|slope| < 45`` deg
 
     Returns
     -------
@@ -324,7 +354,10 @@ def static_rearward_overturn(tractor=None, slopes_deg=(0.0, 10.0, 15.0, 20.0)):
     >>> len(fig.axes[1].lines) >= 4
     True
     """
-    t = _tractor(tractor)
+    t = _checked_tractor(tractor)
+    slopes_deg = v.in_range("slopes_deg", slopes_deg, -45.0, 45.0, "deg", True, True)
+    if np.ndim(slopes_deg) != 1 or not 1 <= np.size(slopes_deg) <= 10:
+        raise InputError("slopes_deg", v._describe(slopes_deg), "a list of 1 to 10 slopes")
     fig, (ax0, ax) = _static_fig(figsize=(10, 3.8))
     drawing.double_exposure(
         t, pitch=math.radians(20), ax=ax0, title="20 deg rotation about the rear axle"

@@ -21,15 +21,21 @@ import math
 
 import numpy as np
 
+from .. import _validate as v
 from .. import drawing
 from .. import ride as _ride
 from ..errors import InputError
 from ..results import result
-from ._base import App, AppResult, Painter, _need_widgets, _slider, _tractor, kN
+from ._base import App, AppResult, Painter, _need_widgets, _slider, kN
+from .operating_point import _checked_tractor
 
 __all__ = ["RideResult", "compute_ride", "ride_app", "static_ride"]
 
 _RIDE_FREQ = np.linspace(0.05, 5.0, 200)
+
+#: Valid ranges of :func:`compute_ride`: travel speed (m/s), tyre stiffness factor and
+#: axle damping (N s/m); far wider than the sliders', and each answer finite over them.
+SPEED_MAX, STIFFNESS_SCALE_RANGE, DAMPING_MAX = 100.0, (1e-3, 100.0), 1e6
 
 
 @result
@@ -93,15 +99,24 @@ def compute_ride(travel_speed=5.0, stiffness_scale=1.0, damping=4e3, tractor=Non
 
     Parameters
     ----------
-    travel_speed : float, m/s -- u
+    travel_speed : float, m/s -- u, ``0 < travel_speed <= 100``
     stiffness_scale : float -- factor on both axles' tyre spring rates (1 = the tyres'
-        load--deflection law at the static loads, problem 14.9(a))
-    damping : float, N s/m -- damping rate of each axle (front and rear), >= 0
+        load--deflection law at the static loads, problem 14.9(a)), ``1e-3 <=
+        stiffness_scale <= 100``
+    damping : float, N s/m -- damping rate of each axle (front and rear), ``0 <= damping
+        <= 1e6`` (1000 kN s/m)
     tractor : Tractor, optional
+
+    Each is a single real number (:mod:`tractorlib._validate`).
 
     Returns
     -------
     RideResult
+
+    Raises
+    ------
+    InputError
+        Naming the argument as spelled here (``stiffness_scale``, not the model's K_f).
 
     Examples
     --------
@@ -110,11 +125,17 @@ def compute_ride(travel_speed=5.0, stiffness_scale=1.0, damping=4e3, tractor=Non
     ([1.68, 2.45], 'ok')
     >>> compute_ride(7.13).status
     'resonance'
+    >>> compute_ride(stiffness_scale=0)
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: stiffness_scale = 0.0 is invalid: must be 0.001 <= stiffness_scale <= 100
     """
-    t = _tractor(tractor)
-    u = float(travel_speed)
-    if u <= 0:
-        raise InputError("travel_speed", u, "> 0 m/s", "m/s")
+    t = _checked_tractor(tractor)
+    u = v.in_range("travel_speed", travel_speed, 0.0, SPEED_MAX, "m/s", lo_open=True, scalar=True)
+    stiffness_scale = v.in_range(
+        "stiffness_scale", stiffness_scale, *STIFFNESS_SCALE_RANGE, scalar=True
+    )
+    damping = v.in_range("damping", damping, 0.0, DAMPING_MAX, "N s/m", scalar=True)
     k0 = _ride.tire_spring_rates(t)
     mdl = _ride.ride_model(
         t, K_f=stiffness_scale * k0.K_f, K_r=stiffness_scale * k0.K_r, C_f=damping, C_r=damping
@@ -236,6 +257,7 @@ def ride_app(tractor=None):
     'ok'
     """
     _need_widgets()
+    _checked_tractor(tractor)
     controls = {
         "travel_speed": _slider("float", 5.0, 0.5, 15.0, 0.05, "travel speed (m/s)", "m/s", ".2f"),
         "stiffness_scale": _slider(
@@ -265,7 +287,8 @@ def static_ride(tractor=None, scales=None):
     Parameters
     ----------
     tractor : Tractor, optional
-    scales : array, optional -- tyre stiffness factors (default 0.4 ... 3.0)
+    scales : array, optional -- 2 to 1000 tyre stiffness factors, each 1e-3 ... 100
+        (default 0.4 ... 3.0)
 
     Returns
     -------
@@ -277,8 +300,13 @@ def static_ride(tractor=None, scales=None):
     >>> len(fig.axes)
     3
     """
-    t = _tractor(tractor)
-    scales = np.linspace(0.4, 3.0, 27) if scales is None else scales
+    t = _checked_tractor(tractor)
+    if scales is None:
+        scales = np.linspace(0.4, 3.0, 27)
+    else:
+        scales = v.in_range("scales", scales, *STIFFNESS_SCALE_RANGE)
+        if np.ndim(scales) != 1 or not 2 <= np.size(scales) <= 1000:
+            raise InputError("scales", v._describe(scales), "an array of 2 to 1000 factors")
     import matplotlib.pyplot as plt
 
     fig = plt.figure(figsize=(10, 5.6), layout="constrained")

@@ -1,0 +1,257 @@
+"""The apps' Agg canvas and PNG encoding: what every app frame costs to draw and send.
+
+Matplotlib >= 3.10 lays out and rasterises text glyph by glyph on every draw (about
+0.1 ms per glyph here): the labels, notes and messages of a figure were most of an app's
+frame. The canvas made by :func:`new_canvas` draws with :class:`_Renderer`, which keeps
+
+* each distinct text's coverage mask (string, font, size, angle, dpi): a text drawn
+  again is one composite of that mask in its colour at its position, rounded to whole
+  pixels (as matplotlib placed text before 3.10);
+* each glyph's bitmap at a quarter-pixel phase: a text not seen before (a number that
+  changed) is laid out and put together from glyphs already drawn.
+
+The picture is Agg's own to within a sub-pixel shift of the text. :func:`encode_png`
+turns the canvas into the PNG the browser shows (256 colours, the palette kept from frame
+to frame while it fits).
+"""
+
+from __future__ import annotations
+
+import collections
+import io
+import math
+import threading
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
+
+try:  # Agg's glyph-by-glyph text (matplotlib >= 3.10): the glyphs are cached as well
+    from matplotlib.backends.backend_agg import get_hinting_flag
+    from matplotlib.ft2font import RenderMode
+
+    _GLYPHS = hasattr(RendererAgg, "_draw_text_glyphs_and_boxes")
+except ImportError:  # pragma: no cover - other matplotlib versions
+    _GLYPHS = False
+
+try:  # the metrics Text.draw has just computed (a cache hit); else the renderer's own
+    from matplotlib.text import _get_text_metrics_with_cache as _text_metrics
+except ImportError:  # pragma: no cover - other matplotlib versions
+
+    def _text_metrics(renderer, s, prop, ismath, dpi):
+        return renderer.get_text_width_height_descent(s, prop, ismath)
+
+
+__all__ = ["new_canvas", "encode_png"]
+
+
+class _TextMasks:
+    """The rendered coverage masks of texts, shared by every app (a thread-safe LRU).
+
+    Agg (matplotlib >= 3.10) lays out and rasterises a text glyph by glyph on every draw,
+    about 0.1 ms per glyph here: a figure's few dozen labels and notes were most of an
+    app's frame. A text drawn again with the same string, font, size, angle and dpi is
+    the same mask of grey levels, composited in the text's colour at its position.
+    """
+
+    def __init__(self, size=2048):
+        self.size = size
+        self._masks = collections.OrderedDict()
+        self._lock = threading.Lock()
+
+    def get(self, key):
+        with self._lock:
+            hit = self._masks.get(key)
+            if hit is not None:
+                self._masks.move_to_end(key)
+            return hit
+
+    def put(self, key, value):
+        with self._lock:
+            self._masks[key] = value
+            while len(self._masks) > self.size:
+                self._masks.popitem(last=False)
+
+
+_TEXT_MASKS = _TextMasks()
+#: glyph bitmaps by font, size, dpi, glyph and quarter-pixel phase (a text not seen before
+#: is laid out, then put together from glyphs already drawn)
+_GLYPH_BITMAPS = _TextMasks(8192)
+#: a text the mask path does not take (drawn by Agg itself, every time)
+_DIRECT = ("direct",)
+
+
+def _font_key(prop):
+    return (
+        tuple(prop.get_family()),
+        prop.get_style(),
+        prop.get_variant(),
+        prop.get_weight(),
+        prop.get_stretch(),
+        prop.get_size_in_points(),
+        prop.get_file(),
+        prop.get_math_fontfamily(),
+    )
+
+
+class _Renderer(RendererAgg):
+    """Agg renderer that draws each distinct text once and then reuses its mask.
+
+    The mask is drawn at the text's position rounded to whole pixels (as matplotlib
+    before 3.10 placed text), so the picture is the one Agg draws to within a
+    sub-pixel shift of the text. TeX text, and texts whose ink leaves the estimated
+    box, are drawn by Agg as usual.
+    """
+
+    def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        if ismath == "TeX" or not s:
+            return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+        aa = bool(gc.get_antialiased())
+        style = None
+        if mtext is not None:
+            features = getattr(mtext, "get_fontfeatures", lambda: None)()
+            language = getattr(mtext, "get_language", lambda: None)()
+            style = (tuple(features or ()), language)
+        key = (s, _font_key(prop), float(angle), ismath, aa, self.dpi, style)
+        hit = _TEXT_MASKS.get(key)
+        if hit is None:
+            hit = self._text_mask(s, prop, angle, ismath, mtext, aa)
+            _TEXT_MASKS.put(key, hit)
+        if hit is _DIRECT:
+            return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+        mask, dx, dy = hit
+        if mask is not None:  # draw_text_image's y is downwards, at the mask's bottom
+            self._renderer.draw_text_image(mask, round(x) + dx, round(y) + dy, 0, gc)
+
+    def _draw_text_glyphs_and_boxes(self, gc, x, y, angle, glyphs, boxes):
+        """Agg's glyph loop (matplotlib >= 3.10) with each glyph's bitmap cached at a
+        quarter-pixel phase; rotated, slanted or boxed text goes to Agg's own."""
+        glyphs = list(glyphs)
+        boxes = list(boxes)
+        if not _GLYPHS or angle or boxes or any(g[3] or g[4] != 1 for g in glyphs):
+            return super()._draw_text_glyphs_and_boxes(gc, x, y, angle, glyphs, boxes)
+        aa = bool(gc.get_antialiased())
+        flags = get_hinting_flag()
+        placed = []
+        for font, size, index, _, _, dx, dy in glyphs:  # dy is upwards
+            ix, fx = divmod(round(64 * (x + dx)), 64)
+            iy, fy = divmod(round(64 * (self.height - y + dy)), 64)  # FreeType's y is up
+            fx, fy = 16 * round(fx / 16), 16 * round(fy / 16)  # quarter pixels
+            key = (font.fname, size, self.dpi, index, fx, fy, aa, flags)
+            hit = _GLYPH_BITMAPS.get(key)
+            if hit is None:
+                font.set_size(size, self.dpi)
+                font._set_transform([[0x10000, 0], [0, 0x10000]], [fx, fy])
+                bm = font._render_glyph(index, flags, RenderMode.NORMAL if aa else RenderMode.MONO)
+                buf = np.array(bm.buffer, dtype=np.uint8)
+                if not aa:
+                    buf *= 0xFF
+                hit = (buf, bm.left, bm.top)
+                _GLYPH_BITMAPS.put(key, hit)
+            placed.append((hit, ix, iy))
+        for (buf, left, top), ix, iy in placed:  # draw_text_image: y down, bitmap bottom
+            if buf.size:
+                self._renderer.draw_text_image(
+                    buf, ix + left, int(self.height) - (iy + top) + buf.shape[0], 0, gc
+                )
+
+    def _text_mask(self, s, prop, angle, ismath, mtext, aa):
+        """(mask, dx, dy): the text's coverage (uint8) and its bottom-left corner relative
+        to the anchor, in pixels; :data:`_DIRECT` if the ink leaves the scratch box."""
+        w, h, d = _text_metrics(self, s, prop, ismath, self.dpi)
+        pad = 3 + math.ceil(0.5 * prop.get_size_in_points() * self.dpi / 72)
+        c, sn = math.cos(math.radians(angle)), math.sin(math.radians(angle))
+        # the text box (anchor at the left end of the baseline, y up), rotated by angle
+        xs, ys = [], []
+        for bx, by in ((0.0, -d), (w, -d), (w, h - d), (0.0, h - d)):
+            xs.append(bx * c - by * sn)
+            ys.append(bx * sn + by * c)
+        ax0 = pad - math.floor(min(xs))  # anchor column in the scratch image
+        ay0 = pad + math.ceil(max(ys))  # anchor row (rows run downwards)
+        width = ax0 + math.ceil(max(xs)) + pad
+        height = ay0 - math.floor(min(ys)) + pad
+        scratch = _Renderer(width, height, self.dpi)
+        gc = scratch.new_gc()
+        gc.set_foreground((0.0, 0.0, 0.0, 1.0))
+        gc.set_antialiased(aa)
+        RendererAgg.draw_text(scratch, gc, ax0, ay0, s, prop, angle, ismath=ismath, mtext=mtext)
+        gc.restore()
+        a = np.asarray(scratch.buffer_rgba())[..., 3]
+        rows, cols = np.flatnonzero(a.any(axis=1)), np.flatnonzero(a.any(axis=0))
+        if rows.size == 0:
+            return None, 0, 0
+        r0, r1, c0, c1 = int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
+        if r0 == 0 or c0 == 0 or r1 == height or c1 == width:
+            return _DIRECT
+        return np.ascontiguousarray(a[r0:r1, c0:c1]), c0 - ax0, r1 - ay0
+
+
+class _Canvas(FigureCanvasAgg):
+    """The apps' Agg canvas: its renderer caches text masks (:class:`_Renderer`)."""
+
+    def get_renderer(self):
+        w, h = self.get_width_height(physical=True)
+        key = w, h, self.figure.dpi
+        if getattr(self, "_lastKey", None) != key:
+            self.renderer = _Renderer(w, h, self.figure.dpi)
+            self._lastKey = key
+        return self.renderer
+
+
+def new_canvas(figure):
+    """The apps' canvas for ``figure`` (text masks and glyphs cached, see the module).
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> fig = Figure(figsize=(2, 1), dpi=72)
+    >>> canvas = new_canvas(fig)
+    >>> _ = fig.text(0.1, 0.5, "R_f 34.2 kN")
+    >>> canvas.draw(); encode_png(canvas)[0][:4]
+    b'\\x89PNG'
+    """
+    return _Canvas(figure)
+
+
+#: a pixel further than this (any channel, 0-255) from its palette colour is "off"
+_PALETTE_TOLERANCE = 40
+#: share of the pixels that may be off before the palette is made again
+_PALETTE_OFF = 5e-4
+
+
+def encode_png(canvas, palette=None):
+    """PNG bytes of an opaque Agg canvas in 256 colours, and the palette used.
+
+    Line plots use a dozen colours and their edges, so 256 colours lose nothing visible;
+    the PNG takes a third of the bytes and of the time of a true-colour one. The palette
+    of PIL's fast octree costs most of that time, so the caller keeps the last one: each
+    pixel takes its nearest colour of ``palette``, and if more than 0.05 % of the pixels
+    end up further than 40 levels from their true colour (a new colour on the figure: a
+    message box), a new palette is made from this frame.
+
+    Parameters
+    ----------
+    canvas : FigureCanvasAgg -- drawn
+    palette : PIL.Image.Image or None -- the palette image returned last time
+
+    Returns
+    -------
+    (bytes, PIL.Image.Image) -- the PNG and the palette to pass next time
+    """
+    from PIL import Image, ImageChops
+
+    w, h = canvas.get_width_height()
+    img = Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+    img = img.convert("RGB")
+    out = None
+    if palette is not None:
+        out = img.quantize(palette=palette, dither=Image.Dither.NONE)
+        r, g, b = ImageChops.difference(out.convert("RGB"), img).split()
+        diff = ImageChops.lighter(ImageChops.lighter(r, g), b)  # the largest channel
+        if sum(diff.histogram()[_PALETTE_TOLERANCE:]) > _PALETTE_OFF * w * h:
+            out = None
+    if out is None:
+        out = img.quantize(256, method=Image.Quantize.FASTOCTREE)
+        palette = out
+    buf = io.BytesIO()
+    out.save(buf, format="png", compress_level=1)
+    return buf.getvalue(), palette
