@@ -378,3 +378,28 @@ def test_design_inputs_name_the_parameter(t, call, name):
 def test_study_reports_the_front_position_used(t):
     s = d.ballast_study(t, d.Duty(30e3, 7, drawbar_angle=ALPHA), front_mass=[0.0, 500.0])
     assert np.all(s.front_x == d.front_weights(0.0, t).x)
+
+
+def test_ballast_map_and_optimum_meet_the_benchmark_targets():
+    """benchmarks/design.py's targets (100 x 100 map <= 200 ms, optimum_ballast <= 500 ms),
+    best of three here: a silent fall-back to one solve per set-up (what happened when the
+    solver's tolerance was scalar-only) is 60 times slower and fails this."""
+    import time
+
+    path = pathlib.Path(__file__).resolve().parent.parent / "benchmarks" / "design.py"
+    spec = importlib.util.spec_from_file_location("design_benchmark", path)
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    t = tl.load_tractor()
+    bench.ballast_map(10, t)
+
+    def best_ms(fn):
+        times = []
+        for _ in range(3):
+            t0 = time.perf_counter()
+            fn()
+            times.append((time.perf_counter() - t0) * 1e3)
+        return min(times)
+
+    assert best_ms(lambda: bench.ballast_map(100, t)) <= bench.TARGETS["ballast_map_100x100_ms"]
+    assert best_ms(lambda: bench.optimum(tractor=t)) <= bench.TARGETS["optimum_ballast_ms"]

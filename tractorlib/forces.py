@@ -158,6 +158,8 @@ class _System:
         R = np.array(R_f, dtype=float).reshape(-1)
         S = np.array(s_r, dtype=float).reshape(-1)
         conv = np.array(done, dtype=bool).reshape(-1)
+        # the weight (and so the tolerance) may be an array too: per point, like R and S
+        tol = np.broadcast_to(tolR, shape).reshape(-1) if np.ndim(tolR) else tolR
         while it < iters:  # then only the points still running
             idx = np.flatnonzero(~conv)
             if idx.size == 0:
@@ -169,7 +171,8 @@ class _System:
             s_new = np.clip(s_old - ds, self.s_lo, self.s_hi)
             R[idx] -= dR
             S[idx] = s_new
-            conv[idx] = (np.abs(dR) <= tolR) & (np.abs(s_new - s_old) <= 1e-13)
+            tol_i = tol[idx] if np.ndim(tol) else tol
+            conv[idx] = (np.abs(dR) <= tol_i) & (np.abs(s_new - s_old) <= 1e-13)
         return R.reshape(shape), S.reshape(shape), conv.reshape(shape)
 
     @staticmethod

@@ -2,9 +2,9 @@
 
 The ballasted tractors of a study differ only in weight and CG, so a duck-typed stand-in
 (:class:`_TractorGrid`) carrying those as arrays goes through the library's vectorised
-operating-point solver at once (or, where its bracketed fallback needs a scalar weight,
-one call per distinct weight); :func:`_op_duty` does so under a duty's mode (a pull, a
-target speed or a target power). :class:`_RideGrid` is a ride model holding arrays.
+operating-point solver at once (weights, CGs and tolerances are per point throughout the
+solver); :func:`_op_duty` does so under a duty's mode (a pull, a target speed or a target
+power). :class:`_RideGrid` is a ride model holding arrays.
 Private: the public names are in :mod:`tractorlib.design.study`.
 """
 
@@ -15,7 +15,6 @@ import dataclasses
 import numpy as np
 
 from ..bounce_pitch import RideModel
-from ..errors import InputError
 from ..statics import operating_point
 from ..tractor import Tractor
 
@@ -60,27 +59,13 @@ _OP_FIELDS = (
 
 
 def _op_flat(t, weight, l, h, pull, gear, duty):
-    """Operating points of flat arrays of set-ups; dict of flat arrays and status."""
+    """Operating points of flat arrays of set-ups, in one vectorised call; dict of flat
+    arrays and status."""
     kw = dict(slope=duty.slope, drawbar_angle=duty.drawbar_angle, cone_index=duty.cone_index)
-    try:  # one call for every set-up
-        op = operating_point(_TractorGrid(t, weight, l, h), pull, gear, **kw)
-        return {k: np.asarray(getattr(op, k), float) for k in _OP_FIELDS} | {
-            "status": np.asarray(op.status)
-        }
-    except InputError:
-        raise
-    except ValueError:  # the bracketed fallback took a scalar weight: one call per weight
-        pass
-    out = {k: np.full(weight.shape, np.nan) for k in _OP_FIELDS}
-    out["status"] = np.empty(weight.shape, dtype="<U10")
-    pull = np.broadcast_to(pull, weight.shape)
-    for w in np.unique(weight):
-        i = np.flatnonzero(weight == w)
-        op = operating_point(_TractorGrid(t, float(w), l[i], h[i]), pull[i], gear, **kw)
-        for k in _OP_FIELDS:
-            out[k][i] = getattr(op, k)
-        out["status"][i] = op.status
-    return out
+    op = operating_point(_TractorGrid(t, weight, l, h), pull, gear, **kw)
+    return {k: np.asarray(getattr(op, k), float) for k in _OP_FIELDS} | {
+        "status": np.asarray(op.status)
+    }
 
 
 def _op_duty(t, weight, l, h, duty):
