@@ -237,13 +237,17 @@ def test_api_reference_documents_every_module(book):
         parent_page = (book / "api" / f"{parent}.html").read_text(encoding="utf-8")
         assert f'href="{module}.html"' in parent_page, f"{parent} page does not list {module}"
     # numpydoc sections rendered by napoleon: parameters are a field list, not raw headings
+    # (mobility_number is defined in tractorlib.brixius and re-exported by traction)
+    brixius = (book / "api" / "tractorlib.brixius.html").read_text(encoding="utf-8")
+    assert 'id="tractorlib.brixius.mobility_number"' in brixius
+    assert "Parameters" in brixius and '<dl class="field-list' in brixius
+    # a module documents only what it defines: its re-exports appear once, where defined
     traction = (book / "api" / "tractorlib.traction.html").read_text(encoding="utf-8")
-    assert 'id="tractorlib.traction.mobility_number"' in traction
-    assert "Parameters" in traction and '<dl class="field-list' in traction
-    # a package documents only what it defines: its re-exports appear once, where defined
+    assert 'id="tractorlib.traction.AxleTires"' in traction
     top = (book / "api" / "tractorlib.html").read_text(encoding="utf-8")
-    assert 'id="tractorlib.traction.mobility_number"' not in top
-    assert 'id="tractorlib.mobility_number"' not in top
+    for page in (top, traction):
+        assert 'id="tractorlib.traction.mobility_number"' not in page
+        assert 'id="tractorlib.mobility_number"' not in page
 
 
 @pytest.mark.book

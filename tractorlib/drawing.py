@@ -21,8 +21,7 @@ double_exposure    dashed undisturbed outline plus a displaced one (the book's s
 
 Defined in the modules split off this one, and importable from here too:
 
-plan_view_tipping  plan view of the support triangle and tipping axis (sec. 14.9)
-                   (:mod:`tractorlib.plan_view`)
+plan_view_tipping  plan view of the support triangle and tipping axis (:mod:`tractorlib.plan_view`)
 draw_mode_shape    one bounce--pitch mode as a displaced sketch (:mod:`tractorlib.mode_shapes`)
 mode_shapes_figure small multiples of the modes (:mod:`tractorlib.mode_shapes`)
 animate_modes      FuncAnimation of the bounce--pitch modes (:mod:`tractorlib.animation`)

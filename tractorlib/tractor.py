@@ -144,6 +144,8 @@ class Tractor(_Summary):
         The front end, when declared: ``"tricycle"`` (a narrow front, front tread below
         the rear, the tractor of sec. 14.9) or ``"wide"`` (a wide front axle).
 
+    Notes
+    -----
     Every scalar field is a single real number (stored as a float); the parts are checked
     to be an :class:`Axle`, a :class:`Hitch`, a :class:`Drivetrain`. Each axle's tyres
     must deflect less than their section height under the static load.

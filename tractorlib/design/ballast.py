@@ -104,6 +104,8 @@ class Ballast:
     name : str
         What it is (for summaries).
 
+    Notes
+    -----
     Every number is a single real number (:mod:`tractorlib._validate`); the fields are
     kept as floats.
 

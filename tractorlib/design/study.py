@@ -236,6 +236,8 @@ def ballast_study(
         (> 0; ``inf``: no limit)
     rear_radius_of_gyration : float, m -- of the rear-wheel ballast (0 ... 10 m)
 
+    Notes
+    -----
     The ballast arguments broadcast to at most 10^6 set-ups, with the ranges of
     :func:`~tractorlib.design.ballast.mass_properties`.
 
@@ -484,6 +486,8 @@ def optimum_ballast(
     n, refine : int -- grid size (3 ... 201) and refinement rounds (0 ... 10): at most
         201 x 201 + 10 x 81 set-ups, about a second here
 
+    Notes
+    -----
     The masses are single real numbers within +-1e5 kg, the slip band a pair in [0, 1],
     ``min_front_share`` in [0, 1], ``rated_load_factor`` finite and > 0, the other minimums
     >= 0 (or None) and ``radius`` as in :func:`ballast_study`.

@@ -146,6 +146,8 @@ def compute_ballast(
     tractor : Tractor, optional
     sweep : bool -- also the curves over rear ballast 0-3000 kg
 
+    Notes
+    -----
     Each number is a single real number (:mod:`tractorlib._validate`).
 
     Returns

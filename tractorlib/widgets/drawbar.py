@@ -368,6 +368,8 @@ def compute_drawbar(
         range of pulls: its lower bound (``"braking"`` below it) and its upper bound with
         the limit that sets it (0.25 kN resolution from 0 to 160 kN)
 
+    Notes
+    -----
     Every argument is a single value; anything else raises
     :class:`~tractorlib.errors.InputError` naming the argument.
 

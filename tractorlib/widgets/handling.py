@@ -205,6 +205,8 @@ def compute_handling(
     duration : float, s -- length of the step-steer response, 0.02 ... 60 s (50 samples
         a second)
 
+    Notes
+    -----
     Each number is a single real number (:mod:`tractorlib._validate`).
 
     Returns

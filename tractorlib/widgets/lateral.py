@@ -107,6 +107,8 @@ def compute_lateral_overturn(
     tractor : Tractor, optional -- needs its front and rear treads
     loader_spec : FrontLoader -- the loader used when ``loader`` is True
 
+    Notes
+    -----
     The numbers are single real numbers (:mod:`tractorlib._validate`).
 
     Returns

@@ -45,7 +45,7 @@ _LEADS = np.arange(-_LEAD_STEPS, _LEAD_STEPS + 1) / 200
 #: the pull slider: 0 ... 80 kN in 1 kN steps, N
 _PULL_MAX_KN = 80
 _PULLS = np.arange(_PULL_MAX_KN + 1) * 1e3
-#: |lead| that :func:`compute_lead` takes
+#: the largest magnitude of the lead that :func:`compute_lead` takes
 LEAD_LIMIT = 0.2
 _LEADS.setflags(write=False)
 
@@ -68,8 +68,8 @@ class LeadResult(AppResult):
     leads, s_f_sweep, s_r_sweep, te_sweep, pc_sweep, pc_light_sweep : ndarray or None --
         the same over the slider's leads (-8 ... +8 % in 0.5 % steps), NaN where that
         lead has no state
-    recommended_lead : float or None -- :attr:`LeadStudy.recommended_ratio
-        <tractorlib.design.LeadStudy>` over those leads, as a lead
+    recommended_lead : float or None -- the study's recommended ratio
+        (:class:`~tractorlib.design.LeadStudy`) over those leads, as a lead
     """
 
     lead: float
@@ -190,6 +190,8 @@ def compute_lead(
         homework tractor
     sweep : bool -- also the curves over the slider's leads
 
+    Notes
+    -----
     Every argument is a single value; anything else raises
     :class:`~tractorlib.errors.InputError` naming the argument.
 

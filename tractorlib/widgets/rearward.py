@@ -117,6 +117,8 @@ def compute_rearward_overturn(
         status is ``"overturn"``)
     tractor : Tractor, optional
 
+    Notes
+    -----
     Each is a single real number (:mod:`tractorlib._validate`).
 
     Returns

@@ -101,12 +101,14 @@ def compute_ride(travel_speed=5.0, stiffness_scale=1.0, damping=4e3, tractor=Non
     ----------
     travel_speed : float, m/s -- u, ``0 < travel_speed <= 100``
     stiffness_scale : float -- factor on both axles' tyre spring rates (1 = the tyres'
-        load--deflection law at the static loads, problem 14.9(a)), ``1e-3 <=
-        stiffness_scale <= 100``
-    damping : float, N s/m -- damping rate of each axle (front and rear), ``0 <= damping
-        <= 1e6`` (1000 kN s/m)
+        load--deflection law at the static loads, problem 14.9(a)),
+        ``1e-3 <= stiffness_scale <= 100``
+    damping : float, N s/m -- damping rate of each axle (front and rear),
+        ``0 <= damping <= 1e6`` (1000 kN s/m)
     tractor : Tractor, optional
 
+    Notes
+    -----
     Each is a single real number (:mod:`tractorlib._validate`).
 
     Returns
