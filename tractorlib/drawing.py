@@ -50,7 +50,7 @@ from typing import TYPE_CHECKING
 
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.patches import Circle, Polygon
+from matplotlib.patches import Circle, FancyArrowPatch, Polygon
 
 from . import _validate as v
 from .errors import InputError
@@ -479,6 +479,13 @@ def draw_forces(
         return {}
     if scale is None:
         scale = 0.4 * t.wheelbase / max(abs(x) for x in mags.values())
+    arrows = _ForceArrows(ax, list(mags), fontsize, math_labels)
+    arrows.update(t, mags, drawbar_angle, slope, scale, sketch, values)
+    return arrows.drawn()
+
+
+def _force_points(t, drawbar_angle, slope, sketch):
+    """name -> (tail point, unit direction) of every force in :data:`FORCE_NAMES`."""
     R = _rot(slope)
     along, normal = R @ np.array([1.0, 0.0]), R @ np.array([0.0, 1.0])
     if sketch is not None:
@@ -490,7 +497,7 @@ def draw_forces(
     front_c = R @ np.array([t.wheelbase, 0.0])
     lift = 0.06 * normal
     pull_dir = -math.cos(drawbar_angle) * along - math.sin(drawbar_angle) * normal
-    spec = {  # name: (tail point, unit direction)
+    return {
         "W": (cg, np.array([0.0, -1.0])),
         "R_f": (front_c, normal),
         "R_r": (rear_c, normal),
@@ -500,33 +507,97 @@ def draw_forces(
         "TF_r": (rear_c + lift, -along),
         "P": (hitch, pull_dir),
     }
-    out = {}
-    for name, mag in mags.items():
-        tail, d = spec[name]
-        head = tail + d * mag * scale
-        col = _FORCE_COLORS[name]
-        arr = ax.annotate(
-            "",
-            xy=tuple(head),
-            xytext=tuple(tail),
-            arrowprops=dict(arrowstyle="-|>", lw=2.0, color=col, shrinkA=0, shrinkB=0),
-            zorder=7,
-        )
-        if math_labels:
-            label = "$" + name.replace("_", "_{") + ("}" if "_" in name else "") + "$"
-        else:
-            label = name
-        ha, va = ("left" if d[0] >= -0.1 else "right"), "bottom"
-        where = head + 0.08 * d + np.array([0.03, 0.03])
-        if name == "W":  # beside the middle of the arrow, clear of F_r
-            where, va = 0.5 * (head + tail) + np.array([0.06, 0.0]), "center"
-        elif name in ("F_r", "F_f"):  # below the ground line
-            where, va = head + np.array([0.0, -0.06]), "top"
-        if values:
-            label = f"{label} {abs(mag) / 1e3:.1f} kN"
-        txt = ax.text(*where, label, color=col, fontsize=fontsize, ha=ha, va=va, zorder=8)
-        out[name] = (arr, txt)
-    return out
+
+
+def _ANNOTATION_SIZE():
+    """Font size of a new annotation, pt: the mutation scale of its arrow head."""
+    return plt.rcParams["font.size"]
+
+
+class _ForceArrows:
+    """Free-body arrows made once and moved (:func:`draw_forces`, and the apps each frame).
+
+    One annotation (the arrow) and one text (its label) per name of ``names``, in that
+    order; :meth:`update` moves them to new magnitudes and hides those not given (moving
+    artists is cheaper than making new ones, and the picture is the same).
+    """
+
+    def __init__(self, ax, names, fontsize, math_labels, bare=False):
+        self.ax, self.math_labels, self.bare = ax, math_labels, bare
+        self.artists = {}
+        for name in names:
+            col = _FORCE_COLORS[name]
+            props = dict(arrowstyle="-|>", lw=2.0, color=col, shrinkA=0, shrinkB=0)
+            if bare:  # the arrow of such an annotation, without the annotation around it
+                arr = FancyArrowPatch(
+                    (0.0, 0.0),
+                    (0.0, 0.0),
+                    mutation_scale=_ANNOTATION_SIZE(),
+                    zorder=7,
+                    clip_on=False,
+                    transform=ax.transData,
+                    **props,
+                )
+                ax.add_patch(arr)
+                arr.set_clip_on(False)  # as an annotation's arrow: not clipped
+            else:
+                arr = ax.annotate("", xy=(0.0, 0.0), xytext=(0.0, 0.0), arrowprops=props, zorder=7)
+            txt = ax.text(0.0, 0.0, "", color=col, fontsize=fontsize, zorder=8)
+            self.artists[name] = (arr, txt)
+        self._shown = set()
+
+    def _label(self, name):
+        if self.math_labels:
+            return "$" + name.replace("_", "_{") + ("}" if "_" in name else "") + "$"
+        return name
+
+    def update(self, t, mags, drawbar_angle, slope, scale, sketch, values):
+        """Show the forces of ``mags`` (name -> N, non-zero, checked) at ``scale`` m/N;
+        hide the others."""
+        spec = _force_points(t, drawbar_angle, slope, sketch)
+        self._shown = set()
+        for name, (arr, txt) in self.artists.items():
+            mag = mags.get(name)
+            if mag is None:
+                arr.set_visible(False)
+                txt.set_visible(False)
+                continue
+            tail, d = spec[name]
+            head = tail + d * mag * scale
+            if self.bare:
+                arr.set_positions(tuple(tail), tuple(head))
+            else:
+                arr.xy = tuple(head)
+                arr.xyann = tuple(tail)
+            label = self._label(name)
+            ha, va = ("left" if d[0] >= -0.1 else "right"), "bottom"
+            where = head + 0.08 * d + np.array([0.03, 0.03])
+            if name == "W":  # beside the middle of the arrow, clear of F_r
+                where, va = 0.5 * (head + tail) + np.array([0.06, 0.0]), "center"
+            elif name in ("F_r", "F_f"):  # below the ground line
+                where, va = head + np.array([0.0, -0.06]), "top"
+            if values:
+                label = f"{label} {abs(mag) / 1e3:.1f} kN"
+            txt.set_position(tuple(where))
+            txt.set_text(label)
+            txt.set_horizontalalignment(ha)
+            txt.set_verticalalignment(va)
+            # an annotation draws its arrow only while the point it annotates (the head)
+            # is inside the axes: so does the bare arrow
+            arr.set_visible(not self.bare or self._inside(head))
+            txt.set_visible(True)
+            self._shown.add(name)
+
+    def _inside(self, xy):
+        return bool(self.ax.patch.contains_point(self.ax.transData.transform(xy)))
+
+    def drawn(self):
+        """name -> (arrow annotation, label text) of the forces shown."""
+        return {k: a for k, a in self.artists.items() if k in self._shown}
+
+    def all_artists(self):
+        """Every arrow and label, shown or hidden (for blitting)."""
+        return [x for pair in self.artists.values() for x in pair]
 
 
 def _new_fig(ax, figsize=(7, 3.6)):

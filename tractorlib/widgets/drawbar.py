@@ -15,16 +15,18 @@ Examples
 
 from __future__ import annotations
 
-import functools
 import math
-from typing import NamedTuple
+import re
 
+import matplotlib.artist
+import matplotlib.text
+import matplotlib.transforms
 import numpy as np
 
 from .. import _validate as v
 from .. import drawing
 from .. import statics as _statics
-from ..errors import InputError, PhysicalLimitError
+from ..errors import InputError
 from ..results import result
 from ._base import (
     DEFAULT_DRAWBAR_ANGLE,
@@ -40,27 +42,14 @@ from ._base import (
     deg,
     kN,
 )
+from ._drawbar_sweep import _DRAWBAR_GRID, _drawbar_sweep, _zero_pull
 from .operating_point import PULL_RANGE, _checked_settings
 
 __all__ = ["DrawbarResult", "compute_drawbar", "drawbar_app", "static_drawbar"]
 
-#: coarse pull grid of the drawbar app's sweep, N (2 kN steps, one vectorised solve)
-_DRAWBAR_GRID = np.linspace(0.0, 160e3, 81)
 #: arrow length per newton of the free-body sketch, m/N: the 155 kN drawbar force of the
 #: slider's top (150 kN at 15 deg) stays inside the axes
 _ARROW_SCALE = 0.9 / 100e3
-#: points of the refinement inside a 2 kN step (0.25 kN resolution of the bounds)
-_REFINE = 9
-
-#: status met first past the largest pull -> the limit it names
-_LIMIT_OF = {
-    "front_lift": "stability",
-    "rear_lift": "stability",
-    "traction": "traction",
-    "torque": "power",
-    "stall": "power",
-    "immobile": "traction",
-}
 
 
 @result
@@ -155,143 +144,6 @@ class DrawbarResult(AppResult):
         "min_pull": "N",
         "max_pull": "N",
     }
-
-
-class _Sweep(NamedTuple):
-    """The pull sweep of one setting (independent of the pull slider)."""
-
-    min_pull: float
-    max_pull: float
-    lower_limit: str | None
-    limited_by: str
-    first_bad: str  # status just past the largest pull ("ok" if none fails)
-    pulls: np.ndarray
-    R_f: np.ndarray
-    R_r: np.ndarray
-    status: np.ndarray
-    zero_R_f: float
-    zero_R_r: float
-    zero_rho: float
-
-
-def _zero_pull(t, slope, alpha, op0_R_f, op0_R_r):
-    """(R_f0, R_r0): the operating point at zero pull, else the closed form (14.18-14.19)
-    with the reactions under the wheel centres (the braking wheels' resistance is not
-    defined by the driving model)."""
-    if math.isfinite(op0_R_f) and math.isfinite(op0_R_r):
-        return op0_R_f, op0_R_r
-    try:
-        ar = _statics.axle_reactions(t, 0.0, slope, alpha)
-    except (InputError, PhysicalLimitError):
-        return math.nan, math.nan
-    return float(ar.R_f), float(ar.R_r)
-
-
-#: (gear, drawbar angle, cone index, 4WD) -> the last bounds found, N: the next sweep
-#: (another slope or hitch) also solves the 0.25 kN grid around them, so that one solve
-#: usually places both bounds (pulls past the traction limit are the solver's costly
-#: points: one solve instead of two halves the time). The result does not depend on it.
-_GUESS = {}
-_STEP = (_DRAWBAR_GRID[1] - _DRAWBAR_GRID[0]) / (_REFINE - 1)  # 0.25 kN
-
-
-def _solve(t, pulls, gear, kw):
-    op = _statics.operating_point(t, pulls, gear, **kw)
-    return (
-        np.array(op.status, ndmin=1),
-        np.array(op.R_f, float, ndmin=1),
-        np.array(op.R_r, float, ndmin=1),
-        np.array(op.rho_r, float, ndmin=1),
-    )
-
-
-#: half-width of the refined window around each bound of the last sweep, N: wide enough
-#: that a slider step (PageUp moves the hitch 0.1 m, the slope 4.5 deg) usually keeps the
-#: new bound inside it, so one solve places both bounds
-_WINDOW = 8e3
-
-
-def _window(x):
-    """The 0.25 kN grid points of the 2 kN steps within :data:`_WINDOW` of ``x`` (whole
-    steps only, inside 0-160 kN: the bounds found never depend on where the window is)."""
-    big = _DRAWBAR_GRID[1] - _DRAWBAR_GRID[0]
-    j0, j1 = math.floor((x - _WINDOW) / big), math.ceil((x + _WINDOW) / big)
-    n = _REFINE - 1
-    pts = np.arange(j0 * n, j1 * n + 1) * _STEP
-    return pts[(pts >= 0) & (pts <= _DRAWBAR_GRID[-1])]
-
-
-def _run(p, s):
-    """Indices (i0, i1) of the first run of ``"ok"`` in ``s`` (over sorted pulls ``p``)."""
-    ok = np.flatnonzero(s == "ok")
-    if ok.size == 0:
-        return None
-    i0 = int(ok[0])
-    after = np.flatnonzero(s[i0:] != "ok")
-    return i0, (i0 + int(after[0]) - 1 if after.size else s.size - 1)
-
-
-@functools.lru_cache(maxsize=256)
-def _drawbar_sweep(t, slope, gear, drawbar_angle, cone_index):
-    """The solvable pull range and the reactions over it (cached: pull-independent).
-
-    One vectorised solve on the 2 kN grid (plus the 0.25 kN grid around the bounds of the
-    last sweep) finds the first run of ``"ok"`` pulls; where a bound is not yet placed to
-    0.25 kN, one more solve of the 2 kN steps around it does. The lower bound has
-    ``"braking"`` below it, the upper bound the first limit met.
-    """
-    kw = dict(slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index)
-    key = (gear, drawbar_angle, cone_index, t.is_four_wheel_drive)
-    p = _DRAWBAR_GRID
-    for g in _GUESS.get(key, ()):
-        p = np.union1d(p, _window(g))
-    s, R_f, R_r, rho = _solve(t, p, gear, kw)
-    run = _run(p, s)
-    if run is not None:
-        i0, i1 = run
-        extra = []
-        if i0 > 0 and p[i0] - p[i0 - 1] > _STEP * 1.001:
-            extra.append(np.linspace(p[i0 - 1], p[i0], _REFINE)[1:-1])
-        if i1 < p.size - 1 and p[i1 + 1] - p[i1] > _STEP * 1.001:
-            extra.append(np.linspace(p[i1], p[i1 + 1], _REFINE)[1:-1])
-        if extra:
-            q = np.concatenate(extra)
-            qs, qf, qr, qrho = _solve(t, q, gear, kw)
-            order = np.argsort(np.concatenate([p, q]), kind="stable")
-            p = np.concatenate([p, q])[order]
-            s, R_f, R_r, rho = (
-                np.concatenate([x, y])[order]
-                for x, y in ((s, qs), (R_f, qf), (R_r, qr), (rho, qrho))
-            )
-            run = _run(p, s)
-    if run is None:  # no pull in the range is solvable
-        word = next((str(x) for x in s if x != "braking"), str(s[0]))
-        empty = np.array([])
-        lower = "braking" if s[0] == "braking" else None
-        limit = _LIMIT_OF.get(word, word)
-        z = _zero_pull(t, slope, drawbar_angle, math.nan, math.nan)
-        arrays = [empty, empty, empty, np.array([], dtype="<U10")]
-        for a in arrays:
-            a.setflags(write=False)
-        _GUESS.pop(key, None)
-        return _Sweep(math.nan, 0.0, lower, limit, word, *arrays, *z, math.nan)
-    i0, i1 = run
-    min_pull = float(p[i0])
-    lower = str(s[i0 - 1]) if i0 > 0 else None
-    if i1 < p.size - 1:
-        first_bad = str(s[i1 + 1])
-        max_pull, limited_by = float(p[i1]), _LIMIT_OF.get(first_bad, first_bad)
-    else:
-        max_pull, limited_by, first_bad = math.inf, "none in range", "ok"
-    _GUESS[key] = tuple(x for x in (min_pull, max_pull) if 0 < x < math.inf)
-    # the plotted curves: the 2 kN grid inside the range and both bounds
-    on_grid = np.isin(p, _DRAWBAR_GRID)
-    idx = [k for k in range(i0, i1 + 1) if on_grid[k] or k in (i0, i1)]
-    arrays = [p[idx], R_f[idx], R_r[idx], np.full(len(idx), "ok")]
-    for a in arrays:
-        a.setflags(write=False)
-    z = _zero_pull(t, slope, drawbar_angle, float(R_f[0]), float(R_r[0]))
-    return _Sweep(min_pull, max_pull, lower, limited_by, first_bad, *arrays, *z, float(rho[i0]))
 
 
 def _why_braking(t, slope):
@@ -447,12 +299,142 @@ def _num(x, unit="kN", scale=kN, fmt="7.1f"):
     )
 
 
+class _Still(matplotlib.artist.Artist):
+    """Artists that often stand still between frames (the tractor sketch), drawn as one.
+
+    Drawn over the app's cached background; while :attr:`state` (what they show) is the
+    one of the last draw, the pixels of their axes are put back as they were then, which
+    is the same picture as drawing each of them again (they are clipped to their axes,
+    and nothing is drawn there before them). Their z-order is the lowest of theirs; the
+    free-body arrows and labels above them are drawn after.
+    """
+
+    def __init__(self, ax, artists):
+        super().__init__()
+        self.members = sorted(artists, key=lambda a: a.get_zorder())
+        self.ax = ax
+        self.state = None
+        self._key = self._region = None
+        self.set_zorder(self.members[0].get_zorder())
+        self.set_figure(ax.get_figure(root=True))
+        for a in self.members:
+            a.set_animated(True)  # never drawn on their own: through this artist only
+        ax.add_artist(self)  # a full draw of the figure (savefig) draws them too
+
+    def get_children(self):
+        return list(self.members)
+
+    def draw(self, renderer):
+        key = (self.state, id(renderer), renderer.width, renderer.height, renderer.dpi)
+        key += tuple(a.get_visible() for a in self.members)
+        if self.get_figure(root=True).canvas.is_saving():
+            return  # savefig draws animated artists too: the axes draws the members itself
+        if self._key is not None and key == self._key:
+            renderer.restore_region(self._region)
+            return
+        for a in self.members:
+            if a.get_visible():
+                a.draw(renderer)
+        x0, y0, x1, y1 = self.ax.bbox.extents
+        box = matplotlib.transforms.Bbox.from_extents(x0 - 2, y0 - 2, x1 + 2, y1 + 2)
+        self._region = renderer.copy_from_bbox(box)
+        self._key = key
+
+
+class _Note(matplotlib.artist.Artist):
+    """The limits note low on the left of the curves: lines of words around a number.
+
+    It reads as the one multi-line text it stands for (left-aligned, the block's bottom
+    at ``xy`` in axes coordinates, matplotlib's line spacing), but each line is drawn in
+    pieces -- words, `` number``, words -- on one baseline, so that a new number lays out
+    only its own few glyphs: matplotlib lays out a text it has not drawn before at some
+    0.04 ms a glyph (a new 40-character line costs ~1.7 ms), while the words come from
+    the canvas's cache of drawn texts. The pieces are placed by the widths of the line
+    with its digits as zeros (the font's digits all have one width), each at whole
+    pixels.
+    """
+
+    def __init__(self, ax, xy, fontsize):
+        super().__init__()
+        self.ax, self.xy = ax, xy
+        self.lines = []  # [(words, " number", words), ...], the top line first
+        self._pieces = []
+        self.set_figure(ax.get_figure(root=True))
+        self.set_zorder(matplotlib.text.Text.zorder)
+        self._prop = matplotlib.text.Text(0, 0, "", fontsize=fontsize).get_fontproperties()
+        self._widths = {}
+        self._layouts = {}
+        # the note as one text, with its digits as zeros: the layout of the lines
+        self._template = matplotlib.text.Text(
+            0, 0, "", ha="left", va="bottom", fontproperties=self._prop
+        )
+        self._template.set_transform(matplotlib.transforms.IdentityTransform())
+        self._template.set_figure(self.get_figure(root=True))
+        self._drawn = 0
+        ax.add_artist(self)  # a full draw of the figure (savefig) draws it too
+
+    def get_children(self):
+        return self._pieces[: self._drawn]
+
+    def set_lines(self, lines):
+        """The note's lines, each ``(words, " number", words)`` (any piece may be "")."""
+        self.lines = [tuple(parts) for parts in lines]
+
+    def get_text(self):
+        """The note as one text (what it reads)."""
+        return "\n".join("".join(parts) for parts in self.lines)
+
+    def _metrics(self, renderer, text):
+        key = (text, renderer.dpi)
+        hit = self._widths.get(key)
+        if hit is None:
+            hit = renderer.get_text_width_height_descent(text, self._prop, ismath=False)
+            self._widths[key] = hit
+        return hit
+
+    def _piece(self, k):
+        while len(self._pieces) <= k:
+            t = matplotlib.text.Text(0, 0, "", ha="left", va="baseline", fontproperties=self._prop)
+            t.set_transform(matplotlib.transforms.IdentityTransform())
+            t.set_figure(self.get_figure(root=True))
+            self._pieces.append(t)
+        return self._pieces[k]
+
+    def draw(self, renderer):
+        if not self.get_visible() or not self.lines:
+            return
+        zeros = [[_DIGIT.sub("0", p) for p in parts] for parts in self.lines]
+        key = (tuple("".join(z) for z in zeros), renderer.dpi)
+        starts = self._layouts.get(key)
+        if starts is None:  # where matplotlib puts each line of the note (its baseline)
+            self._template.set_text("\n".join(key[0]))
+            starts = [xy for _, _, xy in self._template._get_layout(renderer)[1]]
+            self._layouts[key] = starts
+        x0, y0 = self.ax.transAxes.transform(self.xy)
+        k = 0
+        for parts, zero, (lx, ly) in zip(self.lines, zeros, starts):
+            done = ""
+            for text, z in zip(parts, zero):
+                if text:  # at the pen position after the pieces before it
+                    x = lx + (self._metrics(renderer, done + z)[0] - self._metrics(renderer, z)[0])
+                    piece = self._piece(k)
+                    k += 1
+                    piece.set_text(text)
+                    piece.set_position((x0 + (x if done else lx), y0 + ly))
+                    piece.draw(renderer)
+                done += z
+        self._drawn = k
+
+
+#: a digit (the pieces of the note are placed by the widths of their digits as zeros)
+_DIGIT = re.compile(r"[0-9]")
+
+
 class _DrawbarPainter(Painter):
     def dynamic_artists(self):
         arts = [self.lf, self.lr, self.now, self.pf, self.pr, self.span, self.low, self.lim]
-        arts += self.sketch.artists if self.sketch is not None else []
-        for arr, txt in self.arrows.values():
-            arts += [arr, txt]
+        arts += [self.still] if self.still is not None else []
+        arts += self.arrows.all_artists() if self.arrows is not None else []
         return arts
 
     def setup(self, fig):
@@ -466,9 +448,7 @@ class _DrawbarPainter(Painter):
         self.span = ax.axvspan(160, 170, color="C3", alpha=0.12)
         self.low = ax.axvspan(-2, -1, color="C4", alpha=0.12)
         # the limits note sits low on the left, clear of the message box at the top
-        self.lim = ax.text(
-            0.02, 0.03, "", transform=ax.transAxes, ha="left", va="bottom", fontsize=9
-        )
+        self.lim = _Note(ax, (0.02, 0.03), fontsize=9)
         ax.set_xlim(0, _DRAWBAR_GRID[-1] / kN)
         ax.set_ylim(0, 130)
         ax.set_xlabel("drawbar pull P cos(alpha) (kN)")
@@ -476,7 +456,8 @@ class _DrawbarPainter(Painter):
         ax.legend(loc="lower right", fontsize=8)
         ax.grid(alpha=0.3)
         self.sketch = None
-        self.arrows = {}
+        self.still = None  # the sketch's artists as one, kept as pixels while it stands
+        self.arrows = None  # the free-body arrows, made on the first draw and then moved
 
     def draw(self, r):
         top = _DRAWBAR_GRID[-1] / kN
@@ -495,16 +476,17 @@ class _DrawbarPainter(Painter):
         self.span.set_width(top - xm + 1)
         self.low.set_x(-1.0)
         self.low.set_width(lo / kN + 1.0 if lo > 0 else 0.0)
-        notes = []
+        self.low.set_visible(lo > 0)  # an empty span draws nothing: not drawn at all
+        notes = []  # (words, " number", words): only the number is laid out anew
         if lo > 0 and math.isfinite(r.min_pull or math.nan):
-            notes.append(f"min pull {lo / kN:.1f} kN (below: {r.lower_limit})")
+            notes.append(("min pull", f" {lo / kN:.1f}", f" kN (below: {r.lower_limit})"))
         if r.min_pull is not None and not math.isfinite(r.min_pull):
-            notes.append(f"no pull possible in gear {r.gear}: {r.limited_by}")
+            notes.append((f"no pull possible in gear {r.gear}: {r.limited_by}", "", ""))
         elif math.isfinite(mp):
-            notes.append(f"max pull {mp / kN:.1f} kN, limited by {r.limited_by or '?'}")
+            notes.append(("max pull", f" {mp / kN:.1f}", f" kN, limited by {r.limited_by or '?'}"))
         else:
-            notes.append("no upper limit in range")
-        self.lim.set_text("\n".join(notes))
+            notes.append(("no upper limit in range", "", ""))
+        self.lim.set_lines(notes)
         ax2 = self.ax2
         t = _hitch_tractor(self.tractor, r.hitch_height)
         if self.sketch is None:
@@ -518,23 +500,17 @@ class _DrawbarPainter(Painter):
         elif self.sketch.tractor is not t:  # another hitch: the same artists, moved
             self.sketch.set_tractor(t)
         self.sketch.update(0.0, 0.0, r.slope)
-        for arr, txt in self.arrows.values():
-            arr.remove()
-            txt.remove()
-        forces = {"R_f": r.R_f, "R_r": r.R_r, "P": r.drawbar_pull / math.cos(r.drawbar_angle)}
-        forces = {k: (0.0 if not math.isfinite(val) else val) for k, val in forces.items()}
-        self.arrows = drawing.draw_forces(
-            ax2,
-            t,
-            forces,
-            drawbar_angle=r.drawbar_angle,
-            slope=r.slope,
-            scale=_ARROW_SCALE,
-            sketch=self.sketch,
-            fontsize=9,
-            math_labels=False,
-            values=False,
-        )
+        if self.still is None:
+            self.still = _Still(ax2, self.sketch.artists)
+        self.still.state = (t, r.slope)
+        forces = {"W": t.weight, "R_f": r.R_f, "R_r": r.R_r}
+        forces["P"] = r.drawbar_pull / math.cos(r.drawbar_angle)
+        # as drawing.draw_forces draws them (a force that is zero or not defined here is
+        # not drawn), on the same artists moved from frame to frame
+        mags = {k: val for k, val in forces.items() if math.isfinite(val) and val != 0.0}
+        if self.arrows is None:
+            self.arrows = drawing._ForceArrows(ax2, list(forces), 9, math_labels=False, bare=True)
+        self.arrows.update(t, mags, r.drawbar_angle, r.slope, _ARROW_SCALE, self.sketch, False)
         lines = [
             f"R_f  {_num(r.R_f)}   (no pull {_num(r.R_f0, fmt='.1f')})",
             f"R_r  {_num(r.R_r)}   (no pull {_num(r.R_r0, fmt='.1f')})",
