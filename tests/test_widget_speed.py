@@ -1,0 +1,36 @@
+"""benchmarks/widgets.py's target (issue 10): every app's update (compute, move the
+artists, render, encode the PNG) has a median <= 20 ms on this machine.
+
+The benchmark moves every control through 8 values over its range; each value is new to
+the app (the drawbar sweep's cache is cleared first, so the figure is what a first visit
+to those settings costs, not a cache hit).
+"""
+
+import importlib.util
+import pathlib
+
+import pytest
+
+from tractorlib import widgets
+
+BENCH = pathlib.Path(__file__).resolve().parent.parent / "benchmarks" / "widgets.py"
+TARGET_MS = 20.0
+
+
+@pytest.fixture(scope="module")
+def bench():
+    spec = importlib.util.spec_from_file_location("widgets_benchmark", BENCH)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.parametrize("name", sorted(widgets.APPS))
+def test_app_update_median_meets_the_target(bench, name):
+    from tractorlib.widgets import drawbar
+
+    sweep = getattr(drawbar, "_drawbar_sweep", None)
+    if sweep is not None and hasattr(sweep, "cache_clear"):
+        sweep.cache_clear()
+    ms = bench.bench(name)
+    assert ms <= TARGET_MS, f"{name}: median update {ms:.1f} ms > {TARGET_MS} ms"
