@@ -60,6 +60,9 @@ DEFAULT_DRAWBAR_ANGLE = math.radians(15.0)
 kN, deg = 1e3, math.pi / 180
 
 _DPI = 72
+#: s without a request before an app computes neighbouring settings ahead (see
+#: :meth:`App.request_update`)
+QUIET = 0.15
 _MSG_KW = dict(
     color="#b00000",
     fontsize=11,
@@ -268,6 +271,9 @@ class App(_w.VBox if _w is not None else object):
     figsize : (float, float), inches
     tractor : Tractor or None
     extra : dict -- fixed keyword arguments of ``compute``
+    prefetch : tuple of str -- controls whose neighbouring settings are computed ahead
+        while the app is idle in a kernel (see :meth:`request_update`): those whose
+        ``compute`` keeps a cache (a sweep of pulls) that a new value must refill
 
     Attributes
     ----------
@@ -283,6 +289,7 @@ class App(_w.VBox if _w is not None else object):
         kernel); otherwise each change updates at once
     requests, frames : int -- slider changes seen and updates drawn (``frames <=
         requests`` once requests are coalesced)
+    prefetched : int -- neighbouring settings computed ahead while idle
 
     Examples
     --------
@@ -293,8 +300,12 @@ class App(_w.VBox if _w is not None else object):
     ('resonance', True)
     """
 
-    def __init__(self, name, compute, controls, to_si, painter, figsize, tractor, extra):
+    def __init__(
+        self, name, compute, controls, to_si, painter, figsize, tractor, extra, prefetch=()
+    ):
         self.name = name
+        self.prefetch = tuple(prefetch)
+        self.prefetched = 0
         self._compute, self._to_si, self._painter = compute, to_si, painter
         self._tractor, self._extra = tractor, extra
         self.controls = controls
@@ -348,6 +359,14 @@ class App(_w.VBox if _w is not None else object):
         Requests that arrive while a frame is being drawn are merged into one: the next
         frame reads the sliders when it starts, so it shows the last input and no backlog
         builds up however fast the sliders move.
+
+        Once the app has been idle for :data:`QUIET` s after a frame (not while a slider
+        is dragged: requests then come every few tens of ms), the worker computes the
+        settings one step and one page step (5 steps, PageUp/PageDown) either side of each
+        control in :attr:`prefetch`, one at a time and only while no request is waiting,
+        so that a cached part of ``compute`` (a sweep of pulls) is ready for the next key
+        press. The results are the ones ``compute`` returns anyway: only when they are
+        computed changes.
         """
         with self._cv:
             self.requests += 1
@@ -361,19 +380,58 @@ class App(_w.VBox if _w is not None else object):
                 self._cv.notify()
 
     def _drain(self, idle=30.0):
-        """The worker: draw while requests are pending; stop after ``idle`` s without any."""
+        """The worker: draw while requests are pending, compute ahead while idle; stop
+        after ``idle`` s without any request."""
+        ahead = iter(())
         while True:
             with self._cv:
                 if not self._pending:
-                    self._cv.wait(timeout=idle)
-                if not self._pending:
-                    self._worker = None
-                    return
+                    self._cv.wait(timeout=QUIET)  # a pause first: no prefetch while dragging
+                while not self._pending:
+                    unit = next(ahead, None)
+                    if unit is None:
+                        self._cv.wait(timeout=idle)
+                        if not self._pending:
+                            self._worker = None
+                            return
+                        break
+                    self._cv.release()  # requests may arrive meanwhile
+                    try:
+                        self._ahead(unit)
+                    finally:
+                        self._cv.acquire()
                 self._pending = False
             try:
                 self.update()
             except Exception as err:  # pragma: no cover - never kill the worker silently
                 self.message_text.set_text(_wrap(f"update failed: {err}"))
+            ahead = iter(self._neighbours())
+
+    def _neighbours(self):
+        """Raw control values one step and one page step either side of the current
+        setting, for each control of :attr:`prefetch` (within its range)."""
+        raw = {k: c.value for k, c in self.controls.items()}
+        out = []
+        for key in self.prefetch:
+            c = self.controls[key]
+            for k in (1, -1, 5, -5):
+                val = c.value + k * c.step
+                if isinstance(c, _w.IntSlider):
+                    val = int(val)
+                else:  # on the slider's grid, as the browser sets it
+                    val = round(c.min + round((val - c.min) / c.step) * c.step, 10)
+                if c.min <= val <= c.max:
+                    out.append({**raw, key: val})
+        return out
+
+    def _ahead(self, raw):
+        """Compute one neighbouring setting (the result is dropped: its caches stay)."""
+        with self._lock:
+            try:
+                self._compute(**self._to_si(raw), tractor=self._tractor, **self._extra)
+            except (InputError, PhysicalLimitError):
+                pass
+            self.prefetched += 1
 
     def wait(self, timeout=10.0):
         """Block until no request is pending or being drawn (for scripts and tests)."""

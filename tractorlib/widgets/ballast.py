@@ -307,6 +307,7 @@ def ballast_app(
         (10.5, 3.8),
         tractor,
         dict(gear=gear, slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index),
+        prefetch=("front_mass", "drawbar_pull"),
     )
 
 

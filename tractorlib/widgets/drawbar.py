@@ -573,6 +573,7 @@ def drawbar_app(tractor=None, gear=3, drawbar_angle=DEFAULT_DRAWBAR_ANGLE, cone_
         (10.5, 4.0),
         tractor,
         dict(gear=gear, drawbar_angle=drawbar_angle, cone_index=cone_index),
+        prefetch=("hitch_height", "slope"),
     )
 
 

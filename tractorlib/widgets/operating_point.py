@@ -380,6 +380,7 @@ def operating_point_app(
         (10.5, 3.8),
         tractor,
         dict(slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index),
+        prefetch=("gear",),
     )
 
 

@@ -1,0 +1,78 @@
+"""The apps' idle prefetch (issue 10, sliders that follow the hand): in a kernel, after a
+pause without slider changes, an app computes the settings one step and one page step
+either side of its :attr:`App.prefetch` controls, so a key press finds its sweep cached.
+It never changes a result, never runs while a slider is being dragged, and yields to a
+new request."""
+
+import time
+
+import pytest
+
+from tractorlib import widgets
+from tractorlib.widgets import _base
+
+
+def _live(app):
+    app.live = True  # as in a kernel: slider changes go through the worker
+    return app
+
+
+@pytest.mark.parametrize(
+    "factory, key, expect",
+    [
+        (widgets.drawbar_app, "slope", ("hitch_height", "slope")),
+        (widgets.operating_point_app, "gear", ("gear",)),
+        (widgets.ballast_app, "front_mass", ("front_mass", "drawbar_pull")),
+    ],
+)
+def test_idle_app_computes_the_neighbours_and_results_do_not_change(factory, key, expect):
+    app = _live(factory())
+    assert app.prefetch == expect
+    c = app.controls[key]
+    c.value = c.value + 5 * c.step if c.value + 5 * c.step <= c.max else c.min
+    assert app.wait(20.0)
+    deadline = time.monotonic() + 30.0
+    while app.prefetched < 2 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert app.prefetched >= 2
+    # the neighbours: on the slider's grid, inside its range, one control changed each
+    for raw in app._neighbours():
+        changed = [k for k in raw if raw[k] != app.controls[k].value]
+        assert len(changed) == 1 and changed[0] in app.prefetch
+        ctl = app.controls[changed[0]]
+        assert ctl.min <= raw[changed[0]] <= ctl.max
+        grid = (raw[changed[0]] - ctl.min) / ctl.step  # on the grid the browser sets
+        assert abs(grid - round(grid)) < 1e-6
+        assert abs(raw[changed[0]] - ctl.value) <= 6 * ctl.step  # a step or a page step
+    # a setting computed ahead gives the very result a cold app computes
+    shown = app.result
+    cold = factory()
+    cold.set(**{k: ctl.value for k, ctl in app.controls.items()})
+    assert cold.result == shown
+
+
+def test_no_prefetch_while_a_slider_is_dragged():
+    app = _live(widgets.drawbar_app())
+    c = app.controls["slope"]
+    for i in range(20):  # a drag: a change every 40 ms, shorter than the quiet time
+        c.value = c.min + (i % 10) * c.step
+        time.sleep(0.04)
+    assert _base.QUIET > 0.04
+    assert app.prefetched == 0
+    assert app.wait(20.0)
+
+
+def test_a_request_is_served_before_the_remaining_prefetch():
+    app = _live(widgets.drawbar_app())
+    c = app.controls["slope"]
+    c.value = 2.0
+    assert app.wait(20.0)
+    time.sleep(_base.QUIET + 0.05)  # prefetching has started
+    n = app.frames
+    c.value = 7.5
+    t0 = time.monotonic()
+    while app.frames == n and time.monotonic() - t0 < 10:
+        time.sleep(0.002)
+    # at most the one setting being computed ahead delays it (a sweep: tens of ms)
+    assert time.monotonic() - t0 < 1.0
+    assert app.result.slope == pytest.approx(7.5 * 3.141592653589793 / 180)
