@@ -348,7 +348,11 @@ class App(_w.VBox if _w is not None else object):
         if self._hold:
             return
         if self.live:
-            self.request_update()
+            later = _after_this_message()
+            if later is not None:  # the kernel reports "idle" first (see _after_this_message)
+                later(self.request_update)
+            else:
+                self.request_update()
         else:
             self.requests += 1
             self.update()
@@ -546,6 +550,26 @@ def _in_kernel():
         return False
     ip = get_ipython()
     return ip is not None and getattr(ip, "kernel", None) is not None
+
+
+def _after_this_message():
+    """The kernel's ``add_callback`` (runs a function once the message being handled is
+    done), or ``None`` outside a kernel.
+
+    A slider change arrives as a message that the kernel answers with "busy", the
+    handlers, then "idle"; the browser sends the next change of that slider only after
+    the "idle". Starting the frame from the handler made that "idle" wait for the
+    interpreter lock while the frame was drawn (on this machine the dragged slider's next
+    value came ~10 ms later, about 2 frames per second fewer while dragging): the frame
+    is requested just after the message instead.
+    """
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover
+        return None
+    ip = get_ipython()
+    loop = getattr(getattr(ip, "kernel", None), "io_loop", None)
+    return getattr(loop, "add_callback", None)
 
 
 def _wrap(msg, width=90):
