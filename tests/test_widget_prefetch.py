@@ -76,3 +76,27 @@ def test_a_request_is_served_before_the_remaining_prefetch():
     # at most the one setting being computed ahead delays it (a sweep: tens of ms)
     assert time.monotonic() - t0 < 1.0
     assert app.result.slope == pytest.approx(7.5 * 3.141592653589793 / 180)
+
+
+def test_an_error_while_computing_ahead_does_not_stop_the_app():
+    app = _live(widgets.drawbar_app())
+    compute = app._compute
+    c = app.controls["slope"]
+    c.value = 1.0
+    assert app.wait(20.0)
+
+    def broken(**kw):
+        raise RuntimeError("a bug met only at a neighbouring setting")
+
+    app._compute = broken
+    deadline = time.monotonic() + 10.0
+    while app.prefetched == 0 and time.monotonic() < deadline:
+        time.sleep(0.02)
+    assert app.prefetched > 0
+    app._compute = compute
+    n = app.frames
+    c.value = 4.0
+    deadline = time.monotonic() + 10.0
+    while app.frames == n and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert app.frames > n and app.result.status == "ok"

@@ -325,6 +325,7 @@ class App(_w.VBox if _w is not None else object):
         self.result = None
         self._hold = False
         self.live = _in_kernel()
+        self._after = _after_this_message()
         self.requests = self.frames = 0
         self._lock = threading.RLock()  # one update at a time (worker or caller)
         self._cv = threading.Condition()
@@ -348,9 +349,8 @@ class App(_w.VBox if _w is not None else object):
         if self._hold:
             return
         if self.live:
-            later = _after_this_message()
-            if later is not None:  # the kernel reports "idle" first (see _after_this_message)
-                later(self.request_update)
+            if self._after is not None:  # the kernel reports "idle" first (_after_this_message)
+                self._after(self.request_update)
             else:
                 self.request_update()
         else:
@@ -433,8 +433,8 @@ class App(_w.VBox if _w is not None else object):
         with self._lock:
             try:
                 self._compute(**self._to_si(raw), tractor=self._tractor, **self._extra)
-            except (InputError, PhysicalLimitError):
-                pass
+            except Exception:  # the update at this setting, if it comes, shows the error
+                pass  # (an error escaping here would end the worker and freeze the app)
             self.prefetched += 1
 
     def wait(self, timeout=10.0):
@@ -542,14 +542,18 @@ def _check_control(name, control, value):
         v.in_range(name, value, control.min, control.max, unit, scalar=True)
 
 
-def _in_kernel():
-    """True inside a running Jupyter kernel (where slider changes come from a browser)."""
+def _kernel():
+    """The running Jupyter kernel, or ``None`` (scripts, tests)."""
     try:
         from IPython import get_ipython
     except ImportError:  # pragma: no cover
-        return False
-    ip = get_ipython()
-    return ip is not None and getattr(ip, "kernel", None) is not None
+        return None
+    return getattr(get_ipython(), "kernel", None)
+
+
+def _in_kernel():
+    """True inside a running Jupyter kernel (where slider changes come from a browser)."""
+    return _kernel() is not None
 
 
 def _after_this_message():
@@ -563,13 +567,7 @@ def _after_this_message():
     value came ~10 ms later, about 2 frames per second fewer while dragging): the frame
     is requested just after the message instead.
     """
-    try:
-        from IPython import get_ipython
-    except ImportError:  # pragma: no cover
-        return None
-    ip = get_ipython()
-    loop = getattr(getattr(ip, "kernel", None), "io_loop", None)
-    return getattr(loop, "add_callback", None)
+    return getattr(getattr(_kernel(), "io_loop", None), "add_callback", None)
 
 
 def _wrap(msg, width=90):
