@@ -8,10 +8,13 @@ cached background (blitting) and encodes the PNG, on the canvas of
 :mod:`tractorlib.widgets._render` (texts and glyphs drawn once, the PNG palette kept).
 
 Sliders update continuously while they are dragged. In a Jupyter kernel a slider change
-only *requests* an update: one background thread per app draws, and requests that arrive
-while it draws are merged, so the next frame always shows the latest slider values and a
-burst of inputs leaves no backlog (:meth:`App.request_update`). Outside a kernel (scripts,
-tests) and through :meth:`App.set` updates run at once, in the caller's thread.
+only *requests* an update, once the kernel has answered the change's message: one
+background thread per app draws, and requests that arrive while it draws are merged, so
+the next frame always shows the latest slider values and a burst of inputs leaves no
+backlog (:meth:`App.request_update`). When no slider has moved for a moment, the thread
+computes the neighbouring settings of the controls whose computation is cached (a key
+press then finds its sweep ready). Outside a kernel (scripts, tests) and through
+:meth:`App.set` updates run at once, in the caller's thread.
 
 Every ``compute_<app>`` returns an :class:`AppResult`: a frozen dataclass with a
 ``status`` word and a ``message`` made of :func:`tractorlib.results.message` (the one home
