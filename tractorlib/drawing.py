@@ -509,7 +509,7 @@ def _force_points(t, drawbar_angle, slope, sketch):
     }
 
 
-def _ANNOTATION_SIZE():
+def _annotation_size():
     """Font size of a new annotation, pt: the mutation scale of its arrow head."""
     return plt.rcParams["font.size"]
 
@@ -532,9 +532,8 @@ class _ForceArrows:
                 arr = FancyArrowPatch(
                     (0.0, 0.0),
                     (0.0, 0.0),
-                    mutation_scale=_ANNOTATION_SIZE(),
+                    mutation_scale=_annotation_size(),
                     zorder=7,
-                    clip_on=False,
                     transform=ax.transData,
                     **props,
                 )
