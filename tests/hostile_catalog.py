@@ -78,6 +78,9 @@ COVERED_MODULES = [
     ("homework", "tractorlib.homework.variants"),
     ("homework", "tractorlib.homework.mistakes"),
     ("homework", "tractorlib.homework.inputs"),
+    ("homework", "tractorlib.homework.core"),
+    ("homework", "tractorlib.homework.solve"),
+    ("homework", "tractorlib.homework.problem_sets"),
     ("plotting", "tractorlib.plotting.responses"),
     ("plotting", "tractorlib.plotting.statics"),
     ("drawing", "tractorlib.drawing"),
@@ -173,6 +176,10 @@ EXCLUDED = {
     "tractorlib.homework.classroom.add_commands": "adds subcommands to the CLI's argparse "
     "subparsers (an argparse object, at start-up)",
     "tractorlib.homework.statements.Statement": _RESULT,
+    "tractorlib.homework.problem_sets.ProblemSet": _RESULT,
+    "tractorlib.homework.problem_sets.Given": _RESULT,
+    "tractorlib.homework.core.UnknownAnswerId": _EXC,
+    "tractorlib.homework.core.registered": "takes no argument (the solver registry)",
     "tractorlib.homework.checking.Session": "built by session() (covered), which checks its "
     "arguments; its methods are covered on a session",
     "tractorlib.widgets.explorer.build_explorer": "renders hundreds of frames to a folder "
@@ -1457,7 +1464,45 @@ def _build():
     hs = "tractorlib.homework.statements"
     fn(g, hs, "statements", dict, variant="obj:Variant?")
     fn(g, hs, "vehicle", dict, variant="obj:Variant?")
+    fn(g, hs, "problem_fields", dict, variant="obj:Variant?")
+    hp = "tractorlib.homework.problem_sets"
+    # problems: text or a list of numbers (both documented), so "skip" for the mutator;
+    # bad text and bad items are covered in tests/test_homework_problem_sets.py
+    fn(g, hp, "problem_set", lambda: {"problems": "14.4-14.7"}, problems="skip", variant="skip")
+    fn(g, hp, "parse_problem_numbers", lambda: {"problems": "14.4-14.7"}, problems="skip")
+    fn(
+        g,
+        hp,
+        "missing_inputs",
+        lambda: {"numbers": ["14.10"], "given": {"g_mm_s2": 9806.0}},
+        numbers="skip",
+        given="skip",
+    )
+    pset = lambda: tl.homework.problem_set("14.10")  # noqa: E731
+    meth(g, f"{hp}.ProblemSet", "as_dict", pset)
+    meth(g, f"{hp}.ProblemSet", "values", pset)
+    meth(g, f"{hp}.Given", "as_dict", lambda: next(iter(pset().given.values())))
+    hco = "tractorlib.homework.core"
+    fn(
+        g,
+        hco,
+        "find_answer",
+        lambda: {"answers": dict(tl.homework.variant(None).answers), "answer_id": "14.1a.l"},
+        answers="skip",
+        answer_id="choice",
+    )
+    fn(g, hco, "as_number", lambda: {"value": 1.5}, value="skip")
+    fn(
+        g,
+        hco,
+        "as_verdict",
+        lambda: {"value": "yes", "expected": True},
+        value="skip",
+        expected="skip",
+    )
+    fn(g, hco, "problem_key", lambda: {"number": "14.6"}, number="choice")
     hv = "tractorlib.homework.variants"
+    fn(g, hv, "as_variant", lambda: {"v": 7}, v="int?")
     fn(
         g,
         hv,

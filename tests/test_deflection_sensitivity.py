@@ -67,7 +67,7 @@ def test_verdicts_unchanged(moves):
     for key in (
         "14.4b.traction_sufficient",
         "14.5b.traction_sufficient",
-        "14.5c.torque_sufficient_gear3",
+        "14.5c.torque_sufficient",
     ):
         a, b, _ = moves[key]
         assert a == b

@@ -33,11 +33,9 @@ False
 
 from __future__ import annotations
 
-import difflib
 import hashlib
 import json
 import math
-import numbers
 import os
 from dataclasses import dataclass, field
 
@@ -46,8 +44,10 @@ import numpy as np
 from .. import _validate as _v
 from ..errors import InputError
 from ..traction import RADIAL
+from .core import Answer, CheckResult, as_number, as_verdict, find_answer
 from .mistakes import mistaken_answers
-from .variants import Variant, variant
+from .statements import statement
+from .variants import as_variant, variant
 
 __all__ = [
     "CheckResult",
@@ -70,40 +70,6 @@ CLOSE_TOL = 0.03
 #: environment variable naming a JSON-lines file that records every check (grading)
 RECORD_ENV = "TRACTORLIB_HOMEWORK_RECORD"
 
-_YES = {"yes", "true", "y", "1"}
-_NO = {"no", "false", "n", "0"}
-
-
-@dataclass(frozen=True)
-class CheckResult:
-    """The outcome of :func:`check`.
-
-    Attributes
-    ----------
-    answer_id : str
-    submitted : object -- the value as given (None for no answer)
-    correct : bool or None -- None when feedback is off or nothing was submitted
-    close : bool
-    message : str -- one line to show the student
-    hint : str or None -- the recognised mistake, if any
-    """
-
-    answer_id: str
-    submitted: object
-    correct: bool | None
-    close: bool = False
-    message: str = ""
-    hint: str | None = None
-
-    def __bool__(self):
-        return bool(self.correct)
-
-    def __repr__(self):
-        return self.message
-
-    def _repr_markdown_(self):
-        return self.message
-
 
 def tolerance(answer, value):
     """Absolute tolerance for a correct answer around ``value`` (see the module notes).
@@ -115,51 +81,21 @@ def tolerance(answer, value):
     value : float
         The value the tolerance is centred on, in the answer's unit.
     """
-    from . import Answer  # the package imports this module
-
     _v.instance("answer", answer, Answer, "a homework Answer")
     value = _v.finite("value", value, scalar=True)
     digits = answer.abs_tol if answer.is_numeric else 0.0
     return max(REL_TOL * abs(value), digits)
 
 
-def _as_variant(v, name="variant"):
-    if isinstance(v, Variant):
-        return v
-    if v is not None:
-        _v.integer(name, v)  # named as the caller spelled it
-    return variant(v)
+# Kept for the modules that still import the old private names (notebook, classroom):
+# use core.find_answer, core.as_number, core.as_verdict and variants.as_variant instead.
+_as_variant = as_variant
+_number = as_number
+_verdict = as_verdict
 
 
 def _answer(v, answer_id):
-    """The Answer ``answer_id`` of variant ``v``, or an error naming the nearest ids."""
-    if not isinstance(answer_id, str):
-        raise InputError(
-            "answer_id", _v._describe(answer_id), "an answer id (text) such as '14.6a.Rf'"
-        )
-    if answer_id not in v.answers:
-        same = [a for a in v.answers if a.lower() == answer_id.strip().lower()]
-        near = same or difflib.get_close_matches(answer_id, list(v.answers), n=3, cutoff=0.5)
-        hint = f" (did you mean {', '.join(map(repr, near))}?)" if near else ""
-        raise InputError(
-            "answer_id",
-            answer_id,
-            "an answer id of problems 14.1-14.11 such as '14.6a.Rf'"
-            + hint
-            + "; python -m tractorlib homework lists them",
-        )
-    return v.answers[answer_id]
-
-
-def _number(value):
-    """``value`` as a float if it is a real number (not text, a bool, a list ...), else None."""
-    if isinstance(value, (bool, np.bool_, str, bytes)):
-        return None
-    if isinstance(value, np.ndarray) and value.ndim == 0:
-        value = value[()]
-    if isinstance(value, numbers.Real):
-        return float(value)
-    return None
+    return find_answer(v.answers, answer_id)
 
 
 def _what_was_given(value):
@@ -168,21 +104,6 @@ def _what_was_given(value):
     if isinstance(value, (bool, np.bool_)):
         return f"{bool(value)} (a yes/no)"
     return f"a {type(value).__name__}"
-
-
-def _verdict(value, expected):
-    """Normalise a submitted verdict to the type of the expected one (None if impossible)."""
-    if isinstance(expected, bool):
-        if isinstance(value, bool):
-            return value
-        if isinstance(value, str) and value.strip().lower() in _YES | _NO:
-            return value.strip().lower() in _YES
-        if isinstance(value, np.bool_):
-            return bool(value)
-        return None
-    if isinstance(value, str):
-        return value.strip().lower()
-    return None
 
 
 # the ceiling of eq. 14.22 (s -> 1), written from the tyre model's own coefficients
@@ -195,7 +116,7 @@ _VERDICT_HINTS = {
     "moves the CG along the line through the axle centre",
     "14.4b.traction_sufficient": _TRACTION_HINT,
     "14.5b.traction_sufficient": _TRACTION_HINT,
-    "14.5c.torque_sufficient_gear3": "find the engine torque the axle torque needs "
+    "14.5c.torque_sufficient": "find the engine torque the axle torque needs "
     "(T_e = F_r r_r / (G_r eta)) and compare it with the curve's maximum",
     "14.8.in_danger": "compare the pitch rate at release with the rate of eq. 14.29 that "
     "just reaches the static-instability angle",
@@ -207,12 +128,12 @@ _VERDICT_HINTS = {
 
 
 def _check(v, answer_id, value):
-    ans = _answer(v, answer_id)
+    ans = find_answer(v.answers, answer_id)
     if value is Ellipsis or value is None:
         return CheckResult(answer_id, None, None, message=f"{answer_id}: no answer yet")
     expected = ans.computed
     if isinstance(expected, (bool, str)):
-        got = _verdict(value, expected)
+        got = as_verdict(value, expected)
         if got is None:
             word = "True or False" if isinstance(expected, bool) else "a word such as 'understeer'"
             return CheckResult(answer_id, value, False, message=f"{answer_id}: give {word}")
@@ -222,7 +143,7 @@ def _check(v, answer_id, value):
             "correct" if ok else "not right" + (f"; hint: {hint}" if hint else "")
         )
         return CheckResult(answer_id, value, ok, message=msg, hint=hint)
-    x = _number(value)
+    x = as_number(value)
     unit = f" {ans.unit}" if ans.unit else ""
     if x is None:
         return CheckResult(
@@ -287,9 +208,9 @@ def check(answer_id, value, variant=None):
     >>> check("14.6a.RF", 34.18)
     Traceback (most recent call last):
     ...
-    tractorlib.errors.InputError: answer_id = '14.6a.RF' is invalid: must be an answer id of problems 14.1-14.11 such as '14.6a.Rf' (did you mean '14.6a.Rf'?); python -m tractorlib homework lists them
+    tractorlib.homework.core.UnknownAnswerId: answer_id = '14.6a.RF' is invalid: must be an answer id of problems 14.1-14.11 such as '14.6a.Rf' (did you mean '14.6a.Rf'?); python -m tractorlib homework lists them
     """
-    return _check(_as_variant(variant), answer_id, value)
+    return _check(as_variant(variant), answer_id, value)
 
 
 def seed_for(student, assignment):
@@ -366,12 +287,10 @@ class Session:
 
     def statement(self, number):
         """Problem ``number`` stated with this session's numbers."""
-        from .statements import statement
-
         return statement(number, self.variant)
 
     def _record(self, answer_id, value):
-        x = _number(value)
+        x = as_number(value)
         if isinstance(value, (bool, str)):
             stored = value
         elif x is not None and math.isfinite(x):

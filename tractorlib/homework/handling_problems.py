@@ -1,7 +1,7 @@
 """Problem 14.10: understeer coefficient of the homework tractor (section 14.8)."""
 
 from .. import handling
-from . import Answer, problem
+from .core import Answer, problem
 
 
 @problem("14.10")

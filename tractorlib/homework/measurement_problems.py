@@ -4,7 +4,7 @@ import math
 
 from .. import measurement
 from ..units import kN, mm
-from . import Answer, problem
+from .core import Answer, problem
 
 
 def cg_from_weighings(t, inp):

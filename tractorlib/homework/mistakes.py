@@ -27,9 +27,12 @@ import dataclasses
 import math
 from functools import lru_cache
 
+from .. import _validate
 from ..errors import PhysicalLimitError
 from ..units import deg, mm, rpm
 from .inputs import homework_tractor
+from .solve import solve_each
+from .variants import Variant
 
 __all__ = ["mistaken_answers", "SCENARIOS", "UNIT_SLIPS", "solve_each"]
 
@@ -157,35 +160,6 @@ UNIT_SLIPS = {
     "m/s": [(3.6, "this looks like km/h: the answer is asked in m/s")],
     "": [(100.0, "this looks like a percentage: give the ratio (e.g. 0.07, not 7)")],
 }
-
-
-def solve_each(tractor, inputs):
-    """Every problem solved on its own (a problem that cannot be solved is left out).
-
-    Parameters
-    ----------
-    tractor : Tractor
-        The tractor the problems are set on.
-    inputs : tractorlib.homework.inputs.HomeworkInputs
-        Each problem's inputs.
-    """
-    from .. import _validate
-    from ..tractor import Tractor
-    from . import _REGISTRY, _load_modules
-    from .inputs import HomeworkInputs
-
-    _validate.instance("tractor", tractor, Tractor, "a Tractor")
-    _validate.instance("inputs", inputs, HomeworkInputs, "HomeworkInputs")
-
-    _load_modules()
-    out = {}
-    for _number, fn in _REGISTRY:
-        try:
-            for a in fn(tractor, inputs):
-                out[a.id] = a.computed
-        except (PhysicalLimitError, ValueError, ArithmeticError):
-            continue
-    return out
 
 
 def _num(x):
@@ -339,8 +313,5 @@ def mistaken_answers(v):
     v : tractorlib.homework.variants.Variant
         The variant (from :func:`~tractorlib.homework.variants.variant`).
     """
-    from .. import _validate
-    from .variants import Variant
-
     _validate.instance("v", v, Variant, "a homework Variant (from variants.variant)")
     return _mistaken(v)

@@ -2,7 +2,7 @@
 
 from .. import ride
 from ..units import kN
-from . import Answer, problem
+from .core import Answer, problem
 
 _RATES_NOTE = (
     "per-tyre rate dW/d(delta) at the static tyre load; the deflection law is the "

@@ -3,7 +3,7 @@ overturn of a tricycle tractor in a steady turn)."""
 
 from .. import stability
 from ..units import deg
-from . import Answer, problem
+from .core import Answer, problem
 
 # The book's values, kept for callers; the solvers read theirs from the inputs.
 #: Problem 14.8: effective slope, angle at which the clutch is released, pitch rate then.

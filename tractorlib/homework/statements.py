@@ -18,8 +18,17 @@ from dataclasses import dataclass
 
 from .. import _validate as v
 from ..units import kN, mm
+from .variants import as_variant
 
-__all__ = ["Statement", "statement", "statements", "vehicle", "FORMATS", "STATEMENTS"]
+__all__ = [
+    "Statement",
+    "statement",
+    "statements",
+    "vehicle",
+    "problem_fields",
+    "FORMATS",
+    "STATEMENTS",
+]
 
 #: input field -> format spec of its printed value
 FORMATS = {
@@ -105,7 +114,7 @@ centre. Rolling radii from here on.
 
 (b) With the gross traction coefficient
 mu_g = 0.88 (1 - e^(-0.1 B_n)) (1 - e^(-9.5 s)) + 0.0325 (single-tyre relations, cone index
-{cone_index_kPa} kN/m²), can the tractor develop the tractive force that pull needs? True or
+{cone_index_kPa} kN/m² -- an assumption: the book states this soil only in 14.5(b)), can the tractor develop the tractive force that pull needs? True or
 False. `14.4b.traction_sufficient`""",
     "14.5": """**Problem 14.5 -- a higher hitch.** The hitch of 14.4 is raised {hitch_raise_mm}
 mm: it is now {hitch_behind_mm} mm behind and {raised_below_mm} mm below the rear-axle centre.
@@ -121,7 +130,7 @@ Drawbar angle {drawbar_angle_deg}° downward, level ground, TF_r/R_r = {rear_res
 2150 to 2400 rpm and T_e = 500 + 0.4 (2150 - n) below 2150 rpm. The engine-to-axle ratios of
 the fifteen forward gears are G_r = {gears}; the drive line is {efficiency_pct}% efficient in
 every gear. In {gear_14_5_word} gear (G_r = {gear_14_5_ratio}), does the engine have enough
-torque (True/False)? `14.5c.torque_sufficient_gear3` Find the engine speed (rpm)
+torque (True/False)? `14.5c.torque_sufficient` Find the engine speed (rpm)
 `14.5c.engine_speed` and the axle speed (rad/s) `14.5c.axle_speed`.
 
 (d) With the slip of (b), find the forward speed (m/s). `14.5d.speed`
@@ -155,7 +164,7 @@ G_f/G_r = {front_to_rear_ratio} in every gear; everything else as in 14.6(a) ({p
 load. The rear wheels have sunk until the tractor stands on an effective slope of
 {slope_14_8_deg}°. A post chained ahead of the rear wheels holds them, and the clutch is
 engaged in first gear, so the wheels cannot move or turn and the tractor pitches backward
-about the rear axle. The clutch is released when the pitch angle reaches {theta_14_8_deg}°;
+about the rear axle. The clutch is disengaged when the pitch angle reaches {theta_14_8_deg}°;
 the tractor is then pitching at {pitch_rate_14_8} rad/s. Find the pitch rate at that angle
 that would just carry the tractor to static instability (rad/s) `14.8.theta_dot_s`, and say
 whether the tractor is in danger of overturning (True/False). `14.8.in_danger`""",
@@ -216,10 +225,18 @@ class Statement:
     __repr__ = __str__
 
 
-def _fields(v):
-    from .checking import _as_variant
+def problem_fields(variant=None):
+    """The template fields of the statements: every input formatted as printed, plus the
+    derived words (gear names and ratios, the raised hitch depth, the wheelbase).
 
-    v = _as_variant(v)
+    >>> problem_fields()["gear_14_6_word"]
+    'seventh'
+    """
+    return _fields(variant)[1]
+
+
+def _fields(v):
+    v = as_variant(v)
     inp, t = v.inputs, v.tractor
     out = {k: format(getattr(inp, k), spec) for k, spec in FORMATS.items()}
     ratios = t.drivetrain.gear_ratios

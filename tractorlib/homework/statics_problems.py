@@ -14,7 +14,7 @@ the speed relation of eq. 14.20 then gives ``s_f = s_r``), see :func:`matched_fr
 
 from .. import statics
 from ..units import deg, kN, rpm
-from . import Answer, problem
+from .core import Answer, problem
 
 # The book's values, kept for callers; the solvers read theirs from the inputs.
 ALPHA = 15 * deg  # drawbar force inclination, downward
@@ -96,7 +96,7 @@ def p14_5(t, inp):
         ),
         Answer("14.5b.slip", "0.293", chk.slip, ""),
         Answer(
-            "14.5c.torque_sufficient_gear3",
+            "14.5c.torque_sufficient",
             True,
             op.status == "ok",
             note=f"engine torque needed {op.engine_torque:.1f} N m, at most "

@@ -29,15 +29,18 @@ import random
 import warnings
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
+from types import MappingProxyType
 
 from .. import _validate as _v
 from .. import handling, measurement, stability, statics
 from ..errors import PhysicalLimitError
-from ..tractor import load_tractor
+from ..tractor import Tractor, load_tractor
 from ..units import deg, kN, mm
+from .core import find_answer
 from .inputs import BOOK, HomeworkInputs, homework_tractor
+from .solve import answers_by_id
 
-__all__ = ["Variant", "variant", "draw_inputs", "MAX_DRAWS", "MARGIN"]
+__all__ = ["Variant", "variant", "as_variant", "draw_inputs", "MAX_DRAWS", "MARGIN"]
 
 #: give up after this many rejected draws (never reached in practice: ~2 draws on average)
 MAX_DRAWS = 500
@@ -53,13 +56,25 @@ class Variant:
     ----------
     seed : int or None -- None is the book's data
     inputs : HomeworkInputs
-    answers : dict id -> Answer (``computed`` in the book's units; ``printed`` is the
-        book's value, meaningful only for the book's variant)
+    answers : mapping id -> Answer, read-only (``computed`` in the book's units;
+        ``printed`` is the book's value, meaningful only for the book's variant)
+
+    A variant is cached and shared: its ``answers`` are a read-only mapping
+    (``types.MappingProxyType``) of frozen Answers, so no caller can change what a later
+    ``variant(seed)`` hands out.
+
+    >>> variant(7).answers["14.1a.l"] = None
+    Traceback (most recent call last):
+    ...
+    TypeError: 'mappingproxy' object does not support item assignment
     """
 
     seed: int | None
     inputs: HomeworkInputs
-    answers: dict = field(compare=False, repr=False)
+    answers: MappingProxyType = field(compare=False, repr=False)
+
+    def __post_init__(self):
+        object.__setattr__(self, "answers", MappingProxyType(dict(self.answers)))
 
     @property
     def is_book(self):
@@ -73,9 +88,7 @@ class Variant:
     def value(self, answer_id):
         """The computed answer (float, bool or str) for ``answer_id`` (an
         :class:`~tractorlib.errors.InputError` naming the nearest ids if there is none)."""
-        from .checking import _answer
-
-        return _answer(self, answer_id).computed
+        return find_answer(self.answers, answer_id).computed
 
     def rows(self):
         """JSON-ready answer rows: id, computed value, unit."""
@@ -141,8 +154,6 @@ def draw_inputs(rng, base=None):
     base : Tractor, optional
         The tractor whose measurements are simulated (default: the homework tractor).
     """
-    from ..tractor import Tractor
-
     _v.instance("rng", rng, random.Random, "a random.Random generator")
     if base is not None:
         _v.instance("base", base, Tractor, "a Tractor")
@@ -210,13 +221,11 @@ def _complete(answers):
             return False
     return bool(
         answers["14.5b.traction_sufficient"].computed
-        and answers["14.5c.torque_sufficient_gear3"].computed
+        and answers["14.5c.torque_sufficient"].computed
     )
 
 
 def _solve(inp):
-    from . import answers_by_id
-
     with warnings.catch_warnings():  # a rejected draw may pass through nan
         warnings.simplefilter("ignore", RuntimeWarning)
         return answers_by_id(inputs=inp)
@@ -240,6 +249,21 @@ def variant(seed=None):
     if seed is not None:
         seed = _v.integer("seed", seed)  # before the cache: 7 and np.int64(7) are one
     return _variant(seed)
+
+
+def as_variant(v):
+    """``v`` as a :class:`Variant`: a Variant as it is, a seed (int) or None through
+    :func:`variant`; anything else an :class:`~tractorlib.errors.InputError` naming
+    ``variant`` (the argument name of the functions that take one).
+
+    >>> as_variant(None) is variant(None)
+    True
+    """
+    if isinstance(v, Variant):
+        return v
+    if v is not None:
+        _v.integer("variant", v)  # named as the callers' argument
+    return variant(v)
 
 
 @lru_cache(maxsize=256)
