@@ -167,6 +167,9 @@ def test_every_answer_id_is_named_in_a_statement():
 @pytest.mark.slow
 def test_cli_variant_json():
     cmd = [sys.executable, "-m", "tractorlib", "homework", "--variant", "42", "--json"]
+    bare = json.loads(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout)
+    assert "answers" not in bare and bare["answer_ids"] == BOOK_IDS  # answers only on request
+    cmd.append("--answers")
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
     data = json.loads(out)
     assert data["variant"] == 42

@@ -1,6 +1,11 @@
 """Command line.
 
-* ``python -m tractorlib homework [--json] [--handbook-deflection] [--variant SEED]``
+* ``python -m tractorlib homework [--json] [--handbook-deflection]``: every answer, book
+  versus computed;
+* ``python -m tractorlib homework --variant SEED [--problems 14.4-14.7] [--answers]
+  [--notebook FILE] [--json]``: a personal problem set -- the statements in words with
+  that variant's numbers and units and every datum they need, no answers unless
+  ``--answers``; ``--notebook`` writes the personal self-study notebook;
 * ``python -m tractorlib assign --roster ROSTER.csv --out DIR [--problems 14.4-14.7]
   [--assignment NAME] [--no-feedback]``
 * ``python -m tractorlib grade DIR [--key DIR/answer_key.csv] [--timeout S]``
@@ -21,35 +26,72 @@ def _fmt(x):
     return f"{x:.6g}"
 
 
-def variant_homework(args):
-    from .homework import variant
-
-    v = variant(args.variant)
-    if args.json:
-        print(
-            json.dumps(
-                {"variant": v.seed, "inputs": v.inputs.as_dict(), "answers": v.rows()}, indent=2
-            )
-        )
-        return 0
-    rows = [("id", "computed", "unit")] + [
-        (r["id"], _fmt(r["computed"]), r["unit"]) for r in v.rows()
+def _answer_lines(v, ids):
+    rows = [("id", "answer", "unit")] + [
+        (aid, _fmt(v.answers[aid].computed), v.answers[aid].unit) for aid in ids
     ]
     widths = [max(len(r[i]) for r in rows) for i in range(3)]
-    print(f"variant {v.seed}: inputs")
-    for k, val in v.inputs.as_dict().items():
-        print(f"  {k} = {val}")
-    print()
-    for r in rows:
-        print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
+    return ["  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows]
+
+
+def _personal_notebook():
+    """i19-student's writer, if this build has it (None otherwise)."""
+    try:
+        from .homework.notebook import personal_notebook
+    except ImportError:
+        return None
+    return personal_notebook
+
+
+def problem_set_homework(args):
+    """A personal problem set: the statements with the variant's numbers; the answers
+    only with --answers; --notebook FILE writes the self-study notebook."""
+    from .errors import InputError
+    from .homework import problem_set, variant
+
+    ps = problem_set(args.problems, args.variant)
+    if args.notebook:
+        writer = _personal_notebook()
+        if writer is None:
+            raise InputError(
+                "--notebook",
+                args.notebook,
+                "available once tractorlib.homework.notebook.personal_notebook exists "
+                "(this build has no personal-notebook writer)",
+            )
+        writer(args.variant, args.notebook)
+        print(f"wrote {args.notebook} (variant {args.variant})", file=sys.stderr)
+        if not args.json and not args.answers:
+            return 0
+    v = variant(args.variant)
+    if args.json:
+        data = ps.as_dict()
+        if args.answers:
+            data["inputs"] = v.inputs.as_dict()
+            data["answers"] = [r for r in v.rows() if r["id"] in ps.answer_ids]
+        print(json.dumps(data, indent=2, ensure_ascii=False))
+        return 0
+    who = "the book's data" if v.seed is None else f"variant {v.seed}"
+    print(f"Problems {', '.join(ps.numbers)} -- {who}\n")
+    print(ps.text)
+    if ps.assumptions:
+        print("\nAssumed: " + " ".join(ps.assumptions))
+    if args.answers:
+        print("\nAnswers\n")
+        print("\n".join(_answer_lines(v, ps.answer_ids)))
+    else:
+        print(
+            "\nCheck an answer with tractorlib.homework.check(id, value, variant="
+            f"{v.seed}); add --answers to print them."
+        )
     return 0
 
 
 def homework(args):
     from .homework import solve_all
 
-    if args.variant is not None:
-        return variant_homework(args)
+    if any(x is not None for x in (args.variant, args.problems, args.notebook)) or args.answers:
+        return problem_set_homework(args)
 
     answers = solve_all(deflection="handbook" if args.handbook_deflection else None)
     if args.json:
@@ -82,7 +124,9 @@ def main(argv=None):
         prog="python -m tractorlib", description="tractorlib: Chapter 14 companion library"
     )
     sub = parser.add_subparsers(dest="command", required=True)
-    hw = sub.add_parser("homework", help="every homework answer: book vs computed")
+    hw = sub.add_parser(
+        "homework", help="every homework answer: book vs computed; or a personal problem set"
+    )
     hw.add_argument("--json", action="store_true", help="print JSON (values in the book's units)")
     hw.add_argument(
         "--handbook-deflection",
@@ -94,7 +138,23 @@ def main(argv=None):
         type=int,
         default=None,
         metavar="SEED",
-        help="a variant of the whole problem set: new data drawn from SEED, answers computed",
+        help="a personal problem set: the statements with new data drawn from SEED "
+        "(answers only with --answers)",
+    )
+    hw.add_argument(
+        "--problems",
+        default=None,
+        metavar="SPEC",
+        help="only these problems, e.g. 14.4-14.7 or 14.1,14.6 (default: all)",
+    )
+    hw.add_argument(
+        "--answers", action="store_true", help="also print the answers of the problem set"
+    )
+    hw.add_argument(
+        "--notebook",
+        default=None,
+        metavar="FILE",
+        help="write the personal self-study notebook of --variant SEED to FILE",
     )
     hw.set_defaults(func=homework)
     from .homework.classroom import add_commands
