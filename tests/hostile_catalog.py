@@ -1359,6 +1359,7 @@ def _build():
         answer_id="choice",
         value="skip",
         variant="skip",
+        earlier="skip",
     )
     fn(g, hw, "statement", lambda: {"number": "14.6"}, number="choice", variant="skip")
     fn(g, hw, "variant", lambda: {"seed": 7}, seed="int?", sample=10)
@@ -1393,6 +1394,7 @@ def _build():
         answer="obj:Answer",
     )
     fn(g, hc, "check_student", lambda: {"student": "alice"}, student="str")
+    fn(g, hc, "how_far", lambda: {"value": 1.1, "answer": 1.0}, value="scalar", answer="scalar")
     fn(g, hc, "check_assignment", lambda: {"assignment": "hw14"}, assignment="str")
     sess = lambda: tl.homework.session("alice", "hw14")  # noqa: E731
     meth(
@@ -1513,6 +1515,14 @@ def _build():
     )
     hm = "tractorlib.homework.mistakes"
     fn(g, hm, "mistaken_answers", lambda: {"v": tl.homework.variant(None)}, v="obj:Variant")
+    fn(
+        g,
+        hm,
+        "carried_answers",
+        lambda: {"v": tl.homework.variant(None), "earlier": {"14.1a.l": 1300.0}},
+        v="obj:Variant",
+        earlier="skip",
+    )
     fn(
         g,
         hm,

@@ -24,7 +24,9 @@ that does not exist (with the nearest ids), a variant that is not a seed.
 >>> r.correct, r.close
 (True, False)
 >>> check("14.6a.Rf", 34178.0).hint
-'this looks like newtons: the answer is asked in kN'
+'N vs kN: this looks like newtons: the answer is asked in kN (a value made with the unit multipliers is in SI: pass x / kN)'
+>>> print(check("14.6a.Rf", 37.6).message)
+14.6a.Rf: not right -- 10 % too high (1.1 x the answer); recheck: iterate: axle loads from the moment balance with the motion-resistance arms e = (TF/R) r (eqs 14.15-14.19), B_n per tyre, then TF, F and the slip
 >>> check("14.10b.behaviour", "oversteer").correct
 False
 >>> print(check("14.6a.Rf", ...).message)
@@ -37,6 +39,7 @@ import hashlib
 import json
 import math
 import os
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -45,7 +48,7 @@ from .. import _validate as _v
 from ..errors import InputError
 from ..traction import RADIAL
 from .core import Answer, CheckResult, as_number, as_verdict, find_answer
-from .mistakes import mistaken_answers
+from .mistakes import carried_answers, mistaken_answers
 from .statements import statement
 from .variants import as_variant, variant
 
@@ -61,6 +64,8 @@ __all__ = [
     "RECORD_ENV",
     "check_student",
     "check_assignment",
+    "how_far",
+    "METHODS",
 ]
 
 #: relative tolerance of a correct answer
@@ -127,7 +132,7 @@ _VERDICT_HINTS = {
 }
 
 
-def _check(v, answer_id, value):
+def _check(v, answer_id, value, earlier=None):
     ans = find_answer(v.answers, answer_id)
     if value is Ellipsis or value is None:
         return CheckResult(answer_id, None, None, message=f"{answer_id}: no answer yet")
@@ -163,32 +168,132 @@ def _check(v, answer_id, value):
         ok = abs(x - ans.printed_value) <= ans.abs_tol * (1 + 1e-9)
     if ok:
         return CheckResult(answer_id, value, True, message=f"{answer_id}: correct ({x:g}{unit})")
-    for wrong, hint in mistaken_answers(v).get(answer_id, []):
+    hints = _recognised(v, ans, x, target, earlier)
+    if hints:
+        hint = " -- or -- ".join(hints)
+        return CheckResult(
+            answer_id, value, False, message=f"{answer_id}: not right; hint: {hint}", hint=hint
+        )
+    close = abs(x - target) <= CLOSE_TOL * abs(target)
+    how = how_far(x, target)
+    if close:
+        hint = f"{how}: carry more digits through the intermediate results"
+        msg = f"{answer_id}: close but not within 1 % -- {hint}"
+    else:
+        hint = f"{how}; recheck: {_method_of(answer_id)}"
+        msg = f"{answer_id}: not right -- {hint}"
+    return CheckResult(answer_id, value, False, close=close, message=msg, hint=hint)
+
+
+def _recognised(v, ans, x, target, earlier):
+    """Every named mistake whose value ``x`` matches (carried errors first)."""
+    found = []
+    cands = []
+    if earlier:
+        carried = carried_answers(v, earlier).get(ans.id)
+        if carried is not None:
+            cands.append(carried)
+    cands += list(mistaken_answers(v).get(ans.id, ()))
+    for wrong, hint in cands:
         if abs(wrong - target) <= tolerance(ans, target):
             continue  # that mistake gives the right number here
-        if abs(x - wrong) <= tolerance(ans, wrong) * (1 + 1e-9):
-            return CheckResult(
-                answer_id, value, False, message=f"{answer_id}: not right; hint: {hint}", hint=hint
-            )
-    close = abs(x - target) <= CLOSE_TOL * abs(target)
-    if close:
-        msg = (
-            f"{answer_id}: close but not within 1 % -- carry more digits through the "
-            "intermediate results"
+        if abs(x - wrong) <= tolerance(ans, wrong) * (1 + 1e-9) and hint not in found:
+            found.append(hint)
+    return found
+
+
+def how_far(value, answer):
+    """How far ``value`` is from ``answer``, in words: high or low, and by what factor.
+
+    >>> how_far(1316.15, 1196.5)
+    '10 % too high (1.1 x the answer)'
+    >>> how_far(0.5, 2.0), how_far(-3.0, 1.5)
+    ('too low by a factor of 4', 'the wrong sign (-2 x the answer)')
+    """
+    value = _v.finite("value", value, scalar=True)
+    answer = _v.finite("answer", answer, scalar=True)
+    if answer == 0:
+        return f"{value:g} where the answer is 0"
+    r = value / answer
+    if r == 0:
+        return "0, and the answer is not 0"
+    if r < 0:
+        return f"the wrong sign ({r:.3g} x the answer)"
+    if r >= 1:
+        return (
+            f"{100 * (r - 1):.0f} % too high ({r:.3g} x the answer)"
+            if r < 2
+            else (f"too high by a factor of {r:.3g}")
         )
-    else:
-        msg = f"{answer_id}: not right (the answer is in{unit or ' no unit'})"
-    return CheckResult(answer_id, value, False, close=close, message=msg)
+    return (
+        f"{100 * (1 - r):.0f} % too low ({r:.3g} x the answer)"
+        if r > 0.5
+        else (f"too low by a factor of {1 / r:.3g}")
+    )
 
 
-def check(answer_id, value, variant=None):
+#: where to look again, per problem part, when a number is wrong for no named reason
+METHODS = {
+    "14.1a.l": "take moments about the rear axle: l = R_f L / W_t (eq. 14.57)",
+    "14.1b.h": "raised weighing, static loaded radii: the tilt sin(lambda) = (n - r_f) / L "
+    "... and eq. 14.60 for h",
+    "14.2.Iyyt": "compound pendulum: I_o = W_t R_o (T / 2 pi)^2 about the pivot, then "
+    "I_yyt = I_o - m_t R_o^2 with R_o from the pivot to the CG (eqs 14.61-14.62)",
+    "14.3b": "the chassis is the tractor less its four rear wheels: subtract their weight, "
+    "take moments for the CG, and the parallel-axis theorem for the inertia",
+    "14.4a": "set R_f = 0 in the moment balance about the rear-wheel contact: "
+    "P_s = W_t L_2 / y_r (eq. 14.21), then the pull is P_s cos(alpha)",
+    "14.5a": "as 14.4(a) with the raised hitch: P_s = W_t L_2 / y_r (eq. 14.21)",
+    "14.5b": "mu_g the pull needs is F_r / R_r with R_f = 0; invert eq. 14.22 for the slip "
+    "with B_n of one rear tyre at its share of R_r",
+    "14.5c": "the axle torque is F_r r_r; the engine torque T_e = F_r r_r / (G_r eta) "
+    "(eq. 14.23); engine speed from the torque curve; axle speed = engine speed / G_r",
+    "14.5d": "v = r_r (axle speed) (1 - s) (eq. 14.25), rolling radius",
+    "14.5e": "engine power T_e x engine speed (rad/s); axle power = eta x engine power; "
+    "drawbar power = P cos(alpha) x v",
+    "14.5f": "tractive efficiency = drawbar power / axle power",
+    "14.5g": "power delivery efficiency = drawbar power / engine power",
+    "14.6a": "iterate: axle loads from the moment balance with the motion-resistance arms "
+    "e = (TF/R) r (eqs 14.15-14.19), B_n per tyre, then TF, F and the slip",
+    "14.6b": "as 14.6(a) with the slope beta in the weight's components and the arms",
+    "14.7": "as 14.6(a) with both axles driven; the speeds of both axles must agree "
+    "(eq. 14.25 with G_f/G_r), which sets the two slips",
+    "14.8": "energy from theta to the balance angle: eq. 14.29 with the chassis' inertia "
+    "about the rear axle I_yyc + m_c h_1c^2",
+    "14.9a": "per tyre: the spring rate dW/d(delta) at its static load; then eq. 14.44 "
+    "with the axle totals",
+    "14.9b": "v = f x rolling circumference (one disturbance per revolution)",
+    "14.10a": "K_us = W_f / C_af - W_r / C_ar (eq. 14.52), static axle weights and "
+    "axle-total cornering stiffnesses",
+    "14.11": "eqs 14.53-14.56: the CG's distance A from the tipping axis through a rear "
+    "wheel and the front pivot, z_cg above the ground",
+}
+
+
+def _method_of(answer_id):
+    if answer_id in METHODS:
+        return METHODS[answer_id]
+    part = answer_id.rsplit(".", 1)[0]
+    return METHODS.get(part, METHODS.get(part.rstrip("abcdefg"), "recheck the method"))
+
+
+def check(answer_id, value, variant=None, earlier=None):
     """Check ``value`` (in the book's unit) against answer ``answer_id`` of a variant.
+
+    ``value`` is the number in the unit the answer is asked in (1196.5 for 1196.5 mm);
+    a value built with the library's unit multipliers (``1196.5 * mm`` is 1.1965, SI) is
+    not converted back -- it is marked wrong with the hint "m vs mm" that says to pass
+    ``x / mm``. (An SI value cannot be told from a student's own slip into metres, so
+    taking it silently would teach the slip.)
 
     Parameters
     ----------
     answer_id : str -- e.g. ``"14.6a.Rf"`` (``python -m tractorlib homework`` lists them)
     value : float, bool, str or ``...`` (no answer yet)
     variant : int, Variant or None -- the variant's seed; None for the book's data
+    earlier : mapping id -> value, optional -- the student's own earlier answers; a wrong
+        value that follows from a wrong earlier one is named "carried error" (a
+        :class:`Session` passes its own record)
 
     Returns
     -------
@@ -210,7 +315,9 @@ def check(answer_id, value, variant=None):
     ...
     tractorlib.homework.core.UnknownAnswerId: answer_id = '14.6a.RF' is invalid: must be an answer id of problems 14.1-14.11 such as '14.6a.Rf' (did you mean '14.6a.Rf'?); python -m tractorlib homework lists them
     """
-    return _check(as_variant(variant), answer_id, value)
+    if earlier is not None and not isinstance(earlier, Mapping):
+        raise InputError("earlier", _v._describe(earlier), "a mapping answer id -> value")
+    return _check(as_variant(variant), answer_id, value, earlier)
 
 
 def seed_for(student, assignment):
@@ -278,7 +385,8 @@ class Session:
 
     def check(self, answer_id, value):
         """Check (or, without feedback, record) an answer; see :func:`check`."""
-        res = _check(self.variant, answer_id, value)
+        earlier = {r["id"]: r["value"] for r in self.submissions if r["id"] != answer_id}
+        res = _check(self.variant, answer_id, value, earlier)
         if res.submitted is not None:
             self._record(answer_id, value)
         if not self.feedback and res.submitted is not None:
