@@ -520,6 +520,12 @@ def carried_answers(v, earlier):
             own[aid] = x
     if not own:
         return {}
+    return dict(_carried(v, tuple(sorted(own.items()))))
+
+
+@lru_cache(maxsize=256)
+def _carried(v, own_items):
+    own = dict(own_items)
     t, inp, a = v.tractor, v.inputs, v.answers
     out = {}
 
@@ -569,4 +575,4 @@ def carried_answers(v, earlier):
             {"14.5d.speed": a["14.5c.axle_speed"].computed * t.r_r * (1 - own["14.5b.slip"])},
             ["14.5b.slip"],
         )
-    return out
+    return MappingProxyType(out)
