@@ -81,6 +81,7 @@ COVERED_MODULES = [
     ("homework", "tractorlib.homework.core"),
     ("homework", "tractorlib.homework.solve"),
     ("homework", "tractorlib.homework.problem_sets"),
+    ("homework", "tractorlib.homework.datasheet"),
     ("plotting", "tractorlib.plotting.responses"),
     ("plotting", "tractorlib.plotting.statics"),
     ("drawing", "tractorlib.drawing"),
@@ -1484,6 +1485,18 @@ def _build():
     meth(g, f"{hp}.ProblemSet", "as_dict", pset)
     meth(g, f"{hp}.ProblemSet", "values", pset)
     meth(g, f"{hp}.Given", "as_dict", lambda: next(iter(pset().given.values())))
+    hd = "tractorlib.homework.datasheet"
+    fn(g, hd, "fixed_data", lambda: {"t": t()}, t="tractor")
+    fn(
+        g,
+        hd,
+        "data_sheet",
+        lambda: {"given": dict(tl.homework.problem_set("14.6").given), "t": t()},
+        given="skip",
+        t="tractor",
+    )
+    fn(g, hd, "printed", lambda: {"x": 1.25, "spec": ".1f"}, x="scalar", spec="skip")
+    fn(g, hd, "shown", lambda: {"g": next(iter(pset().given.values()))}, g="obj:Given")
     hco = "tractorlib.homework.core"
     fn(
         g,

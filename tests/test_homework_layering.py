@@ -19,6 +19,7 @@ PKG = Path(hw.__file__).parent
 ORDER = [
     "core",
     "inputs",
+    "datasheet",
     "measurement_problems",
     "statics_problems",
     "stability_problems",

@@ -6,7 +6,8 @@ Layering, bottom up (each module imports only from the ones above it in this lis
    (:func:`problem`, :func:`registered`), looking an answer up by id
    (:func:`find_answer`, :class:`UnknownAnswerId`) and reading what a student typed
    (:func:`as_number`, :func:`as_verdict`);
-2. ``inputs`` (the given data, the tractor it describes);
+2. ``inputs`` (the given data, the tractor it describes), ``datasheet`` (the fixed data
+   and relations, in words and as numbers);
 3. the problem modules (``measurement_problems`` ... ``handling_problems``), which register
    their solvers here;
 4. ``solve`` (imports every problem module; :func:`~tractorlib.homework.solve.solve_all`);
@@ -40,6 +41,7 @@ from ..errors import InputError
 __all__ = [
     "Answer",
     "CheckResult",
+    "Statement",
     "UnknownAnswerId",
     "problem",
     "registered",
@@ -166,6 +168,22 @@ class CheckResult:
 
     def _repr_markdown_(self):
         return self.message
+
+
+@dataclass(frozen=True, repr=False)
+class Statement:
+    """A problem's statement: ``number`` and markdown ``text`` (shown as markdown in Jupyter)."""
+
+    number: str
+    text: str
+
+    def _repr_markdown_(self):
+        return self.text
+
+    def __str__(self):
+        return self.text
+
+    __repr__ = __str__
 
 
 class UnknownAnswerId(InputError):

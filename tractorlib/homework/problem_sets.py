@@ -35,16 +35,16 @@ True
 
 from __future__ import annotations
 
-import math
 import re
 from dataclasses import dataclass
 from types import MappingProxyType
 
 from .. import _validate as _v
 from ..errors import InputError
-from ..units import kN, mm, rpm
-from .core import PROBLEM_NUMBERS, problem_key
-from .statements import FORMATS, STATEMENTS, Statement, problem_fields
+from ..units import kN, mm
+from .core import PROBLEM_NUMBERS, Statement, problem_key
+from .datasheet import Given, data_sheet, fixed_data, printed, shown
+from .statements import FORMATS, STATEMENTS, problem_fields
 from .variants import as_variant
 
 __all__ = [
@@ -55,27 +55,6 @@ __all__ = [
     "missing_inputs",
     "NEEDS",
 ]
-
-
-@dataclass(frozen=True)
-class Given:
-    """One given number of a problem set, exactly as the text prints it.
-
-    Attributes
-    ----------
-    name : str -- a plain name (``"cg_height_mm"``), ending in its unit
-    value : float or int or tuple -- the printed value (gear ratios: a tuple)
-    unit : str -- ``"mm"``, ``"kN"``, ``""`` ...
-    what : str -- what it is, in words
-    """
-
-    name: str
-    value: object
-    unit: str
-    what: str
-
-    def as_dict(self):
-        return {"value": self.value, "unit": self.unit, "what": self.what}
 
 
 @dataclass(frozen=True)
@@ -210,117 +189,6 @@ def parse_problem_numbers(problems=None):
 
 
 # -------------------------------------------------------------------------- the data
-def _f(x, spec):
-    """``x`` rounded as ``spec`` prints it (the given value is the printed one)."""
-    text = format(x, spec)
-    return int(text) if spec == "d" else float(text)
-
-
-def _tyre_groups(t):
-    out = {}
-    for axle, a in (("front", t.front), ("rear", t.rear)):
-        y = a.tire
-        law = y.deflection_law
-        out.setdefault("tyre_count", []).append(
-            Given(f"{axle}_tyres", a.tires, "", f"number of {axle} tyres ({y.name})")
-        )
-        out.setdefault("static", []).append(
-            Given(
-                f"{axle}_static_radius_mm",
-                _f(y.static_loaded_radius / mm, ".1f"),
-                "mm",
-                f"{axle} tyre static loaded radius",
-            )
-        )
-        out.setdefault("rolling", []).append(
-            Given(
-                f"{axle}_rolling_circumference_mm",
-                _f(y.rolling_circumference / mm, ".1f"),
-                "mm",
-                f"{axle} tyre rolling circumference (rolling radius = circumference / 2 pi)",
-            )
-        )
-        out.setdefault("section", []).extend(
-            [
-                Given(
-                    f"{axle}_section_width_mm",
-                    _f(y.section_width / mm, ".1f"),
-                    "mm",
-                    f"{axle} tyre section width b",
-                ),
-                Given(
-                    f"{axle}_overall_diameter_mm",
-                    _f(y.overall_diameter / mm, ".1f"),
-                    "mm",
-                    f"{axle} tyre overall diameter d",
-                ),
-                Given(
-                    f"{axle}_rim_diameter_mm",
-                    _f(y.rim_diameter / mm, ".1f"),
-                    "mm",
-                    f"{axle} rim diameter",
-                ),
-            ]
-        )
-        if law.__class__.__name__ != "PowerLawDeflection":
-            continue  # the homework tyres have power laws; another law is not stated
-        out.setdefault("deflection", []).extend(
-            [
-                Given(
-                    f"{axle}_deflection_ref_mm",
-                    _f(law.reference_deflection / mm, ".4f"),
-                    "mm",
-                    f"{axle} tyre deflection at the reference load",
-                ),
-                Given(
-                    f"{axle}_deflection_ref_load_kN",
-                    _f(law.reference_load / kN, ".4f"),
-                    "kN",
-                    f"{axle} tyre reference load",
-                ),
-                Given(
-                    f"{axle}_deflection_exponent",
-                    _f(law.exponent, ".5f"),
-                    "",
-                    f"{axle} tyre deflection-law exponent",
-                ),
-            ]
-        )
-    return out
-
-
-def _fixed_groups(t):
-    """Groups of the tractor's fixed data (every variant shares them)."""
-    dt, eng = t.drivetrain, t.drivetrain.engine
-    out = _tyre_groups(t)
-    out["g"] = [Given("g_mm_s2", _f(t.gravity / mm, ".0f"), "mm/s^2", "acceleration of gravity")]
-    out["wheelbase_mm"] = [Given("wheelbase_mm", _f(t.wheelbase / mm, ".1f"), "mm", "wheelbase")]
-    co = t.rear.tire.coefficients
-    out["brixius"] = [
-        Given(f"brixius_{k}", getattr(co, k), "", f"Brixius constant {k} ({co.name} tyres)")
-        for k in ("a", "k", "c", "mu0", "rho1", "rho0", "rho2")
-    ]
-    speeds = tuple(_f(s / rpm, ".0f") for s in eng.speeds)
-    out["engine"] = [
-        Given("engine_speeds_rpm", speeds, "rpm", "full-throttle engine curve: speeds"),
-        Given(
-            "engine_torques_Nm",
-            tuple(_f(x, ".1f") for x in eng.torques),
-            "N m",
-            "full-throttle torque at those speeds (straight lines between them)",
-        ),
-        Given(
-            "engine_lowest_rpm",
-            _f(eng.lowest_speed / rpm, ".0f"),
-            "rpm",
-            "lowest speed the engine runs at under load (lugging below it stalls)",
-        ),
-        Given("gear_ratios", tuple(_f(r, ".2f") for r in dt.gear_ratios), "", "G_r, gears 1-15"),
-        Given("driveline_efficiency", _f(dt.efficiency, ".2f"), "", "drive-line efficiency"),
-    ]
-    return out
-
-
 _INPUT_WORDS = {
     "level_front_kN": ("kN", "14.1(a) front axle load, level"),
     "level_rear_kN": ("kN", "14.1(a) rear axle load, level"),
@@ -386,7 +254,8 @@ def _input_groups(inp):
     out = {}
     for group, names in _PROBLEM_INPUTS.items():
         out[group] = [
-            Given(n, _f(getattr(inp, n), FORMATS[n]), *_INPUT_WORDS.get(n, ("", n))) for n in names
+            Given(n, printed(getattr(inp, n), FORMATS[n]), *_INPUT_WORDS.get(n, ("", n)))
+            for n in names
         ]
     return out
 
@@ -395,29 +264,32 @@ def _carried_values(v):
     t, inp = v.tractor, v.inputs
     return {
         "weight_kN": Given(
-            "weight_kN", _f(t.weight / kN, ".4f"), "kN", "tractor weight W_t (14.1)"
+            "weight_kN", printed(t.weight / kN, ".4f"), "kN", "tractor weight W_t (14.1)"
         ),
         "cg_ahead_mm": Given(
-            "cg_ahead_mm", _f(t.cg_ahead / mm, ".2f"), "mm", "CG ahead of the rear axle, l (14.1)"
+            "cg_ahead_mm",
+            printed(t.cg_ahead / mm, ".2f"),
+            "mm",
+            "CG ahead of the rear axle, l (14.1)",
         ),
         "cg_height_mm": Given(
             "cg_height_mm",
-            _f(t.cg_height / mm, ".2f"),
+            printed(t.cg_height / mm, ".2f"),
             "mm",
             "CG above the rear-axle centre, h (14.1)",
         ),
         "pitch_inertia_kg_m2": Given(
             "pitch_inertia_kg_m2",
-            _f(t.pitch_inertia, ".1f"),
+            printed(t.pitch_inertia, ".1f"),
             "kg m^2",
             "tractor pitch inertia about its CG, I_yyt (14.2)",
         ),
         "wheel_weight_kN": Given(
-            "wheel_weight_kN", _f(inp.wheel_weight_kN, ".3f"), "kN", "weight of one rear wheel"
+            "wheel_weight_kN", printed(inp.wheel_weight_kN, ".3f"), "kN", "weight of one rear wheel"
         ),
         "wheel_inertia_kg_m2": Given(
             "wheel_inertia_kg_m2",
-            _f(inp.wheel_inertia_kg_m2, ".1f"),
+            printed(inp.wheel_inertia_kg_m2, ".1f"),
             "kg m^2",
             "pitch inertia of one rear wheel about its centre",
         ),
@@ -480,87 +352,10 @@ _GROUP_NAMES = {
 
 
 # ---------------------------------------------------------------------------- the text
-def _fmt(g):
-    if isinstance(g.value, tuple):
-        return ", ".join(format(x, "g") for x in g.value)
-    return format(g.value, "g") if not isinstance(g.value, int) else str(g.value)
-
-
-def _data_sheet(groups, given, t):
-    """The data sheet: every fixed datum and relation the set's problems need."""
-    G = {k: _fmt(g) for k, g in given.items()}
-    lines = [
-        f"**Data sheet.** The homework tractor: two {t.front.tire.name} tyres in front, four "
-        f"{t.rear.tire.name} (duals) at the rear, radial, 138 kPa. Take g = {G['g_mm_s2']} "
-        "mm/s². The traction, motion-resistance and deflection relations are for ONE tyre: "
-        "divide an axle's load by its number of tyres, and multiply the tyre's forces back."
-    ]
-    if "wheelbase_mm" in given:
-        lines.append(f"- Wheelbase L = {G['wheelbase_mm']} mm.")
-    if "front_static_radius_mm" in given:
-        lines.append(
-            f"- Static loaded radius (front / rear): {G['front_static_radius_mm']} / "
-            f"{G['rear_static_radius_mm']} mm -- used in 14.1 only (the tractor stands on "
-            "its tyres while it is weighed)."
-        )
-    if "front_rolling_circumference_mm" in given:
-        rf = given["front_rolling_circumference_mm"].value / (2 * math.pi)
-        rr = given["rear_rolling_circumference_mm"].value / (2 * math.pi)
-        lines.append(
-            f"- Rolling circumference (front / rear): {G['front_rolling_circumference_mm']} / "
-            f"{G['rear_rolling_circumference_mm']} mm; rolling radius r = circumference / 2 pi "
-            f"= {rf:.2f} / {rr:.2f} mm, used in every problem after 14.1."
-        )
-    if "front_section_width_mm" in given:
-        hf = (given["front_overall_diameter_mm"].value - given["front_rim_diameter_mm"].value) / 2
-        hr = (given["rear_overall_diameter_mm"].value - given["rear_rim_diameter_mm"].value) / 2
-        lines.append(
-            f"- Section width b: {G['front_section_width_mm']} / {G['rear_section_width_mm']} "
-            f"mm; overall diameter d: {G['front_overall_diameter_mm']} / "
-            f"{G['rear_overall_diameter_mm']} mm; rim diameter: {G['front_rim_diameter_mm']} / "
-            f"{G['rear_rim_diameter_mm']} mm; section height h = (d - rim)/2 = {hf:g} / {hr:g} mm."
-        )
-    if "front_deflection_ref_mm" in given:
-        lines.append(
-            "- Tyre deflection under a load W on one tyre: delta = delta_ref (W / W_ref)^k, "
-            f"with delta_ref = {G['front_deflection_ref_mm']} / {G['rear_deflection_ref_mm']} "
-            f"mm at W_ref = {G['front_deflection_ref_load_kN']} kN and k = "
-            f"{G['front_deflection_exponent']} / {G['rear_deflection_exponent']} (front / "
-            "rear; a power law fitted to the book's answers, which stands in for the "
-            "relation of Problem 13.3). Its vertical spring rate is dW/d(delta) = "
-            "W / (k delta)."
-        )
-    if "brixius_a" in given:
-        b = {k: G[f"brixius_{k}"] for k in ("a", "k", "c", "mu0", "rho1", "rho0", "rho2")}
-        lines.append(
-            "- Mobility number of one tyre (Brixius): B_n = (CI b d / W) (1 + 5 delta/h) / "
-            "(1 + 3 b/d), with CI the cone index, W the load on that tyre, delta its "
-            "deflection and h its section height."
-        )
-        lines.append(
-            f"- Gross traction ratio F/R = {b['a']} (1 - e^(-{b['k']} B_n)) (1 - e^(-{b['c']} s))"
-            f" + {b['mu0']}; its largest value (s -> 1 and beyond) {b['a']} (1 - e^(-{b['k']} "
-            f"B_n)) + {b['mu0']}. Motion resistance ratio TF/R = {b['rho1']}/B_n + "
-            f"{b['rho0']} + {b['rho2']} s / sqrt(B_n) (unless a problem fixes TF_r/R_r). The "
-            "arm of the motion resistance is e = (TF/R) r."
-        )
-    if "engine_speeds_rpm" in given:
-        s, q = given["engine_speeds_rpm"].value, given["engine_torques_Nm"].value
-        pts = "; ".join(f"{a:g} rpm: {b:g} N m" for a, b in zip(s, q))
-        lines.append(
-            f"- Full-throttle engine torque, straight lines between ({pts}); under load the "
-            f"engine lugs down no lower than {G['engine_lowest_rpm']} rpm, so the largest "
-            "torque it can give while running is the torque there. Engine-to-axle gear "
-            f"ratios G_r (gears 1 to 15): {G['gear_ratios']}; drive-line efficiency "
-            f"{G['driveline_efficiency']} in every gear."
-        )
-    return Statement("data", "\n".join(lines))
-
-
 def _carried_text(given, carried):
     if not carried:
         return None
-    G = {k: _fmt(given[k]) for k in carried}
+    G = {k: shown(given[k]) for k in carried}
     parts = []
     if "weight_kN" in carried:
         parts.append(f"the tractor weighs W_t = {G['weight_kN']} kN")
@@ -617,7 +412,7 @@ def problem_set(problems=None, variant=None):
     numbers = parse_problem_numbers(problems)
     v = as_variant(variant)
     t = v.tractor
-    groups = {**_fixed_groups(t), **_input_groups(v.inputs)}
+    groups = {**fixed_data(t), **_input_groups(v.inputs)}
     carried_all = _carried_values(v)
     given = {}
     carried = []
@@ -641,7 +436,7 @@ def problem_set(problems=None, variant=None):
             + "; ".join(f"{p} needs {name}" for p, name in lacking),
         )
     fields = problem_fields(v)
-    stmts = [_data_sheet(groups, given, t)]
+    stmts = [data_sheet(given, t)]
     c = _carried_text(given, [k for k in _CARRIED if k in carried])
     if c is not None:
         stmts.append(c)

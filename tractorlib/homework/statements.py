@@ -14,10 +14,10 @@ True
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from .. import _validate as v
-from ..units import kN, mm
+from ..units import mm
+from .core import Statement
+from .datasheet import data_sheet, fixed_data
 from .variants import as_variant
 
 __all__ = [
@@ -69,6 +69,12 @@ FORMATS = {
 _ORDINALS = "first second third fourth fifth sixth seventh eighth ninth tenth".split()
 
 
+def _below_or_above(below_mm):
+    """ "337 mm below" or, for a hitch raised above the axle centre, "2 mm above"."""
+    text = format(abs(below_mm), ".0f")
+    return f"{text} mm below" if below_mm >= 0 or text == "0" else f"{text} mm above"
+
+
 def _ordinal(n):
     return _ORDINALS[n - 1] if 1 <= n <= len(_ORDINALS) else f"gear {n}"
 
@@ -117,7 +123,7 @@ mu_g = 0.88 (1 - e^(-0.1 B_n)) (1 - e^(-9.5 s)) + 0.0325 (single-tyre relations,
 {cone_index_kPa} kN/m² -- an assumption: the book states this soil only in 14.5(b)), can the tractor develop the tractive force that pull needs? True or
 False. `14.4b.traction_sufficient`""",
     "14.5": """**Problem 14.5 -- a higher hitch.** The hitch of 14.4 is raised {hitch_raise_mm}
-mm: it is now {hitch_behind_mm} mm behind and {raised_below_mm} mm below the rear-axle centre.
+mm: it is now {hitch_behind_mm} mm behind and {raised_where} the rear-axle centre.
 Drawbar angle {drawbar_angle_deg}° downward, level ground, TF_r/R_r = {rear_resistance_ratio}.
 
 (a) Find the new pull P_s cos(alpha) (kN) at which R_f = 0. `14.5a.Ps_cos_alpha`
@@ -199,31 +205,6 @@ turn, find the overturn speed (m/s) `14.11b.us` and say whether the tractor is i
 (True/False). `14.11b.in_danger`""",
 }
 
-_VEHICLE = """**The homework tractor.** A 120 kW farm tractor with radial tyres: two
-{front_tire} singles in front and four {rear_tire} (duals) at the rear. Handbook data per
-tyre, front / rear: static loaded radius {slr_f} / {slr_r} mm, rolling circumference
-{circ_f} / {circ_r} mm, rated load {rated_f} / {rated_r} kN, section width {b_f} / {b_r} mm,
-overall diameter {d_f} / {d_r} mm, inflation pressure 138 kPa. The traction and motion
-resistance relations are for single tyres; an axle's forces are shared equally by its tyres.
-Problem 14.1 uses the static loaded radius, every later problem the rolling radius
-(circumference / 2 pi). Take g = {g_mm} mm/s²."""
-
-
-@dataclass(frozen=True, repr=False)
-class Statement:
-    """A problem's statement: ``number`` and markdown ``text`` (shown as markdown in Jupyter)."""
-
-    number: str
-    text: str
-
-    def _repr_markdown_(self):
-        return self.text
-
-    def __str__(self):
-        return self.text
-
-    __repr__ = __str__
-
 
 def problem_fields(variant=None):
     """The template fields of the statements: every input formatted as printed, plus the
@@ -243,6 +224,7 @@ def _fields(v):
     out.update(
         wheelbase_mm=f"{t.wheelbase / mm:.1f}",
         raised_below_mm=format(inp.hitch_below_mm - inp.hitch_raise_mm, ".0f"),
+        raised_where=_below_or_above(inp.hitch_below_mm - inp.hitch_raise_mm),
         gears=", ".join(f"{r:.2f}" for r in ratios) + " (gears 1 to 15)",
         efficiency_pct=f"{100 * t.drivetrain.efficiency:.0f}",
         gear_14_5_word=_ordinal(inp.gear_14_5),
@@ -285,26 +267,19 @@ def statement(number, variant=None):
 
 
 def vehicle(variant=None):
-    """The tractor's fixed data (tyres, g), shared by every variant."""
+    """The data sheet: the tractor's fixed data and every relation the problems use
+    (tyres with section heights, static and rolling radii, the deflection law and its
+    constants, B_n and the Brixius relations, the engine and the gears), shared by every
+    variant.
+
+    >>> "delta = delta_ref (W / W_ref)^k" in vehicle().text
+    True
+    """
     v, _ = _fields(variant)
     t = v.tractor
-    tf, tr = t.front.tire, t.rear.tire
-    text = _VEHICLE.format(
-        front_tire=tf.name,
-        rear_tire=tr.name,
-        slr_f=f"{tf.static_loaded_radius / mm:.1f}",
-        slr_r=f"{tr.static_loaded_radius / mm:.1f}",
-        circ_f=f"{tf.rolling_circumference / mm:.1f}",
-        circ_r=f"{tr.rolling_circumference / mm:.1f}",
-        rated_f=f"{tf.rated_load / kN:.3f}",
-        rated_r=f"{tr.rated_load / kN:.3f}",
-        b_f=f"{tf.section_width / mm:.1f}",
-        b_r=f"{tr.section_width / mm:.1f}",
-        d_f=f"{tf.overall_diameter / mm:.1f}",
-        d_r=f"{tr.overall_diameter / mm:.1f}",
-        g_mm=f"{t.gravity / mm:.0f}",
-    )
-    return Statement("vehicle", text)
+    given = {g.name: g for gs in fixed_data(t).values() for g in gs}
+    sheet = data_sheet(given, t)
+    return Statement("vehicle", sheet.text)
 
 
 def statements(variant=None):
