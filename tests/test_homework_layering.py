@@ -111,3 +111,12 @@ def test_a_wrong_id_is_an_input_error_naming_the_nearest():
         hw.check("14.6.Rf", 34.18)
     with pytest.raises(hw.UnknownAnswerId, match="14.5c.torque_sufficient"):
         hw.check("14.5c.torque_sufficient_gear3", True)  # the renamed id points to the new one
+
+
+def test_answer_ids_name_the_quantity_not_a_number_the_variant_changes():
+    import re
+
+    for aid in variant(None).answers:
+        rest = aid.split(".", 2)[2]  # after '14.5c.'
+        symbols = r"theta1[ct]|h1c|\bf[12]\b|_f[12]$"  # the book's subscripts, mode numbers
+        assert not re.search(r"\d", re.sub(symbols, "", rest)), aid

@@ -7,7 +7,19 @@ Tolerance rule, for a numeric answer with computed value ``x`` (in the book's un
   too (it is within 0.05 % of ``x``);
 * **close** if not correct but within 3 % of ``x`` (rounding of intermediates, usually);
 * otherwise **wrong**; if the value matches a computed mistake of
-  :mod:`~tractorlib.homework.mistakes` (within the same tolerance) the message names it.
+  :mod:`~tractorlib.homework.mistakes` (within the same tolerance) the hint names it,
+  starting with the slip's name ("N vs kN: ...", "static vs rolling radius: ...", every
+  match when several fit); with the student's earlier answers (``earlier=``, or a
+  :class:`Session`'s own record) a value that follows from a wrong earlier answer is
+  named "carried error: ..." and the earlier answer is quoted; a wrong value that fits no
+  known mistake gets how far off it is -- high or low and by what factor -- and where to
+  look again (:data:`METHODS`). A close value says high or low too.
+
+Units: ``check`` takes the number in the unit the answer is asked in (``1196.5`` for an
+answer in mm). It does NOT take values made with the library's unit multipliers:
+``1196.5 * mm`` is 1.1965 (SI, metres) and is marked wrong with the hint
+"m vs mm: ... pass x / mm" -- an SI value cannot be told apart from a student's own slip
+into metres, and accepting it silently would hide that slip.
 
 A qualitative answer (a verdict) is a bool (``True``/``False`` or "yes"/"no") or a word
 ("understeer"); it must equal the computed one. ``...`` (the notebook's placeholder) or
@@ -18,7 +30,9 @@ What a student types is never a traceback: a numeric answer must be a real numbe
 ``"34.18"`` (the library takes no numbers as text), a bool, a list, a complex number,
 NaN or inf -- is marked wrong with a message that names the answer and what to give.
 Only the *caller's* mistakes raise :class:`~tractorlib.errors.InputError`: an answer id
-that does not exist (with the nearest ids), a variant that is not a seed.
+that does not exist (:class:`~tractorlib.homework.core.UnknownAnswerId`, one line with
+the nearest ids -- and in Jupyter exactly that line, no traceback: a mistyped id stops the
+cell like any error, so Run All does not carry on past it), a variant that is not a seed.
 
 >>> r = check("14.6a.Rf", 34.18)
 >>> r.correct, r.close
