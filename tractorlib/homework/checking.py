@@ -136,7 +136,8 @@ _VERDICT_HINTS = {
     "14.4b.traction_sufficient": _TRACTION_HINT,
     "14.5b.traction_sufficient": _TRACTION_HINT,
     "14.5c.torque_sufficient": "find the engine torque the axle torque needs "
-    "(T_e = F_r r_r / (G_r eta)) and compare it with the curve's maximum",
+    "(T_e = F_r r_r / (G_r eta), eq. 14.23) and compare it with the largest torque the "
+    "engine gives while running: the curve's torque at its lowest running speed (data sheet)",
     "14.8.in_danger": "compare the pitch rate at release with the rate of eq. 14.29 that "
     "just reaches the static-instability angle",
     "14.11a.in_danger": "compare the forward speed with the overturn speed of eq. 14.56",
