@@ -273,3 +273,19 @@ def test_problem_set_is_read_only():
         ps.given["pull_kN"] = None
     with pytest.raises(AttributeError):
         ps.numbers = ()
+
+
+def test_a_set_that_cannot_be_self_contained_is_refused(monkeypatch):
+    import tractorlib.homework.problem_sets as ps_mod
+
+    real = ps_mod._carried_values
+
+    def without_weight(v):
+        out = dict(real(v))
+        del out["weight_kN"]
+        return out
+
+    monkeypatch.setattr(ps_mod, "_carried_values", without_weight)
+    with pytest.raises(InputError, match="missing: 14.10 needs weight_kN"):
+        problem_set("14.10", 3)
+    assert "weight_kN" not in problem_set("14.1,14.10", 3).given  # the student's own W
