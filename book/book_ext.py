@@ -217,6 +217,9 @@ def preprocess_notebook(
     problems : list of str
         One message per ``widget`` cell whose next code cell is not tagged ``static-twin``.
     """
+    from tractorlib.homework.reveal import expand_solutions
+
+    expand_solutions(nb)  # the packed worked solutions back in place, closed (hide-cell)
     cells = nb.get("cells", [])
     out: list[dict] = []
     problems: list[str] = []

@@ -11,7 +11,26 @@ Usage::
     .venv/bin/python notebooks/_src/build.py 14-04      # names starting with 14-04
 
 The written notebooks have no outputs; ``make notebooks`` then executes them in place.
-The sources are the truth: edit them, not the .ipynb (a rebuild overwrites the .ipynb).
+The sources are the truth: edit them, not the .ipynb (a rebuild overwrites the .ipynb);
+``tests/test_notebooks_paired.py`` fails when a notebook's cells (sources, tags) differ
+from what its source builds.
+
+Worked solutions: try first, then reveal (``tractorlib/homework/reveal.py``)
+--------------------------------------------------------------------------
+* Tag every cell of a worked solution ``solution`` (markdown and code). Consecutive
+  ``solution`` cells form one block, named by a tag ``solution:NAME`` on its first cell, or
+  by the problem number starting the last heading above it ("## 14.6 Two-wheel drive" ->
+  ``14.6``), or by that heading's text. Other tags of the cells are kept
+  (``# %% tags=["solution", "nbval-ignore-output"]``).
+* A markdown cell holding ``<details><summary>...</summary> ... </details>`` (the
+  exercises' answers) is split: the text inside becomes a ``solution`` block too.
+* In the written notebook each block is replaced by one reveal cell, ``reveal("14.6")``
+  (a button), and all blocks are packed into one hidden pack cell after the first code
+  cell (compressed, so no solution text is in the notebook's visible sources). Run All
+  shows buttons only; ``solution("14.6")`` or a click shows that one block, running its
+  code (after the blocks above it, silently).
+* The book (``book/book_ext.py``) unpacks the blocks again and shows them closed
+  (markdown in ``<details>``, code cells tagged ``hide-cell``), executed.
 """
 
 import json
@@ -22,10 +41,15 @@ from pathlib import Path
 import nbformat
 
 from tractorlib.homework.notebook import collapse_solutions
+from tractorlib.homework.reveal import SOLUTION_TAG, split_solutions
 
 SRC = Path(__file__).resolve().parent
 OUT = SRC.parent
 HEADER = re.compile(r"^# %%(?P<md>\s*\[markdown\])?(?:\s+tags=(?P<tags>\[.*\]))?\s*$")
+DETAILS = re.compile(
+    r"^[ \t]*<details>\s*<summary>.*?</summary>[ \t]*\n(?P<body>.*?)^[ \t]*</details>[ \t]*$",
+    re.DOTALL | re.MULTILINE,
+)
 
 
 def parse(text):
@@ -55,7 +79,23 @@ def parse(text):
     return cells
 
 
-def build(path):
+def split_details(cells):
+    """Markdown cells with a ``<details>`` answer become text + ``solution`` cell + text."""
+    out = []
+    for kind, body, tags in cells:
+        m = DETAILS.search(body) if kind == "markdown" and SOLUTION_TAG not in tags else None
+        if m is None:
+            out.append((kind, body, tags))
+            continue
+        before, inner, after = body[: m.start()], m.group("body"), body[m.end() :]
+        for text, extra in ((before, []), (inner, [SOLUTION_TAG]), (after, [])):
+            if text.strip():
+                out.append(("markdown", text.strip("\n"), [*tags, *extra]))
+    return out
+
+
+def notebook(path):
+    """The notebook (no outputs) that ``path`` builds, not written."""
     nb = nbformat.v4.new_notebook()
     nb.metadata = {
         "kernelspec": {
@@ -65,7 +105,7 @@ def build(path):
         },
         "language_info": {"name": "python"},
     }
-    for kind, body, tags in parse(path.read_text()):
+    for kind, body, tags in split_details(parse(path.read_text())):
         cell = (
             nbformat.v4.new_markdown_cell(body)
             if kind == "markdown"
@@ -74,10 +114,17 @@ def build(path):
         if tags:
             cell.metadata["tags"] = list(tags)
         nb.cells.append(cell)
-    collapse_solutions(nb)  # cells tagged hide-cell/hide-input/solution start collapsed
+    split_solutions(nb)  # solution blocks -> reveal cells + one pack cell
+    collapse_solutions(nb)  # cells tagged hide-cell/hide-input start collapsed
     for i, cell in enumerate(nb.cells):  # stable ids keep diffs small
         cell["id"] = f"{path.stem[:40]}-{i:03d}"
     nbformat.validate(nb)
+    return nb
+
+
+def build(path):
+    """Write ``notebooks/<stem>.ipynb`` from ``path`` (no outputs); returns its path."""
+    nb = notebook(path)
     out = OUT / (path.stem + ".ipynb")
     nbformat.write(nb, out)
     return out

@@ -12,8 +12,12 @@
 # with your value, in the unit the comment names (True or False for a yes-or-no question), and
 # run the cell. `check` says *correct* (within 1 % or the book's printed rounding), *close*
 # (within 3 %), or *not right*, and names the mistake when it recognises one (a wrong radius,
-# axle instead of tyre loads, a flipped sign, a wrong unit...). The worked solution follows,
-# collapsed: click it to expand. For new numbers, `python -m tractorlib homework --variant 7`
+# axle instead of tyre loads, a flipped sign, a wrong unit...).
+#
+# **Try first, then reveal.** Running the cells (even Run All) shows no worked solution and no
+# answer: each problem ends with a button, *Show the worked solution (14.6)*, that shows that
+# one problem's solution when you click it (`solution("14.6")` does the same). The solutions
+# of 14.4(a), 14.6(a) and 14.9(a) also work the numbers by hand, next to the library call. For new numbers, `python -m tractorlib homework --variant 7`
 # gives a whole variant; `check(..., variant=7)` checks against it and
 # `statement("14.6", variant=7)` states it.
 #
@@ -49,14 +53,14 @@ check("14.1a.l", ...)  # in mm
 check("14.1b.h", ...)  # in mm
 
 # %% [markdown] tags=["solution"]
-# **Worked solution** (collapsed: click to expand)
+# **Worked solution**
 #
 #
 # **(a)** Level weighing, moments about the rear contact:
 #
 # $$ l = \frac{R_f L}{W_t} \tag{14.57} $$
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 R_f, R_r, L = 44.6858 * kN, 55.2177 * kN, 2675.0 * mm
 W = R_f + R_r
@@ -71,7 +75,7 @@ print(f"W_t = {W / kN:.4f} kN, l = {l / mm:.1f} mm")
 #
 # $$ h = \frac{l W_t - R'_f L}{W_t\tan\lambda} - \frac{R'_f\,\Delta r}{W_t} \tag{14.60} $$
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 r_f0, r_r0 = t.front.tire.static_loaded_radius, t.rear.tire.static_loaded_radius
 lam = measurement.raised_tilt_angle(L, r_f0, r_r0, 1600 * mm)
@@ -89,7 +93,7 @@ statement("14.2")
 check("14.2.Iyyt", ...)  # in kg m^2
 
 # %% [markdown] tags=["solution"]
-# **Worked solution** (collapsed: click to expand)
+# **Worked solution**
 #
 #
 # The tractor hangs level, the pivot 2200 mm above the rear-axle centre, so the CG is
@@ -99,7 +103,7 @@ check("14.2.Iyyt", ...)  # in kg m^2
 #
 # $$ I_t = I_o - m_t R_o^2 \tag{14.62} $$
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 m_t = W / t.gravity
 R_o = 2200 * mm - h
@@ -131,7 +135,7 @@ check("14.3b.h1c_sin", ...)  # in mm
 check("14.3b.Iyyc", ...)  # in kg m^2
 
 # %% [markdown] tags=["solution"]
-# **Worked solution** (collapsed: click to expand)
+# **Worked solution**
 #
 #
 # **(a) Show that $\theta_{1c} = \theta_{1t}$.** Measure positions from the rear-axle centre. The
@@ -143,7 +147,7 @@ check("14.3b.Iyyc", ...)  # in kg m^2
 # $\tan\theta_{1c} = z_c/x_c = z_t/x_t = \tan\theta_{1t}$, and the chassis CG lies on the
 # extension of the line from the axle centre through the tractor CG. Numerically:
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 c = t.chassis
 print(
@@ -156,7 +160,7 @@ print(
 # tractor (composite CG in reverse, then the parallel-axis theorem
 # $I_{yyt} = I_{yyc} + m_c d_c^2 + I_{yyw} + m_w d_w^2$ with $d$ the distances from the tractor CG):
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 wheels = t.rear_wheels
 print(f"wheels: m_w = {wheels.mass:.1f} kg, I_yyw = {wheels.inertia:.1f} kg m^2")
@@ -178,7 +182,7 @@ check("14.4a.Ps_cos_alpha", ...)  # in kN
 check("14.4b.traction_sufficient", ...)  # True or False
 
 # %% [markdown] tags=["solution"]
-# **Worked solution** (collapsed: click to expand)
+# **Worked solution**
 #
 #
 # **(a)** Level ground, $\alpha$ = 15°, $TF_r/R_r$ = 0.0325 so $e_r = 0.0325\,r_r$; hitch
@@ -192,7 +196,7 @@ check("14.4b.traction_sufficient", ...)  # True or False
 #
 # $$ P_s = \frac{W_t L_2}{y_r} \tag{14.21} $$
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 arms = statics.axle_reactions(t, 0.0, drawbar_angle=alpha, rear_resistance_ratio=0.0325)
 lim4 = statics.stability_limited_pull(t, drawbar_angle=alpha, rear_resistance_ratio=0.0325)
@@ -207,7 +211,7 @@ print(f"P_s = {lim4.P_s / kN:.3f} kN, P_s cos(alpha) = {lim4.pull / kN:.3f} kN")
 # ratio eq. 14.22 allows is $\mu_{max} = 0.88(1 - e^{-0.1B_n}) + 0.0325$ (infinite slip), with the
 # mobility number of one rear tyre at its load:
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 chk4 = statics.traction_check(t, lim4.pull, drawbar_angle=alpha, cone_index=1750e3)
 print(f"R_r = {chk4.R_r / kN:.3f} kN, F_r needed = {chk4.F_r / kN:.3f} kN, B_n = {chk4.Bn_r:.2f}")
@@ -263,12 +267,12 @@ check("14.5f.tractive_efficiency", ...)  # no unit
 check("14.5g.power_delivery_efficiency", ...)  # no unit
 
 # %% [markdown] tags=["solution"]
-# **Worked solution** (collapsed: click to expand)
+# **Worked solution**
 #
 #
 # **(a)** Eq. 14.21 again, with the smaller $h_3\cos\phi_3$ (a longer arm $y_r$):
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 tr = t.with_hitch("raised")
 lim5 = statics.stability_limited_pull(tr, drawbar_angle=alpha, rear_resistance_ratio=0.0325)
@@ -279,7 +283,7 @@ print(f"P_s cos(alpha) = {lim5.pull / kN:.3f} kN")
 # $\mu_{max}$, so eq. 14.22 can be solved for the slip:
 # $s = -\ln\!\big(1 - (\mu_g - 0.0325)/(0.88(1 - e^{-0.1B_n}))\big)/9.5$.
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 chk5 = statics.traction_check(tr, lim5.pull, drawbar_angle=alpha, cone_index=1750e3)
 print(f"mu needed = {chk5.mu_required:.4f} < mu_max = {chk5.mu_max:.4f}; slip = {chk5.slip:.4f}")
@@ -297,7 +301,7 @@ print(f"mu needed = {chk5.mu_required:.4f} < mu_max = {chk5.mu_max:.4f}; slip = 
 #
 # $$ \dot x_w = r_r\dot\phi_{wr}(1 - s_r) \tag{14.25} $$
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 op5 = statics.operating_point(
     tr, lim5.pull, 3, drawbar_angle=alpha, rear_resistance_ratio=0.0325, front_resistance_ratio=0.0
@@ -313,7 +317,7 @@ print(f"(d) forward speed {op5.travel_speed:.4f} m/s")
 # Powers: engine $T_e\dot\phi_e$, axle $\eta$ times that, drawbar $P\cos\alpha\;\dot x_w$;
 # tractive efficiency = drawbar / axle power, power delivery efficiency = drawbar / engine power.
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 print(
     f"(e) engine {op5.engine_power / kW:.2f} kW, axle {op5.axle_power / kW:.2f} kW, drawbar {op5.drawbar_power / kW:.2f} kW"
@@ -352,7 +356,7 @@ check("14.6a.speed", ...)  # in m/s
 check("14.6b.speed", ...)  # in m/s
 
 # %% [markdown] tags=["solution"]
-# **Worked solution** (collapsed: click to expand)
+# **Worked solution**
 #
 #
 # Now nothing is fixed: each tyre's motion resistance
@@ -363,7 +367,7 @@ check("14.6b.speed", ...)  # in m/s
 #
 # **(a)** Level ground:
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 op6 = statics.operating_point(t, 30 * kN, 7, drawbar_angle=alpha)
 print(
@@ -377,7 +381,7 @@ print(
 # **(b)** The same pull up a 10° slope: the weight's component adds
 # $W_t\sin 10°$ = 17.3 kN to the thrust needed, the slip grows and the tractor slows.
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 op6b = statics.operating_point(t, 30 * kN, 7, slope=10 * deg, drawbar_angle=alpha)
 print(f"slip {op6b.s_r:.4f}, speed {op6b.travel_speed:.3f} m/s")
@@ -416,7 +420,7 @@ check("14.7.sr", ...)  # no unit
 check("14.7.speed", ...)  # in m/s
 
 # %% [markdown] tags=["solution"]
-# **Worked solution** (collapsed: click to expand)
+# **Worked solution**
 #
 #
 # **How to choose $G_f/G_r$.** Each axle's wheel speed is fixed by the gearing,
@@ -428,7 +432,7 @@ check("14.7.speed", ...)  # in m/s
 # drives against the other (no drive-line "wind-up"), and the thrust is shared in proportion to
 # the axles' traction. For these tyres:
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 print(
     f"r_f / r_r = {t.r_f / mm:.1f} / {t.r_r / mm:.1f} = {matched_front_ratio(t):.4f} (the book's 0.759)"
@@ -440,7 +444,7 @@ print(
 #
 # The same conditions as 14.6(a), front axle driven:
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 op7 = statics.operating_point(t.four_wheel_drive(), 30 * kN, 7, drawbar_angle=alpha)
 print(
@@ -465,7 +469,7 @@ check("14.8.theta_dot_s", ...)  # in rad/s
 check("14.8.in_danger", ...)  # True or False
 
 # %% [markdown] tags=["solution"]
-# **Worked solution** (collapsed: click to expand)
+# **Worked solution**
 #
 #
 # Wheels held, clutch released at $\theta$ = 20° on the effective slope $\beta$ = 15°. The pitch
@@ -473,7 +477,7 @@ check("14.8.in_danger", ...)  # True or False
 #
 # $$ \tfrac12 (I_{yyc} + m_c h_{1c}^2)\,\dot\theta_s^{\,2} = W_c h_{1c}\,[1 - \sin(\theta_{1c}+\beta+\theta_s)] \tag{14.29} $$
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 cp = stability.chassis_pivot(t)
 rate = stability.critical_pitch_rate(t, 20 * deg, 15 * deg)
@@ -517,7 +521,7 @@ check("14.9b.rear_f1", ...)  # in m/s
 check("14.9b.rear_f2", ...)  # in m/s
 
 # %% [markdown] tags=["solution"]
-# **Worked solution** (collapsed: click to expand)
+# **Worked solution**
 #
 #
 # **(a)** Each tyre's spring rate is the slope $dW/d\delta$ of its load-deflection law at its
@@ -526,7 +530,7 @@ check("14.9b.rear_f2", ...)  # in m/s
 #
 # $$ \omega^2 = \frac{(K_3+K_8) \pm \sqrt{(K_3+K_8)^2 - 4(K_3K_8 - K_4K_7)}}{2} \tag{14.44} $$
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 R_fs, R_rs = t.static_axle_loads
 k = ride.tire_spring_rates(t)
@@ -542,14 +546,14 @@ print(
 # point between the axles (mostly pitch); the 2.45 Hz mode about a point ahead of the front axle
 # (mostly bounce):
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 drawing.mode_shapes_figure(t, [(f, ratio, 1.0) for f, ratio in zip(modes.frequency, modes.ratio)])
 
 # %% [markdown] tags=["solution"]
 # **(b)** Without slip a wheel turns $v/c$ times per second ($c$ = rolling circumference), so a
 # once-per-revolution out-of-roundness excites frequency $f$ at $v = f\,c$:
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 lope = ride.road_lope_speeds(t)
 print(
@@ -560,7 +564,7 @@ print(
 )
 
 # %% [markdown]
-# ## 14.10 Understeer
+# ## 14.10 Steering behaviour in a turn
 
 # %% tags=["remove-input"]
 statement("14.10")
@@ -572,7 +576,7 @@ check("14.10a.Kus", ...)  # in rad
 check("14.10b.behaviour", ...)  # a word
 
 # %% [markdown] tags=["solution"]
-# **Worked solution** (collapsed: click to expand)
+# **Worked solution**
 #
 #
 # **(a)** Axle-total cornering stiffnesses: 2 × 176 = 352 kN/rad front, 4 × 158 = 632 kN/rad
@@ -580,7 +584,7 @@ check("14.10b.behaviour", ...)  # a word
 #
 # $$ K_{us} = \frac{W_f}{C_{\alpha f}} - \frac{W_r}{C_{\alpha r}} \quad\text{(the bracket of eq. 14.52)} $$
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 bm = handling.bicycle_model(t)
 print(f"W_f/C_af = {bm.W_f / bm.C_af:.4f} rad, W_r/C_ar = {bm.W_r / bm.C_ar:.4f} rad")
@@ -594,7 +598,7 @@ print(f"K_us = {handling.understeer_coefficient(t):.4f} rad -> {handling.steer_b
 # speed rises: $\delta_f = L/R + K_{us}u^2/(gR)$. It has no critical speed; the steer needed
 # doubles the Ackermann angle at the characteristic speed $\sqrt{gL/K_{us}}$:
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 print(f"characteristic speed {handling.characteristic_speed(t):.1f} m/s")
 
 # %% [markdown]
@@ -616,7 +620,7 @@ check("14.11b.us", ...)  # in m/s
 check("14.11b.in_danger", ...)  # True or False
 
 # %% [markdown] tags=["solution"]
-# **Worked solution** (collapsed: click to expand)
+# **Worked solution**
 #
 #
 # Tipping axis from the left rear contact to the left front contact, $y_1$ = (2 - 0.5)/2 = 0.75 m
@@ -625,7 +629,7 @@ check("14.11b.in_danger", ...)  # True or False
 #
 # $$ u_s = \sqrt{\frac{g A R}{z_{cg}\cos\gamma}},\qquad \gamma = \tan^{-1}(y_1/L) \tag{14.53} $$
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 axis = stability.tipping_axis(t.wheelbase, 0.5, 2.0)
 cg = stability.lateral_cg(t)
@@ -641,7 +645,7 @@ print(
 # above the rear axle. Combining them with the tractor (composite CG) moves the CG up and forward,
 # towards the narrow front where the axis is closest:
 
-# %% tags=["hide-cell"]
+# %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
 loader = stability.FrontLoader(9000.0, 2.0, 1.75)
 cgl = stability.lateral_cg(t, loader)
@@ -655,6 +659,10 @@ print(
 # %% [markdown]
 # ## Where the book's numbers and ours disagree
 #
+# Behind the button: which printed values do not follow exactly from the book's own data
+# (this names the answers, so try the problems first).
+
+# %% [markdown] tags=["solution:disagreements"]
 # Every printed answer is reproduced within its printed rounding (table below). A few printed
 # values do not follow *exactly* from the book's own data. The library's tests accept them with an
 # explicit tolerance, each with its reason:
@@ -673,7 +681,7 @@ print(
 #   (as Fig. 14.7's $K_f$, $K_r$ are), they would give 1.07 and 1.35 Hz, not the printed 1.68 and
 #   2.45 Hz:
 
-# %%
+# %% tags=["solution:disagreements"]
 # NBVAL_CHECK_OUTPUT
 wrong = ride.natural_frequencies(t, K_f=353e3, K_r=379e3)
 print(f"353 and 379 kN/m as axle totals: {wrong.frequency[0]:.2f} and {wrong.frequency[1]:.2f} Hz")
@@ -702,10 +710,14 @@ for tire, tire_hb in ((t.front.tire, hb.front.tire), (t.rear.tire, hb.rear.tire)
 
 # %% [markdown]
 # At the static loads the handbook law gives about 6 % less deflection, hence stiffer tyres.
+# How much that moves each deflection-dependent answer is behind the button (it names the
+# answers).
+
+# %% [markdown] tags=["solution:deflection-law"]
 # Here is how much each deflection-dependent answer moves (book; fitted law; handbook-only law, and
 # its difference from the book):
 
-# %%
+# %% tags=["solution:deflection-law"]
 # NBVAL_CHECK_OUTPUT
 fit, hand = answers_by_id(), answers_by_id(deflection="handbook")
 for key, a in fit.items():
@@ -714,7 +726,7 @@ for key, a in fit.items():
             f"{key:32s} book {a.printed:>7s}  fitted {float(a.computed):8.5g}  handbook {float(hand[key].computed):8.5g} ({hand[key].rel_diff:+.2%})"
         )
 
-# %% [markdown]
+# %% [markdown] tags=["solution:deflection-law"]
 # The handbook-only law misses by up to 1.1 % in the motion resistances of 14.6-14.7 and by
 # 2-4.5 % in 14.9 (spring rates, frequencies, speeds), far more than the printed rounding. The
 # fitted law matches every answer within its rounding. Its two tyres need different exponents
@@ -722,12 +734,15 @@ for key, a in fit.items():
 # Chapter 13 relation differs somewhat from the rated-point law, perhaps by an inflation-pressure
 # factor (the handbook law scaled by 1.046 already fits to within 0.4 %). That is a guess we
 # cannot check.
-#
+
+# %% [markdown]
 # ## All answers: book versus computed
 #
-# `python -m tractorlib homework` prints the same table; `tests/test_homework.py` checks every row.
+# Every answer, the book's printed value beside ours, behind the button;
+# `python -m tractorlib homework` prints the same table and `tests/test_homework.py`
+# checks every row.
 
-# %%
+# %% tags=["solution:all-answers"]
 # NBVAL_CHECK_OUTPUT
 from tractorlib.__main__ import main
 

@@ -40,6 +40,7 @@ __all__ = [
     "key_table",
     "collapse_solutions",
     "PLACEHOLDER",
+    "personal_notebook",
 ]
 
 #: what a student replaces in an answer cell
@@ -342,3 +343,146 @@ def student_notebook(student, assignment, problems=None, feedback=True):
 def instructor_notebook(student, assignment, problems=None, feedback=True):
     """The same variant with worked solutions (collapsed) and the answer key."""
     return _build(student, assignment, _problems(problems), feedback, True)
+
+
+def _solution_cells(number, v):
+    """The worked solution of ``number`` for variant ``v`` as ``solution``-tagged cells."""
+    head = _cell(
+        "md",
+        f"**Worked solution of {number}** (your variant's numbers; the library's calls, each "
+        "printing its steps)",
+        "solution",
+        f"solution-text-{_cid(number)}",
+    )
+    code = _cell("code", _COMMON + SOLUTIONS[number], "solution", f"solution-{_cid(number)}")
+    for cell in (head, code):
+        cell.metadata["tags"] = ["solution"]
+    return [head, code]
+
+
+def personal_notebook(seed, path, problems=None, force=False):
+    """Write the self-study notebook of variant ``seed`` to ``path``; returns the path.
+
+    The notebook states each problem in words with the variant's numbers
+    (:func:`~tractorlib.homework.statements.statement`), has a cell for working and one
+    answer cell per answer (``check("14.6a.Rf", ...)``, bound to the variant), and keeps
+    every worked solution and the answer key behind the reveal
+    (:mod:`tractorlib.homework.reveal`): running the cells shows none of them; a button per
+    problem (or ``solution("14.6")``) shows that one.
+
+    Parameters
+    ----------
+    seed : int or None -- the variant (``python -m tractorlib homework --variant SEED``);
+        None: the book's data
+    path : str or os.PathLike -- the ``.ipynb`` file to write
+    problems : str or list of str, optional -- ``"14.4-14.7"``; default all
+    force : bool -- an existing ``path`` is never overwritten unless True; then the old file
+        is first renamed to ``<name>.bak.ipynb`` (``.bak2``, ... if that exists)
+
+    Raises
+    ------
+    InputError
+        A bad seed or problem list, a path not ending in ``.ipynb``, a folder that does
+        not exist, or an existing file without ``force``.
+
+    >>> import tempfile, pathlib
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "me.ipynb"
+    >>> personal_notebook(7, out, "14.10").name
+    'me.ipynb'
+    >>> "steer_behaviour" in out.read_text()  # the solution's code is packed, not shown
+    False
+    >>> personal_notebook(7, out, "14.10")
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: path = ... is invalid: must be a file that does not exist yet (force=True renames the old one to .bak.ipynb first)
+    """
+    import os
+    from pathlib import Path
+
+    from .reveal import split_solutions
+
+    if seed is not None:
+        seed = _v.integer("seed", seed)
+    force = _v.flag("force", force)
+    if not isinstance(path, (str, os.PathLike)) or not str(path).endswith(".ipynb"):
+        raise InputError("path", _v._describe(path), "a file name ending in .ipynb")
+    path = Path(path)
+    if not path.parent.is_dir():
+        raise InputError("path", str(path), "a file in an existing folder")
+    if path.exists() and not force:
+        raise InputError(
+            "path",
+            str(path),
+            "a file that does not exist yet (force=True renames the old one to .bak.ipynb first)",
+        )
+    numbers = _problems(problems)
+    v = variant(seed)
+    name = "the book's data" if seed is None else f"variant {seed}"
+    title = (
+        f"# Homework 14.1-14.11, {name}: try first, then reveal\n\n"
+        "Your own numbers are in the statements below. Work in the empty cells, then replace "
+        "each `...` in the answer cells with your value (in the unit asked; True/False for "
+        "yes-or-no questions) and run the cell: `check` says whether it is right and names "
+        "the mistake when it recognises one. Running the cells (even Run All) shows no "
+        "solution: each problem ends with a button that shows its worked solution when you "
+        'click it (`solution("14.6")` does the same), and the answer key is behind the last '
+        "button."
+    )
+    setup = (
+        "from tractorlib.homework import session\n\n"
+        f"hw = session(seed={seed!r})  # {name}\n"
+        "check = hw.check"
+    )
+    cells = [
+        _cell("md", title, "title", "title"),
+        _cell("code", setup, "setup", "setup"),
+        _cell("md", vehicle(v).text, "statement", "statement-vehicle"),
+    ]
+    for number in numbers:
+        cells.append(_cell("md", f"## Problem {number}", "statement", f"head-{_cid(number)}"))
+        cells.append(
+            _cell("md", statement(number, v).text, "statement", f"statement-{_cid(number)}")
+        )
+        cells.append(_cell("code", "# your working", "work", f"work-{_cid(number)}"))
+        for aid in answer_ids(number):
+            src = f"check({aid!r}, {PLACEHOLDER})  # {_answer_hint(aid)}".replace("'", '"')
+            cells.append(_cell("code", src, "answer", f"answer-{_cid(aid)}", answer_id=aid))
+        cells.extend(_solution_cells(number, v))
+    ids = [a for n in numbers for a in answer_ids(n)]
+    cells.append(_cell("md", "## Answer key", "key", "key-title"))
+    key = _cell(
+        "code",
+        f"from tractorlib.homework.notebook import key_table\n\nkey_table(hw.variant, {ids!r})",
+        "key",
+        "key",
+    )
+    key.metadata["tags"] = ["solution:answer-key"]
+    cells.append(key)
+    nb = nbformat.v4.new_notebook()
+    nb.metadata = {
+        "kernelspec": {
+            "display_name": "Python 3 (ipykernel)",
+            "language": "python",
+            "name": "python3",
+        },
+        "language_info": {"name": "python"},
+        "tractorlib": {"seed": seed, "problems": list(numbers), "kind": "self-study"},
+    }
+    nb.cells = cells
+    split_solutions(nb)
+    for i, cell in enumerate(nb.cells):
+        if "id" not in cell or not cell["id"]:
+            cell["id"] = f"cell-{i:03d}"
+        if cell.metadata.get("tractorlib", {}).get("role") == "reveal":
+            cell["id"] = "reveal-" + _cid(cell.metadata["tractorlib"]["solution"])
+        elif cell.metadata.get("tractorlib", {}).get("role") == "solution-pack":
+            cell["id"] = "solution-pack"
+    nbformat.validate(nb)
+    if path.exists():
+        backup, n = path.with_suffix(".bak.ipynb"), 1
+        while backup.exists():
+            n += 1
+            backup = path.with_suffix(f".bak{n}.ipynb")
+        path.rename(backup)
+    nbformat.write(nb, path)
+    return path

@@ -1,0 +1,399 @@
+"""Try first, then reveal: worked solutions a notebook shows only when a student asks.
+
+The convention (any notebook, see ``notebooks/_src/build.py``):
+
+* a cell tagged ``solution`` (markdown or code) belongs to a worked solution; consecutive
+  ``solution`` cells form one **block**, named by the tag ``solution:NAME`` on its first
+  cell, or else by the problem number that starts the last heading above it ("## 14.6 ..."
+  gives ``14.6``), or else by that heading's text;
+* :func:`split_solutions` takes every block out of the notebook, puts one **reveal cell**
+  (``reveal("14.6")``, tag ``reveal``) in its place, and packs the blocks into one
+  **pack cell** (tag ``solution-pack``, after the first code cell) whose source shows no
+  solution: compressed and base64-encoded text under a comment line;
+* in the kernel the pack cell defines ``solution`` (a :class:`Solutions`) and ``reveal``
+  (its :meth:`Solutions.button`). Running the cells shows buttons, never a solution;
+  ``solution("14.6")`` or a click on the button shows that one block: its markdown, and its
+  code run in the notebook's namespace with its output. Blocks above it are run first,
+  silently (their names may be used), and never shown;
+* :func:`expand_solutions` puts the blocks back (the book: markdown in closed
+  ``<details>``, code cells tagged ``hide-cell``).
+
+>>> import nbformat
+>>> nb = nbformat.v4.new_notebook()
+>>> nb.cells = [nbformat.v4.new_markdown_cell("## 14.1 Weighing"),
+...             nbformat.v4.new_code_cell("x = 2"),
+...             nbformat.v4.new_markdown_cell("l = 1196.5 mm", metadata={"tags": ["solution"]})]
+>>> nb = split_solutions(nb)
+>>> [c.source.splitlines()[0][:30] for c in nb.cells]
+['## 14.1 Weighing', 'x = 2', '# Worked solutions, packed: Ru', 'reveal("14.1")  # the worked s']
+>>> any("1196.5" in c.source for c in nb.cells)
+False
+>>> [c.source for c in expand_solutions(nb).cells][-1]
+'l = 1196.5 mm'
+"""
+
+from __future__ import annotations
+
+import base64
+import difflib
+import json
+import re
+import sys
+import zlib
+from dataclasses import dataclass
+
+from .. import _validate as _v
+from ..errors import InputError
+
+__all__ = [
+    "SOLUTION_TAG",
+    "REVEAL_TAG",
+    "PACK_TAG",
+    "Block",
+    "Solutions",
+    "solution_blocks",
+    "split_solutions",
+    "expand_solutions",
+    "pack",
+    "unpack",
+]
+
+SOLUTION_TAG = "solution"
+REVEAL_TAG = "reveal"
+PACK_TAG = "solution-pack"
+_NAME_TAG = "solution:"
+_HEADING = re.compile(r"^#{1,6}\s+(.+?)\s*$", re.MULTILINE)
+_NUMBER = re.compile(r"^(?:Prob(?:lem)?\.?\s*)?(\d+\.\d+[a-z]?)\b")
+_WRAP = 76
+
+
+@dataclass(frozen=True)
+class Block:
+    """One worked solution: its name and its cells ``(cell_type, source, tags)``."""
+
+    key: str
+    cells: tuple
+
+    @property
+    def code(self):
+        """The sources of its code cells."""
+        return tuple(src for kind, src, _ in self.cells if kind == "code")
+
+
+def _tags(cell):
+    return list(cell.get("metadata", {}).get("tags", []))
+
+
+def _source(cell):
+    src = cell.get("source", "")
+    return "".join(src) if isinstance(src, list) else src
+
+
+def _explicit(tags):
+    for tag in tags:
+        if tag.startswith(_NAME_TAG) and len(tag) > len(_NAME_TAG):
+            return tag[len(_NAME_TAG) :]
+    return None
+
+
+def _is_solution(cell):
+    return any(t == SOLUTION_TAG or t.startswith(_NAME_TAG) for t in _tags(cell))
+
+
+def solution_blocks(cells):
+    """Group cells into solution blocks.
+
+    Returns a list whose items are either a cell (not a solution) or a :class:`Block`
+    (in place of its cells), in notebook order. Names repeated in one notebook get
+    " (2)", " (3)"... appended.
+    """
+    out, seen, heading = [], {}, "Solution"
+    current = None
+    for cell in cells:
+        tags = _tags(cell)
+        if not _is_solution(cell):
+            current = None
+            out.append(cell)
+            if cell.get("cell_type") == "markdown":
+                heads = _HEADING.findall(_source(cell))
+                if heads:
+                    heading = heads[-1]
+            continue
+        name = _explicit(tags)
+        if current is None or (name is not None and name != current[0]):
+            if name is None:
+                m = _NUMBER.match(heading)
+                name = m.group(1) if m else heading
+            base, n = name, seen.get(name, 0) + 1
+            seen[name] = n
+            key = base if n == 1 else f"{base} ({n})"
+            current = (name, [])
+            out.append((key, current[1]))
+        keep = [t for t in tags if t != SOLUTION_TAG and not t.startswith(_NAME_TAG)]
+        current[1].append((cell.get("cell_type"), _source(cell), tuple(keep)))
+    return [Block(x[0], tuple(x[1])) if isinstance(x, tuple) else x for x in out]
+
+
+def pack(blocks):
+    """The blocks as compressed, base64-encoded text (lines of 76 characters)."""
+    data = [{"key": b.key, "cells": [list(c[:2]) + [list(c[2])] for c in b.cells]} for b in blocks]
+    raw = json.dumps(data, ensure_ascii=False, separators=(",", ":")).encode()
+    text = base64.b64encode(zlib.compress(raw, 9)).decode("ascii")
+    return "\n".join(text[i : i + _WRAP] for i in range(0, len(text), _WRAP))
+
+
+def unpack(text):
+    """The blocks of :func:`pack` text (whitespace ignored)."""
+    if not isinstance(text, str):
+        raise InputError("text", _v._describe(text), "the text of pack(blocks)")
+    try:
+        raw = zlib.decompress(base64.b64decode("".join(text.split()), validate=True))
+        data = json.loads(raw.decode())
+        return tuple(
+            Block(d["key"], tuple((k, s, tuple(t)) for k, s, t in d["cells"])) for d in data
+        )
+    except (ValueError, zlib.error, KeyError, TypeError):
+        raise InputError("text", _v._describe(text[:40]), "the text of pack(blocks)") from None
+
+
+def _pack_source(blocks):
+    body = "\n".join(f'    "{line}"' for line in pack(blocks).splitlines())
+    return (
+        "# Worked solutions, packed: Run All shows none. Ask: solution(...) or the buttons.\n"
+        "from tractorlib.homework.reveal import Solutions\n\n"
+        f"solution = Solutions.unpack(\n{body}\n)\n"
+        "reveal = solution.button"
+    )
+
+
+def _reveal_source(key):
+    return (
+        f"reveal({key!r})  # the worked solution, when you ask: click (or solution({key!r}))"
+    ).replace("'", '"')
+
+
+def _new_cell(kind, source, tags=(), **meta):
+    import nbformat
+
+    make = nbformat.v4.new_markdown_cell if kind == "markdown" else nbformat.v4.new_code_cell
+    cell = make(source)
+    if tags:
+        cell.metadata["tags"] = list(tags)
+    cell.metadata.update(meta)
+    return cell
+
+
+def split_solutions(nb):
+    """Replace each solution block of ``nb`` by a reveal cell; add the pack cell.
+
+    The pack cell goes after the first code cell that precedes the first block (first if
+    there is none). A notebook without solution cells is returned unchanged. Returns ``nb``
+    (changed in place).
+    """
+    cells = _cells("nb", nb)
+    items = solution_blocks(cells)
+    blocks = [x for x in items if isinstance(x, Block)]
+    if not blocks:
+        return nb
+    out, at = [], None
+    for x in items:
+        if isinstance(x, Block):
+            if at is None:
+                at = next((i + 1 for i, c in enumerate(out) if c.get("cell_type") == "code"), 0)
+            out.append(
+                _new_cell(
+                    "code",
+                    _reveal_source(x.key),
+                    [REVEAL_TAG, "nbval-ignore-output"],
+                    tractorlib={"role": "reveal", "solution": x.key},
+                )
+            )
+        else:
+            out.append(x)
+    out.insert(
+        at,
+        _new_cell(
+            "code",
+            _pack_source(blocks),
+            [PACK_TAG, "remove-cell"],
+            jupyter={"source_hidden": True},
+            tractorlib={"role": "solution-pack"},
+        ),
+    )
+    nb["cells"] = out
+    return nb
+
+
+def _cells(name, nb):
+    if not isinstance(nb, dict) or not isinstance(nb.get("cells"), list):
+        raise InputError(name, _v._describe(nb), "a notebook (nbformat.NotebookNode or dict)")
+    return nb["cells"]
+
+
+def _pack_text(source):
+    """The packed text inside a pack cell's source."""
+    return "".join(re.findall(r'^\s*"([A-Za-z0-9+/=]*)"\s*$', source, re.MULTILINE))
+
+
+def notebook_blocks(nb):
+    """The blocks packed in a notebook (its pack cell), or () without one."""
+    for cell in _cells("nb", nb):
+        if PACK_TAG in _tags(cell):
+            return unpack(_pack_text(_source(cell)))
+    return ()
+
+
+def expand_solutions(nb, hide_code=True):
+    """Put the packed blocks back in place of their reveal cells (for the book).
+
+    Markdown cells come back tagged ``solution``; code cells also get ``hide-cell`` when
+    ``hide_code`` (unless already tagged ``hide-*`` or ``remove-*``). Works on nbformat
+    notebooks and on plain JSON dicts. Returns ``nb`` (changed in place).
+    """
+    cells = _cells("nb", nb)
+    blocks = {b.key: b for b in notebook_blocks(nb)}
+    if not blocks:
+        return nb
+    dict_style = not hasattr(nb, "cells")
+    out = []
+    for cell in cells:
+        tags = _tags(cell)
+        if PACK_TAG in tags:
+            continue
+        key = cell.get("metadata", {}).get("tractorlib", {}).get("solution")
+        if REVEAL_TAG not in tags or key not in blocks:
+            out.append(cell)
+            continue
+        for i, (kind, src, keep) in enumerate(blocks[key].cells):
+            t = [SOLUTION_TAG, *keep]
+            if (
+                kind == "code"
+                and hide_code
+                and not any(x.startswith(("hide-", "remove-")) for x in keep)
+            ):
+                t.append("hide-cell")
+            new = _new_cell(kind, src, t)
+            new["id"] = f"{cell.get('id', 'reveal')}-{i}"[:64]
+            if dict_style:
+                new = json.loads(json.dumps(new))
+            out.append(new)
+    nb["cells"] = out
+    return nb
+
+
+class Solutions:
+    """The worked solutions of one notebook, shown one at a time on request.
+
+    ``solution("14.6")`` shows block "14.6"; :meth:`button` gives a button that does the
+    same on a click (ipywidgets). Code runs in ``namespace`` (default: the IPython user
+    namespace, else ``__main__``); the blocks above the one asked for run first, silently.
+    """
+
+    def __init__(self, blocks, namespace=None):
+        self._blocks = {b.key: b for b in blocks}
+        self._order = [b.key for b in blocks]
+        self._ran = set()
+        self._ns = namespace
+
+    @classmethod
+    def unpack(cls, text, namespace=None):
+        """From the text of :func:`pack`."""
+        return cls(unpack(text), namespace)
+
+    @property
+    def keys(self):
+        """The names of the blocks, in order."""
+        return tuple(self._order)
+
+    def block(self, key):
+        """Block ``key``; a wrong key raises InputError naming the closest ones."""
+        if key not in self._blocks:
+            close = difflib.get_close_matches(str(key), self._order, n=3, cutoff=0.3)
+            hint = f" (closest: {', '.join(close)})" if close else ""
+            raise InputError("key", key, f"one of {', '.join(self._order)}{hint}")
+        return self._blocks[key]
+
+    def __call__(self, key):
+        """Show block ``key`` (markdown and code outputs) below the current cell."""
+        block = self.block(key)
+        for earlier in self._order[: self._order.index(key)]:
+            if earlier not in self._ran:
+                self._run_block(earlier, quiet=True)
+        self._run_block(block.key, quiet=False)
+
+    show = __call__
+
+    def _run_block(self, key, quiet):
+        for kind, src, _ in self._blocks[key].cells:
+            if kind == "markdown":
+                if not quiet:
+                    _show_markdown(src)
+            elif kind == "code":
+                self._run(src, quiet, key)
+        self._ran.add(key)
+
+    def _run(self, src, quiet, key):
+        shell = _shell()
+        if shell is not None and self._ns is None:
+            from IPython.utils.capture import capture_output
+
+            if quiet:
+                with capture_output(display=True):
+                    res = shell.run_cell(src, store_history=False)
+            else:
+                res = shell.run_cell(src, store_history=False)
+            if not res.success:
+                raise RuntimeError(f"the worked solution {key!r} failed: {res.error_in_exec!r}")
+            return
+        ns = self._ns if self._ns is not None else sys.modules["__main__"].__dict__
+        if quiet:
+            import contextlib
+            import io
+
+            with contextlib.redirect_stdout(io.StringIO()):
+                exec(compile(src, f"<solution {key}>", "exec"), ns)
+        else:
+            exec(compile(src, f"<solution {key}>", "exec"), ns)
+
+    def button(self, key):
+        """A button that shows block ``key`` below it (and hides it on a second click)."""
+        import ipywidgets as widgets
+
+        self.block(key)
+        show = f"Show the worked solution ({key})"
+        btn = widgets.Button(description=show, layout=widgets.Layout(width="auto"))
+        btn.add_class("tl-reveal")
+        out = widgets.Output()
+        out.add_class("tl-reveal-output")
+
+        def click(_):
+            if out.outputs:
+                out.clear_output()
+                btn.description = show
+                return
+            with out:
+                self(key)
+            btn.description = f"Hide the worked solution ({key})"
+
+        btn.on_click(click)
+        return widgets.VBox([btn, out])
+
+    def __repr__(self):
+        return f"Solutions({', '.join(self._order)})"
+
+
+def _shell():
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - IPython comes with the notebooks extra
+        return None
+    return get_ipython()
+
+
+def _show_markdown(src):
+    if _shell() is None:
+        print(src)
+        return
+    from IPython.display import Markdown, display
+
+    display(Markdown(src))
