@@ -74,6 +74,7 @@ COVERED_MODULES = [
     ("homework", "tractorlib.homework.checking"),
     ("homework", "tractorlib.homework.classroom"),
     ("homework", "tractorlib.homework.notebook"),
+    ("homework", "tractorlib.homework.reveal"),
     ("homework", "tractorlib.homework.statements"),
     ("homework", "tractorlib.homework.variants"),
     ("homework", "tractorlib.homework.mistakes"),
@@ -173,6 +174,7 @@ EXCLUDED = {
     "tractorlib.homework.classroom.add_commands": "adds subcommands to the CLI's argparse "
     "subparsers (an argparse object, at start-up)",
     "tractorlib.homework.statements.Statement": _RESULT,
+    "tractorlib.homework.reveal.Block": _RESULT,
     "tractorlib.homework.checking.Session": "built by session() (covered), which checks its "
     "arguments; its methods are covered on a session",
     "tractorlib.widgets.explorer.build_explorer": "renders hundreds of frames to a folder "
@@ -1454,6 +1456,57 @@ def _build():
         ids="skip",
     )
     fn(g, hn, "collapse_solutions", lambda: {"nb": _notebook()}, nb="obj:NotebookNode")
+    fn(
+        g,
+        hn,
+        "personal_notebook",
+        lambda: {"seed": 7, "path": _fresh_dir() + ".ipynb", "problems": "14.1"},
+        seed="int?",
+        path="skip",
+        problems="skip",
+        force="flag",
+        sample=6,
+    )
+    hr = "tractorlib.homework.reveal"
+    fn(g, hr, "solution_blocks", lambda: {"cells": _solution_notebook().cells}, cells="obj:list")
+    fn(g, hr, "split_solutions", lambda: {"nb": _solution_notebook()}, nb="obj:NotebookNode")
+    fn(g, hr, "notebook_blocks", lambda: {"nb": _solution_notebook()}, nb="obj:NotebookNode")
+    fn(
+        g,
+        hr,
+        "expand_solutions",
+        lambda: {"nb": _solution_notebook()},
+        nb="obj:NotebookNode",
+        hide_code="flag",
+    )
+    fn(g, hr, "pack", lambda: {"blocks": [_block()]}, blocks="obj:Block[]")
+    fn(g, hr, "unpack", lambda: {"text": _rv().pack([_block()])}, text="str")
+    sols = lambda: _rv().Solutions([_block()], namespace={})  # noqa: E731
+    fn(
+        g,
+        hr,
+        "Solutions",
+        lambda: {"blocks": [_block()], "namespace": {}},
+        blocks="obj:Block[]",
+        namespace="skip",
+    )
+    for name in ("block", "show", "button"):
+        meth(
+            g,
+            "tractorlib.homework.reveal.Solutions",
+            name,
+            sols,
+            lambda: {"key": "14.1"},
+            key="choice",
+        )
+    meth(
+        g,
+        "tractorlib.homework.reveal.Solutions",
+        "unpack",
+        sols,
+        lambda: {"text": _rv().pack([_block()])},
+        text="str",
+    )
     hs = "tractorlib.homework.statements"
     fn(g, hs, "statements", dict, variant="obj:Variant?")
     fn(g, hs, "vehicle", dict, variant="obj:Variant?")
@@ -1849,6 +1902,29 @@ def cleanup():
             path = Path(cached())
             shutil.rmtree(path if path.is_dir() else path.parent, ignore_errors=True)
             cached.cache_clear()
+
+
+def _rv():
+    from tractorlib.homework import reveal
+
+    return reveal
+
+
+def _block():
+    Block = _rv().Block
+    return Block("14.1", (("markdown", "l = 1.2 m", ()), ("code", "x = 1", ())))
+
+
+def _solution_notebook():
+    import nbformat
+
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [
+        nbformat.v4.new_markdown_cell("## 14.1 Weighing"),
+        nbformat.v4.new_code_cell("a = 1"),
+        nbformat.v4.new_markdown_cell("l = 1.2 m", metadata={"tags": ["solution"]}),
+    ]
+    return nb
 
 
 def _notebook():

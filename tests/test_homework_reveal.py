@@ -296,3 +296,71 @@ def test_personal_notebook_solutions_show_the_variants_answers(personal):
         ids = answer_ids(key) if key.startswith("14.") else list(v.answers)
         missing = [a for a in ids if not value_shown(text, v.answers[a])]
         assert missing == [], (key, missing)
+
+
+# -- by-hand cells (issue 22 item 2) ------------------------------------------------------
+
+
+BY_HAND = {
+    "14.4": ["14.4a.Ps_cos_alpha"],
+    "14.6": [
+        "14.6a.Rf",
+        "14.6a.Rr",
+        "14.6a.TFf",
+        "14.6a.TFr",
+        "14.6a.Fr",
+        "14.6a.sr",
+        "14.6a.speed",
+    ],
+    "14.9": ["14.9a.Kf", "14.9a.Kr", "14.9a.f1", "14.9a.f2"],
+}
+
+
+def test_by_hand_cells_use_plain_arithmetic_and_match_the_key(capsys):
+    """The "by hand" cells of 14.4a, 14.6a, 14.9a run in plain Python (no tractorlib, no
+    numpy: only ``math``) and print every answer of their part to the printed rounding."""
+    blocks = {b.key: b for b in notebook_blocks(nbformat.read(HOMEWORK, as_version=4))}
+    ns = {}
+    v = variant(None)
+    for key, ids in BY_HAND.items():
+        cells = [src for src in blocks[key].code if "by hand:" in src]
+        assert cells, key
+        for src in cells:
+            assert "tractorlib" not in src and "numpy" not in src and "np." not in src
+            exec(compile(src, f"<by hand {key}>", "exec"), ns)
+        text = capsys.readouterr().out
+        assert "by hand" in text
+        missing = [a for a in ids if not value_shown(text, v.answers[a], rel=0.0)]
+        assert missing == [], (key, missing, text)
+
+
+def test_book_gets_every_solution_back_closed():
+    """book_ext.preprocess_notebook (the book's source-read hook) unpacks the solutions:
+    no reveal or pack cell is left, markdown solutions are closed <details>, code cells of
+    a solution are tagged hide-cell (myst-nb shows them collapsed, executed)."""
+    import json
+
+    sys.path.insert(0, str(ROOT / "book"))
+    import book_ext
+
+    raw = json.loads(HOMEWORK.read_text())
+    blocks = notebook_blocks(nbformat.reads(json.dumps(raw), as_version=4))
+    nb, problems = book_ext.preprocess_notebook(raw, HOMEWORK.name)
+    assert problems == []
+    cells = nb["cells"]
+    tags = [c.get("metadata", {}).get("tags", []) for c in cells]
+    assert not any(REVEAL_TAG in t or PACK_TAG in t for t in tags)
+    sol = [c for c, t in zip(cells, tags) if "solution" in t]
+    assert len(sol) == sum(len(b.cells) for b in blocks)
+    for c in sol:
+        src = "".join(c["source"]) if isinstance(c["source"], list) else c["source"]
+        if c["cell_type"] == "markdown":
+            assert src.startswith('<details class="tl-solution">')
+        else:
+            assert "hide-cell" in c["metadata"]["tags"]
+    code = [
+        "".join(c["source"]) if isinstance(c["source"], list) else c["source"]
+        for c in sol
+        if c["cell_type"] == "code"
+    ]
+    assert code == [src for b in blocks for src in b.code]

@@ -206,6 +206,28 @@ print(
 print(f"P_s = {lim4.P_s / kN:.3f} kN, P_s cos(alpha) = {lim4.pull / kN:.3f} kN")
 
 # %% [markdown] tags=["solution"]
+# **(a) by hand.** The same with plain arithmetic (SI units): $W_t$, $l$ and $h$ from 14.1,
+# rolling radii $r = c/2\pi$ from the tyre table, level ground so $\beta = 0$ and
+# $L_2 = l - e_r$:
+
+# %% tags=["solution"]
+# NBVAL_CHECK_OUTPUT
+import math
+
+W_t, l_cg, h_cg, L_wb = 99.9035e3, 1.1965, 0.1913, 2.675  # N, m (14.1, data)
+r_f, r_r = 4.251 / (2 * math.pi), 5.601 / (2 * math.pi)  # rolling radii, m
+a = math.radians(15)
+e_r = 0.0325 * r_r
+L2 = l_cg - e_r
+y_r = (r_r - 0.337) * math.cos(a) + (0.907 + e_r) * math.sin(a)
+P_s = W_t * L2 / y_r  # eq. 14.21
+print(f"by hand: e_r = {e_r * 1e3:.2f} mm, L2 = {L2 * 1e3:.2f} mm, y_r = {y_r * 1e3:.2f} mm")
+print(f"by hand: P_s = {P_s / 1e3:.3f} kN, P_s cos(alpha) = {P_s * math.cos(a) / 1e3:.3f} kN")
+
+# %% tags=["solution"]
+assert f"{P_s * math.cos(a) / 1e3:.3f}" == f"{lim4.pull / kN:.3f}"  # by hand = library
+
+# %% [markdown] tags=["solution"]
 # **(b) Show that the tractor cannot develop this pull.** With $R_f = 0$ the rear axle carries
 # $W_t + P_s\sin\alpha$, and its tyres must push $F_r = P_s\cos\alpha + TF_r$. The largest traction
 # ratio eq. 14.22 allows is $\mu_{max} = 0.88(1 - e^{-0.1B_n}) + 0.0325$ (infinite slip), with the
@@ -378,6 +400,68 @@ print(
 )
 
 # %% [markdown] tags=["solution"]
+# **(a) by hand.** Eq. 14.20 as a fixed-point iteration in plain arithmetic. Each tyre: the
+# deflection law $\delta = \delta_0 (W/1\,\text{kN})^k$ with $\delta_0$ and $k$ from
+# `tractorlib/data/tires.toml`, the section height $h_s = (d - \text{rim})/2$, and the
+# mobility number
+#
+# $$ B_n = \frac{CI\,b\,d}{W}\;\frac{1 + 5\delta/h_s}{1 + 3b/d} $$
+#
+# Start from $TF/R = 0.0325$ on both axles; the loads (14.18, 14.19) give $B_n$, the front
+# resistance (towed, $s_f = 0$), the rear thrust $F_r = P\cos\alpha + TF_f + TF_r$, the slip
+# (14.22 solved for $s$) and the rear resistance; repeat until nothing changes. Then the engine
+# torque (14.23), the engine speed on the governed part of its curve
+# ($T_e = 2.0\,(2400 - n_e)$ N m) and the speed (14.24-14.25).
+
+# %% tags=["solution"]
+# NBVAL_CHECK_OUTPUT
+CI = 1750e3  # Pa
+tyres = {  # n tyres, width b, diameter d, rim (m); deflection law: delta0 (m at 1 kN), k
+    "front": (2, 0.386, 1.417, 30 * 0.0254, 8.8400e-3, 0.73352),
+    "rear": (4, 0.475, 1.862, 42 * 0.0254, 6.7947e-3, 0.74966),
+}
+
+
+def mobility(axle, R):
+    n, b, d, rim, delta0, k_exp = tyres[axle]
+    W1 = R / n  # one tyre's load, N
+    delta = delta0 * (W1 / 1e3) ** k_exp
+    h_s = (d - rim) / 2
+    return CI * b * d / W1 * (1 + 5 * delta / h_s) / (1 + 3 * b / d)
+
+
+Pc = 30e3  # P cos(alpha), N
+P = Pc / math.cos(a)
+rho_f = rho_r = 0.0325
+for _ in range(30):
+    e_f, e_r = rho_f * r_f, rho_r * r_r
+    L1, L2 = L_wb + e_f - e_r, l_cg - e_r
+    y_r = (r_r - 0.337) * math.cos(a) + (0.907 + e_r) * math.sin(a)
+    R_f = (W_t * L2 - P * y_r) / L1  # 14.18
+    R_r = W_t - W_t * L2 / L1 + P * (y_r + L1 * math.sin(a)) / L1  # 14.19
+    B_f, B_r = mobility("front", R_f), mobility("rear", R_r)
+    rho_f = 0.9 / B_f + 0.0325
+    F_r = Pc + rho_f * R_f + rho_r * R_r
+    s = -math.log(1 - (F_r / R_r - 0.0325) / (0.88 * (1 - math.exp(-0.1 * B_r)))) / 9.5
+    rho_r = 0.9 / B_r + 0.0325 + 0.5 * s / math.sqrt(B_r)
+T_e = F_r * r_r / (0.85 * 96.66)  # 14.23, seventh gear
+n_e = 2400 - T_e / 2.0  # rpm
+v = r_r * (n_e * 2 * math.pi / 60) / 96.66 * (1 - s)  # 14.24-14.25
+print(
+    f"by hand: R_f {R_f / 1e3:.3f}  R_r {R_r / 1e3:.3f}  TF_f {rho_f * R_f / 1e3:.3f}  "
+    f"TF_r {rho_r * R_r / 1e3:.3f}  F_r {F_r / 1e3:.3f} kN"
+)
+print(
+    f"by hand: B_n {B_f:.2f}, {B_r:.2f}; slip {s:.4f}; T_e {T_e:.1f} N m at {n_e:.1f} rpm; "
+    f"speed {v:.3f} m/s"
+)
+
+# %% tags=["solution"]
+for mine, lib in ((R_f, op6.R_f), (R_r, op6.R_r), (rho_f * R_f, op6.TF_f), (F_r, op6.F_r)):
+    assert f"{mine / 1e3:.3f}" == f"{lib / kN:.3f}"  # by hand = library (kN, 3 decimals)
+assert f"{s:.4f} {v:.3f}" == f"{op6.s_r:.4f} {op6.travel_speed:.3f}"
+
+# %% [markdown] tags=["solution"]
 # **(b)** The same pull up a 10° slope: the weight's component adds
 # $W_t\sin 10°$ = 17.3 kN to the thrust needed, the slip grows and the tractor slows.
 
@@ -539,6 +623,43 @@ print(f"static tyre loads: front {R_fs / 2 / kN:.3f} kN, rear {R_rs / 4 / kN:.3f
 print(f"K_f = {k.front_per_tire / kN:.1f} kN/m, K_r = {k.rear_per_tire / kN:.1f} kN/m per tyre")
 print(
     f"natural frequencies {modes.frequency[0]:.3f} and {modes.frequency[1]:.3f} Hz; nodes {modes.node[0]:+.2f}, {modes.node[1]:+.2f} m ahead of the CG"
+)
+
+# %% [markdown] tags=["solution"]
+# **(a) by hand.** At rest the axles carry $R_{fs} = W_t l/L$ and $R_{rs} = W_t (L - l)/L$.
+# With $\delta = \delta_0 (W/W_0)^k$ the slope is $dW/d\delta = W/(k\delta)$ per tyre. The
+# model's $K_3, K_4, K_7, K_8$ (eqs 14.36-14.37, axle rates $2K_f$, $4K_r$, axles $a_1 = l$
+# behind and $a_2 = L - l$ ahead of the CG, their centres $b_1 = h$ and $b_2 = h + r_r - r_f$
+# below it) go into eq. 14.44:
+
+# %% tags=["solution"]
+# NBVAL_CHECK_OUTPUT
+m_t, I_t = W_t / 9.806, 28256.0  # kg, kg m^2 (14.2)
+R_fs, R_rs = W_t * l_cg / L_wb, W_t * (L_wb - l_cg) / L_wb
+axle_rates = []
+for axle, R in (("front", R_fs), ("rear", R_rs)):
+    n, b, d, rim, delta0, k_exp = tyres[axle]
+    W1 = R / n
+    delta = delta0 * (W1 / 1e3) ** k_exp
+    axle_rates.append(n * W1 / (k_exp * delta))
+    print(
+        f"by hand: {axle} {W1 / 1e3:.3f} kN per tyre, deflection {delta * 1e3:.2f} mm, "
+        f"{W1 / (k_exp * delta) / 1e3:.1f} kN/m per tyre"
+    )
+K_f2, K_r4 = axle_rates
+a1, a2, b1, b2 = l_cg, L_wb - l_cg, h_cg, h_cg + r_r - r_f
+K3 = (K_f2 + K_r4) / m_t
+K4 = (K_r4 * a1 - K_f2 * a2) / m_t
+K7 = (K_r4 * a1 - K_f2 * a2) / I_t
+K8 = (K_f2 * a2**2 + K_r4 * a1**2 - R_fs * b2 - R_rs * b1) / I_t
+root = math.sqrt((K3 + K8) ** 2 - 4 * (K3 * K8 - K4 * K7))
+f_hand = [math.sqrt((K3 + K8 + sign * root) / 2) / (2 * math.pi) for sign in (-1, 1)]
+print(f"by hand: natural frequencies {f_hand[0]:.3f} and {f_hand[1]:.3f} Hz")
+
+# %% tags=["solution"]
+assert [f"{x:.2f}" for x in f_hand] == [f"{x:.2f}" for x in modes.frequency]  # = library
+assert f"{axle_rates[0] / 2e3:.0f} {axle_rates[1] / 4e3:.0f}" == (
+    f"{k.front_per_tire / kN:.0f} {k.rear_per_tire / kN:.0f}"
 )
 
 # %% [markdown] tags=["solution"]

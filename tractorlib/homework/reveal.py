@@ -56,6 +56,7 @@ __all__ = [
     "expand_solutions",
     "pack",
     "unpack",
+    "notebook_blocks",
 ]
 
 SOLUTION_TAG = "solution"
@@ -107,6 +108,8 @@ def solution_blocks(cells):
     (in place of its cells), in notebook order. Names repeated in one notebook get
     " (2)", " (3)"... appended.
     """
+    if not isinstance(cells, (list, tuple)) or not all(isinstance(c, dict) for c in cells):
+        raise InputError("cells", _v._describe(cells), "a list of notebook cells (dicts)")
     out, seen, heading = [], {}, "Solution"
     current = None
     for cell in cells:
@@ -136,10 +139,17 @@ def solution_blocks(cells):
 
 def pack(blocks):
     """The blocks as compressed, base64-encoded text (lines of 76 characters)."""
+    blocks = _blocks(blocks)
     data = [{"key": b.key, "cells": [list(c[:2]) + [list(c[2])] for c in b.cells]} for b in blocks]
     raw = json.dumps(data, ensure_ascii=False, separators=(",", ":")).encode()
     text = base64.b64encode(zlib.compress(raw, 9)).decode("ascii")
     return "\n".join(text[i : i + _WRAP] for i in range(0, len(text), _WRAP))
+
+
+def _blocks(blocks):
+    if not isinstance(blocks, (list, tuple)) or not all(isinstance(b, Block) for b in blocks):
+        raise InputError("blocks", _v._describe(blocks), "a list of Block")
+    return tuple(blocks)
 
 
 def unpack(text):
@@ -251,6 +261,7 @@ def expand_solutions(nb, hide_code=True):
     notebooks and on plain JSON dicts. Returns ``nb`` (changed in place).
     """
     cells = _cells("nb", nb)
+    hide_code = _v.flag("hide_code", hide_code)
     blocks = {b.key: b for b in notebook_blocks(nb)}
     if not blocks:
         return nb
@@ -290,6 +301,9 @@ class Solutions:
     """
 
     def __init__(self, blocks, namespace=None):
+        blocks = _blocks(blocks)
+        if namespace is not None and not isinstance(namespace, dict):
+            raise InputError("namespace", _v._describe(namespace), "a dict or None")
         self._blocks = {b.key: b for b in blocks}
         self._order = [b.key for b in blocks]
         self._ran = set()
@@ -307,7 +321,7 @@ class Solutions:
 
     def block(self, key):
         """Block ``key``; a wrong key raises InputError naming the closest ones."""
-        if key not in self._blocks:
+        if not isinstance(key, str) or key not in self._blocks:
             close = difflib.get_close_matches(str(key), self._order, n=3, cutoff=0.3)
             hint = f" (closest: {', '.join(close)})" if close else ""
             raise InputError("key", key, f"one of {', '.join(self._order)}{hint}")
