@@ -138,9 +138,19 @@ def test_solutions_run_earlier_blocks_quietly_and_show_one(capsys):
     s("14.2")
     out = capsys.readouterr().out
     assert "second 6" in out and "first" not in out and "uses a" in out
+    assert ns == {}  # the notebook's names are never written to
     with pytest.raises(InputError, match=r"closest: 14\.1"):
         s("14.11")
     assert s.keys == ("14.1", "14.2")
+
+
+def test_solutions_see_the_set_up_names_not_a_students_later_ones(capsys):
+    ns = {"t": "tractor"}
+    s = Solutions([Block("14.1", (("code", "x = 5\nt, later, x * 2", ()),))], namespace=ns)
+    ns["t"], ns["later"], ns["x"] = "student's", 2, 0
+    s("14.1")
+    assert "('tractor', 2, 10)" in capsys.readouterr().out
+    assert ns == {"t": "student's", "later": 2, "x": 0}
 
 
 def test_details_answers_become_solution_blocks():
@@ -156,7 +166,7 @@ def test_details_answers_become_solution_blocks():
     )
     assert cells == [
         ("markdown", "## Exercises\n\n1. Q?", []),
-        ("markdown", "1. 42 kN", ["solution"]),
+        ("markdown", "**Worked solution**\n\n1. 42 kN", ["solution"]),
         ("markdown", "after", []),
     ]
 

@@ -87,7 +87,8 @@ def split_details(cells):
         if m is None:
             out.append((kind, body, tags))
             continue
-        before, inner, after = body[: m.start()], m.group("body"), body[m.end() :]
+        before, after = body[: m.start()], body[m.end() :]
+        inner = "**Worked solution**\n\n" + m.group("body").strip("\n")  # the book's summary
         for text, extra in ((before, []), (inner, [SOLUTION_TAG]), (after, [])):
             if text.strip():
                 out.append(("markdown", text.strip("\n"), [*tags, *extra]))

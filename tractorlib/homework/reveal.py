@@ -13,8 +13,9 @@ The convention (any notebook, see ``notebooks/_src/build.py``):
 * in the kernel the pack cell defines ``solution`` (a :class:`Solutions`) and ``reveal``
   (its :meth:`Solutions.button`). Running the cells shows buttons, never a solution;
   ``solution("14.6")`` or a click on the button shows that one block: its markdown, and its
-  code run in the notebook's namespace with its output. Blocks above it are run first,
-  silently (their names may be used), and never shown;
+  code run with its output, in a namespace of its own that starts from the notebook's names
+  (nothing a solution defines overwrites a student's variables). Blocks above it are run
+  first, silently (their names may be used), and never shown;
 * :func:`expand_solutions` puts the blocks back (the book: markdown in closed
   ``<details>``, code cells tagged ``hide-cell``).
 
@@ -296,8 +297,11 @@ class Solutions:
     """The worked solutions of one notebook, shown one at a time on request.
 
     ``solution("14.6")`` shows block "14.6"; :meth:`button` gives a button that does the
-    same on a click (ipywidgets). Code runs in ``namespace`` (default: the IPython user
-    namespace, else ``__main__``); the blocks above the one asked for run first, silently.
+    same on a click (ipywidgets). Code runs in a namespace of its own built from
+    ``namespace`` (the notebook's names; default: the IPython user namespace, else
+    ``__main__``), which it never writes to; the blocks above the one asked for run first,
+    silently. The last expression of a code cell is displayed, and so are the figures it
+    makes (then closed).
     """
 
     def __init__(self, blocks, namespace=None):
@@ -308,6 +312,8 @@ class Solutions:
         self._order = [b.key for b in blocks]
         self._ran = set()
         self._ns = namespace
+        self._base = dict(self._user())
+        self._own = {}
 
     @classmethod
     def unpack(cls, text, namespace=None):
@@ -346,28 +352,47 @@ class Solutions:
                 self._run(src, quiet, key)
         self._ran.add(key)
 
-    def _run(self, src, quiet, key):
+    def _namespace(self):
+        """Where solutions run: the notebook's names now, overridden by those it had when the
+        solutions were unpacked (the set-up cell's, so a student's ``t = ...`` changes
+        nothing), overridden by what earlier solutions defined. Solutions never write into
+        the notebook's namespace: a student's own variables stay as they were."""
+        user = self._user()
+        return {**user, **self._base, **self._own}
+
+    def _user(self):
+        if self._ns is not None:
+            return self._ns
         shell = _shell()
-        if shell is not None and self._ns is None:
+        return shell.user_ns if shell is not None else sys.modules["__main__"].__dict__
+
+    def _run(self, src, quiet, key):
+        import ast
+        import contextlib
+        import io
+
+        name = f"<worked solution {key}>"
+        tree = ast.parse(src, name)
+        last = tree.body.pop() if tree.body and isinstance(tree.body[-1], ast.Expr) else None
+        ns = self._namespace()
+        before = dict(ns)
+        figures = _figure_numbers()
+        if quiet:
             from IPython.utils.capture import capture_output
 
-            if quiet:
-                with capture_output(display=True):
-                    res = shell.run_cell(src, store_history=False)
-            else:
-                res = shell.run_cell(src, store_history=False)
-            if not res.success:
-                raise RuntimeError(f"the worked solution {key!r} failed: {res.error_in_exec!r}")
-            return
-        ns = self._ns if self._ns is not None else sys.modules["__main__"].__dict__
-        if quiet:
-            import contextlib
-            import io
-
-            with contextlib.redirect_stdout(io.StringIO()):
-                exec(compile(src, f"<solution {key}>", "exec"), ns)
+            quiet_ctx = capture_output(display=True) if _shell() else contextlib.nullcontext()
+            with quiet_ctx, contextlib.redirect_stdout(io.StringIO()):
+                value = _execute(tree, last, ns, name)
         else:
-            exec(compile(src, f"<solution {key}>", "exec"), ns)
+            value = _execute(tree, last, ns, name)
+        new_figures = _new_figures(figures)
+        if not quiet:
+            for fig in new_figures:
+                _display(fig)
+            if value is not None and all(value is not f for f in new_figures):
+                _display(value)
+        _close(new_figures)
+        self._own.update({k: v for k, v in ns.items() if k not in before or before[k] is not v})
 
     def button(self, key):
         """A button that shows block ``key`` below it (and hides it on a second click)."""
@@ -394,6 +419,42 @@ class Solutions:
 
     def __repr__(self):
         return f"Solutions({', '.join(self._order)})"
+
+
+def _execute(tree, last, ns, name):
+    exec(compile(tree, name, "exec"), ns)
+    if last is None:
+        return None
+    import ast
+
+    return eval(compile(ast.Expression(last.value), name, "eval"), ns)
+
+
+def _figure_numbers():
+    plt = sys.modules.get("matplotlib.pyplot")
+    return set(plt.get_fignums()) if plt is not None else set()
+
+
+def _new_figures(before):
+    plt = sys.modules.get("matplotlib.pyplot")
+    if plt is None:
+        return []
+    return [plt.figure(n) for n in plt.get_fignums() if n not in before]
+
+
+def _close(figures):
+    plt = sys.modules.get("matplotlib.pyplot")
+    for fig in figures:
+        plt.close(fig)
+
+
+def _display(value):
+    if _shell() is None:
+        print(repr(value))
+        return
+    from IPython.display import display
+
+    display(value)
 
 
 def _shell():
