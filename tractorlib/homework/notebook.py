@@ -5,7 +5,9 @@ A **student** notebook has, for each problem, the statement in the variant's num
 ``check("14.6a.Rf", ...)``; it holds no worked solution and no answer value. The first
 code cell starts the student's :func:`~tractorlib.homework.checking.session` (variant seed
 from the student id and the assignment name). The **instructor** notebook adds the worked
-solution after each problem and the key at the end.
+solution after each problem and the key at the end. A **self-study** notebook
+(:func:`personal_notebook`, variant SEED) has the statements and answer cells, and keeps its
+worked solutions and key behind the reveal (:mod:`tractorlib.homework.reveal`).
 
 Every generated cell carries ``metadata["tractorlib"] = {"role": ...}`` (``setup``,
 ``statement``, ``work``, ``answer`` with its ``answer_id``, ``solution``, ``key``) and a
@@ -21,13 +23,16 @@ False
 
 from __future__ import annotations
 
+import os
 import re
+from pathlib import Path
 
 import nbformat
 
 from .. import _validate as _v
 from ..errors import InputError
 from .checking import _answer, check_assignment, check_student, seed_for
+from .reveal import split_solutions
 from .statements import STATEMENTS, statement, vehicle
 from .variants import variant
 
@@ -396,11 +401,6 @@ def personal_notebook(seed, path, problems=None, force=False):
     ...
     tractorlib.errors.InputError: path = ... is invalid: must be a file that does not exist yet (force=True renames the old one to .bak.ipynb first)
     """
-    import os
-    from pathlib import Path
-
-    from .reveal import split_solutions
-
     if seed is not None:
         seed = _v.integer("seed", seed)
     force = _v.flag("force", force)

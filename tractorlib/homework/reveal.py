@@ -35,13 +35,18 @@ False
 
 from __future__ import annotations
 
+import ast
 import base64
+import contextlib
 import difflib
+import io
 import json
 import re
 import sys
 import zlib
 from dataclasses import dataclass
+
+import nbformat
 
 from .. import _validate as _v
 from ..errors import InputError
@@ -184,8 +189,6 @@ def _reveal_source(key):
 
 
 def _new_cell(kind, source, tags=(), **meta):
-    import nbformat
-
     make = nbformat.v4.new_markdown_cell if kind == "markdown" else nbformat.v4.new_code_cell
     cell = make(source)
     if tags:
@@ -367,10 +370,6 @@ class Solutions:
         return shell.user_ns if shell is not None else sys.modules["__main__"].__dict__
 
     def _run(self, src, quiet, key):
-        import ast
-        import contextlib
-        import io
-
         name = f"<worked solution {key}>"
         tree = ast.parse(src, name)
         last = tree.body.pop() if tree.body and isinstance(tree.body[-1], ast.Expr) else None
@@ -425,8 +424,6 @@ def _execute(tree, last, ns, name):
     exec(compile(tree, name, "exec"), ns)
     if last is None:
         return None
-    import ast
-
     return eval(compile(ast.Expression(last.value), name, "eval"), ns)
 
 
