@@ -72,12 +72,13 @@ def test_assign_then_grade_end_to_end(assigned):
     _fill(out / "students" / "bob.ipynb", key["bob"], 0.10)
     report = _run("grade", str(out), "--key", str(out / "answer_key.csv"), "--timeout", "120")
     lines = {ln.split(":")[0]: ln for ln in report.splitlines() if ":" in ln}
-    assert "alice: 100 %" in lines["alice"], report
-    assert "bob: 0 %" in lines["bob"], report
-    assert "carol: 0 %" in lines["carol"] and "no answer" in lines["carol"], report
+    n = len(key["alice"])
+    assert f"alice: graded, {n}/{n} correct" in lines["alice"], report
+    assert "bob: graded, 0/" in lines["bob"], report
+    # carol handed back the notebook she was given, unchanged: missing, not blank
+    assert "carol: missing" in lines["carol"] and "handed out, unchanged" in lines["carol"]
     rows = _grades(out / "grades.csv")
     assert list(rows[0]) == ["student", "answer_id", "submitted", "key", "correct"]
-    n = len(key["alice"])
     assert sum(r["correct"] == "True" for r in rows if r["student"] == "alice") == n
     assert all(r["correct"] == "False" for r in rows if r["student"] != "alice")
     assert all(r["submitted"] == "" for r in rows if r["student"] == "carol")
@@ -152,7 +153,7 @@ def test_tampered_notebook_is_reported(assigned, tmp_path):
     _fill(subs / "carol.ipynb", key["carol"], 0.0)
     report = _run("grade", str(out), "--submissions", str(subs), "--timeout", "120")
     bob = next(ln for ln in report.splitlines() if ln.startswith("bob:"))
-    assert "TAMPERED" in bob and "setup" in bob and "removed" in bob, report
+    assert "tampered" in bob and "setup" in bob and "removed" in bob, report
     assert "no notebook returned" in next(
         ln for ln in report.splitlines() if ln.startswith("alice:")
     )

@@ -184,7 +184,8 @@ def test_an_unreadable_notebook_is_reported_not_raised(tmp_path):
     (tmp_path / "students").mkdir()
     (tmp_path / "students" / "alice.ipynb").write_text("not a notebook")
     summary = grade(tmp_path, echo=None)
-    assert summary["alice"]["correct"] == 0 and "unreadable notebook" in summary["alice"]["status"]
+    assert summary["alice"]["correct"] == 0 and summary["alice"]["status"] == "error"
+    assert "unreadable notebook" in summary["alice"]["message"]
     assert (tmp_path / "grades.csv").exists()
     assert nbformat  # the grader reads notebooks with nbformat
 

@@ -1,61 +1,104 @@
 """Classroom use: ``python -m tractorlib assign`` and ``python -m tractorlib grade``.
 
 ``assign --roster ROSTER.csv --out DIR [--problems 14.4-14.7] [--assignment NAME]
-[--no-feedback]`` reads a CSV with a ``student`` column and writes
+[--no-feedback] [--force]`` reads a roster (any export of a class list:
+:mod:`~tractorlib.homework.roster`) and writes
 
-* ``DIR/students/<student>.ipynb`` -- the student's variant: statements and answer cells,
-  no worked solutions, no answer values;
+* ``DIR/students/<student>.ipynb`` -- the student's variant: statements, answer cells and
+  written-answer cells, no worked solutions, no answer values;
 * ``DIR/instructor/<student>.ipynb`` -- the same variant with worked solutions and key;
 * ``DIR/answer_key.csv`` -- columns ``student,answer_id,value,unit``;
-* ``DIR/assignment.json`` -- assignment name, problems, feedback, students and seeds.
+* ``DIR/assignment.json`` -- assignment name, problems, feedback, and per student the
+  seed, the notebook, its sha256 and the roster's columns (for the LMS files).
 
 The seed is :func:`~tractorlib.homework.checking.seed_for` (sha256 of assignment and
 student), so running ``assign`` again writes the same numbers.
 
-``grade DIR [--key DIR/answer_key.csv] [--submissions DIR/students] [--timeout 60]``
-executes each returned notebook with nbclient (errors allowed; a notebook that runs past
-its time limit is stopped and graded on what ran), collects
-every ``check(...)`` the notebook made (the session appends each one to a record file),
-compares it with the key by the :func:`~tractorlib.homework.checking.check` rule and
-writes ``DIR/grades.csv`` (``student,answer_id,submitted,key,correct``). A notebook whose
-setup cell or statements were altered, whose answer cells were removed, or whose checks
-ran under another variant is reported as TAMPERED and not graded (``correct`` empty).
+**Nothing lost.** ``assign`` refuses a folder that holds an assignment
+(``assignment.json``) or any notebook, which may be returned work. With ``--force`` it
+first copies the whole folder to ``DIR.backup-YYYYMMDDTHHMMSSZ`` beside it (UTC), then
+writes the new assignment in place of ``students/`` and ``instructor/``.
+
+``grade DIR [--key DIR/answer_key.csv] [--submissions DIR/students] [--timeout 60]
+[--jobs N]`` finds each student's returned notebook in the submissions folder by the
+matching rule of :mod:`~tractorlib.homework.roster` (``alice (1).ipynb``, ``Zoë Ng.ipynb``,
+any case), executes a copy of it with nbclient in a temporary folder (errors allowed; a
+notebook past its time limit is stopped and graded on what ran), collects every
+``check(...)`` it made (the session appends each one to a record file), compares it with
+the key by the :func:`~tractorlib.homework.checking.check` rule and writes the grade book
+of :mod:`~tractorlib.homework.gradebook` beside ``grades.csv``. A submission is only read:
+``grade`` never writes to the submissions folder. ``--jobs N`` runs N notebooks at a time.
+The console gets one line per student (the kernels' own logs go to a file in the
+temporary folder), then the returned files that match no student with the names
+expected.
+
+A notebook whose set-up cell or statements were altered, whose answer cells were removed,
+or whose checks ran under another variant is ``tampered`` and not scored. The notebook
+handed out, returned byte for byte unchanged, counts as ``missing``.
 
 Files that are missing, unreadable or malformed (the roster, ``assignment.json``, the
-key, a returned notebook) raise :class:`~tractorlib.errors.DataFileError` naming the path
-(a returned notebook that cannot be read is reported in the grades instead, so one broken
-file does not stop the class); other bad arguments raise
-:class:`~tractorlib.errors.InputError` naming the argument.
+key) raise :class:`~tractorlib.errors.DataFileError` naming the path (a returned notebook
+that cannot be read is graded ``error`` instead, so one broken file does not stop the
+class); other bad arguments raise :class:`~tractorlib.errors.InputError` naming the
+argument.
 
->>> safe_name("Ann O'Neil/2")
-'Ann_O_Neil_2'
+>>> safe_name("Ann O'Neil/2"), safe_name("Zoë Ng")
+('Ann_O_Neil_2', 'Zoë_Ng')
 """
 
 from __future__ import annotations
 
 import csv
+import datetime
+import hashlib
 import json
 import math
+import numbers
 import os
-import re
+import shutil
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from .. import _validate as _v
 from ..errors import DataFileError, InputError
+from .checking import RECORD_ENV, check, check_assignment, seed_for, tolerance
+from .gradebook import (
+    WRITTEN_QUESTIONS,
+    AnswerGrade,
+    StudentGrade,
+    WrittenAnswer,
+    write_gradebook,
+)
+from .notebook import answer_ids, instructor_notebook, parse_problems, student_notebook
+from .roster import file_stem, match_submissions, read_roster
+from .variants import variant
 
-__all__ = ["assign", "grade", "add_commands", "safe_name", "grade_value", "TIMEOUT_RANGE"]
+__all__ = [
+    "assign",
+    "grade",
+    "add_commands",
+    "safe_name",
+    "grade_value",
+    "written_cells",
+    "TIMEOUT_RANGE",
+    "JOBS_RANGE",
+]
 
 #: Time limit per notebook that ``grade`` accepts, s.
 TIMEOUT_RANGE = (1.0, 3600.0)
+#: Notebooks ``grade`` runs at a time.
+JOBS_RANGE = (1, 64)
+
+_YES = {"yes", "true", "y", "1"}
+_NO = {"no", "false", "n", "0"}
 
 
 def safe_name(student):
-    """A file name for a student id."""
-    from .checking import check_student
-
-    return re.sub(r"[^A-Za-z0-9._-]+", "_", check_student(student)).strip("_") or "student"
+    """The notebook file name (without ``.ipynb``) of a student id: see
+    :func:`~tractorlib.homework.roster.file_stem`."""
+    return file_stem(student)
 
 
 def _path(name, value):
@@ -111,140 +154,11 @@ def _csv_rows(path, what, columns):
     return rows
 
 
-def _read_roster(path):
-    path = _path("roster", path)
-    rows = _csv_rows(path, "roster", ["student"])
-    students = [r["student"].strip() for r in rows if r["student"].strip()]
-    if not students:
-        raise DataFileError(
-            path,
-            "student",
-            "at least one student id",
-            message=f"{path}: the roster lists no student",
-        )
-    from .checking import check_student
-
-    for k, s in enumerate(students):
-        try:
-            check_student(s)
-        except InputError as err:
-            raise DataFileError(
-                path, "student", "student ids", message=f"{path}: student {k + 1}: {err}"
-            ) from None
-    if len(set(map(safe_name, students))) != len(students):
-        raise DataFileError(
-            path,
-            "student",
-            "unique ids",
-            message=f"{path}: student ids must be unique (after making file names)",
-        )
-    return students
-
-
-def assign(roster, out, problems=None, assignment=None, feedback=True):
-    """Write the notebooks, the key and ``assignment.json`` (see the module notes).
-
-    Parameters
-    ----------
-    roster : path -- CSV file with a ``student`` column (UTF-8)
-    out : path -- output directory (created; must not be a file)
-    problems : str or list of str, optional -- ``"14.4-14.7"``; default all
-    assignment : str, optional -- the assignment name (part of every seed)
-    feedback : bool
-
-    Returns
-    -------
-    dict -- the contents of ``assignment.json``
-
-    Raises
-    ------
-    DataFileError
-        The roster is missing, unreadable or malformed (names the path).
-    InputError
-        Another argument is invalid (names it).
-    """
-    import nbformat
-
-    from .checking import check_assignment, seed_for
-    from .notebook import _problems, answer_ids, instructor_notebook, student_notebook
-    from .variants import variant
-
-    out = _path("out", out)
-    if out.exists() and not out.is_dir():
-        raise InputError("out", str(out), "a directory (this is a file)")
-    feedback = _v.flag("feedback", feedback)
-    problems = _problems(problems)
-    if assignment is not None:
-        assignment = check_assignment(assignment)
-    students = _read_roster(roster)
-    assignment = assignment or f"ch14-{problems[0]}-{problems[-1]}"
-    (out / "students").mkdir(parents=True, exist_ok=True)
-    (out / "instructor").mkdir(parents=True, exist_ok=True)
-    meta = {
-        "assignment": assignment,
-        "problems": problems,
-        "feedback": feedback,
-        "students": {},
-    }
-    key_rows = []
-    for s in students:
-        seed = seed_for(s, assignment)
-        v = variant(seed)
-        name = safe_name(s) + ".ipynb"
-        nbformat.write(student_notebook(s, assignment, problems, feedback), out / "students" / name)
-        nbformat.write(
-            instructor_notebook(s, assignment, problems, feedback), out / "instructor" / name
-        )
-        meta["students"][s] = {"seed": seed, "notebook": f"students/{name}"}
-        for aid in (a for n in problems for a in answer_ids(n)):
-            a = v.answers[aid]
-            val = a.computed if isinstance(a.computed, (bool, str)) else repr(float(a.computed))
-            key_rows.append({"student": s, "answer_id": aid, "value": val, "unit": a.unit})
-    with open(out / "answer_key.csv", "w", newline="", encoding="utf-8") as fh:
-        w = csv.DictWriter(fh, ["student", "answer_id", "value", "unit"])
-        w.writeheader()
-        w.writerows(key_rows)
-    (out / "assignment.json").write_text(json.dumps(meta, indent=2) + "\n", encoding="utf-8")
-    return meta
-
-
-def grade_value(answer_id, submitted, key):
-    """Is ``submitted`` right for the key value (a string from answer_key.csv)?
-
-    The rule of :func:`~tractorlib.homework.checking.check`: 1 % or the printed rounding.
-
-    >>> grade_value("14.6a.Rf", 34.5, "34.178"), grade_value("14.4b.traction_sufficient", "no", "False")
-    (True, True)
-    """
-    from .checking import _answer, _number, _verdict, tolerance
-    from .variants import variant
-
-    book = _answer(variant(None), answer_id)
-    if not isinstance(key, str):
-        raise InputError("key", _v._describe(key), "the key's value as text (from answer_key.csv)")
-    if isinstance(book.computed, bool):
-        return _verdict(submitted, True) is (key == "True")
-    if isinstance(book.computed, str):
-        return isinstance(submitted, str) and submitted.strip().lower() == key
-    x = _number(submitted)
-    try:
-        k = float(key)
-    except ValueError:
-        raise InputError("key", key, f"a number for the numeric answer {answer_id}") from None
-    if x is None or not math.isfinite(x) or not math.isfinite(k):
-        return False
-    return abs(x - k) <= tolerance(book, k) * (1 + 1e-9)
-
-
 def _read_key(path):
-    from .checking import _answer
-    from .variants import variant
-
     key = {}
-    book = variant(None)
     for k, r in enumerate(_csv_rows(path, "answer key", ["student", "answer_id", "value"]), 2):
         try:
-            _answer(book, r["answer_id"])
+            check(r["answer_id"], None)
         except InputError:
             raise DataFileError(
                 path,
@@ -298,174 +212,6 @@ def _tampering(nb, expected):
     return problems
 
 
-def _execute(nb, record, timeout, workdir):
-    """Run ``nb`` with the record file set; returns an error note or ''."""
-    import nbformat
-    from nbclient import NotebookClient
-    from nbclient.exceptions import CellTimeoutError, DeadKernelError
-
-    from .checking import RECORD_ENV
-
-    first = nbformat.v4.new_code_cell(
-        f"import os\nos.environ[{RECORD_ENV!r}] = {str(record)!r}", id="grader-record"
-    )
-    nb.cells.insert(0, first)
-    client = NotebookClient(
-        nb,
-        timeout=int(math.ceil(timeout)),
-        allow_errors=True,
-        kernel_name="python3",
-        resources={"metadata": {"path": str(workdir)}},
-    )
-    deadline = time.monotonic() + timeout
-    try:
-        with client.setup_kernel():
-            for index, cell in enumerate(nb.cells):
-                left = deadline - time.monotonic()
-                if left <= 0:
-                    raise CellTimeoutError("notebook time limit")
-                client.timeout = max(1, int(math.ceil(left)))
-                client.execute_cell(cell, index)
-    except CellTimeoutError:
-        return f"stopped at the time limit of {timeout:g} s"
-    except DeadKernelError:
-        return "stopped: the kernel died"
-    errors = sum(
-        1
-        for c in nb.cells
-        if c.cell_type == "code"
-        and any(o.get("output_type") == "error" for o in c.get("outputs", []))
-    )
-    return f"{errors} cell(s) raised an error" if errors else ""
-
-
-def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, echo=print):
-    """Execute and grade every student's returned notebook; writes ``grades.csv``.
-
-    Parameters
-    ----------
-    directory : path -- the directory written by :func:`assign`
-    key_path : path, optional -- default ``directory/answer_key.csv``
-    submissions : path, optional -- folder of returned notebooks (default
-        ``directory/students``)
-    timeout : float, s -- time limit per notebook, 1 ... 3600 s
-    out : path, optional -- the grades file (default ``directory/grades.csv``)
-    echo : callable -- called with one line per student (``print``; ``None``: silent)
-
-    Returns
-    -------
-    dict student -> {"correct": int, "total": int, "no_answer": int, "status": str}
-
-    Raises
-    ------
-    DataFileError
-        ``assignment.json`` or the key is missing, unreadable or malformed (names the
-        path). A returned notebook that cannot be read is graded 0 with the reason.
-    InputError
-        Another argument is invalid (names it).
-    """
-
-    from .checking import seed_for
-    from .notebook import student_notebook
-
-    directory = _path("directory", directory)
-    if not directory.is_dir():
-        raise DataFileError.not_found(
-            directory, "assignment directory", "pass the directory written by assign"
-        )
-    timeout = _v.in_range("timeout", timeout, *TIMEOUT_RANGE, "s", scalar=True)
-    if echo is None:
-        echo = _silent
-    elif not callable(echo):
-        raise InputError("echo", _v._describe(echo), "a function of one line (or None)")
-    meta = _read_meta(directory)
-    key = _read_key(
-        _path("key_path", key_path) if key_path is not None else directory / "answer_key.csv"
-    )
-    subs = _path("submissions", submissions) if submissions is not None else directory / "students"
-    if not subs.is_dir():
-        raise DataFileError.not_found(subs, "folder of returned notebooks")
-    out = _path("out", out) if out is not None else None
-    rows, summary = [], {}
-    for student, expected_key in key.items():
-        info = meta["students"].get(student)
-        ids = list(expected_key)
-        path = subs / (safe_name(student) + ".ipynb")
-        status, notes, submitted = "", [], {}
-        if info is None or not path.exists():
-            status = "no notebook returned" if info else "not in assignment.json"
-        elif (nb := _read_notebook(path)) is None:
-            status = f"unreadable notebook {path} (not a Jupyter notebook)"
-        else:
-            expected = student_notebook(
-                student, meta["assignment"], meta["problems"], meta["feedback"]
-            )
-            notes = _tampering(nb, expected)
-            with tempfile.TemporaryDirectory() as tmp:
-                record = Path(tmp) / "record.jsonl"
-                record.touch()
-                t0 = time.perf_counter()
-                run_note = _execute(nb, record, timeout, tmp)
-                lines = record.read_text(encoding="utf-8").splitlines()
-            seed = seed_for(student, meta["assignment"])
-            for line in lines:
-                r = json.loads(line)
-                if r.get("seed") != seed or r.get("student") != student:
-                    notes.append(f"checks ran under another variant ({r.get('student')!r})")
-                    break
-                submitted[r["id"]] = r["value"]  # the last check of an id counts
-            if run_note:
-                notes.append(run_note + f" after {time.perf_counter() - t0:.1f} s")
-        tampered = any(
-            "removed" in n or "changed" in n or "variant" in n or "no longer" in n for n in notes
-        )
-        n_ok = n_none = 0
-        for aid in ids:
-            sub = submitted.get(aid)
-            ok = (
-                ""
-                if tampered
-                else grade_value(aid, sub, expected_key[aid])
-                if sub is not None
-                else False
-            )
-            n_ok += ok is True
-            n_none += sub is None
-            rows.append(
-                {
-                    "student": student,
-                    "answer_id": aid,
-                    "submitted": "" if sub is None else sub,
-                    "key": expected_key[aid],
-                    "correct": ok,
-                }
-            )
-        if tampered:
-            status = "TAMPERED, not graded: " + "; ".join(notes)
-        elif not status:
-            status = "; ".join(notes)
-        summary[student] = {
-            "correct": n_ok,
-            "total": len(ids),
-            "no_answer": n_none,
-            "status": status,
-        }
-        pct = "--" if tampered else f"{100 * n_ok / len(ids):.0f} %"
-        line = f"{student}: {pct} ({n_ok}/{len(ids)} correct"
-        line += f", {n_none} no answer)" if n_none else ")"
-        echo(line + (f"  [{status}]" if status else ""))
-    out = Path(out) if out else directory / "grades.csv"
-    with open(out, "w", newline="", encoding="utf-8") as fh:
-        w = csv.DictWriter(fh, ["student", "answer_id", "submitted", "key", "correct"])
-        w.writeheader()
-        w.writerows(rows)
-    return summary
-
-
-def _silent(line):
-    """``echo`` that prints nothing."""
-
-
 def _read_notebook(path):
     """The returned notebook, or None if it cannot be read as one."""
     import nbformat
@@ -487,32 +233,522 @@ def _need_jupyter():
         ) from None
 
 
+def _sha256(path):
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def _problem_list(problems):
+    if problems is None or isinstance(problems, str):
+        return parse_problems(problems)
+    if not isinstance(problems, (list, tuple)) or not all(isinstance(p, str) for p in problems):
+        raise InputError(
+            "problems",
+            _v._describe(problems),
+            "problems of 14.1 ... 14.11 such as '14.4-14.7' or '14.1,14.3' (or a list of them)",
+        )
+    return parse_problems(",".join(problems))
+
+
+def written_cells(nb, problems):
+    """Add a written-answer cell for each question of :data:`~tractorlib.homework.
+    gradebook.WRITTEN_QUESTIONS` in ``problems`` (after the problem's last answer cell);
+    returns ``nb``. ``grade`` collects what the student writes there.
+
+    Parameters
+    ----------
+    nb : nbformat.NotebookNode -- a notebook of :func:`~tractorlib.homework.notebook.
+        student_notebook` (or the instructor's)
+    problems : list of str -- its problems
+
+    >>> nb = written_cells(student_notebook("alice", "hw", "14.7"), ["14.7"])
+    >>> [c.metadata["tractorlib"]["role"] for c in nb.cells if "written" in c.get("id")]
+    ['written-question', 'written']
+    """
+    import nbformat
+
+    if not isinstance(nb, nbformat.NotebookNode) or not isinstance(nb.get("cells"), list):
+        raise InputError("nb", _v._describe(nb), "a notebook (nbformat.NotebookNode)")
+    problems = _problem_list(problems)
+    for number in problems:
+        for qid, question in WRITTEN_QUESTIONS.get(number, ()):
+            cid = "written-" + qid.replace(".", "_")
+            if any(c.get("id") in (cid, cid + "-question") for c in nb.cells):
+                continue
+            ask = nbformat.v4.new_markdown_cell(
+                f"**Written answer ({qid}).** {question} Write your answer in the next "
+                "cell (double-click it); it is marked by hand.",
+                id=cid + "-question",
+            )
+            ask.metadata["tractorlib"] = {"role": "written-question", "question_id": qid}
+            cell = nbformat.v4.new_markdown_cell(_WRITTEN_PLACEHOLDER, id=cid)
+            cell.metadata["tractorlib"] = {"role": "written", "question_id": qid}
+            at = _after_problem(nb, number)
+            nb.cells[at:at] = [ask, cell]
+    return nb
+
+
+_WRITTEN_PLACEHOLDER = "*Your answer here.*"
+
+
+def _after_problem(nb, number):
+    """Index after the last answer cell of problem ``number`` (or its statement; or the end)."""
+    mine = set(answer_ids(number))
+    last = None
+    for k, c in enumerate(nb.cells):
+        meta = c.metadata.get("tractorlib", {})
+        if meta.get("answer_id") in mine or c.get("id") == "statement-" + number.replace(".", "_"):
+            last = k
+    return len(nb.cells) if last is None else last + 1
+
+
+def _collect_written(nb, problems):
+    by_id = {c.get("id"): c for c in nb.cells}
+    out = []
+    for number in problems:
+        for qid, question in WRITTEN_QUESTIONS.get(number, ()):
+            cell = by_id.get("written-" + qid.replace(".", "_"))
+            text = "" if cell is None else cell.source.strip()
+            out.append(WrittenAnswer(qid, question, "" if text == _WRITTEN_PLACEHOLDER else text))
+    return out
+
+
+def _held_work(out):
+    """What in ``out`` could be an assignment or returned work (relative paths)."""
+    if not out.is_dir():
+        return []
+    held = [p for p in out.rglob("*") if p.is_file() and p.suffix.lower() == ".ipynb"]
+    held += [out / n for n in ("assignment.json", "answer_key.csv") if (out / n).is_file()]
+    return sorted(str(p.relative_to(out)) for p in held)
+
+
+def _backup(out):
+    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    target = out.with_name(f"{out.name}.backup-{stamp}")
+    k = 1
+    while target.exists():
+        k += 1
+        target = out.with_name(f"{out.name}.backup-{stamp}-{k}")
+    shutil.copytree(out, target, symlinks=True)
+    return target
+
+
+def assign(roster, out, problems=None, assignment=None, feedback=True, force=False):
+    """Write the notebooks, the key and ``assignment.json`` (see the module notes).
+
+    Parameters
+    ----------
+    roster : path -- CSV roster (:func:`~tractorlib.homework.roster.read_roster`)
+    out : path -- output directory (created; must not be a file)
+    problems : str or list of str, optional -- ``"14.4-14.7"``; default all
+    assignment : str, optional -- the assignment name (part of every seed)
+    feedback : bool
+    force : bool -- write over a folder that holds an assignment or notebooks, after
+        copying it to ``<out>.backup-<UTC time>`` beside it
+
+    Returns
+    -------
+    dict -- the contents of ``assignment.json``, and ``"backup"``: the backup folder
+    (or None)
+
+    Raises
+    ------
+    DataFileError
+        The roster is missing, unreadable or malformed (names the path).
+    InputError
+        Another argument is invalid (names it), or ``out`` holds an assignment or
+        notebooks and ``force`` is not set (lists them).
+    """
+    import nbformat
+
+    out = _path("out", out)
+    if out.exists() and not out.is_dir():
+        raise InputError("out", str(out), "a directory (this is a file)")
+    feedback = _v.flag("feedback", feedback)
+    force = _v.flag("force", force)
+    problems = _problem_list(problems)
+    if assignment is not None:
+        assignment = check_assignment(assignment)
+    students = read_roster(_path("roster", roster))
+    assignment = assignment or f"ch14-{problems[0]}-{problems[-1]}"
+    held = _held_work(out)
+    backup = None
+    if held and not force:
+        shown = ", ".join(held[:5]) + (f" and {len(held) - 5} more" if len(held) > 5 else "")
+        raise InputError(
+            "out",
+            str(out),
+            f"a folder without an assignment or returned work; it holds {shown}. Grade or "
+            "move them first, or pass --force (force=True) to back the folder up beside "
+            "it and write the new assignment",
+        )
+    if held:
+        backup = _backup(out)
+        for sub in ("students", "instructor"):
+            shutil.rmtree(out / sub, ignore_errors=True)
+    (out / "students").mkdir(parents=True, exist_ok=True)
+    (out / "instructor").mkdir(parents=True, exist_ok=True)
+    meta = {"assignment": assignment, "problems": problems, "feedback": feedback, "students": {}}
+    key_rows = []
+    for st in students:
+        s = st.id
+        seed = seed_for(s, assignment)
+        v = variant(seed)
+        name = safe_name(s) + ".ipynb"
+        nb = written_cells(student_notebook(s, assignment, problems, feedback), problems)
+        nbformat.write(nb, out / "students" / name)
+        inst = written_cells(instructor_notebook(s, assignment, problems, feedback), problems)
+        nbformat.write(inst, out / "instructor" / name)
+        meta["students"][s] = {
+            "seed": seed,
+            "notebook": f"students/{name}",
+            "sha256": _sha256(out / "students" / name),
+            "fields": dict(st.fields),
+        }
+        for aid in (a for n in problems for a in answer_ids(n)):
+            a = v.answers[aid]
+            val = a.computed if isinstance(a.computed, (bool, str)) else repr(float(a.computed))
+            key_rows.append({"student": s, "answer_id": aid, "value": val, "unit": a.unit})
+    with open(out / "answer_key.csv", "w", newline="", encoding="utf-8") as fh:
+        w = csv.DictWriter(fh, ["student", "answer_id", "value", "unit"])
+        w.writeheader()
+        w.writerows(key_rows)
+    text = json.dumps(meta, indent=2, ensure_ascii=False) + "\n"
+    (out / "assignment.json").write_text(text, encoding="utf-8")
+    return {**meta, "backup": None if backup is None else str(backup)}
+
+
+def _as_number(value):
+    if isinstance(value, (bool, str, bytes)) or type(value).__name__ == "bool_":
+        return None
+    if isinstance(value, numbers.Real):
+        return float(value)
+    return None
+
+
+def grade_value(answer_id, submitted, key):
+    """Is ``submitted`` right for the key value (a string from answer_key.csv)?
+
+    The rule of :func:`~tractorlib.homework.checking.check`: 1 % or the printed rounding;
+    a yes/no answer as ``True``/``False`` or "yes"/"no"; a word in any case.
+
+    >>> grade_value("14.6a.Rf", 34.5, "34.178"), grade_value("14.4b.traction_sufficient", "no", "False")
+    (True, True)
+    """
+    check(answer_id, None)  # an unknown id: InputError naming the nearest ids
+    book = variant(None).answers[answer_id]
+    if not isinstance(key, str):
+        raise InputError("key", _v._describe(key), "the key's value as text (from answer_key.csv)")
+    if isinstance(book.computed, bool):
+        if isinstance(submitted, str) and submitted.strip().lower() in _YES | _NO:
+            submitted = submitted.strip().lower() in _YES
+        return isinstance(submitted, bool) and submitted is (key == "True")
+    if isinstance(book.computed, str):
+        return isinstance(submitted, str) and submitted.strip().lower() == key.strip().lower()
+    x = _as_number(submitted)
+    try:
+        k = float(key)
+    except ValueError:
+        raise InputError("key", key, f"a number for the numeric answer {answer_id}") from None
+    if x is None or not math.isfinite(x) or not math.isfinite(k):
+        return False
+    return abs(x - k) <= tolerance(book, k) * (1 + 1e-9)
+
+
+def _kernel_env(record):
+    env = dict(os.environ)
+    env[RECORD_ENV] = str(record)
+    env.pop("JPY_SESSION_NAME", None)
+    return env
+
+
+def _execute(nb, record, timeout, workdir):
+    """Run ``nb`` in a fresh kernel (IPC transport, its log to ``workdir/kernel.log``) with
+    the record file set; returns (status, note): ("", "") when it ran to the end."""
+    from nbclient import NotebookClient
+    from nbclient.exceptions import CellTimeoutError, DeadKernelError
+
+    workdir = Path(workdir)
+    client = NotebookClient(
+        nb,
+        timeout=int(math.ceil(timeout)),
+        allow_errors=True,
+        kernel_name="python3",
+        resources={"metadata": {"path": str(workdir)}},
+    )
+    client.km = client.create_kernel_manager()
+    client.km.transport = "ipc"  # no "running over TCP without encryption" warning
+    client.km.ip = str(workdir / "kernel-ipc")
+    deadline = time.monotonic() + timeout
+    with open(workdir / "kernel.log", "w", encoding="utf-8") as log:
+        try:
+            with client.setup_kernel(env=_kernel_env(record), stdout=log, stderr=log):
+                for index, cell in enumerate(nb.cells):
+                    left = deadline - time.monotonic()
+                    if left <= 0:
+                        raise CellTimeoutError("notebook time limit")
+                    client.timeout = max(1, int(math.ceil(left)))
+                    client.execute_cell(cell, index)
+        except CellTimeoutError:
+            return "timed_out", f"stopped at the time limit of {timeout:g} s"
+        except DeadKernelError:
+            return "error", "stopped: the kernel died"
+        except Exception as err:  # a kernel that cannot start: reported, never a traceback
+            return "error", f"could not run the notebook ({type(err).__name__}: {err})"
+    bad = [
+        k
+        for k, c in enumerate(nb.cells, start=1)
+        if c.cell_type == "code"
+        and any(o.get("output_type") == "error" for o in c.get("outputs", []))
+    ]
+    if bad:
+        return "error", f"{len(bad)} cell(s) raised an error (cell {', '.join(map(str, bad))})"
+    return "", ""
+
+
+def _hint(aid, value, seed):
+    """The feedback of the public check for a wrong answer: its hint, else its message."""
+    try:
+        res = check(aid, value, variant=seed)
+    except InputError:
+        return ""
+    if res.correct:
+        return ""
+    return res.hint or res.message.split(": ", 1)[-1]
+
+
+def _grade_one(student, info, ids, key, meta, paths, timeout, executed_dir):
+    """Grade one student (runs in a worker thread); returns a StudentGrade."""
+    import nbformat
+
+    stem = safe_name(student)
+    fields = dict((info or {}).get("fields", {}))
+    problems = meta["problems"]
+    if info is None:
+        return StudentGrade(student, stem, "error", "in the key but not in assignment.json")
+    seed = seed_for(student, meta["assignment"])
+    expected_name = stem + ".ipynb"
+    status, notes, submitted = "", [], {}
+    written = tuple(
+        WrittenAnswer(qid, q, "") for n in problems for qid, q in WRITTEN_QUESTIONS.get(n, ())
+    )
+    path = paths[0] if paths else None
+    if len(paths) > 1:
+        notes.append(f"graded {path.name}; also returned: {', '.join(p.name for p in paths[1:])}")
+    if path is None:
+        status = "missing"
+        notes.insert(0, f"no notebook returned (expected {expected_name})")
+    elif info.get("sha256") and _sha256(path) == info["sha256"]:
+        status = "missing"
+        notes.insert(0, f"{path.name} is the notebook handed out, unchanged")
+    elif (nb := _read_notebook(path)) is None:
+        status = "error"
+        notes.insert(0, f"unreadable notebook {path.name} (not a Jupyter notebook)")
+    else:
+        expected = written_cells(
+            student_notebook(student, meta["assignment"], problems, meta["feedback"]), problems
+        )
+        tampered = _tampering(nb, expected)
+        written = tuple(_collect_written(nb, problems))
+        with tempfile.TemporaryDirectory(prefix="tractorlib-grade-") as tmp:
+            record = Path(tmp) / "record.jsonl"
+            record.touch()
+            run_status, run_note = _execute(nb, record, timeout, tmp)
+            lines = record.read_text(encoding="utf-8").splitlines()
+        if executed_dir is not None:
+            nbformat.write(nb, executed_dir / expected_name)
+        for line in lines:
+            try:
+                r = json.loads(line)
+            except json.JSONDecodeError:
+                continue
+            if r.get("seed") != seed or r.get("student") != student:
+                tampered.append(f"checks ran under another variant ({r.get('student')!r})")
+                break
+            submitted[r.get("id")] = r.get("value")  # the last check of an id counts
+        if run_note:
+            notes.append(run_note)
+        if tampered:
+            status = "tampered"
+            notes = ["not graded: " + "; ".join(tampered)] + notes
+        else:
+            status = run_status or "graded"
+            if run_status:
+                notes.append("graded on the checks that ran")
+    answers = []
+    for aid in ids:
+        sub = submitted.get(aid)
+        if status == "tampered":
+            ok = ""
+        else:
+            ok = grade_value(aid, sub, key[aid]) if sub is not None else False
+        fb = _hint(aid, sub, seed) if sub is not None and ok is False else ""
+        unit = variant(None).answers[aid].unit
+        answers.append(AnswerGrade(aid, sub, key[aid], unit, ok, fb))
+    return StudentGrade(student, stem, status, "; ".join(notes), tuple(answers), written, fields)
+
+
+def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, echo=print, jobs=1):
+    """Execute and grade every student's returned notebook; writes the grade book.
+
+    Parameters
+    ----------
+    directory : path -- the directory written by :func:`assign`
+    key_path : path, optional -- default ``directory/answer_key.csv``
+    submissions : path, optional -- folder of returned notebooks (default
+        ``directory/students``); only read
+    timeout : float, s -- time limit per notebook, 1 ... 3600 s
+    out : path, optional -- the grades file (default ``directory/grades.csv``); the rest
+        of the grade book (:mod:`~tractorlib.homework.gradebook`) goes beside it
+    echo : callable -- called with one line per student (``print``; ``None``: silent)
+    jobs : int -- notebooks run at a time, 1 ... 64
+
+    Returns
+    -------
+    dict student -> {"correct", "total", "no_answer", "score", "out_of", "status",
+    "message"}; ``status`` is one of :data:`~tractorlib.homework.gradebook.STATUSES`.
+    The returned files that belong to no student are listed on the console and in
+    ``unmatched.txt`` beside ``grades.csv``, with the names expected.
+
+    Raises
+    ------
+    DataFileError
+        ``assignment.json``, the key or ``written_answers.csv`` is missing, unreadable or
+        malformed (names the path). A returned notebook that cannot be read is graded
+        ``error`` with the reason.
+    InputError
+        Another argument is invalid (names it).
+    """
+    directory = _path("directory", directory)
+    if not directory.is_dir():
+        raise DataFileError.not_found(
+            directory, "assignment directory", "pass the directory written by assign"
+        )
+    timeout = _v.in_range("timeout", timeout, *TIMEOUT_RANGE, "s", scalar=True)
+    jobs = _v.integer("jobs", jobs, *JOBS_RANGE)
+    if echo is None:
+        echo = _silent
+    elif not callable(echo):
+        raise InputError("echo", _v._describe(echo), "a function of one line (or None)")
+    meta = _read_meta(directory)
+    key = _read_key(
+        _path("key_path", key_path) if key_path is not None else directory / "answer_key.csv"
+    )
+    subs = _path("submissions", submissions) if submissions is not None else directory / "students"
+    if not subs.is_dir():
+        raise DataFileError.not_found(subs, "folder of returned notebooks")
+    out = _path("out", out) if out is not None else directory / "grades.csv"
+    report = out.parent
+    report.mkdir(parents=True, exist_ok=True)
+    executed = report / "executed"
+    executed.mkdir(exist_ok=True)
+    if executed.resolve() == subs.resolve():
+        raise InputError("submissions", str(subs), "a folder other than the executed copies'")
+    found, unmatched = match_submissions(list(key), subs)
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        futures = [
+            pool.submit(
+                _grade_one,
+                s,
+                meta["students"].get(s),
+                list(k),
+                k,
+                meta,
+                found.get(s, []),
+                timeout,
+                executed,
+            )
+            for s, k in key.items()
+        ]
+        grades = []
+        for f in futures:  # roster order, each line as soon as that student is done
+            g = f.result()
+            grades.append(g)
+            echo(_line(g))
+    book = write_gradebook(report, meta["assignment"], grades, out)
+    listing = report / "unmatched.txt"
+    listing.unlink(missing_ok=True)
+    if unmatched:
+        listing.write_text(
+            "".join(p.name + "\n" for p in unmatched)
+            + "\nnames expected:\n"
+            + "".join(safe_name(s) + ".ipynb\n" for s in key),
+            encoding="utf-8",
+        )
+        names = ", ".join(safe_name(s) + ".ipynb" for s in list(key)[:30])
+        more = f" and {len(key) - 30} more" if len(key) > 30 else ""
+        echo(
+            f"not graded, matching no student: {', '.join(p.name for p in unmatched)} "
+            f"(names expected: {names}{more})"
+        )
+    summary = {}
+    for g in grades:
+        summary[g.student] = {
+            "correct": g.correct,
+            "total": len(g.answers),
+            "no_answer": g.no_answer,
+            **book[g.student],
+        }
+    return summary
+
+
+def _line(g):
+    if g.status == "tampered":
+        score = "not scored"
+    elif g.status == "missing":
+        score = f"0/{len(g.answers)}"
+    else:
+        score = f"{g.correct}/{len(g.answers)} correct"
+        score += f", {g.no_answer} no answer" if g.no_answer else ""
+    return f"{g.student}: {g.status}, {score}" + (f"  [{g.message}]" if g.message else "")
+
+
+def _silent(line):
+    """``echo`` that prints nothing."""
+
+
 def _assign_cmd(args):
     _need_jupyter()
-    meta = assign(args.roster, args.out, args.problems, args.assignment, not args.no_feedback)
+    meta = assign(
+        args.roster, args.out, args.problems, args.assignment, not args.no_feedback, args.force
+    )
     n = len(meta["students"])
+    out = Path(args.out)
+    if meta["backup"]:
+        print(f"backed up the folder's previous contents to {meta['backup']}")
     print(
-        f"{meta['assignment']}: {n} student notebook(s) in {Path(args.out) / 'students'}, "
-        f"instructor notebooks in {Path(args.out) / 'instructor'}, key {Path(args.out) / 'answer_key.csv'}"
+        f"{meta['assignment']}: {n} student notebook(s) in {out / 'students'}, "
+        f"instructor notebooks in {out / 'instructor'}, key {out / 'answer_key.csv'}"
     )
     return 0
 
 
 def _grade_cmd(args):
     _need_jupyter()
-    summary = grade(args.directory, args.key, args.submissions, args.timeout)
+    summary = grade(args.directory, args.key, args.submissions, args.timeout, jobs=args.jobs)
+    report = Path(args.directory)
+    print(
+        f"grade book in {report}: grades.csv, summary.csv, written_answers.csv, canvas.csv, "
+        "moodle.csv, feedback/, executed/"
+    )
     return 0 if summary else 1
 
 
 def add_commands(sub):
     """Add ``assign`` and ``grade`` to the CLI's subparsers."""
     a = sub.add_parser("assign", help="write one homework notebook per student (own variant)")
-    a.add_argument("--roster", required=True, help="CSV with a 'student' column")
+    a.add_argument(
+        "--roster", required=True, help="CSV roster with a 'student' (or email, id) column"
+    )
     a.add_argument("--out", required=True, help="output directory")
     a.add_argument("--problems", default=None, help="e.g. 14.4-14.7 or 14.1,14.3 (default all)")
     a.add_argument("--assignment", default=None, help="assignment name (part of the seed)")
     a.add_argument(
         "--no-feedback", action="store_true", help="check() records answers without marking them"
+    )
+    a.add_argument(
+        "--force",
+        action="store_true",
+        help="write over a folder holding an assignment or notebooks (backed up beside it first)",
     )
     a.set_defaults(func=_assign_cmd)
     g = sub.add_parser("grade", help="execute returned notebooks and grade them against the key")
@@ -522,4 +758,5 @@ def add_commands(sub):
         "--submissions", default=None, help="folder of returned notebooks (default DIR/students)"
     )
     g.add_argument("--timeout", type=float, default=60.0, help="time limit per notebook, s")
+    g.add_argument("--jobs", type=int, default=1, help="notebooks graded at a time (default 1)")
     g.set_defaults(func=_grade_cmd)
