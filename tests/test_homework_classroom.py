@@ -109,7 +109,15 @@ def test_student_notebooks_hold_no_solutions_or_answers(tmp_path):
         text = (out / "students" / f"{student}.ipynb").read_text()
         nb = nbformat.reads(text, as_version=4)
         roles = {c.metadata["tractorlib"]["role"] for c in nb.cells}
-        assert roles == {"title", "setup", "statement", "work", "answer"}
+        assert roles == {
+            "title",
+            "setup",
+            "statement",
+            "work",
+            "answer",
+            "written",
+            "written-question",
+        }
         code = "\n".join(c.source for c in nb.cells if c.cell_type == "code")
         for word in (
             "statics",

@@ -76,6 +76,9 @@ def test_matching_rule():
     for name in ["alice (1)", "alice(2)", "Alice", "ALICE copy", "alice - Copy (3)"]:
         assert match_key(name) == "alice", name
     assert match_key("Straße") == match_key("STRASSE")
+    assert (
+        match_key("Łukasz Wróbel") == "lukasz_wrobel" and match_key("Søren Æbelø") == "soren_aebelo"
+    )
     assert match_key("alice2") != match_key("alice") != match_key("malice")
 
 

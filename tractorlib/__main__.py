@@ -2,8 +2,9 @@
 
 * ``python -m tractorlib homework [--json] [--handbook-deflection] [--variant SEED]``
 * ``python -m tractorlib assign --roster ROSTER.csv --out DIR [--problems 14.4-14.7]
-  [--assignment NAME] [--no-feedback]``
-* ``python -m tractorlib grade DIR [--key DIR/answer_key.csv] [--timeout S]``
+  [--assignment NAME] [--no-feedback] [--force]``
+* ``python -m tractorlib grade DIR [--key DIR/answer_key.csv] [--submissions FOLDER]
+  [--timeout S] [--jobs N]``
 
 A bad argument or a missing, unreadable or malformed file prints one line ``error: ...``
 naming it (the library's :class:`~tractorlib.errors.InputError` or

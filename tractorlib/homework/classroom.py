@@ -584,6 +584,9 @@ def _grade_one(student, info, ids, key, meta, paths, timeout, executed_dir):
         fb = _hint(aid, sub, seed) if sub is not None and ok is False else ""
         unit = variant(None).answers[aid].unit
         answers.append(AnswerGrade(aid, sub, key[aid], unit, ok, fb))
+    blank = sum(a.submitted is None for a in answers)
+    if blank and status in ("graded", "timed_out", "error"):
+        notes.append(f"{blank} of {len(answers)} answers not given")
     return StudentGrade(student, stem, status, "; ".join(notes), tuple(answers), written, fields)
 
 

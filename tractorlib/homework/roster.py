@@ -14,7 +14,9 @@ export's "Points Possible" row is skipped. Names may hold any letters (``Zoë Ng
 file name, less ``.ipynb`` and a copy suffix that downloads and file managers add
 (``" (1)"``, ``"(2)"``, ``" - Copy"``, ``" copy"``), has the same key as the student id:
 
-1. Unicode NFKD, accents dropped (``ë`` -> ``e``), case folded (``ß`` -> ``ss``);
+1. Unicode NFKD, accents dropped (``ë`` -> ``e``), case folded (``ß`` -> ``ss``), and the
+   letters without a separable accent written plainly (``ł`` -> ``l``, ``ø`` -> ``o``,
+   ``æ`` -> ``ae``);
 2. every run of characters other than letters and digits becomes one ``_``; ``_`` at
    either end is dropped.
 
@@ -53,6 +55,11 @@ __all__ = [
 ID_COLUMNS = ("student", "studentid", "id", "email", "emailaddress", "username")
 
 _COPY = re.compile(r"(?:\s*\(\d+\)|\s+-\s+copy(?:\s*\(\d+\))?|\s+copy(?:\s+\d+)?)$", re.I)
+
+
+#: letters that carry no separable accent (NFKD leaves them whole), written plainly
+_PLAIN = str.maketrans({"ł": "l", "ø": "o", "đ": "d", "ħ": "h", "ı": "i", "æ": "ae",
+                        "œ": "oe", "þ": "th", "ð": "d"})  # fmt: skip
 
 
 def _header(text):
@@ -95,6 +102,7 @@ def match_key(name):
     text = "".join(
         c for c in unicodedata.normalize("NFKD", text) if not unicodedata.combining(c)
     ).casefold()
+    text = text.translate(_PLAIN)
     return re.sub(r"[\W_]+", "_", text).strip("_")
 
 
