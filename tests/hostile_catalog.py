@@ -73,6 +73,8 @@ COVERED_MODULES = [
     ("homework", "tractorlib.homework"),
     ("homework", "tractorlib.homework.checking"),
     ("homework", "tractorlib.homework.classroom"),
+    ("homework", "tractorlib.homework.roster"),
+    ("homework", "tractorlib.homework.gradebook"),
     ("homework", "tractorlib.homework.notebook"),
     ("homework", "tractorlib.homework.statements"),
     ("homework", "tractorlib.homework.variants"),
@@ -172,6 +174,17 @@ EXCLUDED = {
     "kernel (up to 60 s each); its parts (grade_value, the key) are covered",
     "tractorlib.homework.classroom.add_commands": "adds subcommands to the CLI's argparse "
     "subparsers (an argparse object, at start-up)",
+    "tractorlib.homework.gradebook.write_gradebook": "the grade book writer behind grade "
+    "(excluded, above), fed the StudentGrade records grade builds; its files are tested",
+    **{
+        n: _RESULT
+        for n in [
+            "tractorlib.homework.roster.Student",
+            "tractorlib.homework.gradebook.AnswerGrade",
+            "tractorlib.homework.gradebook.WrittenAnswer",
+            "tractorlib.homework.gradebook.StudentGrade",
+        ]
+    },
     "tractorlib.homework.statements.Statement": _RESULT,
     "tractorlib.homework.checking.Session": "built by session() (covered), which checks its "
     "arguments; its methods are covered on a session",
@@ -183,6 +196,8 @@ EXCLUDED = {
 
 #: methods left out: "Class.method" canonical -> reason
 EXCLUDED_METHODS = {
+    "tractorlib.homework.roster.Student.get": "reads a roster column of a Student that "
+    "read_roster (covered) built; a header it does not hold gives ''",
     "tractorlib.widgets._base.App.wait": "waits for a widget-thread update (no input "
     "besides a timeout handled by ipywidgets)",
     "tractorlib.widgets._base.App.request_update": "schedules an update on the widget thread",
@@ -1423,6 +1438,20 @@ def _build():
         sample=8,
     )
     fn(g, hk, "safe_name", lambda: {"student": "alice"}, student="str")
+    fn(g, hk, "written_cells", lambda: {"nb": _notebook(), "problems": ["14.7"]},
+       nb="obj:NotebookNode", problems="skip")  # fmt: skip
+    hr = "tractorlib.homework.roster"
+    fn(g, hr, "read_roster", lambda: {"roster": _roster()}, roster="path")
+    fn(g, hr, "match_key", lambda: {"name": "Zoë Ng (1)"}, name="str")
+    fn(g, hr, "file_stem", lambda: {"student": "Zoë Ng"}, student="str")
+    fn(
+        g,
+        hr,
+        "match_submissions",
+        lambda: {"students": ["alice"], "folder": _fresh_dir_made()},
+        students="skip",
+        folder="skip",
+    )  # fmt: skip  (a directory: tested in test_homework_roster)
     fn(
         g,
         hk,
@@ -1819,6 +1848,15 @@ def _roster():
 
     path = Path(tempfile.mkdtemp(prefix="hostile_roster_")) / "roster.csv"
     path.write_text("student\nalice\nbob\n", encoding="utf-8")
+    return str(path)
+
+
+def _fresh_dir_made():
+    """A new, empty, existing directory."""
+    from pathlib import Path
+
+    path = Path(_fresh_dir())
+    path.mkdir(parents=True)
     return str(path)
 
 

@@ -15,7 +15,7 @@ from tractorlib.homework.gradebook import (
     AnswerGrade,
     StudentGrade,
     WrittenAnswer,
-    read_marks,
+    _read_marks,
     write_gradebook,
 )
 from tractorlib.homework.notebook import student_notebook
@@ -92,6 +92,13 @@ def test_match_submissions_lists_unmatched_and_prefers_the_newest(tmp_path):
     assert [p.name for p in found["Zoë Ng"]] == ["Zoë Ng.ipynb"]
     assert found["carol"] == []
     assert [p.name for p in unmatched] == ["bobby.ipynb"]
+    with pytest.raises(DataFileError, match="folder of returned notebooks not found"):
+        match_submissions(["alice"], tmp_path / "alice.ipynb")
+    for bad in (None, 3, ""):
+        with pytest.raises(InputError, match="folder = "):
+            match_submissions(["alice"], bad)
+    with pytest.raises(InputError, match="students = "):
+        match_submissions("alice", tmp_path)
 
 
 def _tree(folder):
@@ -222,7 +229,7 @@ def test_gradebook_files_and_written_marks_merged_back(tmp_path):
     assert (summary["Zoë Ng"]["score"], summary["Zoë Ng"]["out_of"]) == (2.5, 4.0)
     assert summary["Zoë Ng"]["message"] == ""
     assert _csv(written)[1].endswith("equal slips: r_f/r_r,2,1.5")  # the marks are kept
-    assert read_marks(written)[("Zoë Ng", "14.7.choose_ratio")] == (1.5, 2.0)
+    assert _read_marks(written)[("Zoë Ng", "14.7.choose_ratio")] == (1.5, 2.0)
     lines = _csv(written)
     lines[2] = lines[2] + "3"  # bob: 3 of 1
     written.write_text("\n".join(lines) + "\n", encoding="utf-8")

@@ -57,7 +57,6 @@ __all__ = [
     "AnswerGrade",
     "WrittenAnswer",
     "StudentGrade",
-    "read_marks",
     "write_gradebook",
 ]
 
@@ -123,7 +122,7 @@ def _num(x):
     return "" if x is None else f"{x:g}"
 
 
-def read_marks(path):
+def _read_marks(path):
     """The marks of a ``written_answers.csv`` filled in by hand.
 
     Returns
@@ -233,7 +232,7 @@ def write_gradebook(folder, assignment, grades, grades_file=None):
     """
     folder = Path(folder)
     written_path = folder / "written_answers.csv"
-    marks = read_marks(written_path)
+    marks = _read_marks(written_path)
     rows, summary = [], {}
     (folder / "feedback").mkdir(exist_ok=True)
     for g in grades:

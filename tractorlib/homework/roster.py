@@ -32,6 +32,7 @@ graded and the others are listed.
 from __future__ import annotations
 
 import csv
+import os
 import re
 import unicodedata
 from dataclasses import dataclass, field
@@ -121,12 +122,12 @@ def _sniff_delimiter(first_line):
     return ";" if first_line.count(";") > first_line.count(",") else ","
 
 
-def read_roster(path):
+def read_roster(roster):
     """The students of a roster file (see the module notes), in file order.
 
     Parameters
     ----------
-    path : path -- a CSV file
+    roster : path -- a CSV file
 
     Returns
     -------
@@ -144,9 +145,9 @@ def read_roster(path):
     >>> [(s.id, s.get("email")) for s in read_roster(p)]
     [('Zoë Ng', 'z@x')]
     """
-    if not isinstance(path, (str, Path)) or not str(path).strip():
-        raise InputError("roster", repr(path)[:60], "a path (text or a pathlib.Path)")
-    path = Path(path)
+    if not isinstance(roster, (str, os.PathLike)) or not str(roster).strip():
+        raise InputError("roster", repr(roster)[:60], "a path (text or a pathlib.Path)")
+    path = Path(roster)
     if not path.is_file():
         raise DataFileError.not_found(path, "roster")
     try:
@@ -224,7 +225,7 @@ def match_submissions(students, folder):
 
     Parameters
     ----------
-    students : iterable of str -- student ids
+    students : list of str -- student ids
     folder : path -- a directory
 
     Returns
@@ -232,7 +233,14 @@ def match_submissions(students, folder):
     (dict, list) -- student id -> list of paths, most recently modified first; and the
     paths that belong to no student (sorted by name)
     """
+    ok = isinstance(students, (list, tuple)) and all(isinstance(s, str) for s in students)
+    if not ok:
+        raise InputError("students", repr(students)[:60], "a list of student ids (text)")
+    if not isinstance(folder, (str, os.PathLike)) or not str(folder).strip():
+        raise InputError("folder", repr(folder)[:60], "a path (text or a pathlib.Path)")
     folder = Path(folder)
+    if not folder.is_dir():
+        raise DataFileError.not_found(folder, "folder of returned notebooks")
     by_key = {match_key(s): s for s in students}
     found = {s: [] for s in by_key.values()}
     unmatched = []
