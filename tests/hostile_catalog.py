@@ -74,6 +74,7 @@ COVERED_MODULES = [
     ("homework", "tractorlib.homework.checking"),
     ("homework", "tractorlib.homework.classroom"),
     ("homework", "tractorlib.homework.roster"),
+    ("homework", "tractorlib.homework.classroom_cli"),
     ("homework", "tractorlib.homework.gradebook"),
     ("homework", "tractorlib.homework.notebook"),
     ("homework", "tractorlib.homework.statements"),
@@ -172,7 +173,7 @@ EXCLUDED = {
     "define result classes, not a runtime input boundary",
     "tractorlib.homework.classroom.grade": "executes every student's notebook in a Jupyter "
     "kernel (up to 60 s each); its parts (grade_value, the key) are covered",
-    "tractorlib.homework.classroom.add_commands": "adds subcommands to the CLI's argparse "
+    "tractorlib.homework.classroom_cli.add_commands": "adds subcommands to the CLI's argparse "
     "subparsers (an argparse object, at start-up)",
     "tractorlib.homework.gradebook.write_gradebook": "the grade book writer behind grade "
     "(excluded, above), fed the StudentGrade records grade builds; its files are tested",

@@ -98,7 +98,7 @@ def main(argv=None):
         help="a variant of the whole problem set: new data drawn from SEED, answers computed",
     )
     hw.set_defaults(func=homework)
-    from .homework.classroom import add_commands
+    from .homework.classroom_cli import add_commands
 
     add_commands(sub)
     args = parser.parse_args(argv)

@@ -61,6 +61,10 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+import nbformat
+from nbclient import NotebookClient
+from nbclient.exceptions import CellTimeoutError, DeadKernelError
+
 from .. import _validate as _v
 from ..errors import DataFileError, InputError
 from .checking import RECORD_ENV, check, check_assignment, seed_for, tolerance
@@ -78,7 +82,6 @@ from .variants import variant
 __all__ = [
     "assign",
     "grade",
-    "add_commands",
     "safe_name",
     "grade_value",
     "written_cells",
@@ -214,23 +217,10 @@ def _tampering(nb, expected):
 
 def _read_notebook(path):
     """The returned notebook, or None if it cannot be read as one."""
-    import nbformat
-
     try:
         return nbformat.read(path, as_version=4)
     except Exception:  # any malformed file: reported in the grades, never a traceback
         return None
-
-
-def _need_jupyter():
-    try:
-        import nbclient  # noqa: F401
-        import nbformat  # noqa: F401
-    except ImportError as err:
-        raise SystemExit(
-            f"{err.name} is needed for assign/grade: pip install 'tractorlib[notebooks]' "
-            "(or nbformat nbclient ipykernel)"
-        ) from None
 
 
 def _sha256(path):
@@ -264,8 +254,6 @@ def written_cells(nb, problems):
     >>> [c.metadata["tractorlib"]["role"] for c in nb.cells if "written" in c.get("id")]
     ['written-question', 'written']
     """
-    import nbformat
-
     if not isinstance(nb, nbformat.NotebookNode) or not isinstance(nb.get("cells"), list):
         raise InputError("nb", _v._describe(nb), "a notebook (nbformat.NotebookNode)")
     problems = _problem_list(problems)
@@ -358,8 +346,6 @@ def assign(roster, out, problems=None, assignment=None, feedback=True, force=Fal
         Another argument is invalid (names it), or ``out`` holds an assignment or
         notebooks and ``force`` is not set (lists them).
     """
-    import nbformat
-
     out = _path("out", out)
     if out.exists() and not out.is_dir():
         raise InputError("out", str(out), "a directory (this is a file)")
@@ -464,9 +450,6 @@ def _kernel_env(record):
 def _execute(nb, record, timeout, workdir):
     """Run ``nb`` in a fresh kernel (IPC transport, its log to ``workdir/kernel.log``) with
     the record file set; returns (status, note): ("", "") when it ran to the end."""
-    from nbclient import NotebookClient
-    from nbclient.exceptions import CellTimeoutError, DeadKernelError
-
     workdir = Path(workdir)
     client = NotebookClient(
         nb,
@@ -518,8 +501,6 @@ def _hint(aid, value, seed):
 
 def _grade_one(student, info, ids, key, meta, paths, timeout, executed_dir):
     """Grade one student (runs in a worker thread); returns a StudentGrade."""
-    import nbformat
-
     stem = safe_name(student)
     fields = dict((info or {}).get("fields", {}))
     problems = meta["problems"]
@@ -707,59 +688,3 @@ def _line(g):
 
 def _silent(line):
     """``echo`` that prints nothing."""
-
-
-def _assign_cmd(args):
-    _need_jupyter()
-    meta = assign(
-        args.roster, args.out, args.problems, args.assignment, not args.no_feedback, args.force
-    )
-    n = len(meta["students"])
-    out = Path(args.out)
-    if meta["backup"]:
-        print(f"backed up the folder's previous contents to {meta['backup']}")
-    print(
-        f"{meta['assignment']}: {n} student notebook(s) in {out / 'students'}, "
-        f"instructor notebooks in {out / 'instructor'}, key {out / 'answer_key.csv'}"
-    )
-    return 0
-
-
-def _grade_cmd(args):
-    _need_jupyter()
-    summary = grade(args.directory, args.key, args.submissions, args.timeout, jobs=args.jobs)
-    report = Path(args.directory)
-    print(
-        f"grade book in {report}: grades.csv, summary.csv, written_answers.csv, canvas.csv, "
-        "moodle.csv, feedback/, executed/"
-    )
-    return 0 if summary else 1
-
-
-def add_commands(sub):
-    """Add ``assign`` and ``grade`` to the CLI's subparsers."""
-    a = sub.add_parser("assign", help="write one homework notebook per student (own variant)")
-    a.add_argument(
-        "--roster", required=True, help="CSV roster with a 'student' (or email, id) column"
-    )
-    a.add_argument("--out", required=True, help="output directory")
-    a.add_argument("--problems", default=None, help="e.g. 14.4-14.7 or 14.1,14.3 (default all)")
-    a.add_argument("--assignment", default=None, help="assignment name (part of the seed)")
-    a.add_argument(
-        "--no-feedback", action="store_true", help="check() records answers without marking them"
-    )
-    a.add_argument(
-        "--force",
-        action="store_true",
-        help="write over a folder holding an assignment or notebooks (backed up beside it first)",
-    )
-    a.set_defaults(func=_assign_cmd)
-    g = sub.add_parser("grade", help="execute returned notebooks and grade them against the key")
-    g.add_argument("directory", help="the directory written by assign")
-    g.add_argument("--key", default=None, help="answer_key.csv (default DIR/answer_key.csv)")
-    g.add_argument(
-        "--submissions", default=None, help="folder of returned notebooks (default DIR/students)"
-    )
-    g.add_argument("--timeout", type=float, default=60.0, help="time limit per notebook, s")
-    g.add_argument("--jobs", type=int, default=1, help="notebooks graded at a time (default 1)")
-    g.set_defaults(func=_grade_cmd)
