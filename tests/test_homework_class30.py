@@ -1,8 +1,8 @@
 """A class of 30, end to end through the command line: a roster as Excel saves it (BOM,
 CRLF, ';', accents) with a duplicate that is refused by name, then the fixed roster;
 assign; returned notebooks right / 10 % off / blank / raising / looping / tampered /
-missing / handed back unchanged / misnamed (`alice (1).ipynb`, accents, case) and one that
-matches nobody; grade --jobs 2; summary.csv, a feedback file and the Canvas and Moodle
+missing / handed back unchanged / file-deleting / misnamed (`alice (1).ipynb`, accents,
+case) and one that matches nobody; grade --jobs 2; summary.csv, a feedback file and the Canvas and Moodle
 files checked row by row; the console quiet; every submission unchanged."""
 
 import csv
@@ -149,6 +149,12 @@ def test_a_class_of_30(tmp_path):
             setup = next(c for c in nb.cells if _role(c) == "setup")
             setup.source = setup.source.replace("'frank'", "'alice'")
             setup_id = setup["id"]
+        elif s == "kim":  # a cell that deletes what it finds, and writes its own file name
+            _filled(nb, key[s])
+            nb.cells[_work_cell(nb, "14.7")].source = (
+                "import os\nfor f in os.listdir('.'):\n    os.remove(f)\n"
+                "open('kim.ipynb', 'w').write('gone')"
+            )
         else:
             _filled(nb, key[s])
         if s == "alice":

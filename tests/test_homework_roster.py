@@ -3,6 +3,8 @@ the grade book's written marks and LMS files (no kernel runs here: quick)."""
 
 import hashlib
 import os
+import subprocess
+import sys
 import time
 import unicodedata
 
@@ -123,6 +125,13 @@ def test_assign_again_keeps_returned_work_and_force_backs_it_up(tmp_path):
     for again in (dict(), dict(problems="14.1")):
         with pytest.raises(InputError, match="out = .*holds answer_key.csv, assignment.json"):
             assign(roster, out, again.get("problems", "14.10"), "hw")
+    res = subprocess.run(
+        [sys.executable, "-m", "tractorlib", "assign", "--roster", str(roster), "--out", str(out)],
+        capture_output=True,
+        text=True,
+    )
+    assert res.returncode == 2 and res.stdout == "" and "Traceback" not in res.stderr
+    assert res.stderr.startswith("error: out = ") and "--force" in res.stderr
     assert _tree(out) == before  # byte for byte, nothing added, nothing removed
     meta = assign(roster, out, "14.10", "hw", force=True)
     backup = tmp_path / os.path.basename(meta["backup"])

@@ -447,10 +447,10 @@ def _kernel_env(record):
     return env
 
 
-def _execute(nb, record, timeout, workdir):
-    """Run ``nb`` in a fresh kernel (IPC transport, its log to ``workdir/kernel.log``) with
-    the record file set; returns (status, note): ("", "") when it ran to the end."""
-    workdir = Path(workdir)
+def _execute(nb, record, timeout, workdir, own):
+    """Run ``nb`` in a fresh kernel started in ``workdir`` (IPC transport, sockets and log
+    in the grader's folder ``own``) with the record file set; returns (status, note):
+    ("", "") when it ran to the end."""
     client = NotebookClient(
         nb,
         timeout=int(math.ceil(timeout)),
@@ -460,9 +460,9 @@ def _execute(nb, record, timeout, workdir):
     )
     client.km = client.create_kernel_manager()
     client.km.transport = "ipc"  # no "running over TCP without encryption" warning
-    client.km.ip = str(workdir / "kernel-ipc")
+    client.km.ip = str(Path(own) / "kernel-ipc")
     deadline = time.monotonic() + timeout
-    with open(workdir / "kernel.log", "w", encoding="utf-8") as log:
+    with open(Path(own) / "kernel.log", "w", encoding="utf-8") as log:
         try:
             with client.setup_kernel(env=_kernel_env(record), stdout=log, stderr=log):
                 for index, cell in enumerate(nb.cells):
@@ -500,7 +500,21 @@ def _hint(aid, value, seed):
 
 
 def _grade_one(student, info, ids, key, meta, paths, timeout, executed_dir):
-    """Grade one student (runs in a worker thread); returns a StudentGrade."""
+    """Grade one student (runs in a worker thread); returns a StudentGrade. Whatever goes
+    wrong with one student's files is that student's ``error``, never the class's."""
+    try:
+        return _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir)
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        what = f"{type(err).__name__}: {err}"
+        answers = tuple(
+            AnswerGrade(a, None, key[a], variant(None).answers[a].unit, False) for a in ids
+        )
+        return StudentGrade(
+            student, safe_name(student), "error", f"could not be graded ({what})", answers
+        )
+
+
+def _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir):
     stem = safe_name(student)
     fields = dict((info or {}).get("fields", {}))
     problems = meta["problems"]
@@ -531,10 +545,17 @@ def _grade_one(student, info, ids, key, meta, paths, timeout, executed_dir):
         tampered = _tampering(nb, expected)
         written = tuple(_collect_written(nb, problems))
         with tempfile.TemporaryDirectory(prefix="tractorlib-grade-") as tmp:
-            record = Path(tmp) / "record.jsonl"
+            work, own = Path(tmp) / "work", Path(tmp) / "grader"
+            work.mkdir()
+            own.mkdir()
+            record = own / "record.jsonl"
             record.touch()
-            run_status, run_note = _execute(nb, record, timeout, tmp)
-            lines = record.read_text(encoding="utf-8").splitlines()
+            run_status, run_note = _execute(nb, record, timeout, work, own)
+            try:
+                lines = record.read_text(encoding="utf-8").splitlines()
+            except (OSError, UnicodeDecodeError):
+                lines = []
+                run_status, run_note = "error", "the record of the checks was removed"
         if executed_dir is not None:
             nbformat.write(nb, executed_dir / expected_name)
         for line in lines:
