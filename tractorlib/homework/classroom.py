@@ -50,6 +50,7 @@ from __future__ import annotations
 
 import csv
 import datetime
+import difflib
 import hashlib
 import json
 import math
@@ -60,6 +61,7 @@ import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
+from types import MappingProxyType
 
 import nbformat
 from nbclient import NotebookClient
@@ -161,7 +163,7 @@ def _read_key(path):
     key = {}
     for k, r in enumerate(_csv_rows(path, "answer key", ["student", "answer_id", "value"]), 2):
         try:
-            check(r["answer_id"], None)
+            _book_answer(r["answer_id"])
         except InputError:
             raise DataFileError(
                 path,
@@ -310,6 +312,7 @@ def _held_work(out):
 
 
 def _backup(out):
+    out = out.resolve()
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
     target = out.with_name(f"{out.name}.backup-{stamp}")
     k = 1
@@ -411,6 +414,18 @@ def _as_number(value):
     return None
 
 
+def _book_answer(answer_id):
+    """The book's Answer ``answer_id``, or an InputError naming the nearest ids."""
+    answers = variant(None).answers
+    if not isinstance(answer_id, str):
+        raise InputError("answer_id", _v._describe(answer_id), "an answer id such as '14.6a.Rf'")
+    if answer_id not in answers:
+        near = difflib.get_close_matches(answer_id, list(answers), n=3, cutoff=0.5)
+        hint = f" (did you mean {', '.join(map(repr, near))}?)" if near else ""
+        raise InputError("answer_id", answer_id, "an answer id such as '14.6a.Rf'" + hint)
+    return answers[answer_id]
+
+
 def grade_value(answer_id, submitted, key):
     """Is ``submitted`` right for the key value (a string from answer_key.csv)?
 
@@ -420,8 +435,7 @@ def grade_value(answer_id, submitted, key):
     >>> grade_value("14.6a.Rf", 34.5, "34.178"), grade_value("14.4b.traction_sufficient", "no", "False")
     (True, True)
     """
-    check(answer_id, None)  # an unknown id: InputError naming the nearest ids
-    book = variant(None).answers[answer_id]
+    book = _book_answer(answer_id)
     if not isinstance(key, str):
         raise InputError("key", _v._describe(key), "the key's value as text (from answer_key.csv)")
     if isinstance(book.computed, bool):
@@ -516,7 +530,7 @@ def _grade_one(student, info, ids, key, meta, paths, timeout, executed_dir):
 
 def _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir):
     stem = safe_name(student)
-    fields = dict((info or {}).get("fields", {}))
+    fields = MappingProxyType(dict((info or {}).get("fields", {})))
     problems = meta["problems"]
     if info is None:
         return StudentGrade(student, stem, "error", "in the key but not in assignment.json")

@@ -48,6 +48,7 @@ import csv
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import MappingProxyType
 
 from ..errors import DataFileError
 
@@ -100,7 +101,7 @@ class StudentGrade:
     message: str
     answers: tuple = ()
     written: tuple = ()
-    fields: dict = field(default_factory=dict)
+    fields: MappingProxyType = field(default_factory=lambda: MappingProxyType({}))
 
     @property
     def correct(self):
