@@ -532,8 +532,6 @@ def _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir):
     stem = safe_name(student)
     fields = MappingProxyType(dict((info or {}).get("fields", {})))
     problems = meta["problems"]
-    if info is None:
-        return StudentGrade(student, stem, "error", "in the key but not in assignment.json")
     seed = seed_for(student, meta["assignment"])
     expected_name = stem + ".ipynb"
     status, notes, submitted = "", [], {}
@@ -543,7 +541,12 @@ def _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir):
     path = paths[0] if paths else None
     if len(paths) > 1:
         notes.append(f"graded {path.name}; also returned: {', '.join(p.name for p in paths[1:])}")
-    if path is None:
+    if executed_dir is not None:
+        (executed_dir / expected_name).unlink(missing_ok=True)  # no stale copy of a past run
+    if info is None:
+        status = "error"
+        notes.insert(0, "in the key but not in assignment.json")
+    elif path is None:
         status = "missing"
         notes.insert(0, f"no notebook returned (expected {expected_name})")
     elif info.get("sha256") and _sha256(path) == info["sha256"]:
