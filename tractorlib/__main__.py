@@ -7,8 +7,9 @@
   that variant's numbers and units and every datum they need, no answers unless
   ``--answers``; ``--notebook`` writes the personal self-study notebook;
 * ``python -m tractorlib assign --roster ROSTER.csv --out DIR [--problems 14.4-14.7]
-  [--assignment NAME] [--no-feedback]``
-* ``python -m tractorlib grade DIR [--key DIR/answer_key.csv] [--timeout S]``
+  [--assignment NAME] [--no-feedback] [--force]``
+* ``python -m tractorlib grade DIR [--key DIR/answer_key.csv] [--submissions FOLDER]
+  [--timeout S] [--jobs N]``
 
 A bad argument or a missing, unreadable or malformed file prints one line ``error: ...``
 naming it (the library's :class:`~tractorlib.errors.InputError` or
@@ -157,7 +158,7 @@ def main(argv=None):
         help="write the personal self-study notebook of --variant SEED to FILE",
     )
     hw.set_defaults(func=homework)
-    from .homework.classroom import add_commands
+    from .homework.classroom_cli import add_commands
 
     add_commands(sub)
     args = parser.parse_args(argv)
