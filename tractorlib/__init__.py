@@ -10,15 +10,20 @@ One module per analysis of the chapter; SI units inside (see :mod:`tractorlib.un
 """
 
 from . import (  # sections 14.7 and 14.8
+    calibration,
     errors,
+    field,
     handling,
     measurement,
     ride,
+    spec,
     stability,  # sections 14.6 and 14.9
     statics,  # sections 14.4 and 14.5
+    tire_size,
     traction,
     units,
 )
+from .calibration import calibrate_soil
 from .errors import (
     DataFileError,
     EngineTorqueLimitError,
@@ -28,6 +33,7 @@ from .errors import (
     TractionLimitError,
 )
 from .results import EngineStallError, ImmobileError
+from .spec import load_spec, spec_sensitivity, tractor_from_spec
 from .statics import (
     axle_reactions,
     max_drawbar_pull,
@@ -35,6 +41,7 @@ from .statics import (
     solve_forces,
     stability_limited_pull,
 )
+from .tire_size import parse_tire_size, tire_from_size
 from .tractor import Axle, Drivetrain, EngineCurve, Hitch, Tire, Tractor, load_tires, load_tractor
 
 __version__ = "0.1.0"
@@ -71,3 +78,5 @@ __all__ += [
     "operating_point",
     "max_drawbar_pull",
 ]
+__all__ += ["spec", "tire_size", "calibration", "field", "load_spec", "tractor_from_spec"]
+__all__ += ["spec_sensitivity", "parse_tire_size", "tire_from_size", "calibrate_soil"]

@@ -4,6 +4,8 @@
 * ``python -m tractorlib assign --roster ROSTER.csv --out DIR [--problems 14.4-14.7]
   [--assignment NAME] [--no-feedback]``
 * ``python -m tractorlib grade DIR [--key DIR/answer_key.csv] [--timeout S]``
+* ``python -m tractorlib spec SHEET.toml [--gear N] [--pull KN] [--cone-index KPA]
+  [--sensitivity]`` (a tractor from its spec sheet: :mod:`tractorlib.spec`)
 
 A bad argument or a missing, unreadable or malformed file prints one line ``error: ...``
 naming it (the library's :class:`~tractorlib.errors.InputError` or
@@ -100,6 +102,9 @@ def main(argv=None):
     from .homework.classroom import add_commands
 
     add_commands(sub)
+    from .spec import add_command as add_spec_command
+
+    add_spec_command(sub)
     args = parser.parse_args(argv)
     from .errors import DataFileError, InputError
 

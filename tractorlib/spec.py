@@ -1002,3 +1002,57 @@ def spec_sensitivity(
                 nums = f"no answer: {err}"
             rows.append((a.name, dx, value, nums))
     return SpecSensitivity(base, change, tuple(rows))
+
+
+# ------------------------------------------------------------------------ command line
+def _run_spec(args):
+    """``python -m tractorlib spec``: the derived tractor, its assumptions, its numbers."""
+    st = tractor_from_spec(load_spec(args.path))
+    t = st.tractor
+    print(t)
+    for side in ("front", "rear"):
+        tire = getattr(t, side).tire
+        print(
+            f"  {side} {tire.name} x{getattr(t, side).tires}: {tire.construction}, width "
+            f"{tire.section_width * 1e3:.0f} mm, overall diameter {tire.overall_diameter * 1e3:.0f}"
+            f" mm, section height {tire.section_height * 1e3:.0f} mm, static loaded radius "
+            f"{tire.static_loaded_radius * 1e3:.0f} mm, rolling radius "
+            f"{tire.rolling_radius * 1e3:.0f} mm, rated load {tire.rated_load / 1e3:.3g} kN"
+        )
+    print("\nassumed (not on the sheet):")
+    print(st.report())
+    pull = None if args.pull is None else args.pull * 1e3
+    nums = chapter_numbers(
+        t, args.gear, pull, math.radians(args.drawbar_angle), args.cone_index * 1e3
+    )
+    print("\nthe chapter's main numbers:")
+    print("\n".join("  " + line for line in nums.lines()))
+    if args.sensitivity:
+        s = spec_sensitivity(
+            st.spec, nums.gear, nums.drawbar_pull, nums.drawbar_angle, nums.cone_index
+        )
+        print("\nchange of each answer (%) for -20 % / +20 % on each assumption:")
+        print(s.text())
+    return 0
+
+
+def add_command(sub):
+    """Add the ``spec`` subcommand to the CLI's argparse subparsers."""
+    p = sub.add_parser(
+        "spec",
+        help="a tractor from its spec sheet: derived values, "
+        "assumptions and the chapter's main numbers",
+    )
+    p.add_argument("path", help="the spec sheet, a TOML file (see data/tx58_spec.toml)")
+    p.add_argument("--gear", type=int, default=None, help="gear (default: nearest 7 km/h)")
+    p.add_argument(
+        "--pull",
+        type=float,
+        default=None,
+        metavar="KN",
+        help="drawbar pull, kN (default: a quarter of the weight)",
+    )
+    p.add_argument("--drawbar-angle", type=float, default=0.0, metavar="DEG")
+    p.add_argument("--cone-index", type=float, default=1750.0, metavar="KPA")
+    p.add_argument("--sensitivity", action="store_true", help="also the +-20 % sensitivity table")
+    p.set_defaults(func=_run_spec)
