@@ -1804,6 +1804,7 @@ def _build():
         what="skip",
         hint="skip",
     )
+    _build_spec(tl)  # issue 23, at the end of this file
 
 
 def _book():
@@ -1970,3 +1971,224 @@ def infer_kind(param: inspect.Parameter, value: Any, doctype: str) -> str:
     if probe is None:
         return "skip"
     return "obj:" + type(probe).__name__ + q
+
+
+# ------------------------------------------------------- spec sheets, calibration (issue 23)
+COVERED_MODULES += [
+    ("spec", "tractorlib.spec"),
+    ("spec", "tractorlib.tire_size"),
+    ("spec", "tractorlib.calibration"),
+    ("spec", "tractorlib.field"),
+]
+GROUPS.append("spec")
+EXCLUDED.update(
+    {
+        **{
+            f"tractorlib.{n}": _RESULT
+            for n in (
+                "tire_size.TireSize",
+                "spec.Assumption",
+                "spec.SpecTractor",
+                "spec.ChapterNumbers",
+                "spec.SpecSensitivity",
+                "calibration.SoilCalibration",
+                "field.FieldComparison",
+            )
+        },
+    }
+)
+
+
+@functools.cache
+def SPEC():
+    from tractorlib.spec import HOMEWORK_SPEC, load_spec
+
+    return load_spec(HOMEWORK_SPEC)
+
+
+@functools.cache
+def SPEC_T():
+    from tractorlib.spec import tractor_from_spec
+
+    return tractor_from_spec(SPEC())
+
+
+@functools.cache
+def TRIALS():
+    from tractorlib.field import KIM2022, load_field_trials
+
+    return load_field_trials(KIM2022)
+
+
+@functools.cache
+def TX58():
+    from tractorlib.spec import TX58_SPEC, load_spec, tractor_from_spec
+
+    return tractor_from_spec(load_spec(TX58_SPEC)).tractor
+
+
+@functools.cache
+def CALIB():
+    from tractorlib.calibration import calibrate_soil
+
+    return calibrate_soil(T(), [10e3, 20e3, 30e3], [0.04, 0.07, 0.11], 1750e3)
+
+
+def _build_spec(tl):
+    g, sp, ts = "spec", "tractorlib.spec", "tractorlib.tire_size"
+    cal, fd = "tractorlib.calibration", "tractorlib.field"
+    fn(g, ts, "parse_tire_size", lambda: {"designation": "18.4R42"}, designation="str")
+    fn(
+        g,
+        ts,
+        "tire_from_size",
+        lambda: {"designation": "14.9-30"},
+        designation="str",
+        inflation_pressure="scalar?",
+        aspect_ratio="scalar?",
+        deflection_ratio="scalar?",
+        rolling_factor="scalar?",
+        load_coefficient="scalar?",
+        cornering_stiffness="scalar?",
+    )
+    opt = {
+        n: "scalar?"
+        for n in (
+            "front_share",
+            "front_lead",
+            "torque_rise",
+            "lowest_speed",
+            "efficiency",
+            "hitch_height",
+            "hitch_behind",
+            "front_inflation",
+            "rear_inflation",
+            "cg_height",
+            "pitch_inertia",
+            "front_tread",
+            "rear_tread",
+        )
+    }
+    fn(
+        g,
+        sp,
+        "SpecSheet",
+        lambda: {f.name: getattr(SPEC(), f.name) for f in dataclasses.fields(SPEC()) if f.init},
+        name="str",
+        source="str",
+        front_tire="str",
+        rear_tire="str",
+        drive="choice",
+        front_axle_load="scalar?",
+        engine_speeds="seq?",
+        engine_torques="seq?",
+        gear_ratios="seq?",
+        travel_speeds="seq?",
+        gravity="scalar",
+        sample=12,
+        **opt,
+    )
+    fn(g, sp, "tractor_from_spec", lambda: {"spec": SPEC()}, spec="obj:SpecSheet", overrides="skip")
+    fn(g, sp, "load_spec", lambda: {"path": str(tl.spec.HOMEWORK_SPEC)}, path="path")
+    fn(
+        g,
+        sp,
+        "chapter_numbers",
+        lambda: {"tractor": t_(), "gear": 7, "drawbar_pull": 30e3},
+        gear="int?",
+        drawbar_pull="scalar?",
+        drawbar_angle="scalar",
+        cone_index="scalar",
+        sample=10,
+    )
+    fn(
+        g,
+        sp,
+        "spec_sensitivity",
+        lambda: {"spec": SPEC(), "gear": 7, "drawbar_pull": 30e3},
+        spec="obj:SpecSheet",
+        gear="int?",
+        drawbar_pull="scalar?",
+        drawbar_angle="scalar",
+        cone_index="scalar",
+        change="scalar",
+        sample=3,
+    )
+    meth(g, "tractorlib.spec.SpecTractor", "report", SPEC_T)
+    meth(
+        g,
+        "tractorlib.spec.SpecTractor",
+        "assumption",
+        SPEC_T,
+        lambda: {"name": "cg_height"},
+        name="choice",
+    )
+    meth(
+        g,
+        "tractorlib.spec.Assumption",
+        "changed",
+        lambda: SPEC_T().assumptions[0],
+        lambda: {"change": 0.2},
+        change="scalar",
+    )
+    nums = lambda: tl.spec.chapter_numbers(t_(), 7, 30e3)  # noqa: E731
+    meth(g, "tractorlib.spec.ChapterNumbers", "as_dict", nums)
+    meth(g, "tractorlib.spec.ChapterNumbers", "lines", nums)
+    sens = functools.cache(lambda: tl.spec.spec_sensitivity(SPEC(), 7, 30e3))
+    meth(g, "tractorlib.spec.SpecSensitivity", "table", sens)
+    meth(g, "tractorlib.spec.SpecSensitivity", "text", sens)
+    fn(
+        g,
+        cal,
+        "calibrate_soil",
+        lambda: {
+            "tractor": t_(),
+            "drawbar_pull": [10e3, 20e3, 30e3],
+            "measured": [0.04, 0.07, 0.11],
+            "cone_index": 1750e3,
+        },
+        drawbar_pull="real",
+        measured="real",
+        cone_index="real",
+        measure="choice",
+        gear="int?",
+        drawbar_angle="scalar",
+        bounds="seq",
+        sample=8,
+    )
+    meth(
+        g,
+        "tractorlib.calibration.SoilCalibration",
+        "cone_index",
+        CALIB,
+        lambda: {"cone_index": 1750e3},
+        cone_index="real",
+    )
+    meth(g, "tractorlib.calibration.SoilCalibration", "text", CALIB)
+    fn(g, fd, "load_field_trials", lambda: {"path": str(tl.field.KIM2022)}, path="path")
+    fn(
+        g,
+        fd,
+        "FieldTrial",
+        lambda: {f.name: getattr(TRIALS()[0], f.name) for f in dataclasses.fields(TRIALS()[0])},
+        soil="str",
+        drawbar_pull_sd="scalar?",
+        slip_sd="scalar?",
+        tractive_efficiency_sd="scalar?",
+    )
+    fn(
+        g,
+        fd,
+        "compare_field",
+        lambda: {"tractor": TX58(), "trials": list(TRIALS())},
+        trials="obj:FieldTrial[]",
+        drawbar_angle="scalar",
+        cone_index_factor="scalar",
+    )
+    comp = functools.cache(lambda: tl.field.compare_field(TX58(), TRIALS()))
+    meth(g, "tractorlib.field.FieldComparison", "table", comp)
+    meth(g, "tractorlib.field.FieldComparison", "text", comp)
+
+
+def t_():
+    return T()

@@ -176,16 +176,17 @@ class FieldComparison:
     Attributes
     ----------
     trials : tuple of FieldTrial
-    status : tuple of str -- the force solution's status per trial
-    slip, tractive_efficiency, travel_speed : tuple of float -- predicted (NaN unless "ok")
+    status : ndarray of str -- the force solution's status per trial
+    slip, tractive_efficiency, travel_speed : ndarray -- predicted per trial (read-only;
+        NaN where the status is not "ok")
     cone_index_factor : float -- the factor the model's cone index had (1 unless calibrated)
     """
 
     trials: tuple
-    status: tuple
-    slip: tuple
-    tractive_efficiency: tuple
-    travel_speed: tuple
+    status: np.ndarray
+    slip: np.ndarray
+    tractive_efficiency: np.ndarray
+    travel_speed: np.ndarray
     cone_index_factor: float = 1.0
 
     def table(self):
@@ -194,13 +195,13 @@ class FieldComparison:
         out = []
         for i, tr in enumerate(self.trials):
             row = {f.name: getattr(tr, f.name) for f in fields(tr)}
-            row["status"] = self.status[i]
-            row["slip_model"] = self.slip[i]
+            row["status"] = str(self.status[i])
+            row["slip_model"] = float(self.slip[i])
             row["slip_error"] = self.slip[i] - tr.slip
             row["slip_rel_error"] = self.slip[i] / tr.slip - 1 if tr.slip else math.nan
-            row["tractive_efficiency_model"] = self.tractive_efficiency[i]
+            row["tractive_efficiency_model"] = float(self.tractive_efficiency[i])
             row["tractive_efficiency_error"] = self.tractive_efficiency[i] - tr.tractive_efficiency
-            row["travel_speed_model"] = self.travel_speed[i]
+            row["travel_speed_model"] = float(self.travel_speed[i])
             row["travel_speed_rel_error"] = self.travel_speed[i] / tr.travel_speed - 1
             row["slip_in_sd"] = (self.slip[i] - tr.slip) / tr.slip_sd if tr.slip_sd else math.nan
             out.append(row)
@@ -269,7 +270,7 @@ def compare_field(tractor, trials, drawbar_angle=0.0, cone_index_factor=1.0):
     v0 = np.array([tr.travel_speed / (1 - tr.slip) for tr in trials])
     speed = np.where(ok, v0 * (1 - s_r), np.nan)
     s_r = np.where(ok, s_r, np.nan)
-    tup = lambda a: tuple(float(x) for x in a)  # noqa: E731
-    return FieldComparison(
-        tuple(trials), tuple(str(s) for s in status), tup(s_r), tup(te), tup(speed), k
-    )
+    arrays = [np.array(a) for a in (status, s_r, te, speed)]
+    for a in arrays:
+        a.setflags(write=False)
+    return FieldComparison(tuple(trials), *arrays, k)
