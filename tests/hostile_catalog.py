@@ -2114,6 +2114,7 @@ def _build_spec(tl):
         change="scalar",
         sample=3,
     )
+    fn(g, sp, "homework_round_trip", dict, sample=1)
     meth(g, "tractorlib.spec.SpecTractor", "report", SPEC_T)
     meth(
         g,

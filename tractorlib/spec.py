@@ -84,6 +84,8 @@ __all__ = [
     "DATA",
     "HOMEWORK_SPEC",
     "TX58_SPEC",
+    "HOMEWORK_GIVENS",
+    "homework_round_trip",
 ]
 
 #: The drives a sheet may give: ``"2WD"`` (rear driven), ``"MFWD"`` and ``"4WD"`` (both).
@@ -613,7 +615,7 @@ def tractor_from_spec(spec, overrides=None):
             gravity=g,
             front_tread=spec.front_tread,
             rear_tread=spec.rear_tread,
-            hitches=(("spec", hitch),),
+            hitches=(("standard", hitch),),
         )
     except InputError as err:
         raise InputError(
@@ -1056,3 +1058,56 @@ def add_command(sub):
     p.add_argument("--cone-index", type=float, default=1750.0, metavar="KPA")
     p.add_argument("--sensitivity", action="store_true", help="also the +-20 % sensitivity table")
     p.set_defaults(func=_run_spec)
+
+
+# --------------------------------------------------------------- the homework round trip
+#: What the homework problems themselves give beyond the spec sheet (not a brochure's):
+#: the raised hitch of problem 14.5 (300 mm above the standard one) and the cornering
+#: stiffnesses of problem 14.10 (N/rad per tyre, front and rear).
+HOMEWORK_GIVENS = MappingProxyType({"raised_hitch": 0.300, "cornering_stiffness": (176e3, 158e3)})
+
+
+def homework_round_trip():
+    """Every homework answer from the spec-built tractor next to the full data file's.
+
+    The tractor of ``data/homework_spec.toml`` (spec-sheet fields only) gets the problems'
+    own givens (:data:`HOMEWORK_GIVENS`), then :func:`tractorlib.homework.solve_all` runs on
+    it and on the data-file tractor.
+
+    Returns
+    -------
+    list of dict
+        ``id``, ``unit``, ``data_file`` (the answer from the full data file), ``spec``
+        (from the spec sheet), ``rel_diff`` (``spec / data_file - 1``, or the difference
+        when the data-file value is 0; None for text answers).
+
+    Examples
+    --------
+    >>> rows = homework_round_trip()
+    >>> r = [r for r in rows if r["id"] == "14.1a.l"][0]
+    >>> r["unit"], round(r["rel_diff"], 6)
+    ('mm', 0.0)
+    """
+    import dataclasses as dc
+
+    from .homework import solve_all
+
+    t = tractor_from_spec(load_spec(HOMEWORK_SPEC)).tractor
+    h = t.hitch
+    raised = Hitch(h.behind, h.below - HOMEWORK_GIVENS["raised_hitch"])
+    cf, cr = HOMEWORK_GIVENS["cornering_stiffness"]
+    t = t.replace(
+        hitches=t.hitches + (("raised", raised),),
+        front=dc.replace(t.front, tire=dc.replace(t.front.tire, cornering_stiffness=cf)),
+        rear=dc.replace(t.rear, tire=dc.replace(t.rear.tire, cornering_stiffness=cr)),
+    )
+    rows = []
+    for a, b in zip(solve_all(), solve_all(tractor=t)):
+        row = {"id": a.id, "unit": a.unit, "data_file": a.computed, "spec": b.computed}
+        if a.is_numeric:
+            x, y = float(a.computed), float(b.computed)
+            row["rel_diff"] = y / x - 1 if x else y - x
+        else:
+            row["rel_diff"] = None
+        rows.append(row)
+    return rows
