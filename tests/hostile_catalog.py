@@ -1993,6 +1993,7 @@ EXCLUDED.update(
                 "spec.SpecSensitivity",
                 "calibration.SoilCalibration",
                 "field.FieldComparison",
+                "field.FieldVariants",
             )
         },
     }
@@ -2189,6 +2190,20 @@ def _build_spec(tl):
     comp = functools.cache(lambda: tl.field.compare_field(TX58(), TRIALS()))
     meth(g, "tractorlib.field.FieldComparison", "table", comp)
     meth(g, "tractorlib.field.FieldComparison", "text", comp)
+    fn(
+        g,
+        fd,
+        "field_variants",
+        lambda: {"spec": SPEC(), "trials": list(TRIALS()), "variants": {"m": {"mass": 1e4}}},
+        spec="obj:SpecSheet",
+        trials="obj:FieldTrial[]",
+        variants="skip",
+        drawbar_angle="scalar",
+        sample=6,
+    )
+    fv = functools.cache(lambda: tl.field.field_variants(SPEC(), TRIALS(), {}))
+    meth(g, "tractorlib.field.FieldVariants", "table", fv)
+    meth(g, "tractorlib.field.FieldVariants", "text", fv)
 
 
 def t_():

@@ -427,3 +427,17 @@ def test_spec_sheet_type_checks():
     with pytest.raises(InputError, match="travel_speeds"):
         dataclasses.replace(s, travel_speeds=(2.0,))
     assert isinstance(s, SpecSheet)
+
+
+def test_field_variants_rebuild_the_tractor():
+    from tractorlib.field import field_variants
+
+    spec, trials = load_spec(TX58_SPEC), load_field_trials(KIM2022)
+    fv = field_variants(spec, trials, {"heavy": {"mass": 4072.0}, "steep": {"drawbar_angle": 0.2}})
+    heavy = tractor_from_spec(dataclasses.replace(spec, mass=4072.0)).tractor
+    assert fv.comparisons[1].slip == pytest.approx(compare_field(heavy, trials).slip)
+    base = tractor_from_spec(spec).tractor
+    assert fv.comparisons[2].slip == pytest.approx(compare_field(base, trials, 0.2).slip)
+    assert "mean error" in fv.text()
+    with pytest.raises(InputError, match="wheel_base"):
+        field_variants(spec, trials, {"x": {"wheel_base": 2.0}})

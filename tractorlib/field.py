@@ -43,7 +43,15 @@ from .errors import InputError
 from .spec import DATA
 from .tractor import Tractor
 
-__all__ = ["FieldTrial", "FieldComparison", "load_field_trials", "compare_field", "KIM2022"]
+__all__ = [
+    "FieldTrial",
+    "FieldComparison",
+    "FieldVariants",
+    "load_field_trials",
+    "compare_field",
+    "field_variants",
+    "KIM2022",
+]
 
 #: Kim et al. (2022), TX58 on three soils (top-level ``data/`` of a checkout).
 KIM2022 = DATA / "kim2022.toml"
@@ -274,3 +282,98 @@ def compare_field(tractor, trials, drawbar_angle=0.0, cone_index_factor=1.0):
     for a in arrays:
         a.setflags(write=False)
     return FieldComparison(tuple(trials), *arrays, k)
+
+
+@dataclass(frozen=True)
+class FieldVariants:
+    """The field comparison repeated with the spec sheet's unreported values changed.
+
+    Attributes
+    ----------
+    labels : tuple of str -- one per variant (the first is the sheet as it is, "as assumed")
+    comparisons : tuple of FieldComparison
+    """
+
+    labels: tuple
+    comparisons: tuple
+
+    def table(self):
+        """Rows of dicts: the variant, then per soil the predicted slip and tractive
+        efficiency, and the mean relative slip error over the soils."""
+        out = []
+        for label, c in zip(self.labels, self.comparisons):
+            row = {"variant": label}
+            for r in c.table():
+                row[f"slip {r['soil']}"] = r["slip_model"]
+                row[f"TE {r['soil']}"] = r["tractive_efficiency_model"]
+            errs = [r["slip_rel_error"] for r in c.table()]
+            row["mean slip error"] = float(np.mean(errs))
+            out.append(row)
+        return out
+
+    def text(self):
+        """The table as text: predicted slip % per soil, then the mean relative error."""
+        soils = [tr.soil for tr in self.comparisons[0].trials]
+        measured = " ".join(f"{100 * tr.slip:>10.3g}" for tr in self.comparisons[0].trials)
+        head = f"{'variant':28s} " + " ".join(f"{s[:10]:>10s}" for s in soils) + "  mean error"
+        lines = [head, f"{'measured slip %':28s} {measured}"]
+        for row in self.table():
+            cells = " ".join(f"{100 * row[f'slip {s}']:>10.3g}" for s in soils)
+            lines.append(f"{row['variant'][:28]:28s} {cells}  {row['mean slip error']:+10.1%}")
+        return "\n".join(lines)
+
+
+def field_variants(spec, trials, variants, drawbar_angle=0.0):
+    """:func:`compare_field` for the spec-built tractor and for each variant of its sheet.
+
+    Parameters
+    ----------
+    spec : SpecSheet
+    trials : list of FieldTrial
+    variants : dict
+        Label -> a dict of :class:`~tractorlib.spec.SpecSheet` fields to change (for
+        example ``{"mass 4072 kg": {"mass": 4072.0}}``); the key ``"drawbar_angle"`` (rad)
+        changes the pull's angle instead.
+    drawbar_angle : float
+        rad, for the sheet as it is and every variant that does not set its own.
+
+    Returns
+    -------
+    FieldVariants
+
+    Examples
+    --------
+    >>> from tractorlib.spec import TX58_SPEC, load_spec
+    >>> fv = field_variants(load_spec(TX58_SPEC), load_field_trials(KIM2022),
+    ...                     {"mass 4072 kg": {"mass": 4072.0}})
+    >>> fv.labels
+    ('as assumed', 'mass 4072 kg')
+    """
+    import dataclasses
+
+    from .spec import SpecSheet, tractor_from_spec
+
+    v.instance("spec", spec, SpecSheet, "a SpecSheet")
+    if not isinstance(variants, dict):
+        raise InputError("variants", v._describe(variants), "a dict label -> field changes")
+    labels, out = (
+        ["as assumed"],
+        [compare_field(tractor_from_spec(spec).tractor, trials, drawbar_angle)],
+    )
+    names = {f.name for f in dataclasses.fields(SpecSheet)} | {"drawbar_angle"}
+    for label, changes in variants.items():
+        if not isinstance(label, str) or not isinstance(changes, dict):
+            raise InputError("variants", v._describe(variants), "a dict str -> dict")
+        bad = set(changes) - names
+        if bad:
+            raise InputError(
+                "variants",
+                v._describe(variants),
+                f"changes of SpecSheet fields or drawbar_angle ({sorted(bad)} are neither)",
+            )
+        changes = dict(changes)
+        angle = changes.pop("drawbar_angle", drawbar_angle)
+        t = tractor_from_spec(dataclasses.replace(spec, **changes)).tractor
+        labels.append(label)
+        out.append(compare_field(t, trials, angle))
+    return FieldVariants(tuple(labels), tuple(out))
