@@ -9,7 +9,7 @@ each tyre's dimensions and load--deflection law, the rolling radii, the hitch po
 estimate in :attr:`SpecTractor.assumptions`; :func:`spec_sensitivity` shows how much each
 one moves the main answers (drawbar-pull limits, the operating point, the bounce--pitch
 frequencies) when it is changed by +-20 %. :func:`load_spec` reads the same fields from a
-short TOML file (``data/homework_spec.toml``, ``data/tx58_spec.toml``).
+short TOML file (``tractorlib/data/homework_spec.toml``, ``data/tx58_spec.toml``).
 
 The rules for what a sheet does not give
 ----------------------------------------
@@ -92,7 +92,8 @@ __all__ = [
 DRIVES = ("2WD", "MFWD", "4WD")
 #: The top-level ``data/`` folder of a checkout (spec sheets and field data; not installed).
 DATA = Path(__file__).resolve().parent.parent / "data"
-HOMEWORK_SPEC = DATA / "homework_spec.toml"
+#: The homework tractor's spec sheet (ships with the package, beside the full data file).
+HOMEWORK_SPEC = Path(__file__).resolve().parent / "data" / "homework_spec.toml"
 TX58_SPEC = DATA / "tx58_spec.toml"
 
 #: Each rule for a value the sheet may leave out: (default, unit, rule, how +-20 % applies).
@@ -1070,7 +1071,7 @@ HOMEWORK_GIVENS = MappingProxyType({"raised_hitch": 0.300, "cornering_stiffness"
 def homework_round_trip():
     """Every homework answer from the spec-built tractor next to the full data file's.
 
-    The tractor of ``data/homework_spec.toml`` (spec-sheet fields only) gets the problems'
+    The tractor of ``tractorlib/data/homework_spec.toml`` (spec-sheet fields only) gets the problems'
     own givens (:data:`HOMEWORK_GIVENS`), then :func:`tractorlib.homework.solve_all` runs on
     it and on the data-file tractor.
 

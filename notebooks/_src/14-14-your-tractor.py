@@ -55,7 +55,7 @@ except tl.InputError as err:
 # %% [markdown]
 # ## A spec sheet
 #
-# `data/homework_spec.toml` holds the homework tractor as a brochure would give it: mass,
+# `tractorlib/data/homework_spec.toml` holds the homework tractor as a brochure would give it: mass,
 # wheelbase, front axle load, drive, tyre sizes, the engine's torque table, gear ratios,
 # drawbar height. No weighing with the front raised, no pendulum, no tyre rows.
 # `tractor_from_spec` builds the tractor and lists every value it had to estimate:
