@@ -19,21 +19,21 @@ tractor, no published rule was to hand offline, so each is the homework tractor'
 is flagged as such: a tractor built from the homework's spec sheet therefore recovers
 these by construction (the round trip tests the tyre rules and the rest, not these).
 
-``cg_height``      CG above the ground = 1.215 x rear rolling radius (homework: 1.2146)
-``pitch_inertia``  radius of gyration about the CG = 0.62 x wheelbase (homework: 0.6225)
-``rear_wheel_mass`` each rear wheel 221 kg/m^3 x b d^2 (homework: 357.9 kg for the
-                   18.4R42), its inertia m (0.62 d/2)^2 (homework: 120.1 kg m^2)
-``hitch_height``   0.62 x rear rolling radius above the ground (homework: 0.622)
-``hitch_behind``   0.34 x wheelbase behind the rear axle (homework: 0.339)
-``efficiency``     0.85, the homework's drive-line efficiency (problem 14.5(c))
-``front_lead``     0.02 for a driven front axle (MFWD tractors are geared with a small
-                   lead, commonly 1--5 %)
-``torque_rise``    0.25 (tractor diesels usually give 25--40 %; the low end)
-``peak_torque_speed`` 0.65 x rated speed, also the lowest running speed
-                   (``tractorlib/data/README.md``: the usual 55--65 % lugging range)
-``high_idle``      1.10 x rated speed (governor regulation about 10 %; homework 1.116)
-``travel_speed``   no gears on the sheet: one gear of 7 km/h at rated engine speed
-                   (a usual tillage speed)
+* ``cg_height``: CG above the ground = 1.215 x rear rolling radius (homework: 1.2146);
+* ``pitch_inertia``: radius of gyration about the CG = 0.62 x wheelbase (homework: 0.6225);
+* ``rear_wheel_mass``: each rear wheel 221 kg/m^3 x b d^2 (homework: 357.9 kg for the
+  18.4R42), its inertia m (0.62 d/2)^2 (homework: 120.1 kg m^2);
+* ``hitch_height``: 0.62 x rear rolling radius above the ground (homework: 0.622);
+* ``hitch_behind``: 0.34 x wheelbase behind the rear axle (homework: 0.339);
+* ``efficiency``: 0.85, the homework's drive-line efficiency (problem 14.5(c));
+* ``front_lead``: 0.02 for a driven front axle (MFWD tractors are geared with a small
+  lead, commonly 1--5 %);
+* ``torque_rise``: 0.25 (tractor diesels usually give 25--40 %; the low end);
+* ``peak_torque_speed``: 0.65 x rated speed, also the lowest running speed
+  (``tractorlib/data/README.md``: the usual 55--65 % lugging range);
+* ``high_idle``: 1.10 x rated speed (governor regulation about 10 %; homework 1.116);
+* ``travel_speed``: no gears on the sheet: one gear of 7 km/h at rated engine speed (a
+  usual tillage speed).
 
 How a +-20 % change is applied: a value ``x`` becomes ``x (1 +- 0.2)``, except for a
 quantity bounded above by 1 (``efficiency``, ``rolling_factor``) whose complement
