@@ -48,8 +48,10 @@ from .errors import InputError
 from .results import scalar_or_array
 from .tractor import Tractor
 
-__all__ = ["SoilCalibration", "calibrate_soil", "MEASURES"]
+__all__ = ["SoilCalibration", "calibrate_soil", "MEASURES", "CONE_INDEX_MAX"]
 
+#: Largest cone index a point may give, Pa (100 MPa: beyond any soil; a unit mistake).
+CONE_INDEX_MAX = 1e8
 #: What the measured values are: rear slip (fraction) or travel speed (m/s).
 MEASURES = ("slip", "speed")
 
@@ -106,11 +108,13 @@ def _points(drawbar_pull, measured, cone_index, measure):
         meas = np.asarray(v.in_range("measured", measured, 0.0, 50.0, "m/s", lo_open=True), float)
     if meas.shape != pulls.shape:
         raise InputError(
-            "measured",
-            v._describe(measured),
-            f"one value per pull ({pulls.size} pulls, {meas.size} values)",
+            "drawbar_pull",
+            v._describe(drawbar_pull),
+            f"one pull per measured value ({pulls.size} pulls, {meas.size} values in measured)",
         )
-    ci = np.asarray(v.positive("cone_index", cone_index, "Pa"), dtype=float)
+    ci = np.asarray(
+        v.in_range("cone_index", cone_index, 0.0, CONE_INDEX_MAX, "Pa", lo_open=True), float
+    )
     if ci.ndim > 1 or (ci.ndim == 1 and ci.shape != pulls.shape):
         raise InputError("cone_index", v._describe(cone_index), "one value, or one per pull", "Pa")
     return pulls, meas, np.broadcast_to(ci, pulls.shape)
@@ -136,7 +140,7 @@ def calibrate_soil(
     measured : array_like
         The measured rear slips (0 <= s < 1) or travel speeds (m/s), one per pull.
     cone_index : float or array_like
-        The measured cone index, Pa (one, or one per point).
+        The measured cone index, Pa, 0 < CI <= 1e8 (one, or one per point).
     measure : {"slip", "speed"}
         What ``measured`` is.
     gear : int or None
