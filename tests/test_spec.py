@@ -441,3 +441,36 @@ def test_field_variants_rebuild_the_tractor():
     assert "mean error" in fv.text()
     with pytest.raises(InputError, match="wheel_base"):
         field_variants(spec, trials, {"x": {"wheel_base": 2.0}})
+
+
+def test_the_field_pages_words_still_hold():
+    """Notebook 14-14 states in words what its numbers show; if the model changes, this
+    says the words need a look: the slip is under-predicted on every soil under every
+    variant tried, by more than any variant moves it, and one effective cone index fits the
+    three soils at least as well as a factor on the measured ones."""
+    from tractorlib.field import field_variants
+
+    spec, trials = load_spec(TX58_SPEC), load_field_trials(KIM2022)
+    fv = field_variants(
+        spec,
+        trials,
+        {
+            "share": {"front_share": 0.35},
+            "mass": {"mass": 4072.0},
+            "pressure": {"front_inflation": 192e3, "rear_inflation": 144e3},
+            "hitch": {"hitch_height": 0.6},
+            "lead": {"front_lead": 0.0},
+            "angle": {"drawbar_angle": math.radians(10)},
+        },
+    )
+    base = fv.comparisons[0]
+    measured = np.array([tr.slip for tr in trials])
+    for c in fv.comparisons:
+        assert np.all(c.slip < measured)
+        assert np.max(np.abs(c.slip - base.slip)) < np.min(measured - base.slip)
+    t = tractor_from_spec(spec).tractor
+    pulls, slips = [tr.drawbar_pull for tr in trials], measured
+    ci = [tr.cone_index for tr in trials]
+    on_measured = calibrate_soil(t, pulls, slips, ci, bounds=(0.01, 10.0))
+    one_value = calibrate_soil(t, pulls, slips, [np.mean(ci)] * 3, bounds=(0.01, 10.0))
+    assert one_value.rms <= on_measured.rms
