@@ -474,3 +474,13 @@ def test_the_field_pages_words_still_hold():
     on_measured = calibrate_soil(t, pulls, slips, ci, bounds=(0.01, 10.0))
     one_value = calibrate_soil(t, pulls, slips, [np.mean(ci)] * 3, bounds=(0.01, 10.0))
     assert one_value.rms <= on_measured.rms
+
+
+def test_field_variants_take_the_builders_assumptions():
+    from tractorlib.field import field_variants
+
+    spec, trials = load_spec(TX58_SPEC), load_field_trials(KIM2022)
+    fv = field_variants(spec, trials, {"stiff": {"deflection_ratio": 0.15}})
+    stiff = tractor_from_spec(spec, {"deflection_ratio": 0.15}).tractor
+    assert fv.comparisons[1].slip == pytest.approx(compare_field(stiff, trials).slip)
+    assert not np.allclose(fv.comparisons[1].slip, fv.comparisons[0].slip)

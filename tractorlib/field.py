@@ -332,8 +332,10 @@ def field_variants(spec, trials, variants, drawbar_angle=0.0):
     trials : list of FieldTrial
     variants : dict
         Label -> a dict of :class:`~tractorlib.spec.SpecSheet` fields to change (for
-        example ``{"mass 4072 kg": {"mass": 4072.0}}``); the key ``"drawbar_angle"`` (rad)
-        changes the pull's angle instead.
+        example ``{"mass 4072 kg": {"mass": 4072.0}}``), or values of the builder's
+        assumptions (:data:`tractorlib.spec.ASSUMED`, passed as ``overrides``, e.g.
+        ``{"deflection_ratio": 0.18}``); the key ``"drawbar_angle"`` (rad) changes the pull's
+        angle instead.
     drawbar_angle : float
         rad, for the sheet as it is and every variant that does not set its own.
 
@@ -360,7 +362,9 @@ def field_variants(spec, trials, variants, drawbar_angle=0.0):
         ["as assumed"],
         [compare_field(tractor_from_spec(spec).tractor, trials, drawbar_angle)],
     )
-    names = {f.name for f in dataclasses.fields(SpecSheet)} | {"drawbar_angle"}
+    from .spec import ASSUMED
+
+    names = {f.name for f in dataclasses.fields(SpecSheet)} | {"drawbar_angle"} | set(ASSUMED)
     for label, changes in variants.items():
         if not isinstance(label, str) or not isinstance(changes, dict):
             raise InputError("variants", v._describe(variants), "a dict str -> dict")
@@ -369,11 +373,14 @@ def field_variants(spec, trials, variants, drawbar_angle=0.0):
             raise InputError(
                 "variants",
                 v._describe(variants),
-                f"changes of SpecSheet fields or drawbar_angle ({sorted(bad)} are neither)",
+                f"changes of SpecSheet fields, assumptions of tractorlib.spec.ASSUMED or "
+                f"drawbar_angle ({sorted(bad)} are none of these)",
             )
         changes = dict(changes)
         angle = changes.pop("drawbar_angle", drawbar_angle)
-        t = tractor_from_spec(dataclasses.replace(spec, **changes)).tractor
+        sheet = {f.name for f in dataclasses.fields(SpecSheet)}
+        overrides = {k: changes.pop(k) for k in list(changes) if k not in sheet}
+        t = tractor_from_spec(dataclasses.replace(spec, **changes), overrides).tractor
         labels.append(label)
         out.append(compare_field(t, trials, angle))
     return FieldVariants(tuple(labels), tuple(out))

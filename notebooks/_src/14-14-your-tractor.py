@@ -165,8 +165,9 @@ for r in comp.table():
 #
 # The same comparison with each unreported value changed: the axle split, the inflation
 # pressures, the hitch height, the mass (the paper gives 3894 kg in its text and 4072 kg in
-# its Table 1), the front lead, and a drawbar angle (the plough is mounted, so the pull is
-# not level).
+# its Table 1), the front lead, a drawbar angle (the plough is mounted, so the pull is
+# not level), and the builder's own tyre rules (the deflection at the rated load, the aspect
+# ratio of the inch sizes).
 
 # %%
 variants = {
@@ -180,6 +181,10 @@ variants = {
     "front lead 0": {"front_lead": 0.0},
     "front lead 5 %": {"front_lead": 0.05},
     "drawbar angle 10 deg": {"drawbar_angle": 10 * deg},
+    "tyre deflection -20 %": {"deflection_ratio": 0.8 * 0.22},
+    "tyre deflection +20 %": {"deflection_ratio": 1.2 * 0.22},
+    "aspect ratio 0.80": {"aspect_ratio": 0.80},
+    "aspect ratio 0.90": {"aspect_ratio": 0.90},
 }
 fv = field.field_variants(tx.spec, trials, variants)
 print(fv.text())
@@ -263,8 +268,8 @@ print("measured cone index improves the fit over one value for all:", cal.rms < 
 # * With the paper's tractor and every assumption we tried, the textbook Brixius relations
 #   **under-predict the rear slip on all three soils**, by the range printed above, far
 #   outside the measured standard deviations. No single unreported value (axle split,
-#   inflation, hitch height, mass, lead, drawbar angle) closes the gap; each moves the
-#   predicted slip by much less than the error.
+#   inflation, hitch height, mass, lead, drawbar angle, tyre rules) closes the gap; each
+#   moves the predicted slip by much less than the error.
 # * The tractive efficiency is predicted closer, because near peak efficiency it changes
 #   slowly with slip; on the clay loam, where the measured slip is highest, the model's
 #   efficiency is too high as well.
