@@ -6,7 +6,6 @@ import subprocess
 import sys
 
 import nbformat
-import pytest
 
 import tractorlib.__main__ as cli
 from tractorlib.homework import problem_set, variant
@@ -68,21 +67,18 @@ def test_bad_problem_spec_is_one_line(capsys):
 
 def test_notebook_flag_calls_the_writer(capsys, monkeypatch, tmp_path):
     calls = []
-    monkeypatch.setattr(cli, "_personal_notebook", lambda: lambda s, p: calls.append((s, p)))
+    import tractorlib.homework.notebook as writer
+
+    def fake(seed, path, problems=None):
+        calls.append((seed, path, problems))
+
+    monkeypatch.setattr(writer, "personal_notebook", fake)
     code, out, err = run(capsys, "--variant", "9", "--notebook", str(tmp_path / "me.ipynb"))
-    assert code == 0 and calls == [(9, str(tmp_path / "me.ipynb"))] and "wrote" in err
-
-
-def test_notebook_flag_without_a_writer_is_one_line(capsys, monkeypatch, tmp_path):
-    monkeypatch.setattr(cli, "_personal_notebook", lambda: None)
-    code, _, err = run(capsys, "--variant", "9", "--notebook", str(tmp_path / "me.ipynb"))
-    assert code == 2 and err.count("\n") == 1 and "personal_notebook" in err
+    assert code == 0 and calls == [(9, str(tmp_path / "me.ipynb"), None)] and "wrote" in err
 
 
 def test_notebook_flag_writes_a_notebook(tmp_path):
-    """Skips ONLY while tractorlib.homework.notebook.personal_notebook does not exist."""
-    if cli._personal_notebook() is None:
-        pytest.skip("tractorlib.homework.notebook.personal_notebook is not in this build")
+    """--notebook writes a valid personal notebook (homework.notebook.personal_notebook)."""
     path = tmp_path / "me.ipynb"
     res = subprocess.run(
         [sys.executable, "-m", "tractorlib", "homework", "--variant", "9", "--notebook", str(path)],

@@ -37,32 +37,16 @@ def _answer_lines(v, ids):
     return ["  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows]
 
 
-def _personal_notebook():
-    """i19-student's writer, if this build has it (None otherwise)."""
-    try:
-        from .homework.notebook import personal_notebook
-    except ImportError:
-        return None
-    return personal_notebook
-
-
 def problem_set_homework(args):
     """A personal problem set: the statements with the variant's numbers; the answers
     only with --answers; --notebook FILE writes the self-study notebook."""
-    from .errors import InputError
     from .homework import problem_set, variant
 
     ps = problem_set(args.problems, args.variant)
     if args.notebook:
-        writer = _personal_notebook()
-        if writer is None:
-            raise InputError(
-                "--notebook",
-                args.notebook,
-                "available once tractorlib.homework.notebook.personal_notebook exists "
-                "(this build has no personal-notebook writer)",
-            )
-        writer(args.variant, args.notebook)
+        from .homework.notebook import personal_notebook
+
+        personal_notebook(args.variant, args.notebook, problems=args.problems)
         print(f"wrote {args.notebook} (variant {args.variant})", file=sys.stderr)
         if not args.json and not args.answers:
             return 0

@@ -262,7 +262,7 @@ check("14.5b.traction_sufficient", ...)  # True or False
 check("14.5b.slip", ...)  # no unit
 
 # %%
-check("14.5c.torque_sufficient_gear3", ...)  # True or False
+check("14.5c.torque_sufficient", ...)  # True or False
 
 # %%
 check("14.5c.engine_speed", ...)  # in rpm

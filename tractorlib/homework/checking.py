@@ -106,17 +106,6 @@ def tolerance(answer, value):
     return max(REL_TOL * abs(value), digits)
 
 
-# Kept for the modules that still import the old private names (notebook, classroom):
-# use core.find_answer, core.as_number, core.as_verdict and variants.as_variant instead.
-_as_variant = as_variant
-_number = as_number
-_verdict = as_verdict
-
-
-def _answer(v, answer_id):
-    return find_answer(v.answers, answer_id)
-
-
 def _what_was_given(value):
     if isinstance(value, (str, bytes)):
         return f"the text {value!r}"

@@ -31,7 +31,8 @@ import nbformat
 
 from .. import _validate as _v
 from ..errors import InputError
-from .checking import _answer, check_assignment, check_student, seed_for
+from .checking import check_assignment, check_student, seed_for
+from .core import find_answer
 from .reveal import split_solutions
 from .statements import STATEMENTS, statement, vehicle
 from .variants import variant
@@ -285,7 +286,7 @@ def key_table(v, ids=None):
     elif not isinstance(ids, (list, tuple)) or not all(isinstance(a, str) for a in ids):
         raise InputError("ids", _v._describe(ids), "a list of answer ids")
     for aid in ids:
-        _answer(v, aid)
+        find_answer(v.answers, aid)
     rows = ["| answer | value | unit |", "|---|---|---|"]
     for aid in ids:
         a = v.answers[aid]
