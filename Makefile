@@ -41,6 +41,23 @@ lint: $(STAMP)
 check: $(STAMP)
 	$(BIN)/python -m pytest -m "not browser and not slow and not book" $(PYTEST_ARGS) tests tractorlib
 
+## make check-oldest: the quick loop (`make check`'s selection) in a second venv, .venv-oldest,
+## with every declared dependency at exactly its floor (.ci/oldest_constraints.py turns each
+## `>=X` in pyproject.toml into `==X`): the floors are promises, this keeps them.
+OLDEST       := .venv-oldest
+OLDEST_STAMP := $(OLDEST)/.installed-stamp
+$(OLDEST_STAMP): pyproject.toml .ci/oldest_constraints.py
+	test -x $(OLDEST)/bin/python || $(PYTHON) -m venv $(OLDEST)
+	$(OLDEST)/bin/python -m pip install --quiet --upgrade pip
+	$(OLDEST)/bin/python .ci/oldest_constraints.py > $(OLDEST)/constraints.txt
+	$(OLDEST)/bin/python -m pip install --quiet -c $(OLDEST)/constraints.txt -e '.[test,notebooks]'
+	touch $(OLDEST_STAMP)
+
+.PHONY: check-oldest
+check-oldest: $(OLDEST_STAMP)
+	$(OLDEST)/bin/python -m pip list --format=freeze > $(OLDEST)/installed.txt
+	$(OLDEST)/bin/python -m pytest -m "not browser and not slow and not book" $(PYTEST_ARGS) tests tractorlib
+
 ## make homework: every homework answer, book vs computed
 homework: $(STAMP)
 	$(BIN)/python -m tractorlib homework
@@ -50,7 +67,7 @@ bench: $(STAMP)
 	@for b in benchmarks/*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
 
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis book/_build tests/artifacts
+	rm -rf $(VENV) $(OLDEST) .pytest_cache .hypothesis book/_build tests/artifacts
 
 ## make notebooks: rebuild notebooks/*.ipynb from notebooks/_src/ and execute them in place
 ## (jupyter nbconvert --execute --inplace), printing each notebook's run time

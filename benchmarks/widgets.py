@@ -8,7 +8,8 @@ Agg rendering of the figure (cached background plus the artists that move) and t
 encoding that is sent to the browser. The time of each update is taken from
 ``App.timings`` (``time.perf_counter`` around the whole update).
 
-Prints ONE JSON object: app name -> median time in ms. Target (issue 10): <= 20 ms each.
+Prints ONE JSON object: app name -> median time in ms. Target: <= ``TARGET_MS`` each
+(docs/DECISIONS.md, "Widget frame budget"); ``pytest -m benchmark`` asserts it.
 
 Usage: ``python benchmarks/widgets.py``
 """
@@ -26,6 +27,7 @@ import numpy as np  # noqa: E402
 from tractorlib import widgets  # noqa: E402
 
 STEPS = 8
+TARGET_MS = 20.0  # median update of each app, ms
 
 
 def _values(control):

@@ -30,3 +30,15 @@ def pytest_runtest_setup(item: pytest.Item) -> None:
     if chromium_required():
         pytest.fail(f"{reason} [CI=true: the browser tests must run in CI]", pytrace=False)
     pytest.skip(reason)
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Timing targets are opt-in: a ``benchmark`` test runs only when ``-m`` names the
+    marker (``pytest -m benchmark``, ``make bench``), never in ``make test`` or ``make
+    check``, whose results must not depend on how busy the machine is."""
+    if "benchmark" in (config.option.markexpr or ""):
+        return
+    timed = [item for item in items if item.get_closest_marker("benchmark") is not None]
+    if timed:
+        config.hook.pytest_deselected(items=timed)
+        items[:] = [item for item in items if item.get_closest_marker("benchmark") is None]

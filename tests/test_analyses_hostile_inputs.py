@@ -220,13 +220,23 @@ CASES = [
 def test_hostile_input_names_the_parameter(call, name, fragment):
     with warnings.catch_warnings():
         warnings.simplefilter("error", RuntimeWarning)
-        t0 = time.perf_counter()
         with pytest.raises(InputError) as err:
             call()
-        assert time.perf_counter() - t0 < 5.0
     plt.close("all")
     assert err.value.name == name, str(err.value)
     assert fragment in str(err.value), str(err.value)
+
+
+@pytest.mark.benchmark
+@pytest.mark.parametrize("call", [c[1] for c in CASES], ids=[c[0] for c in CASES])
+def test_hostile_input_is_refused_quickly(call):
+    """A refusal comes before any long computation (< 5 s even on a slow machine)."""
+    t0 = time.perf_counter()
+    with warnings.catch_warnings(), pytest.raises(InputError):
+        warnings.simplefilter("error", RuntimeWarning)
+        call()
+    plt.close("all")
+    assert time.perf_counter() - t0 < 5.0
 
 
 def test_weighing_relations_are_vectorised_and_scalar_calls_return_floats():
@@ -266,6 +276,7 @@ def test_no_stable_attitude_left_means_no_nan_and_no_warning():
         assert ok.status == "ok" and np.all(np.isfinite(ok.r))
 
 
+@pytest.mark.benchmark
 def test_longest_runs_stay_short():
     t0 = time.perf_counter()
     st.simulate_rearward_pitch(T, 0.0, 1e3, t_max=600.0, points=100_000, rtol=1e-12, atol=1e-15)

@@ -380,6 +380,7 @@ def test_study_reports_the_front_position_used(t):
     assert np.all(s.front_x == d.front_weights(0.0, t).x)
 
 
+@pytest.mark.benchmark
 def test_ballast_map_and_optimum_meet_the_benchmark_targets():
     """benchmarks/design.py's targets (100 x 100 map <= 200 ms, optimum_ballast <= 500 ms),
     best of three here: a silent fall-back to one solve per set-up (what happened when the

@@ -63,6 +63,7 @@ def test_lead_messages():
         compute_lead(0.5, 30e3)
 
 
+@pytest.mark.benchmark
 @pytest.mark.parametrize(
     "make, key, values",
     [
@@ -71,7 +72,8 @@ def test_lead_messages():
     ],
 )
 def test_latency(make, key, values):
-    """Compute plus render, median over slider moves (the pull fixed: sweeps cached)."""
+    """Compute plus render, median over slider moves (the pull fixed: sweeps cached).
+    A timing target: ``benchmark`` (run by ``make bench`` / ``pytest -m benchmark``)."""
     app = make()
     times = []
     for x in values:

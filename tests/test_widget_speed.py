@@ -1,9 +1,11 @@
-"""benchmarks/widgets.py's target (issue 10): every app's update (compute, move the
-artists, render, encode the PNG) has a median <= 20 ms on this machine.
+"""benchmarks/widgets.py's target: every app's update (compute, move the artists, render,
+encode the PNG) has a median <= ``TARGET_MS``.
 
-The benchmark moves every control through 8 values over its range; each value is new to
-the app (the drawbar sweep's cache is cleared first, so the figure is what a first visit
-to those settings costs, not a cache hit).
+A timing target, so marked ``benchmark``: deselected from ``make test`` and ``make check``
+(a busy machine is slow, not wrong); ``make bench`` or ``pytest -m benchmark`` runs it on a
+quiet machine. The benchmark moves every control through 8 values over its range; each
+value is new to the app (the drawbar sweep's cache is cleared first, so the figure is what a
+first visit to those settings costs, not a cache hit).
 """
 
 import importlib.util
@@ -14,7 +16,7 @@ import pytest
 from tractorlib import widgets
 
 BENCH = pathlib.Path(__file__).resolve().parent.parent / "benchmarks" / "widgets.py"
-TARGET_MS = 20.0
+pytestmark = pytest.mark.benchmark
 
 
 @pytest.fixture(scope="module")
@@ -33,4 +35,5 @@ def test_app_update_median_meets_the_target(bench, name):
     if sweep is not None and hasattr(sweep, "cache_clear"):
         sweep.cache_clear()
     ms = bench.bench(name)
-    assert ms <= TARGET_MS, f"{name}: median update {ms:.1f} ms > {TARGET_MS} ms"
+    target = bench.TARGET_MS
+    assert ms <= target, f"{name}: median update {ms:.1f} ms > {target} ms"
