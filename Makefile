@@ -62,9 +62,11 @@ check-oldest: $(OLDEST_STAMP)
 homework: $(STAMP)
 	$(BIN)/python -m tractorlib homework
 
-## make bench: benchmark scripts, each prints one JSON object
+## make bench: benchmark scripts, each prints one JSON object; then the timing targets
+## (tests marked `benchmark`, never part of `make test` or `make check`). On a quiet machine.
 bench: $(STAMP)
 	@for b in benchmarks/*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
+	$(BIN)/python -m pytest -m benchmark -q $(PYTEST_ARGS) tests
 
 clean:
 	rm -rf $(VENV) $(OLDEST) .pytest_cache .hypothesis book/_build tests/artifacts

@@ -285,6 +285,21 @@ async (id) => {
 """
 
 
+#: Deadline (ms) for any page event the browser tests wait for: generous, because a busy
+#: machine (a book build and a notebook server beside the tests) can take tens of seconds.
+PAGE_TIMEOUT = 180_000
+
+#: What a book page has finished doing after its ``load`` event (awaited): MathJax (loaded
+#: from the book, offline) done with its first typesetting and the web fonts in; then
+#: IMAGES_DONE: every image loaded or failed (a broken one is left to the probe to report).
+#: The tests wait for these events, never for network silence or a fixed time.
+PAGE_SETTLED = """async () => {
+  if (window.MathJax && MathJax.startup && MathJax.startup.promise) await MathJax.startup.promise;
+  if (document.fonts) await document.fonts.ready;
+}"""
+IMAGES_DONE = "() => Array.from(document.images).every(i => i.complete)"
+
+
 def open_browser(playwright):
     """Launch the Debian Chromium headless (never a downloaded browser)."""
     return playwright.chromium.launch(
@@ -323,8 +338,10 @@ def inspect_page(
         "requestfailed",
         lambda r: report.failed.append(f"{r.url} {r.failure}") if r.url.startswith(root) else None,
     )
+    page.set_default_timeout(PAGE_TIMEOUT)
     page.goto(report.url, wait_until="load")
-    page.wait_for_load_state("networkidle")
+    page.evaluate(PAGE_SETTLED)
+    page.wait_for_function(IMAGES_DONE)
     report.dom = page.evaluate(DOM_PROBE)
     if report.dom["animations"]:
         report.dom["animation_step"] = page.evaluate(
@@ -367,6 +384,7 @@ def open_page(browser, path: Path | None, html_dir: Path = HTML, viewport=(1280,
 
     context.route("**/*", route)
     page = context.new_page()
+    page.set_default_timeout(PAGE_TIMEOUT)
     page.on(
         "console", lambda m: report.console_errors.append(m.text) if m.type == "error" else None
     )

@@ -129,7 +129,10 @@ def test_lab_runs_notebook_and_slider_changes_image(lab, page):
         return i.complete && i.naturalWidth > 300; }}""")
     page.wait_for_function("""() => window.jupyterapp.shell.currentWidget.sessionContext.session
         .kernel.status === 'idle'""")
-    page.wait_for_timeout(500)
+    # the new figure decoded and painted (two animation frames), not a fixed pause
+    page.evaluate(f"""async () => {{
+        await document.querySelector('{APP} img.tractorlib-figure').decode();
+        await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))); }}""")
     after_png = img.screenshot(path=str(ARTIFACTS / "lab_14-04_widget_after.png"))
     page.screenshot(path=str(ARTIFACTS / "lab_14-04_after.png"), full_page=False)
     assert after_png != before_png, "the figure did not change when the slider moved"

@@ -1,8 +1,9 @@
-"""The offline explorers, the phone layout, search and the sizes of the built book (issue 12).
+"""The offline explorers, the phone layout, search and the sizes of the built book.
 
 * each app page (the six of the chapter and the two of 14.13) carries an explorer; headless Chromium (network cut) moves every
   explorer slider with the keyboard to its min, max and a middle value, and checks that the
-  frame changes within 100 ms and that the readouts say the slider's value;
+  frame changes and that the readouts say the slider's value (the frame delays go to
+  ``tests/artifacts/explorer-delays.json``; the 100 ms target is a ``benchmark`` test);
 * the frames at three grid points per app are pixel-identical to the live app's PNG;
 * every page at a 375 x 812 viewport: no page wider than the screen, no display equation
   whose left or right edge cannot be scrolled into view;
@@ -25,6 +26,7 @@ from book_helpers import (
     ARTIFACTS,
     BOOK,
     HTML,
+    PAGE_TIMEOUT,
     PHONE_PROBE,
     book_is_stale,
     build_book,
@@ -107,9 +109,13 @@ def _press_and_wait(page, root, input_id, key, before):
     page.wait_for_function(
         "([r, f]) => r.dataset.shown === r.dataset.frame && Number(r.dataset.frame) !== f",
         arg=[root, before],
-        timeout=5000,
+        timeout=PAGE_TIMEOUT,
     )
     return root.evaluate(STATE)
+
+
+#: The explorer's target: a key press shows its frame within this many ms (a benchmark).
+FRAME_TARGET_MS = 100.0
 
 
 @pytest.mark.book
@@ -117,7 +123,31 @@ def _press_and_wait(page, root, input_id, key, before):
 @pytest.mark.slow
 @pytest.mark.parametrize("app", list(APP_PAGES))
 def test_explorer_sliders_with_the_keyboard(book, browser, app):
-    """Home / End / arrow keys move each slider; the frame follows within 100 ms."""
+    """Home / End / arrow keys move each slider; the frame and the readouts follow."""
+    delays = _drive_sliders(book, browser, app)
+    assert delays and min(delays) >= 0, delays  # the frame came after the key press
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    record = ARTIFACTS / "explorer-delays.json"
+    seen = json.loads(record.read_text()) if record.exists() else {}
+    seen[app] = sorted(round(d, 1) for d in delays)
+    record.write_text(json.dumps(seen, indent=1))
+
+
+@pytest.mark.benchmark
+@pytest.mark.book
+@pytest.mark.browser
+@pytest.mark.slow
+@pytest.mark.parametrize("app", list(APP_PAGES))
+def test_explorer_frame_follows_the_key_within_the_target(book, browser, app):
+    """The timing target (``pytest -m benchmark``, on a quiet machine): every frame is
+    shown within FRAME_TARGET_MS of its key press."""
+    delays = _drive_sliders(book, browser, app)
+    assert max(delays) < FRAME_TARGET_MS, f"{app}: frame delays (ms) {sorted(delays)[-5:]}"
+
+
+def _drive_sliders(book, browser, app):
+    """Move every slider of *app*'s explorer by keyboard, checking frame and readouts after
+    each key; return the delays (ms) from each key press to its frame being shown."""
     page_path = _page(book, APP_PAGES[app])
     with open_page(browser, page_path, book) as (page, report):
         root = page.locator(f'.tl-explorer[data-explorer="{app}"]').element_handle()
@@ -156,7 +186,7 @@ def test_explorer_sliders_with_the_keyboard(book, browser, app):
         root.screenshot(path=str(ARTIFACTS / f"explorer-{app}-moved.png"))
         assert report.blocked == [] and report.failed == [], (report.blocked, report.failed)
         assert report.console_errors == [], report.console_errors
-    assert delays and max(delays) < 100, f"{app}: frame delays (ms) {sorted(delays)[-5:]}"
+    return delays
 
 
 def _check_readouts(state):
@@ -248,11 +278,11 @@ def test_search_finds_equation_numbers_offline(book, browser, query):
     url = (book / "search.html").resolve().as_uri() + "?q=" + query.replace(" ", "+")
     with open_page(browser, None, book) as (page, report):
         page.goto(url, wait_until="load")
-        page.wait_for_selector("#search-results li", timeout=15000)
+        page.wait_for_selector("#search-results li", timeout=PAGE_TIMEOUT)
         page.wait_for_function(
             "() => Array.from(document.querySelectorAll('#search-results li'))"
             ".some(li => li.querySelector('p.context'))",
-            timeout=15000,
+            timeout=PAGE_TIMEOUT,
         )
         results = page.evaluate(
             "() => Array.from(document.querySelectorAll('#search-results li')).map(li => ({"

@@ -54,6 +54,12 @@ def test_notebook_opens_unmodified(page, notebook):
     assert page.locator(".jp-Dialog").count() == 0, "JupyterLab asked for a kernel"
     page.wait_for_function("""() => { const w = window.jupyterapp.shell.currentWidget;
         const s = w.sessionContext.session; return s && s.kernel && s.kernel.status === 'idle'; }""")
-    page.wait_for_timeout(1000)  # the kernel-info reply updates the metadata after 'idle'
+    # the kernel's info reply and kernelspec update the notebook's metadata after 'idle':
+    # wait for both (their promises), then one task, so that the panel's own handlers of
+    # them (registered first) have run
+    page.evaluate("""async () => {
+        const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+        await Promise.all([kernel.info, kernel.spec]);
+        await new Promise(r => setTimeout(r, 0)); }""")
     dirty = page.evaluate("() => window.jupyterapp.shell.currentWidget.context.model.dirty")
     assert dirty is False, f"{notebook.name} is marked modified on opening"
