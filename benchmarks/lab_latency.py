@@ -32,7 +32,7 @@ the file and closes the page.
 
 Prints ONE JSON object ``{app: {"median_ms", "worst_ms", "drag_updates_per_s",
 "last_frame_ms"}}`` on stdout; the load average of the machine before and after goes to
-stderr. Targets (issue 10): median <= 50 ms, worst <= 120 ms, >= 15 updates/s while
+stderr. Targets (docs/DECISIONS.md#frame-budget): median <= 50 ms, worst <= 120 ms, >= 15 updates/s while
 dragging, last frame within 150 ms of the last input.
 
 Usage: ``python benchmarks/lab_latency.py [app ...]`` (default: every app). It takes about
@@ -62,7 +62,7 @@ APPS = {
     "ride": "ride_app",
     "handling": "handling_app",
     "lateral_overturn": "lateral_overturn_app",
-    # beyond the chapter (notebook 14.13, issue 14): the set-up apps
+    # beyond the chapter (notebook 14.13): the set-up apps
     "ballast": "ballast_app",
     "lead": "lead_app",
 }

@@ -1,4 +1,4 @@
-"""Hostile input to the other analyses (issue 11): stability, ride, handling, measurement,
+"""Hostile input to the other analyses (docs/DECISIONS.md#input-policy): stability, ride, handling, measurement,
 and the drawings, plots and animations. Each call either raises the library's InputError
 naming the parameter as the caller spelled it, or returns finite numbers (or a non-"ok"
 status); none hangs, none leaks a foreign exception or a RuntimeWarning."""

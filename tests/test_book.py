@@ -1,4 +1,4 @@
-"""The static HTML book (issue #5): built offline, read offline, checked in headless Chromium.
+"""The static HTML book (docs/DECISIONS.md#offline-book): built offline, read offline, checked in headless Chromium.
 
 The module builds the book with ``make book`` (Sphinx warnings are errors) when it is missing
 or older than any notebook, library module or book source, then
@@ -425,7 +425,7 @@ def test_browser_tests_skip_without_chromium_but_fail_under_ci(ci):
 def test_homework_solutions_start_collapsed(book):
     """Every worked solution of the self-study homework is closed on the page: its words sit
     in closed ``<details>`` elements and its code in myst-nb's hidden cells, so a student can
-    try a problem before seeing it solved (issue 13)."""
+    try a problem before seeing it solved (docs/DECISIONS.md#homework-self-study)."""
     page = next(book.glob("notebooks/homework*.html")).read_text(encoding="utf-8")
     opened = [m.start() for m in re.finditer(r'<details class="tl-solution">', page)]
     closed = [m.start() for m in re.finditer(r"</details>", page)]

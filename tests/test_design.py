@@ -1,4 +1,4 @@
-"""The design layer (issue 14): ballast, ballast studies, optimum ballast, 4WD lead."""
+"""The design layer (docs/DECISIONS.md#design-layer): ballast, ballast studies, optimum ballast, 4WD lead."""
 
 import dataclasses
 import importlib.util
@@ -327,7 +327,7 @@ def test_tractor_fields_unchanged_by_zero_ballast(t):
     assert dataclasses.astuple(t2) == dataclasses.astuple(t)
 
 
-# ------------------------------------------------------------------ hostile input (issue 11)
+# ------------------------------------------ hostile input (docs/DECISIONS.md#input-policy)
 @pytest.mark.parametrize(
     "call, name",
     [

@@ -1,4 +1,4 @@
-"""The design layer's apps (issue 14): ballast and 4WD lead."""
+"""The design layer's apps (docs/DECISIONS.md#design-layer): ballast and 4WD lead."""
 
 import math
 import statistics

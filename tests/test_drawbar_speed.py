@@ -1,4 +1,4 @@
-"""The drawbar app's lazy pull sweep returns what the full sweep returns (issue 10).
+"""The drawbar app's lazy pull sweep returns what the full sweep returns (docs/DECISIONS.md#drawbar-sweep).
 
 :func:`tractorlib.widgets._drawbar_sweep._drawbar_sweep` solves only the pulls that can
 change its answer, usually in one vectorised call (see its module). Here it is compared,

@@ -148,7 +148,7 @@ def test_bump_response_frequencies_match_14_44(tractor, tire_model):
     expected = _frequencies_14_44(tractor)
     lib = np.sort(ride.natural_frequencies(tractor).frequency)
     assert lib == pytest.approx(expected, rel=1e-9)
-    assert fft_peaks == pytest.approx(expected, rel=0.02)  # zero-padded FFT peaks (issue: 2 %)
+    assert fft_peaks == pytest.approx(expected, rel=0.02)  # zero-padded FFT peaks (within 2 %)
     assert fit == pytest.approx(expected, rel=0.02)
     assert fit == pytest.approx(expected, rel=2e-3)  # what it actually achieves
 

@@ -1,4 +1,4 @@
-"""The simulations of section 14.3 under hostile input (issue 11).
+"""The simulations of section 14.3 under hostile input (docs/DECISIONS.md#input-policy).
 
 Every public function, method and constructor of ``dynamics``, ``planar``, ``simulation``,
 ``terrain_profiles`` and ``integration`` refuses bad input with an ``InputError`` naming the
@@ -26,7 +26,7 @@ def _finite(run):
     assert all(np.all(np.isfinite(x)) for x in run.channels.values())
 
 
-# ---------------------------------------------------------------- the cases of issue 11
+# ------------------------------------ the hostile cases (docs/DECISIONS.md#input-policy)
 ISSUE_11 = [
     ("drawbar_pull", lambda: dynamics.constant_pull(T, 1e30, 7)),
     ("ramp_time", lambda: dynamics.constant_pull(T, 30e3, 7, ramp_time=float("nan"))),

@@ -1,8 +1,8 @@
 """How closely the simulated steady pull (section 14.3) settles to the rigid statics (14.4-14.5).
 
-Issue 10 measured a settled rear slip 3.9e-4 (travel speed 4.6e-4 relative) away from
-``statics.operating_point`` for the 2WD homework tractor on a 10 deg slope, where the
-docstring promised 1e-4. The cause is a modelling difference, not the integration:
+A settled rear slip was measured (docs/DECISIONS.md#steady-pull-gap) 3.9e-4 (travel
+speed 4.6e-4 relative) away from ``statics.operating_point`` for the 2WD homework tractor
+on a 10 deg slope, where the docstring promised 1e-4. The cause is a modelling difference, not the integration:
 
 * the simulation's tractor stands on its tyres, so under the pull it sits pitched nose-up
   (rear tyres compressed, front tyres extended: 0.58 deg level, 0.93 deg on the slope); the
@@ -71,7 +71,7 @@ def test_settled_gap_to_statics_is_within_the_stated_bound(drive, slope_deg, sli
 def test_gap_is_the_tyre_compliance_not_the_integration():
     t = load_tractor()
     ds1, dv1, th1, run = _gap(t, 10)
-    assert abs(ds1) == pytest.approx(3.9e-4, rel=0.05)  # issue 10's figure, reproduced
+    assert abs(ds1) == pytest.approx(3.9e-4, rel=0.05)  # the measured figure, reproduced
     assert dv1 == pytest.approx(4.6e-4, rel=0.05)
     # numerics: 3x the settling time and a 100x tighter tolerance leave it unchanged
     m = run.model

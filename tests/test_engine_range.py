@@ -1,4 +1,4 @@
-"""The engine's operating range (issue 10, item 2): a lowest running speed, "stall" below it.
+"""The engine's operating range (docs/DECISIONS.md#honest-limits): a lowest running speed, "stall" below it.
 
 The book's linearised full-throttle curve runs down to 0 rpm; the data file gives the
 homework engine a lowest running speed (``[engine] lowest_speed_rpm``, see

@@ -1,4 +1,4 @@
-"""The homework package under hostile input (issue 11): what a student types is a message
+"""The homework package under hostile input (docs/DECISIONS.md#input-policy): what a student types is a message
 naming the answer, never a traceback; the caller's mistakes (ids, seeds, names, files) are
 the library's own errors naming the argument or the path."""
 

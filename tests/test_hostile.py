@@ -1,4 +1,4 @@
-"""Hostile input, across every public callable (issue 11).
+"""Hostile input, across every public callable (docs/DECISIONS.md#input-policy).
 
 * ``test_catalog_complete``: every public callable in the ``__all__`` of the covered modules
   (``hostile_catalog.COVERED_MODULES``), and every public method of their classes, has a

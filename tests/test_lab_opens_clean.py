@@ -1,4 +1,4 @@
-"""Every notebook opens in JupyterLab unmodified (issue 10).
+"""Every notebook opens in JupyterLab unmodified (docs/DECISIONS.md#notebooks-open-clean).
 
 A notebook whose stored metadata differ from what JupyterLab writes on opening (the
 kernelspec display name, say) is marked modified the moment it is opened, and a student

@@ -1,4 +1,4 @@
-"""`max_drawbar_pull` against a brute-force sweep of `operating_point` (issue 10, item 3).
+"""`max_drawbar_pull` against a brute-force sweep of `operating_point` (docs/DECISIONS.md#honest-limits).
 
 Over 500 random tractors (the homework tractor with its mass, CG, hitch, tyres scaled;
 2WD and 4WD with the front axle leading or lagging), soils (cone index 100-3000 kPa),

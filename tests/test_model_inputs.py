@@ -1,4 +1,4 @@
-"""The tractor model's constructors and variants under the input policy (issue 11).
+"""The tractor model's constructors and variants under the input policy (docs/DECISIONS.md#input-policy).
 
 Every public class of ``tractor.py`` and ``components.py`` (and ``load_tractor`` /
 ``load_tires`` arguments) refuses wrong types, lists for scalars, flags that are not

@@ -1,4 +1,4 @@
-"""No RuntimeWarning escapes the statics for hostile extremes (issue 11).
+"""No RuntimeWarning escapes the statics for hostile extremes (docs/DECISIONS.md#no-runtime-warnings).
 
 Absurd soils (cone index 1e-300 ... 1e300 Pa), pulls up to 1e308 N, slopes and drawbar
 angles at their limits and tyres near their section height, through every statics entry

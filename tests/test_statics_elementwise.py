@@ -1,4 +1,4 @@
-"""An array call of the statics equals the scalar calls of its elements (issue 10).
+"""An array call of the statics equals the scalar calls of its elements (docs/DECISIONS.md#elementwise-statics).
 
 Near the traction limit the status of a pull used to depend on the other pulls of the same
 call (alpha 15 deg, gear 3: 89.25 kN "traction" inside ``np.linspace(0, 95e3, n)`` and "ok"

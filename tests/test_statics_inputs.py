@@ -115,7 +115,7 @@ CASES = [
         "front_to_rear_ratio",
         "> 0",
     ),
-    # ---- the input policy of issue 11: types, shapes, the caller's names, None as None
+    # ---- the input policy (docs/DECISIONS.md#input-policy): types, shapes, the caller's names, None as None
     (
         "no tractor",
         lambda: solve_forces(None, 1e3),

@@ -1,5 +1,5 @@
 """``solve_forces(..., min_slip=...)``: the public way to solve 14.20 with an axle braking
-(issue 14: the design layer's 4WD lead study needs slips down to -0.5)."""
+(docs/DECISIONS.md#design-layer: the 4WD lead study needs slips down to -0.5)."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""Braking and below-mu0 cases are reported, not hidden in a plausible number (issue 10, item 4)."""
+"""Braking and below-mu0 cases are reported, not hidden in a plausible number (docs/DECISIONS.md#honest-limits)."""
 
 import numpy as np
 import pytest

@@ -293,7 +293,7 @@ def test_readouts_never_print_nan(name):
         assert "nan" not in text.lower().replace("nans", ""), (name, raw, text)
 
 
-# ------------------------------------------------------------------ hostile input (issue 11)
+# ------------------------------------------ hostile input (docs/DECISIONS.md#input-policy)
 #: (compute function, keyword arguments, the public name the error must start with)
 REFUSED = [
     (W.compute_operating_point, dict(gear=2.5), "gear"),

@@ -1,6 +1,6 @@
 """Input checks shared by every module. Each raises :class:`~tractorlib.errors.InputError`.
 
-The policy, decided once for the whole library (issue 11):
+The policy, decided once for the whole library (docs/DECISIONS.md#input-policy):
 
 * **Numbers** are ``int``, ``float``, numpy real scalars, and -- where a parameter is
   vectorised -- lists, tuples and numpy arrays of those. ``None``, strings (also numeric

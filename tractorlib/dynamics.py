@@ -28,7 +28,7 @@ importable from here (``tractorlib.dynamics.PlanarModel`` and so on):
 * :mod:`tractorlib.integration` -- the stepping of the solver, its events, and the bounds
   on durations, tolerances and sample counts that keep every run to a few seconds.
 
-Every scenario checks its inputs before it integrates (issue 11's policy, see
+Every scenario checks its inputs before it integrates (docs/DECISIONS.md#input-policy, see
 :mod:`tractorlib._validate`): an :class:`~tractorlib.errors.InputError` names the
 parameter, the value and the valid range stated in each docstring. ``**options`` are the
 other keywords of :class:`~tractorlib.planar.PlanarModel`; any other keyword is an error.

@@ -134,8 +134,8 @@ class _System:
         A point stops once its steps are below ``1e-13 W`` and ``1e-13`` (converged) or
         after ``iters`` steps; only the points still running are evaluated. A point's
         iterates, and whether it converged, therefore never depend on the other points
-        of the array (issue 10: near the traction limit a status used to change with
-        the sweep around it). Returns ``R_f``, ``s_r`` (shaped as given) and the mask of
+        of the array (docs/DECISIONS.md#elementwise-statics: near the traction limit a status used
+        to change with the sweep around it). Returns ``R_f``, ``s_r`` (shaped as given) and the mask of
         converged points.
         """
         tolR = 1e-13 * self.W

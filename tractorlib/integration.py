@@ -21,8 +21,8 @@ result finite:
   fails or its state stops being finite, stops there with status ``"undetermined"``; its
   ``events["undetermined_reason"]`` says why and ``events["undetermined_time"]`` where
   (the samples up to the last completed solver step are kept). The evaluation budget is
-  deterministic and is what bounds a run in practice (100 000 evaluations take about
-  1.5 s here); the wall-clock limit is only a last resort against a stall, set far above
+  deterministic and is what bounds a run in practice (``benchmarks/dynamics.py`` times
+  the runs); the wall-clock limit is only a last resort against a stall, set far above
   any budgeted run so that a result never depends on how busy the machine is.
 
 Examples
@@ -81,7 +81,7 @@ MAX_SAMPLES = 100_000
 MAX_STEPS = 20_000
 #: Largest magnitude of an entry of the initial state (m, rad, m/s or rad/s).
 STATE_LIMIT = 1e4
-#: Evaluations of the equations of motion one run may use (1-4 s here, by solver).
+#: Evaluations of the equations of motion one run may use (a few seconds of computing).
 EVALUATION_BUDGET = 100_000
 #: Wall-clock seconds one run may take before it stops "undetermined": a last resort
 #: against a stall, far above any run the evaluation budget allows (so that no result

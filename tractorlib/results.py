@@ -23,6 +23,7 @@ status              meaning                                                     
 ``"yaw_unstable"``  an eigenvalue of 14.48-14.49 has a positive real part       PhysicalLimitError
 ``"overload"``      a tyre carries more than its rated load                     PhysicalLimitError
 ``"infeasible"``    no set-up in the range meets every constraint asked for     PhysicalLimitError
+``"windup"``        4WD: one axle brakes against the other (power circulates)   PhysicalLimitError
 ==================  ==========================================================  ======================
 
 :class:`Result` is the base of the result dataclasses: ``.ok``, ``.message``,

@@ -207,8 +207,8 @@ def _ratios(tractor, ratios):
     return ratios
 
 
-#: at most this many ratios (or pulls) per study: one operating-point solve per ratio,
-#: about 2-10 ms each here, keeps a call under a few seconds
+#: at most this many ratios (or pulls) per study (one operating-point solve per ratio):
+#: a bound on the work of one call
 _MAX_RATIOS = 200
 _MAX_PULLS = 1000
 

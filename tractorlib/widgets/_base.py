@@ -566,8 +566,8 @@ def _after_this_message():
     A slider change arrives as a message that the kernel answers with "busy", the
     handlers, then "idle"; the browser sends the next change of that slider only after
     the "idle". Starting the frame from the handler made that "idle" wait for the
-    interpreter lock while the frame was drawn (on this machine the dragged slider's next
-    value came ~10 ms later, about 2 frames per second fewer while dragging): the frame
+    interpreter lock while the frame was drawn (the dragged slider's next value came
+    later: fewer frames per second while dragging): the frame
     is requested just after the message instead.
     """
     return getattr(getattr(_kernel(), "io_loop", None), "add_callback", None)

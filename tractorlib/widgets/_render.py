@@ -1,8 +1,8 @@
 """The apps' Agg canvas and PNG encoding: what every app frame costs to draw and send.
 
-Matplotlib >= 3.10 lays out and rasterises text glyph by glyph on every draw (about
-0.1 ms per glyph here): the labels, notes and messages of a figure were most of an app's
-frame. The canvas made by :func:`new_canvas` draws with :class:`_Renderer`, which keeps
+Matplotlib >= 3.10 lays out and rasterises text glyph by glyph on every draw: the labels,
+notes and messages of a figure were most of an app's frame. The canvas made by
+:func:`new_canvas` draws with :class:`_Renderer`, which keeps
 
 * each distinct text's coverage mask (string, font, size, angle, dpi): a text drawn
   again is one composite of that mask in its colour at its position, rounded to whole
@@ -47,8 +47,8 @@ __all__ = ["new_canvas", "encode_png"]
 class _TextMasks:
     """The rendered coverage masks of texts, shared by every app (a thread-safe LRU).
 
-    Agg (matplotlib >= 3.10) lays out and rasterises a text glyph by glyph on every draw,
-    about 0.1 ms per glyph here: a figure's few dozen labels and notes were most of an
+    Agg (matplotlib >= 3.10) lays out and rasterises a text glyph by glyph on every draw:
+    a figure's few dozen labels and notes were most of an
     app's frame. A text drawn again with the same string, font, size, angle and dpi is
     the same mask of grey levels, composited in the text's colour at its position.
     """

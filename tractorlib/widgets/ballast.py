@@ -1,4 +1,4 @@
-"""App of the design layer (issue 14): front and rear ballast -> efficiency, slip, margins.
+"""App of the design layer (docs/DECISIONS.md#design-layer): front and rear ballast -> efficiency, slip, margins.
 
 :func:`compute_ballast` (the pure logic, a :class:`BallastResult`), the painter, the app
 :func:`ballast_app` and its static twin :func:`static_ballast`.

@@ -1,4 +1,4 @@
-"""App of the design layer (issue 14): the 4WD lead G_f/G_r -> slips and wind-up power.
+"""App of the design layer (docs/DECISIONS.md#design-layer): the 4WD lead G_f/G_r -> slips and wind-up power.
 
 :func:`compute_lead` (the pure logic, a :class:`LeadResult`), the painter, the app
 :func:`lead_app` and its static twin :func:`static_lead`.
@@ -130,7 +130,7 @@ def _studies(t, pulls, gear, drawbar_angle, cone_index):
 @functools.lru_cache(maxsize=8)
 def _table(t, gear, drawbar_angle, cone_index):
     """Every setting the two sliders can produce, solved at once (one vectorised solve
-    per lead, about 0.1-0.3 s here): pull (N) -> (study, sweep, recommended lead).
+    per lead): pull (N) -> (study, sweep, recommended lead).
 
     Dragging a slider is then a look-up; each study equals
     :func:`~tractorlib.design.lead_study` at its pull (points are solved on their own)."""
@@ -176,8 +176,8 @@ def compute_lead(
     The state at the lead is :func:`~tractorlib.design.lead_study`'s at
     ``G_f/G_r = (r_f/r_r) / (1 + lead)``. For the slider's settings (leads -8 ... +8 %
     in 0.5 % steps, pulls 0 ... 80 kN in 1 kN steps) every state is solved once per
-    tractor, gear, drawbar angle and soil (:func:`~tractorlib.design.lead_studies`,
-    about 0.1-0.3 s) and then looked up; other values are solved when asked.
+    tractor, gear, drawbar angle and soil (:func:`~tractorlib.design.lead_studies`)
+    and then looked up; other values are solved when asked.
 
     Parameters
     ----------
