@@ -7,7 +7,8 @@ own modules are left out, an import guarded by ``except ImportError`` is optiona
 remaining module is mapped to the distribution that installs it
 (:func:`importlib.metadata.packages_distributions`) and must be declared in
 ``pyproject.toml``: a package that only arrives as someone else's dependency (PIL through
-matplotlib) can go away with that package's next release.
+matplotlib) can go away with that package's next release. A module no installed
+distribution provides (an extra missing from this venv) must be named as it is declared.
 """
 
 from __future__ import annotations
@@ -92,8 +93,9 @@ def test_every_imported_package_is_declared():
     providers = importlib.metadata.packages_distributions()
     undeclared = {}
     for module, where in _third_party_imports().items():
-        dists = {_norm(d) for d in providers.get(module, [])}
-        assert dists, f"{module} (imported by {where}) is not installed by any distribution"
+        # not installed here (an extra this venv lacks): the import name must then be the
+        # name of a declared distribution
+        dists = {_norm(d) for d in providers.get(module, [])} or {_norm(module)}
         if not dists & set(declared):
             undeclared[module] = (sorted(dists), where)
     assert undeclared == {}, f"imported but not declared in pyproject.toml: {undeclared}"

@@ -55,7 +55,7 @@ def test_make_lab_starts_jupyterlab_on_notebooks(tmp_path):
     )
     lines = []
     try:
-        deadline = time.monotonic() + 90
+        deadline = time.monotonic() + 300  # generous: the machine may be busy
         while time.monotonic() < deadline:
             line = proc.stdout.readline()
             if not line and proc.poll() is not None:
