@@ -1,4 +1,4 @@
-"""The design layer (issue 14): ballast, ballast studies, optimum ballast, 4WD lead."""
+"""The design layer (docs/DECISIONS.md#design-layer): ballast, ballast studies, optimum ballast, 4WD lead."""
 
 import dataclasses
 import importlib.util
@@ -327,7 +327,7 @@ def test_tractor_fields_unchanged_by_zero_ballast(t):
     assert dataclasses.astuple(t2) == dataclasses.astuple(t)
 
 
-# ------------------------------------------------------------------ hostile input (issue 11)
+# ------------------------------------------ hostile input (docs/DECISIONS.md#input-policy)
 @pytest.mark.parametrize(
     "call, name",
     [
@@ -380,6 +380,7 @@ def test_study_reports_the_front_position_used(t):
     assert np.all(s.front_x == d.front_weights(0.0, t).x)
 
 
+@pytest.mark.benchmark
 def test_ballast_map_and_optimum_meet_the_benchmark_targets():
     """benchmarks/design.py's targets (100 x 100 map <= 200 ms, optimum_ballast <= 500 ms),
     best of three here: a silent fall-back to one solve per set-up (what happened when the
