@@ -20,6 +20,7 @@ import sys
 from pathlib import Path
 
 import nbformat
+from _prose import render  # beside this script: numbers in the prose, computed at build time
 
 from tractorlib.homework.notebook import collapse_solutions
 
@@ -65,7 +66,7 @@ def build(path):
         },
         "language_info": {"name": "python"},
     }
-    for kind, body, tags in parse(path.read_text()):
+    for kind, body, tags in render(parse(path.read_text()), path.stem):
         cell = (
             nbformat.v4.new_markdown_cell(body)
             if kind == "markdown"
