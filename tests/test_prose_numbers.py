@@ -44,6 +44,10 @@ ALLOWED = {
     "*": {str(n) for n in range(13)} | {"1.0", "2.0", "100", "1000", "0.5", "0.3", "90"},
     "14-03": {"1.2", "1.30", "1.33"},  # pitch rates to try either side of the threshold
     "14-06": {"1.2"},
+    "14-07": {"50", "0.8"},  # a 50 mm step; tyres 20 % softer (exercise)
+    "14-08": {"0.05", "0.15"},  # steer angles, rad, of the step and of exercise 3
+    "14-10": {"50", "1800"},  # a 50 N scale error; exercise 3's lift height, mm
+    "14-11": {"0.01"},  # a timing error, s
 }
 
 

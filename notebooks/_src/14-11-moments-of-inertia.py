@@ -8,7 +8,7 @@
 # off the rear wheels with the composite-body rules), and check how precisely the period must be
 # timed.
 
-# %%
+# %% tags=["prose"]
 import tractorlib as tl
 from tractorlib import measurement, plotting
 from tractorlib.units import kN, mm
@@ -107,6 +107,22 @@ print(
 # 2. The pendulum swings about a horizontal axis under gravity; yaw is rotation about a vertical
 #    axis, on which gravity exerts no restoring moment. A bifilar/trifilar (or quadrifilar)
 #    suspension supplies one.
-# 3. `(t.pitch_inertia / t.mass) ** 0.5` is about 1.67 m, roughly 60 % of the 2.675 m wheelbase.
+# 3. `(t.pitch_inertia / t.mass) ** 0.5` is {{ fmt(k_gyr, ".2f") }} m,
+#    {{ fmt(k_gyr / t.wheelbase, ".0%") }} of the {{ fmt(t.wheelbase, ".3f") }} m wheelbase.
 #
 # </details>
+
+# %% tags=["prose"]
+k_gyr = (t.pitch_inertia / t.mass) ** 0.5  # exercise 3
+
+# %% [markdown]
+# > **Common mistakes in this section**
+# >
+# > - Reporting $I_o$, the inertia about the pivot, as the answer: subtract $m_t R_o^2$
+# >   (eq. 14.62) to move it to the CG.
+# > - Taking $R_o$ as the pivot's height above the axle: it is the distance from the pivot to
+# >   the CG, so subtract $h$ from Prob. 14.1.
+# > - Removing only one rear wheel in Prob. 14.3: the chassis is the tractor less all four.
+# > - Using the weight where the mass belongs in $m_t R_o^2$ (or $g$ in mm/s² with lengths in m).
+# > - Forgetting that the wheels' CG is on the axle, so taking them off moves the CG along the
+# >   axle-CG line (the ratio $z/x$ is unchanged).

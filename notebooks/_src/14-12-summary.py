@@ -22,9 +22,9 @@
 # | Where is the CG? | weighing level and raised (14.57-14.60) | `measurement.cg_from_level_weighing`, `cg_height_from_raised_weighing` | 14.10 |
 # | What are the inertias? | pendulum, composite bodies (14.61-14.62) | `measurement.pendulum_inertia`, `remove_part` | 14.11 |
 
-# %%
+# %% tags=["prose"]
 import tractorlib as tl
-from tractorlib import handling, ride, stability, statics
+from tractorlib import design, handling, ride, stability, statics
 from tractorlib.units import deg, kN, mm
 
 t = tl.load_tractor()
@@ -77,9 +77,35 @@ print(headline(t.replace(cg_height=t.cg_height + 100 * mm)))
 #
 # 1. The ride model (14.7) gains suspension springs in series with the tyres; the static analyses
 #    (14.4-14.6, 14.9) change only through the small static deflections.
-# 2. Front ballast: it adds to $W_t L_2$ (a higher stability limit) and, in 4WD, to the front
-#    axle's traction, while taking little from the rear. The hitch height is a real trade-off: a
+# 2. Front ballast adds to $W_t L_2$ (a higher stability limit) and, in 4WD, to the front
+#    axle's traction, but it is not free for the rear. Front weights hang ahead of the front
+#    axle ({{ fmt(front.x - t.wheelbase, ".1f") }} m ahead here), so they lever load off the rear
+#    axle: {{ fmt(off_rear / (front.mass * t.gravity), ".0%") }} of their weight.
+#    {{ fmt(front.mass, ".0f") }} kg cuts the static rear load by {{ fmt(off_rear / kN, ".2f") }} kN
+#    and the 2WD traction-limited pull (gear 1) from {{ fmt(trac0 / kN, ".1f") }} to
+#    {{ fmt(trac1 / kN, ".1f") }} kN. For a 2WD tractor, front ballast buys stability with
+#    traction; for 4WD the front axle's gain can make up for it. The hitch height is a real
+#    trade-off too: a
 #    lower hitch raises the stability limit but moves less load onto the rear tyres, so a 2WD
 #    tractor loses some traction (compare the gear tables of 14.5).
 #
 # </details>
+
+# %% tags=["prose"]
+front = design.front_weights(500.0, t)  # exercise 2: 500 kg of front weights
+heavy = design.add_ballast(t, front)
+off_rear = statics.axle_reactions(t, 0.0).R_r - statics.axle_reactions(heavy, 0.0).R_r
+trac0 = statics.max_drawbar_pull(t, 1, drawbar_angle=15 * deg).traction
+trac1 = statics.max_drawbar_pull(heavy, 1, drawbar_angle=15 * deg).traction
+
+# %% [markdown]
+# > **Common mistakes across the chapter**
+# >
+# > - The rolling radius and the static loaded radius swapped: only the weighing of §14.10 uses
+# >   the static loaded radius.
+# > - Axle loads put into single-tyre relations (traction, deflection, cornering), or per-tyre
+# >   rates and stiffnesses used as axle totals.
+# > - $P$ and $P\cos\alpha$ confused: the pull is $P\cos\alpha$.
+# > - Section numbers read as equation numbers: "§14.5" is a section, "eq. 14.5" the chassis's
+# >   horizontal equation of motion, "Prob. 14.5" a homework problem.
+# > - Units: rad/s against rpm, Hz against rad/s, kN against N, degrees against radians.
