@@ -48,6 +48,9 @@ ALLOWED = {
     "14-08": {"0.05", "0.15"},  # steer angles, rad, of the step and of exercise 3
     "14-10": {"50", "1800"},  # a 50 N scale error; exercise 3's lift height, mm
     "14-11": {"0.01"},  # a timing error, s
+    # the literature's weight-split ranges and slip targets (D497 as commonly quoted), and
+    # the optimiser's constraints (slip at most 15 %, front share at least 20 %)
+    "14-13": {"25", "30", "35", "40", "45", "55", "60", "65", "70", "75", "15", "20", "8"},
 }
 
 
