@@ -80,6 +80,7 @@ COVERED_MODULES = [
     ("homework", "tractorlib.homework.inputs"),
     ("plotting", "tractorlib.plotting.responses"),
     ("plotting", "tractorlib.plotting.statics"),
+    ("plotting", "tractorlib.plotting.symbols"),
     ("drawing", "tractorlib.drawing"),
     ("animation", "tractorlib.animation"),
     ("mode_shapes", "tractorlib.mode_shapes"),
@@ -1501,6 +1502,14 @@ def _build():
     # ------------------------------------------------------------------------ plotting
     g = "plotting"
     pr, ps = "tractorlib.plotting.responses", "tractorlib.plotting.statics"
+    fn(
+        g,
+        "tractorlib.plotting.symbols",
+        "symbols_figure",
+        lambda: {"tractor": t()},
+        tractor="tractor",
+        ax="ax?",
+    )
     fn(
         g,
         pr,
