@@ -4,7 +4,7 @@
 # **What this section answers.** When a tractor pulls steadily, how is its weight shared between
 # the axles, how much load does the drawbar move from the front to the rear ("weight transfer"),
 # and what traction, motion resistance and slip does each axle then have? Section 14.4 sets the
-# accelerations of the equations of motion (14.3) to zero. First we use the closed forms
+# accelerations of the equations of motion (§14.3) to zero. First we use the closed forms
 # (eqs 14.15-14.19), in which the motion-resistance ratios are given. Then we solve the full
 # simultaneous system of eq. 14.20, in which reactions, tyre deflections, mobility numbers,
 # traction and slip all depend on each other, for the tractor in two- and four-wheel drive.
@@ -35,7 +35,7 @@ alpha = 15 * deg  # drawbar force inclined 15 deg toward the ground
 #
 # $$ \begin{aligned}
 # &R_f\,(h_{1t}\cos\theta_{1t} + h_{2t}\cos\theta_{2t} + e_f - e_r)
-#  + W_t\sin\beta\,(r_r + h_{1t}\sin\theta_{1t}) - W_t\cos\beta\,(h_{1t}\cos\theta_{1t} - e_r)\\
+#  {}+ W_t\sin\beta\,(r_r + h_{1t}\sin\theta_{1t}) - W_t\cos\beta\,(h_{1t}\cos\theta_{1t} - e_r)\\
 # &\quad + P\cos\alpha\,(r_r - h_3\cos\phi_3) + P\sin\alpha\,(h_3\sin\phi_3 + e_r) = 0
 # \end{aligned} \tag{14.16} $$
 #
@@ -44,7 +44,7 @@ alpha = 15 * deg  # drawbar force inclined 15 deg toward the ground
 # for the front reaction:
 #
 # $$ R_f = \frac{W_t\big[(h_{1t}\cos\theta_{1t}-e_r)\cos\beta - (r_r+h_{1t}\sin\theta_{1t})\sin\beta\big]
-#  - P\big[(r_r-h_3\cos\phi_3)\cos\alpha + (h_3\sin\phi_3+e_r)\sin\alpha\big]}
+#  {}- P\big[(r_r-h_3\cos\phi_3)\cos\alpha + (h_3\sin\phi_3+e_r)\sin\alpha\big]}
 #  {h_{1t}\cos\theta_{1t} + h_{2t}\cos\theta_{2t} + e_f - e_r} \tag{14.17} $$
 #
 # The brackets are moment arms about C, and naming them makes the result readable:
@@ -72,7 +72,7 @@ drawing.free_body_diagram(t, fs, drawbar_angle=alpha)
 # %% [markdown]
 # ## Weight transfer with a given motion resistance
 #
-# `axle_reactions` evaluates 14.17-14.19 for given ratios $\rho_i = TF_i/R_i$ (they place the
+# `axle_reactions` evaluates eqs 14.17-14.19 for given ratios $\rho_i = TF_i/R_i$ (they place the
 # reactions $e_i = \rho_i r_i$ ahead of the wheel centres). With the rear ratio of problem 14.4:
 
 # %%
@@ -89,7 +89,7 @@ print(
 # %% [markdown]
 # The solvers take arrays, so a whole sweep of pulls is one call. The front reaction falls
 # linearly with the pull and reaches zero at the stability limit $P_s\cos\alpha$ (eq. 14.21, the
-# subject of 14.5):
+# subject of §14.5):
 
 # %%
 # NBVAL_CHECK_OUTPUT
@@ -132,7 +132,7 @@ _ = sweep.plot()
 #
 # $$ \begin{aligned}
 # R_f &= \frac{W_t\cos\beta\,h_{1t}\cos\theta_{1t} - W_t\sin\beta\,(r_r + h_{1t}\sin\theta_{1t})
-#  - P\cos\alpha\,(r_r - h_3\cos\phi_3) - P\sin\alpha\,h_3\sin\phi_3 - TF_f r_f - TF_r r_r}
+#  {}- P\cos\alpha\,(r_r - h_3\cos\phi_3) - P\sin\alpha\,h_3\sin\phi_3 - TF_f r_f - TF_r r_r}
 #  {h_{1t}\cos\theta_{1t} + h_{2t}\cos\theta_{2t}}\\
 # R_r &= W_t\cos\beta + P\sin\alpha - R_f, \qquad
 # F_f - TF_f + F_r - TF_r - W_t\sin\beta - P\cos\alpha = 0

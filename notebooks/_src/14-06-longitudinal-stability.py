@@ -27,7 +27,7 @@ plt.rcParams.update({"savefig.dpi": 60, "animation.frame_format": "jpeg"})  # sm
 #
 # With the front wheels up and the rear wheels not moving, only the chassis rotates, about the
 # rear-axle centre. Its inertia about that axis (parallel-axis theorem) and its CG position come
-# from the chassis properties of 14.11:
+# from the chassis properties of §14.11 (Prob. 14.3):
 
 # %% tags=["prose"]
 # NBVAL_CHECK_OUTPUT
@@ -48,7 +48,7 @@ print(f"I_yyc + m_c h1c^2 = {c.inertia_axle:.0f} kg m^2")
 #
 # $$ \begin{aligned}
 # (I_{yyc} + m_c h_{1c}^2)\,\ddot\theta ={}& T_r - W_c h_{1c}\cos(\theta_{1c}+\beta+\theta)
-#  - P\cos\alpha\,h_3\cos(\phi_0-\theta) + P\sin\alpha\,h_3\sin(\phi_0-\theta)\\
+#  {}- P\cos\alpha\,h_3\cos(\phi_0-\theta) + P\sin\alpha\,h_3\sin(\phi_0-\theta)\\
 # &+ m_c\ddot z_w\,h_{1c}\cos(\theta_{1c}+\theta) + m_c\ddot x_w\,h_{1c}\sin(\theta_{1c}+\theta)
 # \end{aligned} \tag{14.26} $$
 #
@@ -153,7 +153,7 @@ HTML(anim.to_jshtml())
 # axle:
 
 # %% tags=["prose"]
-from tractorlib.units import rpm
+from tractorlib.units import rpm  # noqa: F401 (used in the prose)
 
 eng, G1 = t.drivetrain.engine, t.drivetrain.gear_ratios[0]
 weight_moment = c.weight * c.h1c * math.cos(c.theta1c + 15 * deg)
