@@ -31,7 +31,7 @@ plt.rcParams.update({"savefig.dpi": 60, "animation.frame_format": "jpeg"})  # sm
 #
 # **What this means for the homework checks.** Each tyre's law has two constants, and they
 # were fitted to the book's printed answers: the spring rates and frequencies of Prob. 14.9(a),
-# the road speeds of 14.9(b) and $TF_f$, $TF_r$ of Prob. 14.6(a). Those answers therefore
+# the road speeds of Prob. 14.9(b) and $TF_f$, $TF_r$ of Prob. 14.6(a). Those answers therefore
 # match *by construction*; seeing them agree checks the arithmetic, not the model. The
 # independent checks, answers the fit never saw, are Prob. 14.5(b), 14.6(b) and 14.7.
 
@@ -68,10 +68,10 @@ print(
 # and raises the front:
 #
 # $$ R_r = R_{rs} + K_r\big[z_t + h_{1t}\sin(\theta_{1t}+\theta) - h_{1t}\sin\theta_{1t} - z_{gr}\big]
-#  + C_r\big[\dot z_t + h_{1t}\cos(\theta_{1t}+\theta)\,\dot\theta - \dot z_{gr}\big] \tag{14.34} $$
+#  {}+ C_r\big[\dot z_t + h_{1t}\cos(\theta_{1t}+\theta)\,\dot\theta - \dot z_{gr}\big] \tag{14.34} $$
 #
 # $$ R_f = R_{fs} + K_f\big[z_t + h_{2t}\sin(\theta_{2t}-\theta) - h_{2t}\sin\theta_{2t} - z_{gf}\big]
-#  + C_f\big[\dot z_t - h_{2t}\cos(\theta_{2t}-\theta)\,\dot\theta - \dot z_{gf}\big] \tag{14.35} $$
+#  {}+ C_f\big[\dot z_t - h_{2t}\cos(\theta_{2t}-\theta)\,\dot\theta - \dot z_{gf}\big] \tag{14.35} $$
 #
 # ## The linear model
 #
@@ -94,7 +94,7 @@ print(
 #    K_7 = \frac{K_r a_1 - K_f a_2}{I_{yyt}}, $$
 #
 # $$ K_8 = \frac{K_f a_2^2 + K_r a_1^2 - \big[R_{fs} - K_f z_{gf} - C_f\dot z_{gf}\big]\,h_{2t}\sin\theta_{2t}
-#  - \big[R_{rs} - K_r z_{gr} - C_r\dot z_{gr}\big]\,h_{1t}\sin\theta_{1t}}{I_{yyt}} . $$
+#  {}- \big[R_{rs} - K_r z_{gr} - C_r\dot z_{gr}\big]\,h_{1t}\sin\theta_{1t}}{I_{yyt}} . $$
 #
 # The bracketed terms of $K_8$ come from the arms of the tyre forces changing with pitch; in free
 # vibration only their static parts $R_{fs}$, $R_{rs}$ remain.
@@ -292,7 +292,7 @@ wrong = ride.natural_frequencies(t, K_f=353e3, K_r=379e3).frequency  # exercise 
 # drawbar and drive torques (eq. 14.12, which couples traction to pitch through their arms)
 # push the nose further. The pull therefore changes in step with the pitch motion, and if it
 # adds energy faster than the tyres' weak damping (a few per cent of critical, above) takes it
-# out, the pitch mode of 14.38-14.45 grows instead of dying away. It happens at high pull
+# out, the pitch mode of eqs 14.38-14.45 grows instead of dying away. It happens at high pull
 # because only there is traction sensitive enough to load and slip (the flat top of the
 # $\mu_g$ curve, on soil near its limit), and on firm soil because soft soil would damp the
 # motion. The remedies change the terms of this loop: ballast and tyre pressure change $K_f$,

@@ -140,7 +140,7 @@ u_kink = speeds[np.argmax(complex_pair)]  # first speed with a complex pair
 _ = plotting.stability_curves(both, np.linspace(1, 25, 100), yaw_inertia="pitch")
 
 # %% [markdown]
-# A step steer of 0.05 rad at 5 m/s: the yaw rate settles on the steady value of 14.52 within
+# A step steer of 0.05 rad at 5 m/s: the yaw rate settles on the steady value of eq. 14.52 within
 # about {{ fmt(settle, ".1f") }} s (to 2 %).
 
 # %% tags=["prose"]

@@ -166,7 +166,7 @@ print(f"from the scale {abs(parts[0]) / mm:.1f} mm, from n {abs(parts[1]) / mm:.
 # %% [markdown]
 # > **Common mistakes in this section**
 # >
-# > - Using the rolling radii: the tractor stands on the scale, so 14.1 uses the static loaded
+# > - Using the rolling radii: the tractor stands on the scale, so Prob. 14.1 uses the static loaded
 # >   radii (and every other problem the rolling ones).
 # > - Giving the CG distance from the front axle: $l$ is measured ahead of the *rear* axle.
 # > - Mixing up the axle that stands on the scale: in Prob. 14.1 the scale reads the rear axle,

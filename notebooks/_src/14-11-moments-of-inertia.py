@@ -1,7 +1,7 @@
 # %% [markdown]
 # # 14.11 Moments of inertia by pendulum
 #
-# **What this section answers.** The ride (14.7), overturn (14.6) and equations of motion (14.3)
+# **What this section answers.** The ride (§14.7), overturn (§14.6) and equations of motion (§14.3)
 # need the pitch inertia of the tractor, of its chassis and of its rear wheels. Section 14.11
 # measures them by swinging the body as a compound pendulum and timing the period
 # (eqs 14.61-14.62). Here we reproduce problem 14.2 (the whole tractor) and problem 14.3 (splitting
@@ -28,7 +28,7 @@ t = tl.load_tractor()
 # $$ I_t = I_o - m_t R_o^2 \tag{14.62} $$
 #
 # In problem 14.2 the pivot is 2200 mm above the rear-axle centre and the tractor hangs level, so
-# $R_o$ is 2200 mm less the CG height $h$ found in 14.10.
+# $R_o$ is 2200 mm less the CG height $h$ found in §14.10 (Prob. 14.1).
 
 # %%
 # NBVAL_CHECK_OUTPUT
@@ -59,7 +59,7 @@ print(f"a 0.01 s longer period adds {dI:.0f} kg m^2 ({dI / I_t:.1%})")
 #
 # ## Chassis and rear wheels (problem 14.3)
 #
-# The overturn analysis of 14.6 treats the chassis hinged on a rear axle whose wheels stay put, so
+# The overturn analysis of §14.6 treats the chassis hinged on a rear axle whose wheels stay put, so
 # it needs the chassis alone. One rear wheel was weighed (3.510 kN) and swung (120.1 kg m² about
 # its centre). Removing four such wheels, all centred on the axle, from the whole tractor
 # (composite CG and the parallel-axis theorem in reverse) gives the chassis:
@@ -94,7 +94,7 @@ print(
 #
 # 1. Why does eq. 14.62 *subtract* $m_t R_o^2$, and what goes wrong if the pivot is very far above
 #    the CG?
-# 2. The yaw inertia $I_{zzt}$ (needed in 14.8) cannot be found with this pendulum. Why not, and
+# 2. The yaw inertia $I_{zzt}$ (needed in §14.8) cannot be found with this pendulum. Why not, and
 #    what rig is used instead?
 # 3. Estimate the radius of gyration $\sqrt{I_{yyt}/m_t}$ of the tractor and compare it with the
 #    wheelbase.
