@@ -4,8 +4,8 @@
 # **What this section answers.** What equations govern the tractor's motion in the side view,
 # and how do the steady-state, stability and ride analyses of the later sections follow from
 # them? Section 14.3 writes Newton's laws for the two bodies - the rear wheels (eqs 14.1-14.4)
-# and the chassis (14.5-14.7) - joins them at the axle (14.8-14.9), combines them for the whole
-# tractor (14.10-14.12) and adds slip (14.13) and the drive line (14.14). The book stops there:
+# and the chassis (eqs 14.5-14.7) - joins them at the axle (14.8-14.9), combines them for the
+# whole tractor (14.10-14.12) and adds slip (eq. 14.13) and the drive line (eq. 14.14). The book stops there:
 # the equations are too coupled to solve by hand. Here `tractorlib.dynamics` integrates them, and
 # we watch three scenarios: a steady pull settling, a front lift, and a rearward overturn.
 
@@ -98,7 +98,7 @@ print(
 # $$ \begin{aligned}
 # I_{yyc}\ddot\theta ={}& T_r + H_r h_{1c}\sin(\theta_{1c}+\theta) - V_r h_{1c}\cos(\theta_{1c}+\theta)\\
 # &+ P\sin\alpha\,[h_3\sin\phi_3 + h_{1c}\cos(\theta_{1c}+\theta)]
-#  - P\cos\alpha\,[h_3\cos\phi_3 + h_{1c}\sin(\theta_{1c}+\theta)]\\
+#  {}- P\cos\alpha\,[h_3\cos\phi_3 + h_{1c}\sin(\theta_{1c}+\theta)]\\
 # &- TF_f\,[h_{2c}\sin(\theta_{2c}-\theta) + r_f] + R_f\,[h_{2c}\cos(\theta_{2c}-\theta) + e_f]
 # \end{aligned} \tag{14.7} $$
 #
@@ -116,10 +116,10 @@ print(
 #
 # $$ \begin{aligned}
 # I_{yyt}\ddot\theta ={}& I_{yyw}\ddot\phi_w + (F_r-TF_r)\,[h_{1t}\sin(\theta_{1t}+\theta) + r_r]
-#  - TF_f\,[h_{2t}\sin(\theta_{2t}-\theta) + r_f]\\
+#  {}- TF_f\,[h_{2t}\sin(\theta_{2t}-\theta) + r_f]\\
 # &+ R_f\,[h_{2t}\cos(\theta_{2t}-\theta) + e_f] - R_r\,[h_{1t}\cos(\theta_{1t}+\theta) - e_r]\\
 # &+ P\sin\alpha\,[h_3\sin\phi_3 + h_{1t}\cos(\theta_{1t}+\theta)]
-#  - P\cos\alpha\,[h_3\cos\phi_3 + h_{1t}\sin(\theta_{1t}+\theta)]
+#  {}- P\cos\alpha\,[h_3\cos\phi_3 + h_{1t}\sin(\theta_{1t}+\theta)]
 # \end{aligned} \tag{14.12} $$
 #
 # This is the central moment equation of the chapter: §§14.4-14.7 are all special cases of it.
@@ -140,7 +140,7 @@ print(
 # {{ fmt(zeta_sim, ".0%") }} of critical (`damping_ratio` of the planar model; the chapter
 # gives no value), so that a start-up or a bump settles within a few seconds of simulated time.
 # The ride notebook (§14.7) uses the dampers of the ride app instead, which come to about
-# {{ fmt(zeta_f, ".0%") }} (front) and {{ fmt(zeta_r, ".0%") }} (rear) of critical, closer to
+# {{ fmt(zeta_f, ".1%") }} (front) and {{ fmt(zeta_r, ".1%") }} (rear) of critical, closer to
 # a radial tyre: it studies resonance, where
 # the amount of damping is the point. The two are different choices for different questions.
 
@@ -241,8 +241,9 @@ HTML(drawing.animate_overturn(t, lift.t, lift["theta"], frames=20).to_jshtml())
 #    the drawbar's lever arm about the rear tyre contact, so a few degrees up there is an
 #    attitude at which the pull's overturning moment and the weight's restoring moment
 #    balance with no load on the front tyres. The chassis swings about that attitude (near
-#    {{ fmt(swing.middle, ".1f") }} deg) like a pendulum pivoting at the rear axle. The restoring
-#    moment grows more slowly than in proportion to the angle, so smaller swings take longer.
+#    {{ fmt(swing.middle, ".1f") }} deg) like a pendulum pivoting at the rear axle. The early, larger
+#    swings hit the front tyres hard at the bottom and bounce back sooner; as the swings shrink
+#    to a graze that stiff contact matters less, and the period lengthens.
 #
 #    Almost nothing in the model damps that swing. The tyre dampers act vertically at the
 #    axles, and a rotation about the rear axle hardly moves the rear one; the spinning tyres
@@ -347,11 +348,11 @@ _ = bump.plot(("z_w", "theta", "R_f", "R_r"))
 # %% [markdown]
 # ## Exercises
 #
-# 1. Which of 14.1-14.14 do *not* hold during scenario 3, and which constraint replaces them?
+# 1. Which of eqs 14.1-14.14 do *not* hold during scenario 3, and which constraint replaces them?
 # 2. In scenario 1, the simulated front reaction settles slightly differently from the static
 #    value. Name two modelling differences that could explain a small gap.
 # 3. Re-run scenario 3 with pitch rates of 1.30 and 1.33 rad/s. Where does the outcome switch,
-#    and which equation of section 14.6 predicts it without a simulation?
+#    and which equation of §14.6 predicts it without a simulation?
 #
 # <details><summary>Solutions</summary>
 #

@@ -13,7 +13,7 @@
 # | How is the weight shared between the axles when pulling? | static force balance (14.15-14.19) | `statics.axle_reactions` | 14.4 |
 # | What slip, speed and efficiency at a given pull, 2WD or 4WD? | simultaneous traction solution (14.20, 14.23-14.25) | `statics.operating_point` | 14.4, 14.5 |
 # | How hard can it pull, and what limits it? | stability / traction / power limits (14.21-14.25) | `statics.max_drawbar_pull` | 14.5 |
-# | Where should the hitch be? | stability-limited pull vs hitch height (14.21) | `statics.stability_limited_pull` | 14.5 |
+# | Where should the hitch be? | stability-limited pull vs hitch height (eq. 14.21) | `statics.stability_limited_pull` | 14.5 |
 # | Will it flip over backwards? | chassis pivoting on the rear axle (14.26-14.29) | `stability.critical_pitch_rate`, `simulate_rearward_pitch` | 14.6 |
 # | How does it move in time (start-up, front lift, overturn, bumps)? | planar equations of motion (14.1-14.14) | `dynamics.PlanarModel` and scenarios | 14.3 |
 # | Will it shake at some speed? | bounce-pitch vibration (14.30-14.45) | `ride.natural_frequencies`, `road_lope_speeds` | 14.7 |
@@ -75,7 +75,7 @@ print(headline(t.replace(cg_height=t.cg_height + 100 * mm)))
 #
 # <details><summary>Solutions</summary>
 #
-# 1. The ride model (14.7) gains suspension springs in series with the tyres; the static analyses
+# 1. The ride model (§14.7) gains suspension springs in series with the tyres; the static analyses
 #    (14.4-14.6, 14.9) change only through the small static deflections.
 # 2. Front ballast adds to $W_t L_2$ (a higher stability limit) and, in 4WD, to the front
 #    axle's traction, but it is not free for the rear. Front weights hang ahead of the front
@@ -87,7 +87,7 @@ print(headline(t.replace(cg_height=t.cg_height + 100 * mm)))
 #    traction; for 4WD the front axle's gain can make up for it. The hitch height is a real
 #    trade-off too: a
 #    lower hitch raises the stability limit but moves less load onto the rear tyres, so a 2WD
-#    tractor loses some traction (compare the gear tables of 14.5).
+#    tractor loses some traction (compare the gear tables of §14.5).
 #
 # </details>
 

@@ -48,8 +48,8 @@ print(setup.context)
 #
 # Move the front and rear ballast and the pull. The readout gives the tractive efficiency and
 # slip, and every margin: front share under the pull (steering), tyre loads, the front-lift
-# pull of eq. 14.21, the pitch rate of 14.29, the overturn speed of 14.53 and the ride
-# frequencies of 14.44.
+# pull of eq. 14.21, the pitch rate of eq. 14.29, the overturn speed of eq. 14.53 and the
+# ride frequencies of eq. 14.44.
 
 # %%
 from tractorlib import widgets
