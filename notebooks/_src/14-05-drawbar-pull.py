@@ -56,9 +56,11 @@ _ = ps.plot(x=("slope", slopes))
 # $$ \mu_g = \frac{F}{R} = 0.88\,(1 - e^{-0.1 B_n})(1 - e^{-9.5 s}) + 0.0325 \tag{14.22} $$
 #
 # Its ceiling $\mu_{max} = 0.88(1 - e^{-0.1B_n}) + 0.0325$ is the limit of the formula as
-# $s \to \infty$; a real wheel's slip cannot exceed 1 (a spinning wheel on a stopped tractor),
-# where $\mu_g$ is already within $e^{-9.5}$ ({{ fmt(np.exp(-9.5), ".2%") }}) of it, which is why the figure marks the
-# ceiling near $s \to 1$. A required $\mu_g$ above $\mu_{max}$ cannot be developed. The
+# $s \to \infty$. A real wheel's slip cannot exceed 1 (a wheel spinning on a stopped tractor),
+# and at $s = 1$ the formula is already within a fraction $e^{-9.5}$
+# ({{ fmt(np.exp(-9.5), ".2%") }}) of the ceiling: the figure's dotted lines, $\mu_g$ at
+# $s \to 1$, are $\mu_{max}$ for every practical purpose. A required $\mu_g$ above
+# $\mu_{max}$ cannot be developed. The
 # mobility number $B_n$ (eq. 14.20: soil strength times tyre size over load) sets the ceiling:
 
 # %%
@@ -67,7 +69,7 @@ _ = plotting.traction_ratio_curves([20, 50, 84])
 # Problem 14.4(b): at the stability-limited pull of the standard hitch the rear tyres would need
 # a traction ratio above 1, more than they can give. With the raised hitch (Prob. 14.5b) the
 # smaller pull can be developed, at a large slip. (The book gives the cone index,
-# 1750 kN/m², only in Prob. 14.5b; using it in 14.4b as well is our assumption.) The pulls
+# 1750 kN/m², only in Prob. 14.5b; using it in Prob. 14.4b as well is our assumption.) The pulls
 # are $P_s\cos\alpha$ of Probs 14.4a and 14.5a:
 
 # %%
@@ -128,11 +130,14 @@ op1 = statics.operating_point(t, lim1.traction * (1 - 1e-9), 1, drawbar_angle=al
 
 # %% [markdown]
 # Net thrust against rear slip (the pull the tyres balance at each slip, eq. 14.20), with the
-# practical band shaded and the peak, the traction limit, marked:
+# practical band shaded and the peak, the traction limit, marked. The top of the curve is very
+# flat: the last few kN of pull cost tens of per cent of slip. (Past the peak the net thrust
+# falls again; those states are not steady, since any extra slip lowers the thrust further.)
 
 # %% tags=["prose"]
 # NBVAL_CHECK_OUTPUT
-grid = np.linspace(1, 95, 400) * kN  # pulls P cos(alpha), N
+top = lim1.traction * (1 - np.logspace(-3, -9, 25))  # close in on the flat top of the curve
+grid = np.append(np.linspace(1 * kN, 0.999 * lim1.traction, 300), top)  # pulls P cos(alpha), N
 sweep = statics.solve_forces(t, grid, drawbar_angle=alpha)
 ok = sweep.status == "ok"
 band = np.interp([0.15, 0.20], sweep.s_r[ok], grid[ok])  # pulls at 15 % and 20 % slip
