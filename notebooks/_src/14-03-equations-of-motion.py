@@ -96,9 +96,9 @@ print(
 # $h_3$ from the rear axle at the current hitch angle $\phi_3 = \phi_0 - \theta$:
 #
 # $$ \begin{aligned}
-# I_{yyc}\ddot\theta ={}& T_r + H_r h_{1c}\sin(\theta_{1c}+\theta) - V_r h_{1c}\cos(\theta_{1c}+\theta)\\
+# I_{yyc}\ddot\theta ={}& T_r + H_r h_{1c}\sin(\theta_{1c}+\theta) - V_r h_{1c}\cos(\theta_{1c}+\theta)\cr
 # &+ P\sin\alpha\,[h_3\sin\phi_3 + h_{1c}\cos(\theta_{1c}+\theta)]
-#  {}- P\cos\alpha\,[h_3\cos\phi_3 + h_{1c}\sin(\theta_{1c}+\theta)]\\
+#  {}- P\cos\alpha\,[h_3\cos\phi_3 + h_{1c}\sin(\theta_{1c}+\theta)]\cr
 # &- TF_f\,[h_{2c}\sin(\theta_{2c}-\theta) + r_f] + R_f\,[h_{2c}\cos(\theta_{2c}-\theta) + e_f]
 # \end{aligned} \tag{14.7} $$
 #
@@ -116,8 +116,8 @@ print(
 #
 # $$ \begin{aligned}
 # I_{yyt}\ddot\theta ={}& I_{yyw}\ddot\phi_w + (F_r-TF_r)\,[h_{1t}\sin(\theta_{1t}+\theta) + r_r]
-#  {}- TF_f\,[h_{2t}\sin(\theta_{2t}-\theta) + r_f]\\
-# &+ R_f\,[h_{2t}\cos(\theta_{2t}-\theta) + e_f] - R_r\,[h_{1t}\cos(\theta_{1t}+\theta) - e_r]\\
+#  {}- TF_f\,[h_{2t}\sin(\theta_{2t}-\theta) + r_f]\cr
+# &+ R_f\,[h_{2t}\cos(\theta_{2t}-\theta) + e_f] - R_r\,[h_{1t}\cos(\theta_{1t}+\theta) - e_r]\cr
 # &+ P\sin\alpha\,[h_3\sin\phi_3 + h_{1t}\cos(\theta_{1t}+\theta)]
 #  {}- P\cos\alpha\,[h_3\cos\phi_3 + h_{1t}\sin(\theta_{1t}+\theta)]
 # \end{aligned} \tag{14.12} $$

@@ -35,7 +35,7 @@ alpha = 15 * deg  # drawbar force inclined 15 deg toward the ground
 #
 # $$ \begin{aligned}
 # &R_f\,(h_{1t}\cos\theta_{1t} + h_{2t}\cos\theta_{2t} + e_f - e_r)
-#  {}+ W_t\sin\beta\,(r_r + h_{1t}\sin\theta_{1t}) - W_t\cos\beta\,(h_{1t}\cos\theta_{1t} - e_r)\\
+#  {}+ W_t\sin\beta\,(r_r + h_{1t}\sin\theta_{1t}) - W_t\cos\beta\,(h_{1t}\cos\theta_{1t} - e_r)\cr
 # &\quad + P\cos\alpha\,(r_r - h_3\cos\phi_3) + P\sin\alpha\,(h_3\sin\phi_3 + e_r) = 0
 # \end{aligned} \tag{14.16} $$
 #
@@ -133,7 +133,7 @@ _ = sweep.plot()
 # $$ \begin{aligned}
 # R_f &= \frac{W_t\cos\beta\,h_{1t}\cos\theta_{1t} - W_t\sin\beta\,(r_r + h_{1t}\sin\theta_{1t})
 #  {}- P\cos\alpha\,(r_r - h_3\cos\phi_3) - P\sin\alpha\,h_3\sin\phi_3 - TF_f r_f - TF_r r_r}
-#  {h_{1t}\cos\theta_{1t} + h_{2t}\cos\theta_{2t}}\\
+#  {h_{1t}\cos\theta_{1t} + h_{2t}\cos\theta_{2t}}\cr
 # R_r &= W_t\cos\beta + P\sin\alpha - R_f, \qquad
 # F_f - TF_f + F_r - TF_r - W_t\sin\beta - P\cos\alpha = 0
 # \end{aligned} \tag{14.20} $$

@@ -48,7 +48,7 @@ print(f"I_yyc + m_c h1c^2 = {c.inertia_axle:.0f} kg m^2")
 #
 # $$ \begin{aligned}
 # (I_{yyc} + m_c h_{1c}^2)\,\ddot\theta ={}& T_r - W_c h_{1c}\cos(\theta_{1c}+\beta+\theta)
-#  {}- P\cos\alpha\,h_3\cos(\phi_0-\theta) + P\sin\alpha\,h_3\sin(\phi_0-\theta)\\
+#  {}- P\cos\alpha\,h_3\cos(\phi_0-\theta) + P\sin\alpha\,h_3\sin(\phi_0-\theta)\cr
 # &+ m_c\ddot z_w\,h_{1c}\cos(\theta_{1c}+\theta) + m_c\ddot x_w\,h_{1c}\sin(\theta_{1c}+\theta)
 # \end{aligned} \tag{14.26} $$
 #
