@@ -92,7 +92,7 @@ print(
 # much softer, e.g. under-inflated) for comparison. The speed axis runs past what the model
 # may be trusted with, and the figure shades two limits. Beyond
 # {{ fmt(u_linear, ".1f") }} m/s the lateral acceleration $u^2/R$ exceeds 0.3 g, where tyres stop
-# being linear (the handling app refuses such settings); at 15 m/s it would be
+# being linear (the handling app flags such settings as outside the linear model); at 15 m/s it would be
 # {{ fmt(15**2 / 20 / t.gravity, ".2f") }} g. And at {{ fmt(u_tip, ".1f") }} m/s the tractor would
 # tip over on that radius (eq. 14.53, §14.9) long before its steering told the driver anything:
 
