@@ -88,6 +88,7 @@ COVERED_MODULES = [
     ("homework", "tractorlib.homework.datasheet"),
     ("plotting", "tractorlib.plotting.responses"),
     ("plotting", "tractorlib.plotting.statics"),
+    ("plotting", "tractorlib.plotting.symbols"),
     ("drawing", "tractorlib.drawing"),
     ("animation", "tractorlib.animation"),
     ("mode_shapes", "tractorlib.mode_shapes"),
@@ -1652,6 +1653,14 @@ def _build():
     # ------------------------------------------------------------------------ plotting
     g = "plotting"
     pr, ps = "tractorlib.plotting.responses", "tractorlib.plotting.statics"
+    fn(
+        g,
+        "tractorlib.plotting.symbols",
+        "symbols_figure",
+        lambda: {"tractor": t()},
+        tractor="tractor",
+        ax="ax?",
+    )
     fn(
         g,
         pr,

@@ -39,6 +39,7 @@ import sys
 from pathlib import Path
 
 import nbformat
+from _prose import render  # beside this script: numbers in the prose, computed at build time
 
 from tractorlib.homework.notebook import collapse_solutions
 from tractorlib.homework.reveal import SOLUTION_TAG, split_solutions
@@ -106,7 +107,7 @@ def notebook(path):
         },
         "language_info": {"name": "python"},
     }
-    for kind, body, tags in split_details(parse(path.read_text())):
+    for kind, body, tags in split_details(render(parse(path.read_text()), path.stem)):
         cell = (
             nbformat.v4.new_markdown_cell(body)
             if kind == "markdown"
