@@ -1,6 +1,6 @@
 """The drawbar app's lazy pull sweep returns what the full sweep returns (issue 10).
 
-:func:`tractorlib.widgets._drawbar_sweep._drawbar_sweep` solves only the pulls that can
+:func:`tractorlib.widgets.compute._drawbar_sweep._drawbar_sweep` solves only the pulls that can
 change its answer, usually in one vectorised call (see its module). Here it is compared,
 field by field and exactly, with the algorithm it replaced: every point of the merged grid
 solved in one call, then the refinement around the bounds. Settings come in sequences
@@ -15,7 +15,7 @@ import pytest
 
 from tractorlib import load_tractor
 from tractorlib.tractor import Hitch
-from tractorlib.widgets import _drawbar_sweep as S
+from tractorlib.widgets.compute import _drawbar_sweep as S
 
 DEG = math.pi / 180
 ALPHA = 15 * DEG

@@ -160,8 +160,8 @@ def test_operating_point_agrees():
         where = f"case {k}: {raw}, slope {slope / DEG:.1f}, {t.drive}"
         assert r.status == op.status, where
         seen.add(r.status)
-        for f in W.operating_point._OP_FIELDS:
-            assert same(getattr(r, f), getattr(op, W.operating_point._OP_SRC.get(f, f))), (
+        for f in W.compute.operating_point._OP_FIELDS:
+            assert same(getattr(r, f), getattr(op, W.compute.operating_point._OP_SRC.get(f, f))), (
                 where,
                 f,
             )

@@ -1,6 +1,8 @@
 """Interactive apps (ipywidgets) over the chapter's analyses, one module per app.
 
-Each app has three parts, in its own module (``tractorlib.widgets.drawbar``, ...):
+Each app has three parts, in two modules: the pure logic in
+``tractorlib.widgets.compute.<app>`` (importable without matplotlib and ipywidgets, see
+:mod:`tractorlib.widgets.compute`) and the view in ``tractorlib.widgets.<app>``:
 
 ``compute_<app>(**slider_values) -> result``
     The pure logic: calls the physics modules (:mod:`~tractorlib.statics`,
@@ -34,7 +36,12 @@ name                   sliders                                           section
 ``ride``               travel speed, tyre stiffness factor, damping      14.7
 ``handling``           speed, steer angle                                14.8
 ``lateral_overturn``   speed, turn radius, loader on/off                 14.9
+``ballast``            front weights, rear ballast, drawbar pull         design
+``lead``               4WD lead, drawbar pull                            design
 =====================  ================================================  ========
+
+``ballast`` and ``lead`` go beyond the chapter (notebook 14.13, setting up the tractor:
+:mod:`tractorlib.design`).
 
 Sliders show engineering units (kN, deg, km/h where marked); ``compute_*`` take SI.
 
@@ -52,56 +59,45 @@ Examples
 
 from __future__ import annotations
 
-from ._base import DEFAULT_DRAWBAR_ANGLE, App, AppError, AppResult, Painter, explain
-from .drawbar import DrawbarResult, compute_drawbar, drawbar_app, static_drawbar
-from .handling import HandlingResult, compute_handling, handling_app, static_handling
-from .lateral import (
+from .compute import (
+    COMPUTE,
+    DEFAULT_DRAWBAR_ANGLE,
     DEFAULT_LOADER,
+    AppError,
+    AppResult,
+    BallastResult,
+    DrawbarResult,
+    HandlingResult,
     LateralOverturnAppResult,
-    compute_lateral_overturn,
-    lateral_overturn_app,
-    static_lateral_overturn,
-)
-from .operating_point import (
+    LeadResult,
     OperatingPointResult,
-    compute_operating_point,
-    operating_point_app,
-    static_operating_point,
-)
-from .rearward import (
     RearwardOverturnResult,
+    RideResult,
+    compute_ballast,
+    compute_drawbar,
+    compute_handling,
+    compute_lateral_overturn,
+    compute_lead,
+    compute_operating_point,
     compute_rearward_overturn,
-    rearward_overturn_app,
-    static_rearward_overturn,
+    compute_ride,
+    explain,
 )
-from .ride import RideResult, compute_ride, ride_app, static_ride
 
 __all__ = [
-    "App",
-    "APPS",
+    "COMPUTE",
     "compute_drawbar",
-    "drawbar_app",
-    "static_drawbar",
     "compute_operating_point",
-    "operating_point_app",
-    "static_operating_point",
     "compute_rearward_overturn",
-    "rearward_overturn_app",
-    "static_rearward_overturn",
     "compute_ride",
-    "ride_app",
-    "static_ride",
     "compute_handling",
-    "handling_app",
-    "static_handling",
     "compute_lateral_overturn",
-    "lateral_overturn_app",
-    "static_lateral_overturn",
+    "compute_ballast",
+    "compute_lead",
     "DEFAULT_DRAWBAR_ANGLE",
     "DEFAULT_LOADER",
     "AppResult",
     "AppError",
-    "Painter",
     "explain",
     "DrawbarResult",
     "OperatingPointResult",
@@ -109,33 +105,64 @@ __all__ = [
     "RideResult",
     "HandlingResult",
     "LateralOverturnAppResult",
-    "compute_ballast",
-    "ballast_app",
-    "static_ballast",
     "BallastResult",
-    "compute_lead",
-    "lead_app",
-    "static_lead",
     "LeadResult",
 ]
 
-from .ballast import BallastResult, ballast_app, compute_ballast, static_ballast  # noqa: E402
-from .lead import LeadResult, compute_lead, lead_app, static_lead  # noqa: E402
+try:  # the views draw with matplotlib; without it the compute half above still works
+    import matplotlib  # noqa: F401
+except ModuleNotFoundError:  # pragma: no cover - matplotlib is a core dependency
+    pass
+else:
+    from ._base import App, Painter
+    from .ballast import ballast_app, static_ballast
+    from .drawbar import drawbar_app, static_drawbar
+    from .handling import handling_app, static_handling
+    from .lateral import lateral_overturn_app, static_lateral_overturn
+    from .lead import lead_app, static_lead
+    from .operating_point import operating_point_app, static_operating_point
+    from .rearward import rearward_overturn_app, static_rearward_overturn
+    from .ride import ride_app, static_ride
 
-#: name -> (compute, app, static) for every app
+    __all__ += [
+        "App",
+        "APPS",
+        "Painter",
+        "drawbar_app",
+        "static_drawbar",
+        "operating_point_app",
+        "static_operating_point",
+        "rearward_overturn_app",
+        "static_rearward_overturn",
+        "ride_app",
+        "static_ride",
+        "handling_app",
+        "static_handling",
+        "lateral_overturn_app",
+        "static_lateral_overturn",
+        "ballast_app",
+        "static_ballast",
+        "lead_app",
+        "static_lead",
+    ]
 
-APPS = {
-    "drawbar": (compute_drawbar, drawbar_app, static_drawbar),
-    "operating_point": (compute_operating_point, operating_point_app, static_operating_point),
-    "rearward_overturn": (
-        compute_rearward_overturn,
-        rearward_overturn_app,
-        static_rearward_overturn,
-    ),
-    "ride": (compute_ride, ride_app, static_ride),
-    "handling": (compute_handling, handling_app, static_handling),
-    "lateral_overturn": (compute_lateral_overturn, lateral_overturn_app, static_lateral_overturn),
-    # beyond the chapter (notebook 14.13): setting up the tractor
-    "ballast": (compute_ballast, ballast_app, static_ballast),
-    "lead": (compute_lead, lead_app, static_lead),
-}
+    #: name -> (compute, app, static) for every app
+    APPS = {
+        "drawbar": (compute_drawbar, drawbar_app, static_drawbar),
+        "operating_point": (compute_operating_point, operating_point_app, static_operating_point),
+        "rearward_overturn": (
+            compute_rearward_overturn,
+            rearward_overturn_app,
+            static_rearward_overturn,
+        ),
+        "ride": (compute_ride, ride_app, static_ride),
+        "handling": (compute_handling, handling_app, static_handling),
+        "lateral_overturn": (
+            compute_lateral_overturn,
+            lateral_overturn_app,
+            static_lateral_overturn,
+        ),
+        # beyond the chapter (notebook 14.13): setting up the tractor
+        "ballast": (compute_ballast, ballast_app, static_ballast),
+        "lead": (compute_lead, lead_app, static_lead),
+    }

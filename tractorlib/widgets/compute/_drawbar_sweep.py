@@ -43,8 +43,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .. import statics as _statics
-from ..errors import InputError, PhysicalLimitError
+from ... import statics as _statics
+from ...errors import InputError, PhysicalLimitError
 
 #: coarse pull grid of the drawbar app's sweep, N (2 kN steps)
 _DRAWBAR_GRID = np.linspace(0.0, 160e3, 81)
