@@ -8,6 +8,7 @@ importable from here too.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 
@@ -32,10 +33,11 @@ from .compute._common import (
     deg,
     kN,
 )
-from .compute._drawbar_sweep import _DRAWBAR_GRID
+from .compute._drawbar_sweep import _DRAWBAR_GRID, SweepHistory
 from .compute.drawbar import (
     DrawbarResult,
     _checked,
+    _compute_drawbar,
     compute_drawbar,
 )
 
@@ -320,9 +322,11 @@ def drawbar_app(tractor=None, gear=3, drawbar_angle=DEFAULT_DRAWBAR_ANGLE, cone_
             slope=r["slope"] * deg,
         )
 
+    # the app's own sweep history: it orders the sweeps' work as the sliders move
+    compute = functools.partial(_compute_drawbar, history=SweepHistory())
     return App(
         "drawbar",
-        compute_drawbar,
+        compute,
         controls,
         to_si,
         _DrawbarPainter(tractor),

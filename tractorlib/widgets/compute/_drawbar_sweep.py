@@ -6,26 +6,27 @@ drawbar angle, soil), the first run of ``"ok"`` pulls of
 placed to 0.25 kN, and the reactions over it. It is independent of the pull slider, so
 it is cached.
 
-What it returns is defined by one grid and one rule (the *definition*):
+What it returns is defined by one grid and one rule, and depends on nothing else (not on
+the sweeps before it):
 
-1. the merged grid ``P``: the 2 kN grid, plus the 0.25 kN points of the 2 kN steps
-   within :data:`_WINDOW` of the bounds the last sweep of the same gear, angle, soil and
-   drive found (:data:`_GUESS`);
-2. the first run of ``"ok"`` over ``P``; where a bound of it is not yet placed to
+1. the 2 kN grid :data:`_DRAWBAR_GRID`;
+2. the first run of ``"ok"`` over it; where a bound of that run is not placed to
    0.25 kN, the seven 0.25 kN points inside the 2 kN step around it are added and the
-   first run is taken again.
+   first run is taken again over the merged points.
 
 Only the statuses at pulls up to the first failing point after that run can change the
 answer, and each point's operating point is the same whatever other points are solved
 with it (:func:`~tractorlib.statics.solve_forces`). So the sweep solves lazily: its first
-vectorised call takes the points of ``P`` up to a little past a *predicted* upper bound,
+vectorised call takes the points of the grid up to a little past a *predicted* upper bound,
 together with the 0.25 kN points the rule would add around the predicted bounds; only if
 the answer is not settled by those does a second call solve what the rule still needs.
-The prediction (a linear fit through the nearest earlier sweeps along the slider that
-moved, :class:`_History`) decides only which points are solved first, never the answer.
-The solver's costly points are those past the traction limit (each one needs the
-bracketed search of :mod:`tractorlib.forces`): solving few of them, in one call, is the
-gain.
+The prediction comes from a :class:`SweepHistory` the caller owns (each drawbar app has
+its own: a linear fit through the nearest earlier sweeps along the slider that moved); it
+decides only which points are solved first, never the answer. The solver's costly points
+are those past the traction limit (each one needs the bracketed search of
+:mod:`tractorlib.forces`): solving few of them, in one call, is the gain. Answers are kept
+in a small memo keyed by the arguments alone (:data:`_MEMO`), which is safe to share
+because the answer is a function of those arguments.
 
 Examples
 --------
@@ -37,8 +38,9 @@ Examples
 
 from __future__ import annotations
 
-import functools
+import collections
 import math
+import threading
 from typing import NamedTuple
 
 import numpy as np
@@ -52,9 +54,6 @@ _DRAWBAR_GRID = np.linspace(0.0, 160e3, 81)
 _REFINE = 9
 _BIG = _DRAWBAR_GRID[1] - _DRAWBAR_GRID[0]  # 2 kN
 _STEP = _BIG / (_REFINE - 1)  # 0.25 kN
-#: half-width of the refined window around each bound of the last sweep, N (part of the
-#: definition of the merged grid, see the module)
-_WINDOW = 8e3
 #: half-width of the pull range around a predicted bound whose 2 kN steps the first call
 #: refines, N (the prediction is usually within 2 kN of the bound found)
 _MARGIN = 2e3
@@ -100,11 +99,6 @@ def _zero_pull(t, slope, alpha, op0_R_f, op0_R_r):
     return float(ar.R_f), float(ar.R_r)
 
 
-#: (gear, drawbar angle, cone index, 4WD) -> the last bounds found, N: the merged grid of
-#: the next sweep (another slope or hitch) has the 0.25 kN points around them
-_GUESS = {}
-
-
 def _solve(t, pulls, gear, kw):
     op = _statics.operating_point(t, pulls, gear, **kw)
     return (
@@ -113,15 +107,6 @@ def _solve(t, pulls, gear, kw):
         np.array(op.R_r, float, ndmin=1),
         np.array(op.rho_r, float, ndmin=1),
     )
-
-
-def _window(x):
-    """The 0.25 kN grid points of the 2 kN steps within :data:`_WINDOW` of ``x`` (whole
-    steps only, inside 0-160 kN: the bounds found never depend on where the window is)."""
-    j0, j1 = math.floor((x - _WINDOW) / _BIG), math.ceil((x + _WINDOW) / _BIG)
-    n = _REFINE - 1
-    pts = np.arange(j0 * n, j1 * n + 1) * _STEP
-    return pts[(pts >= 0) & (pts <= _DRAWBAR_GRID[-1])]
 
 
 def _steps(x):
@@ -173,22 +158,27 @@ class _Points:
         return tuple(c[i] for c in self.cols)
 
 
-class _History:
-    """Bounds of the earlier sweeps of one (gear, angle, soil, drive, front ratio), for
-    the prediction of the next sweep's bounds (which points to solve first)."""
+class SweepHistory:
+    """Bounds of one app's earlier sweeps, by (gear, angle, soil, drive, front ratio,
+    weight, hitch setback), for the prediction of its next sweep's bounds (which points
+    to solve first, never the answer). One per app: apps, their worker threads and the
+    explorer's processes never share one."""
 
     def __init__(self, size=16):
         self.size = size
         self.rows = {}
+        self._lock = threading.Lock()
 
     def add(self, key, slope, below, lo, hi):
-        rows = self.rows.setdefault(key, [])
-        rows.append((slope, below, lo, hi))
-        del rows[: -self.size]
+        with self._lock:
+            rows = self.rows.setdefault(key, [])
+            rows.append((slope, below, lo, hi))
+            del rows[: -self.size]
 
     def predict(self, key, slope, below):
         """(lower, upper) predicted bounds, N (``None`` where there is nothing to go on)."""
-        rows = self.rows.get(key)
+        with self._lock:
+            rows = list(self.rows.get(key, ()))
         if not rows:
             return None
         same_below = [r for r in rows if r[1] == below]
@@ -216,7 +206,35 @@ class _History:
         return tuple(out)
 
 
-_HISTORY = _History()
+class _Memo:
+    """A small thread-safe LRU memo of sweeps keyed by their arguments."""
+
+    def __init__(self, size=256):
+        self.size = size
+        self._d = collections.OrderedDict()
+        self._lock = threading.Lock()
+
+    def get(self, key):
+        with self._lock:
+            hit = self._d.get(key)
+            if hit is not None:
+                self._d.move_to_end(key)
+            return hit
+
+    def put(self, key, value):
+        with self._lock:
+            self._d[key] = value
+            self._d.move_to_end(key)
+            while len(self._d) > self.size:
+                self._d.popitem(last=False)
+
+    def clear(self):
+        with self._lock:
+            self._d.clear()
+
+
+#: sweeps by their arguments (the answer depends on them alone)
+_MEMO = _Memo()
 
 
 def _first_call(P, guess):
@@ -248,23 +266,42 @@ def _first_run(pts, P, n_known):
     return run
 
 
-@functools.lru_cache(maxsize=256)
-def _drawbar_sweep(t, slope, gear, drawbar_angle, cone_index):
-    """The solvable pull range and the reactions over it (cached: pull-independent).
+def _drawbar_sweep(t, slope, gear, drawbar_angle, cone_index, history=None):
+    """The solvable pull range and the reactions over it (pull-independent).
 
-    The first run of ``"ok"`` pulls over the merged grid, its bounds placed to 0.25 kN
+    The first run of ``"ok"`` pulls over the 2 kN grid, its bounds placed to 0.25 kN
     (see the module for the definition and how it is solved lazily, usually in one
     vectorised call). The lower bound has ``"braking"`` below it, the upper bound the
-    first limit met.
+    first limit met. ``history`` (a :class:`SweepHistory`, optional) orders the work and
+    records the bounds found; the answer is the same with any history or none.
     """
+    key = (t, slope, gear, drawbar_angle, cone_index)
+    sw = _MEMO.get(key)
+    hkey = (
+        gear,
+        drawbar_angle,
+        cone_index,
+        t.is_four_wheel_drive,
+        t.drivetrain.front_to_rear_ratio,
+        t.weight,
+        t.hitch.behind,
+    )
+    if sw is None:
+        guess = history.predict(hkey, slope, t.hitch.below) if history is not None else None
+        sw = _sweep(t, slope, gear, drawbar_angle, cone_index, guess)
+        _MEMO.put(key, sw)
+    if history is not None:
+        history.add(hkey, slope, t.hitch.below, sw.min_pull, sw.max_pull)
+    return sw
+
+
+def _sweep(t, slope, gear, drawbar_angle, cone_index, guess):
+    """:func:`_drawbar_sweep` without the memo: ``guess`` (predicted bounds or ``None``)
+    picks the points of the first call."""
     kw = dict(slope=slope, drawbar_angle=drawbar_angle, cone_index=cone_index)
-    key = (gear, drawbar_angle, cone_index, t.is_four_wheel_drive)
-    hkey = (*key, t.drivetrain.front_to_rear_ratio, t.weight, t.hitch.behind)
     P = _DRAWBAR_GRID
-    for g in _GUESS.get(key, ()):
-        P = np.union1d(P, _window(g))
     pts = _Points(t, gear, kw)
-    first = _first_call(P, _HISTORY.predict(hkey, slope, t.hitch.below))
+    first = _first_call(P, guess)
     pts.solve(first)
     solved = np.isin(P, pts.p)  # the points of P solved: a prefix of it, and more
     n_known = P.size if solved.all() else int(np.argmin(solved))
@@ -282,8 +319,6 @@ def _drawbar_sweep(t, slope, gear, drawbar_angle, cone_index):
         arrays = [empty, empty, empty, np.array([], dtype="<U10")]
         for a in arrays:
             a.setflags(write=False)
-        _GUESS.pop(key, None)
-        _HISTORY.add(hkey, slope, t.hitch.below, math.nan, math.nan)
         return _Sweep(math.nan, 0.0, lower, limit, word, *arrays, *z, math.nan)
     i0, i1 = run
     extra = []
@@ -308,8 +343,6 @@ def _drawbar_sweep(t, slope, gear, drawbar_angle, cone_index):
         max_pull, limited_by = float(p[i1]), _LIMIT_OF.get(first_bad, first_bad)
     else:
         max_pull, limited_by, first_bad = math.inf, "none in range", "ok"
-    _GUESS[key] = tuple(x for x in (min_pull, max_pull) if 0 < x < math.inf)
-    _HISTORY.add(hkey, slope, t.hitch.below, min_pull, max_pull)
     # the plotted curves: the 2 kN grid inside the range and both bounds
     on_grid = np.isin(p, _DRAWBAR_GRID)
     idx = [k for k in range(i0, i1 + 1) if on_grid[k] or k in (i0, i1)]

@@ -224,6 +224,24 @@ def compute_drawbar(
     >>> r.status, round(r.min_pull / 1e3, 2), r.lower_limit
     ('braking', 2.75, 'braking')
     """
+    return _compute_drawbar(
+        drawbar_pull, hitch_height, slope, gear, drawbar_angle, cone_index, tractor, sweep
+    )
+
+
+def _compute_drawbar(
+    drawbar_pull=20e3,
+    hitch_height=None,
+    slope=0.0,
+    gear=3,
+    drawbar_angle=DEFAULT_DRAWBAR_ANGLE,
+    cone_index=1750e3,
+    tractor=None,
+    sweep=True,
+    history=None,
+):
+    """:func:`compute_drawbar` with a :class:`~._drawbar_sweep.SweepHistory` (an app's own)
+    that orders the sweep's work; the result is the same with any history or none."""
     t, pull, slope, alpha, gear, cone_index = _checked(
         tractor, drawbar_pull, slope, gear, drawbar_angle, cone_index
     )
@@ -233,7 +251,7 @@ def compute_drawbar(
     op = _statics.operating_point(t, pull, gear, **args)  # the direct library call
     R_f, R_r, slip = float(op.R_f), float(op.R_r), float(op.s_r)
     status = str(op.status)
-    sw = _drawbar_sweep(t, slope, gear, alpha, float(cone_index)) if sweep else None
+    sw = _drawbar_sweep(t, slope, gear, alpha, float(cone_index), history) if sweep else None
     if sw is not None:
         if status != "ok" and pull > sw.max_pull:
             # past the first limit met as the pull rises: report that limit, whichever
