@@ -13,35 +13,148 @@ frame. The canvas made by :func:`new_canvas` draws with :class:`_Renderer`, whic
 The picture is Agg's own to within a sub-pixel shift of the text. :func:`encode_png`
 turns the canvas into the PNG the browser shows (256 colours, the palette kept from frame
 to frame while it fits).
+
+Every matplotlib internal the apps use is here, in this one module, each behind feature
+detection: the apps draw faster with a few things matplotlib does not promise to keep
+(private methods and attributes, an API new in 3.10). Each is detected once at import,
+listed in :data:`FEATURES`, and has a plain path built on public API only:
+
+=================  ==========================================  ==============================
+feature            what it uses                                plain path
+=================  ==========================================  ==============================
+``root_figure``    ``Artist.get_figure(root=True)`` (3.10)     ``artist.figure``
+``text_masks``     ``RendererAgg._renderer.draw_text_image``   Agg's ``draw_text`` each time
+                   and ``matplotlib.text.                      (the canvas is a plain
+                   _get_text_metrics_with_cache``              ``FigureCanvasAgg``)
+``glyphs``         ``RendererAgg._draw_text_glyphs_and_boxes``  Agg's own glyph loop
+                   (3.10), ``FT2Font._set_transform``,
+                   ``FT2Font._render_glyph``, ``RenderMode``
+``text_layout``    ``Text._get_layout``                        the drawbar note drawn as one
+                                                               ordinary multi-line ``Text``
+=================  ==========================================  ==============================
+
+:func:`plain` turns them all off (a context manager), as on a matplotlib that has none of
+them: the apps then draw with public API only. The pictures are the same to within the
+sub-pixel placement of text (the fast text paths round a text's position to whole pixels,
+as matplotlib did before 3.10); ``tests/test_widgets_plain.py`` measures the difference.
 """
 
 from __future__ import annotations
 
 import collections
+import contextlib
 import io
 import math
 import threading
 
 import numpy as np
+from matplotlib.artist import Artist
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
+from matplotlib.text import Text
 
-try:  # Agg's glyph-by-glyph text (matplotlib >= 3.10): the glyphs are cached as well
+
+def _has_root_figure():
+    try:
+        Artist().get_figure(root=True)
+    except (TypeError, AttributeError):  # matplotlib < 3.10
+        return False
+    return True
+
+
+try:  # the metrics Text.draw has just computed (a cache hit)
+    from matplotlib.text import _get_text_metrics_with_cache
+except ImportError:  # pragma: no cover - other matplotlib versions
+    _get_text_metrics_with_cache = None
+
+
+def _has_text_masks():
+    if _get_text_metrics_with_cache is None:  # pragma: no cover
+        return False
+    return hasattr(getattr(RendererAgg(1, 1, 72), "_renderer", None), "draw_text_image")
+
+
+try:  # Agg's glyph-by-glyph text (matplotlib >= 3.10)
     from matplotlib.backends.backend_agg import get_hinting_flag
-    from matplotlib.ft2font import RenderMode
-
-    _GLYPHS = hasattr(RendererAgg, "_draw_text_glyphs_and_boxes")
+    from matplotlib.ft2font import FT2Font, RenderMode
 except ImportError:  # pragma: no cover - other matplotlib versions
-    _GLYPHS = False
-
-try:  # the metrics Text.draw has just computed (a cache hit); else the renderer's own
-    from matplotlib.text import _get_text_metrics_with_cache as _text_metrics
-except ImportError:  # pragma: no cover - other matplotlib versions
-
-    def _text_metrics(renderer, s, prop, ismath, dpi):
-        return renderer.get_text_width_height_descent(s, prop, ismath)
+    get_hinting_flag = FT2Font = RenderMode = None
 
 
-__all__ = ["new_canvas", "encode_png"]
+def _glyph_api():
+    """(get_hinting_flag, RenderMode) when Agg draws text glyph by glyph, else None."""
+    if RenderMode is None:  # pragma: no cover
+        return None
+    needed = (
+        hasattr(RendererAgg, "_draw_text_glyphs_and_boxes")
+        and hasattr(FT2Font, "_set_transform")
+        and hasattr(FT2Font, "_render_glyph")
+    )
+    return (get_hinting_flag, RenderMode) if needed else None
+
+
+GLYPH_API = _glyph_api()
+
+#: feature -> available (and in use); :func:`plain` sets them all False for a while
+FEATURES = {
+    "root_figure": _has_root_figure(),
+    "text_masks": _has_text_masks(),
+    "glyphs": GLYPH_API is not None,
+    "text_layout": hasattr(Text, "_get_layout"),
+}
+_DETECTED = dict(FEATURES)
+_LOCK = threading.Lock()
+
+
+@contextlib.contextmanager
+def plain():
+    """Draw with public matplotlib API only inside the block (apps made inside it use a
+    plain Agg canvas). Not for use while other threads draw.
+
+    Examples
+    --------
+    >>> with plain():
+    ...     FEATURES["glyphs"]
+    False
+    >>> FEATURES["glyphs"] == _DETECTED["glyphs"]
+    True
+    """
+    with _LOCK:
+        saved = dict(FEATURES)
+        FEATURES.update(dict.fromkeys(FEATURES, False))
+    try:
+        yield
+    finally:
+        with _LOCK:
+            FEATURES.update(saved)
+
+
+def root_figure(artist):
+    """The figure ``artist`` is drawn on (the root one, not a subfigure)."""
+    if FEATURES["root_figure"]:
+        return artist.get_figure(root=True)
+    fig = artist.figure
+    while fig is not None and getattr(fig, "figure", fig) is not fig:  # subfigures
+        fig = fig.figure
+    return fig
+
+
+def text_metrics(renderer, s, prop, ismath, dpi):
+    """``(width, height, descent)`` of a text, px: matplotlib's cached metrics (those
+    ``Text.draw`` has just computed) where available, else the renderer's own."""
+    if FEATURES["text_masks"]:
+        return _get_text_metrics_with_cache(renderer, s, prop, ismath, dpi)
+    return renderer.get_text_width_height_descent(s, prop, ismath)
+
+
+def line_starts(text, renderer):
+    """Where matplotlib puts each line of a multi-line ``text`` (its baseline start,
+    relative to the text's position), px; ``None`` without ``Text._get_layout``."""
+    if not FEATURES["text_layout"]:
+        return None
+    return [xy for _, _, xy in text._get_layout(renderer)[1]]
+
+
+__all__ = ["new_canvas", "encode_png", "FEATURES", "plain", "root_figure", "line_starts"]
 
 
 class _TextMasks:
@@ -103,7 +216,7 @@ class _Renderer(RendererAgg):
     """
 
     def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
-        if ismath == "TeX" or not s:
+        if ismath == "TeX" or not s or not FEATURES["text_masks"]:
             return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
         aa = bool(gc.get_antialiased())
         style = None
@@ -127,9 +240,10 @@ class _Renderer(RendererAgg):
         quarter-pixel phase; rotated, slanted or boxed text goes to Agg's own."""
         glyphs = list(glyphs)
         boxes = list(boxes)
-        if not _GLYPHS or angle or boxes or any(g[3] or g[4] != 1 for g in glyphs):
+        if not FEATURES["glyphs"] or angle or boxes or any(g[3] or g[4] != 1 for g in glyphs):
             return super()._draw_text_glyphs_and_boxes(gc, x, y, angle, glyphs, boxes)
         aa = bool(gc.get_antialiased())
+        get_hinting_flag, RenderMode = GLYPH_API
         flags = get_hinting_flag()
         placed = []
         for font, size, index, _, _, dx, dy in glyphs:  # dy is upwards
@@ -157,7 +271,7 @@ class _Renderer(RendererAgg):
     def _text_mask(self, s, prop, angle, ismath, mtext, aa):
         """(mask, dx, dy): the text's coverage (uint8) and its bottom-left corner relative
         to the anchor, in pixels; :data:`_DIRECT` if the ink leaves the scratch box."""
-        w, h, d = _text_metrics(self, s, prop, ismath, self.dpi)
+        w, h, d = text_metrics(self, s, prop, ismath, self.dpi)
         pad = 3 + math.ceil(0.5 * prop.get_size_in_points() * self.dpi / 72)
         c, sn = math.cos(math.radians(angle)), math.sin(math.radians(angle))
         # the text box (anchor at the left end of the baseline, y up), rotated by angle
@@ -198,7 +312,9 @@ class _Canvas(FigureCanvasAgg):
 
 
 def new_canvas(figure):
-    """The apps' canvas for ``figure`` (text masks and glyphs cached, see the module).
+    """The apps' canvas for ``figure`` (text masks and glyphs cached, see the module); a
+    plain ``FigureCanvasAgg`` when the text-mask internals are missing or turned off
+    (:func:`tractorlib.widgets.plain`).
 
     Examples
     --------
@@ -209,7 +325,7 @@ def new_canvas(figure):
     >>> canvas.draw(); encode_png(canvas)[0][:4]
     b'\\x89PNG'
     """
-    return _Canvas(figure)
+    return _Canvas(figure) if FEATURES["text_masks"] else FigureCanvasAgg(figure)
 
 
 #: a pixel further than this (any channel, 0-255) from its palette colour is "off"

@@ -20,6 +20,7 @@ import numpy as np
 from .. import _validate as v
 from .. import drawing
 from ..errors import InputError
+from . import _render
 from ._base import (
     App,
     Painter,
@@ -74,7 +75,7 @@ class _Still(matplotlib.artist.Artist):
         self.state = None
         self._key = self._region = None
         self.set_zorder(self.members[0].get_zorder())
-        self.set_figure(ax.get_figure(root=True))
+        self.set_figure(_render.root_figure(ax))
         for a in self.members:
             a.set_animated(True)  # never drawn on their own: through this artist only
         ax.add_artist(self)  # a full draw of the figure (savefig) draws them too
@@ -85,7 +86,7 @@ class _Still(matplotlib.artist.Artist):
     def draw(self, renderer):
         key = (self.state, id(renderer), renderer.width, renderer.height, renderer.dpi)
         key += tuple(a.get_visible() for a in self.members)
-        if self.get_figure(root=True).canvas.is_saving():
+        if _render.root_figure(self).canvas.is_saving():
             return  # savefig draws animated artists too: the axes draws the members itself
         if self._key is not None and key == self._key:
             renderer.restore_region(self._region)
@@ -117,7 +118,7 @@ class _Note(matplotlib.artist.Artist):
         self.ax, self.xy = ax, xy
         self.lines = []  # [(words, " number", words), ...], the top line first
         self._pieces = []
-        self.set_figure(ax.get_figure(root=True))
+        self.set_figure(_render.root_figure(ax))
         self.set_zorder(matplotlib.text.Text.zorder)
         self._prop = matplotlib.text.Text(0, 0, "", fontsize=fontsize).get_fontproperties()
         self._widths = {}
@@ -127,12 +128,12 @@ class _Note(matplotlib.artist.Artist):
             0, 0, "", ha="left", va="bottom", fontproperties=self._prop
         )
         self._template.set_transform(matplotlib.transforms.IdentityTransform())
-        self._template.set_figure(self.get_figure(root=True))
+        self._template.set_figure(_render.root_figure(self))
         self._drawn = 0
         ax.add_artist(self)  # a full draw of the figure (savefig) draws it too
 
     def get_children(self):
-        return self._pieces[: self._drawn]
+        return [self._template] if self._drawn < 0 else self._pieces[: self._drawn]
 
     def set_lines(self, lines):
         """The note's lines, each ``(words, " number", words)`` (any piece may be "")."""
@@ -154,7 +155,7 @@ class _Note(matplotlib.artist.Artist):
         while len(self._pieces) <= k:
             t = matplotlib.text.Text(0, 0, "", ha="left", va="baseline", fontproperties=self._prop)
             t.set_transform(matplotlib.transforms.IdentityTransform())
-            t.set_figure(self.get_figure(root=True))
+            t.set_figure(_render.root_figure(self))
             self._pieces.append(t)
         return self._pieces[k]
 
@@ -166,9 +167,16 @@ class _Note(matplotlib.artist.Artist):
         starts = self._layouts.get(key)
         if starts is None:  # where matplotlib puts each line of the note (its baseline)
             self._template.set_text("\n".join(key[0]))
-            starts = [xy for _, _, xy in self._template._get_layout(renderer)[1]]
-            self._layouts[key] = starts
+            starts = _render.line_starts(self._template, renderer)
+            if starts is not None:
+                self._layouts[key] = starts
         x0, y0 = self.ax.transAxes.transform(self.xy)
+        if starts is None:  # the plain path: the note as one ordinary text
+            self._template.set_text(self.get_text())
+            self._template.set_position((x0, y0))
+            self._template.draw(renderer)
+            self._drawn = -1
+            return
         k = 0
         for parts, zero, (lx, ly) in zip(self.lines, zeros, starts):
             done = ""
