@@ -288,4 +288,4 @@ def test_road_lope_speeds_moved_but_still_in_ride():
     from tractorlib import ride_forced
 
     assert ride.road_lope_speeds is ride_forced.road_lope_speeds
-    assert drawing.plan_view_tipping.__module__ == "tractorlib.plan_view"
+    assert drawing.plan_view_tipping.__module__ == "tractorlib.drawing.plan_view"

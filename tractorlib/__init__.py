@@ -19,6 +19,8 @@ from . import (  # sections 14.7 and 14.8
     traction,
     units,
 )
+from .components import Axle, Drivetrain, EngineCurve, Hitch, Tire
+from .datafile import load_tires, load_tractor
 from .errors import (
     DataFileError,
     EngineTorqueLimitError,
@@ -35,7 +37,7 @@ from .statics import (
     solve_forces,
     stability_limited_pull,
 )
-from .tractor import Axle, Drivetrain, EngineCurve, Hitch, Tire, Tractor, load_tires, load_tractor
+from .tractor import Tractor
 
 __version__ = "0.1.0"
 

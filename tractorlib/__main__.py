@@ -14,6 +14,8 @@ import argparse
 import json
 import sys
 
+from .errors import DataFileError, InputError
+
 
 def _fmt(x):
     if isinstance(x, bool) or isinstance(x, str):
@@ -101,8 +103,6 @@ def main(argv=None):
 
     add_commands(sub)
     args = parser.parse_args(argv)
-    from .errors import DataFileError, InputError
-
     try:
         return args.func(args)
     except (InputError, DataFileError) as err:

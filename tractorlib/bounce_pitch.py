@@ -27,7 +27,7 @@ from scipy import linalg
 from . import _validate as v
 from .errors import InputError, PhysicalLimitError
 from .results import Result, result, scalar_or_array
-from .tractor import Tractor
+from .tractor import Tractor, _tractor
 from .units import GRAVITY
 
 __all__ = [
@@ -57,10 +57,6 @@ MODEL_RANGES = {
     "C_r": (0.0, 1e8, "N s/m", False),
     "gravity": (0.0, 30.0, "m/s^2", True),
 }
-
-
-def _tractor(tractor):
-    return v.instance("tractor", tractor, Tractor, "a Tractor")
 
 
 def _field(name, value, scalar=True):

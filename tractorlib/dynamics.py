@@ -69,7 +69,7 @@ from .simulation import Simulation as Simulation
 from .terrain_profiles import Bump as Bump
 from .terrain_profiles import Implement as Implement
 from .terrain_profiles import RoughProfile as RoughProfile
-from .tractor import Hitch, Tractor
+from .tractor import Hitch, _tractor
 from .units import rpm
 
 # the names defined here (the re-exported ones are listed in their own modules)
@@ -114,10 +114,6 @@ def _options(function, options, taken):
         if key not in free:
             want = f"not passed: {function} takes as options only {', '.join(free)}"
             raise InputError(key, v._describe(value), want)
-
-
-def _tractor(tractor):
-    return v.instance("tractor", tractor, Tractor, "a Tractor")
 
 
 def _duration(duration, hi=DURATION_RANGE[1]):

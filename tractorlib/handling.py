@@ -44,15 +44,15 @@ inf
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import linalg
 
 from . import _validate as v
-from .errors import InputError
+from .errors import InputError, PhysicalLimitError
 from .results import Result, result, scalar_or_array
-from .tractor import Tractor
+from .tractor import Tractor, _tractor
 from .units import GRAVITY
 
 __all__ = [
@@ -231,10 +231,6 @@ def bicycle_model(tractor, C_af=None, C_ar=None, yaw_inertia=None):
     )
 
 
-def _tractor(tractor):
-    return v.instance("tractor", tractor, Tractor, "a Tractor")
-
-
 def _as_model(system, yaw_inertia=None):
     if isinstance(system, BicycleModel):
         if isinstance(yaw_inertia, str):  # 'pitch' names a Tractor's I_yy; a model has none
@@ -248,8 +244,6 @@ def _as_model(system, yaw_inertia=None):
                 )
             return system  # it keeps the yaw inertia it carries
         if yaw_inertia is not None:
-            from dataclasses import replace
-
             return replace(system, yaw_inertia=yaw_inertia)
         return system
     if isinstance(system, Tractor):
@@ -379,8 +373,6 @@ def turn_radius(system, speed, steer_angle):
     >>> round(turn_radius(load_tractor(), 5.0, 0.138797), 2)
     20.0
     """
-    from .errors import PhysicalLimitError
-
     m = _as_model(system)
     u = np.asarray(_steady_speed(speed), float)
     half = math.pi / 2

@@ -39,7 +39,7 @@ from . import _validate as v
 from .errors import InputError
 from .measurement import Part, combine_parts
 from .results import Result, result, scalar_or_array
-from .tractor import Tractor
+from .tractor import _tractor
 from .units import GRAVITY
 
 __all__ = [
@@ -59,10 +59,6 @@ __all__ = [
 #: Largest length accepted here (wheelbase, treads, CG coordinates, turn radius), m: it
 #: keeps every product of the formulas finite.
 _SIZE = 1e3
-
-
-def _tractor(tractor):
-    return v.instance("tractor", tractor, Tractor, "a Tractor")
 
 
 def _length(name, value, scalar=False):

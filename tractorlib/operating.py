@@ -26,7 +26,7 @@ import numpy as np
 from . import _validate as v
 from .forces import ForceSolution, _front_ratio, _solve, _system
 from .reactions import _status, _tractor
-from .results import Result, result, scalar_or_array
+from .results import Result, message, result, scalar_or_array
 
 __all__ = ["OperatingPoint", "operating_point", "DrawbarPullLimits", "max_drawbar_pull"]
 
@@ -298,8 +298,6 @@ class DrawbarPullLimits(Result):
     lifts: str = "front"
 
     def _explain(self, word):
-        from .results import message
-
         return f"{message(word)} (governed by {self.governing})"
 
 

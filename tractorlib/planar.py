@@ -119,7 +119,7 @@ from . import _validate as v
 from .errors import InputError
 from .integration import NonFiniteInput, integrate
 from .traction import AxleTires
-from .tractor import Tractor
+from .tractor import _tractor
 
 __all__ = ["PlanarModel", "CONE_INDEX_RANGE", "PULL_LIMIT", "SPEED_LIMIT"]
 
@@ -296,7 +296,7 @@ class PlanarModel:
         slip_speed=0.02,
         front_wheel_inertia=0.0,
     ):
-        t = v.instance("tractor", tractor, Tractor, "a Tractor")
+        t = _tractor(tractor)
         self.tractor = t
         self.G = t.drivetrain.ratio(gear)
         self.gear = gear

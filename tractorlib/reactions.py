@@ -33,7 +33,7 @@ from . import _validate as v
 from .brixius import _slip_for
 from .results import Result, result, scalar_or_array
 from .traction import AxleTires
-from .tractor import Tractor
+from .tractor import _tractor
 
 __all__ = [
     "MomentArms",
@@ -52,13 +52,6 @@ _LIFT_TOL = 1e-9
 
 def _status(status):
     return str(status) if status.ndim == 0 else status
-
-
-def _tractor(tractor):
-    """The ``tractor`` argument, checked: a :class:`~tractorlib.tractor.Tractor`."""
-    if tractor.__class__ is Tractor:
-        return tractor
-    return v.instance("tractor", tractor, Tractor, "a Tractor")
 
 
 def _inputs(tractor, slope, drawbar_angle, rear_resistance_ratio, front_resistance_ratio, **more):

@@ -42,7 +42,7 @@ from scipy.integrate import solve_ivp
 from . import _validate as v
 from .errors import InputError
 from .results import Result, result, scalar_or_array
-from .tractor import Tractor
+from .tractor import _tractor
 
 __all__ = [
     "ChassisPivot",
@@ -72,10 +72,6 @@ def _slope(slope, scalar=False):
     return v.in_range(
         "slope", slope, -_HALF_PI, _HALF_PI, "rad", lo_open=True, hi_open=True, scalar=scalar
     )
-
-
-def _tractor(tractor):
-    return v.instance("tractor", tractor, Tractor, "a Tractor")
 
 
 @result

@@ -26,6 +26,7 @@ import math
 
 import numpy as np
 from scipy import linalg
+from scipy.signal import lfilter
 
 from . import _validate as v
 from .bounce_pitch import _as_model, _field, _tractor, natural_frequencies
@@ -321,8 +322,6 @@ def _recur(ad, x0, forcing):
     by :func:`scipy.signal.lfilter` (compiled); when Ad is not safely diagonalisable
     (nearly coincident eigenvalues) a plain loop is used instead.
     """
-    from scipy.signal import lfilter
-
     n = forcing.shape[0] + 1
     mu, vec = np.linalg.eig(ad)
     if np.linalg.cond(vec) < 1e6:

@@ -79,6 +79,15 @@ def __getattr__(name):
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
+def _tractor(tractor):
+    """The ``tractor`` argument of an analysis, checked: a :class:`Tractor`, else an
+    :class:`~tractorlib.errors.InputError` naming ``tractor`` (the one check every module
+    uses)."""
+    if tractor.__class__ is Tractor:
+        return tractor
+    return v.instance("tractor", tractor, Tractor, "a Tractor")
+
+
 def _check_hitches(hitches):
     """``hitches``: a tuple of (name, Hitch) pairs with distinct string names."""
     what = "a tuple of (name, Hitch) pairs"

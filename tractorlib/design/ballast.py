@@ -44,7 +44,7 @@ from .. import _validate as v
 from ..errors import InputError
 from ..measurement import Part, combine_parts, remove_part
 from ..results import STATUS_ERRORS, Result, message, result
-from ..tractor import Tractor
+from ..tractor import _tractor
 
 __all__ = [
     "Ballast",
@@ -67,10 +67,6 @@ WHEEL_WEIGHT_RADIUS = 0.45
 MASS_LIMIT, POSITION_LIMIT, GYRATION_LIMIT = 1e5, 100.0, 10.0
 #: Most set-ups :func:`mass_properties` (and so a study) evaluates at once.
 GRID_LIMIT = 1_000_000
-
-
-def _tractor(tractor):
-    return v.instance("tractor", tractor, Tractor, "a Tractor")
 
 
 def _mass(name, value, scalar=True):

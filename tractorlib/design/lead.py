@@ -44,7 +44,7 @@ from ..forces import MIN_SLIP_LIMIT, solve_forces
 from ..operating import _engine_speed
 from ..results import Result, result
 from ..statics import operating_point
-from ..tractor import Tractor
+from ..tractor import _tractor
 
 __all__ = ["LeadStudy", "lead_study", "lead_studies"]
 
@@ -184,7 +184,7 @@ def _states(t4, pulls, gear, kw):
 
 def _check(tractor, gear, slope, drawbar_angle, cone_index, cone_index_front):
     """The boundary checks shared by :func:`lead_study` and :func:`lead_studies`."""
-    v.instance("tractor", tractor, Tractor, "a Tractor")
+    _tractor(tractor)
     v.integer("gear", gear, 1, len(tractor.drivetrain.gear_ratios))
     v.slope_and_drawbar_angle(
         v.real("slope", slope, "rad", scalar=True),

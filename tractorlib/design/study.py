@@ -46,7 +46,7 @@ from ..lateral import overturn_speed_from_geometry, tipping_axis
 from ..rearward import ChassisPivot
 from ..results import Result, message, result
 from ..statics import stability_limited_pull
-from ..tractor import Tractor
+from ..tractor import _tractor
 from ._grid import _op_duty, _RideGrid, _TractorGrid
 from .ballast import MASS_LIMIT, POSITION_LIMIT, WHEEL_WEIGHT_RADIUS, front_weights, mass_properties
 
@@ -253,7 +253,7 @@ def ballast_study(
     >>> s.status.shape, np.round(s.tractive_efficiency, 3).tolist()
     ((2, 2), [[0.792, 0.791], [0.773, 0.773]])
     """
-    t = v.instance("tractor", tractor, Tractor, "a Tractor")
+    t = _tractor(tractor)
     duty = v.instance("duty", duty, Duty, "a Duty")
     n_gears = len(t.drivetrain.gear_ratios)
     if duty.gear is not None and duty.gear > n_gears:
@@ -505,7 +505,7 @@ def optimum_ballast(
     >>> [k for k, b in o.binding.items() if b]      # none: an interior optimum
     []
     """
-    t = v.instance("tractor", tractor, Tractor, "a Tractor")
+    t = _tractor(tractor)
     v.instance("duty", duty, Duty, "a Duty")
     objective = v.choice("objective", objective, _OBJECTIVES)
     lims = {}

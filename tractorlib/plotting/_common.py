@@ -3,11 +3,14 @@ units shown and factors from SI) that every plot uses for its axis labels."""
 
 from __future__ import annotations
 
+import importlib
 import math
 
 import numpy as np
 
+from .. import _validate as v
 from ..errors import InputError
+from ..tractor import _tractor as _checked_tractor
 
 
 def _is_axes(ax):
@@ -112,42 +115,32 @@ def _axes_column(ax, n, figsize):
 
 def _shown(value):
     """``value`` as an error message shows it (short repr or its type)."""
-    from .._validate import _describe
-
-    return _describe(value)
+    return v._describe(value)
 
 
 def _instance(name, value, paths, what):
     """``value`` if it is an instance of one of the classes ``paths`` ("module:Class",
     imported on first use so the plotting modules stay light), else an InputError."""
-    import importlib
-
     classes = tuple(
         getattr(importlib.import_module(f"tractorlib.{mod}"), cls)
         for mod, cls in (p.split(":") for p in paths)
     )
-    from .._validate import instance
-
-    return instance(name, value, classes, what)
+    return v.instance(name, value, classes, what)
 
 
 def _tractor(tractor, optional=False):
     if optional and tractor is None:
         return None
-    return _instance("tractor", tractor, ("tractor:Tractor",), "a Tractor")
+    return _checked_tractor(tractor)
 
 
 def _count(name, value, lo, hi):
-    from .._validate import integer
-
-    return integer(name, value, lo, hi)
+    return v.integer(name, value, lo, hi)
 
 
 def _sweep(name, values, unit="", most=100_000):
     """A 1-D array of 1 to ``most`` finite values (the x values of a curve)."""
-    from .._validate import finite
-
-    a = np.atleast_1d(np.asarray(finite(name, values, unit), dtype=float))
+    a = np.atleast_1d(np.asarray(v.finite(name, values, unit), dtype=float))
     if a.ndim != 1 or not 1 <= a.size <= most:
         raise InputError(name, _shown(a), f"1 to {most} values in a 1-D sequence")
     return a
@@ -170,8 +163,6 @@ def _check_axes(ax):
 def _state(pitch=0.0, bounce=0.0, slope=0.0, optional=()):
     """Checked pose of a sketch (floats; None stays None for the names in ``optional``):
     abs(pitch) <= 2 pi rad, abs(bounce) <= 100 m, abs(slope) < pi/2 rad."""
-    from .. import _validate as v
-
     out = []
     for name, value, lo, hi, unit, open_ in (
         ("pitch", pitch, -2 * math.pi, 2 * math.pi, "rad", False),
@@ -188,8 +179,6 @@ def _style(color, linestyle, alpha):
     """Checked line style of a sketch: a matplotlib colour, a line style, 0 <= alpha <= 1."""
     from matplotlib.colors import is_color_like
 
-    from .. import _validate as v
-
     if isinstance(color, (bool, np.bool_)) or not is_color_like(color):
         raise InputError("color", _shown(color), "a matplotlib colour ('C0', 'k', '0.5', ...)")
     v.choice("linestyle", linestyle, ("-", "--", "-.", ":", "solid", "dashed", "dashdot", "dotted"))
@@ -204,13 +193,9 @@ def _text(name, value):
 
 
 def _flags(**named):
-    from .. import _validate as v
-
     return [v.flag(name, value) for name, value in named.items()]
 
 
 def _frames(frames, interval):
     """Checked frame count (2..MAX_FRAMES) and frame interval (an integer 1 to 10 000 ms)."""
-    from .. import _validate as v
-
     return v.integer("frames", frames, 2, MAX_FRAMES), v.integer("interval", interval, 1, 10_000)

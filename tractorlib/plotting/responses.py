@@ -10,6 +10,9 @@ import numpy as np
 
 from .. import _validate as v
 from ..errors import InputError
+from ..handling import eigenvalues, steady_state_steer
+from ..lateral import overturn_speed
+from ..rearward import critical_pitch_rate, static_instability_angle
 from ._common import (
     _DEG,
     _axes,
@@ -92,8 +95,6 @@ def critical_rate_curves(tractor, slopes, ax=None, points=141):
     ['slope 0 deg', 'slope 14.9 deg']
     >>> plt.close("all")
     """
-    from ..rearward import critical_pitch_rate, static_instability_angle
-
     _tractor(tractor)
     betas = _sweep("slopes", slopes, "rad", most=50)
     half = math.pi / 2
@@ -372,8 +373,6 @@ def steer_angle_curves(systems, speed, radius, ax=None):
     'steer angle delta_f (deg)'
     >>> plt.close("all")
     """
-    from ..handling import steady_state_steer
-
     radius = v.in_range("radius", radius, 0.0, 1e6, "m", lo_open=True, scalar=True)
 
     def steer_deg(system, u):
@@ -408,7 +407,6 @@ def stability_curves(systems, speed, ax=None, yaw_inertia=None):
     'largest real part of the eigenvalues (1/s)'
     >>> plt.close("all")
     """
-    from ..handling import eigenvalues
 
     def largest_real_part(system, u):
         return eigenvalues(system, u, yaw_inertia=yaw_inertia).real.max(axis=-1)
@@ -444,8 +442,6 @@ def overturn_speed_curves(tractor, radius, loaders=None, ax=None):
     'turn radius R (m)'
     >>> plt.close("all")
     """
-    from ..lateral import overturn_speed
-
     _tractor(tractor)
     r = _sweep("radius", radius, "m")
     loaders = {"no loader": None} if loaders is None else loaders

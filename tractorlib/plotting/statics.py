@@ -15,6 +15,9 @@ import numpy as np
 
 from .. import _validate as v
 from ..errors import InputError
+from ..measurement import cg_height_from_raised_weighing as h_of
+from ..measurement import minimum_pendulum_period, pendulum_inertia
+from ..traction import gross_traction_ratio
 from ._common import _LIMIT, _UNIT_WORD, _axes, _axes_column, _instance, _quantity, _sweep
 
 _SWEEPS = (
@@ -177,8 +180,6 @@ def traction_ratio_curves(mobility_numbers, slip=None, ax=None):
     ['B_n = 20', 'B_n = 50']
     >>> plt.close("all")
     """
-    from ..traction import gross_traction_ratio
-
     bns = _sweep("mobility_numbers", mobility_numbers, most=20)
     v.in_range("mobility_numbers", bns, 0.0, 1e6, lo_open=True)
     s = np.linspace(0.0, 0.6, 61) if slip is None else _sweep("slip", slip)
@@ -219,8 +220,6 @@ def raised_weighing_error_curve(
     3.6
     >>> plt.close("all")
     """
-    from ..measurement import cg_height_from_raised_weighing as h_of
-
     unknown = sorted(set(kw) - {"scale_error", "ax"})
     if unknown:
         raise InputError(
@@ -267,8 +266,6 @@ def pendulum_inertia_curve(mass, pivot_to_cg, gravity, measured_period, periods=
     'I_yyt (1000 kg m^2)'
     >>> plt.close("all")
     """
-    from ..measurement import minimum_pendulum_period, pendulum_inertia
-
     for name, value in (("mass", mass), ("pivot_to_cg", pivot_to_cg), ("gravity", gravity)):
         v.real(name, value, scalar=True)
     measured_period = v.in_range(

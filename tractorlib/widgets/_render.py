@@ -51,6 +51,7 @@ import numpy as np
 from matplotlib.artist import Artist
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
 from matplotlib.text import Text
+from PIL import Image, ImageChops  # matplotlib depends on Pillow
 
 
 def _has_root_figure():
@@ -353,8 +354,6 @@ def encode_png(canvas, palette=None):
     -------
     (bytes, PIL.Image.Image) -- the PNG and the palette to pass next time
     """
-    from PIL import Image, ImageChops
-
     w, h = canvas.get_width_height()
     img = Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
     img = img.convert("RGB")

@@ -19,6 +19,7 @@ import numpy as np
 
 from .. import _validate as v
 from .. import drawing
+from ..drawing.sketch import _ForceArrows
 from ..errors import InputError
 from . import _render
 from ._base import (
@@ -275,7 +276,7 @@ class _DrawbarPainter(Painter):
         # not drawn), on the same artists moved from frame to frame
         mags = {k: val for k, val in forces.items() if math.isfinite(val) and val != 0.0}
         if self.arrows is None:
-            self.arrows = drawing._ForceArrows(ax2, list(forces), 9, math_labels=False, bare=True)
+            self.arrows = _ForceArrows(ax2, list(forces), 9, math_labels=False, bare=True)
         self.arrows.update(t, mags, r.drawbar_angle, r.slope, _ARROW_SCALE, self.sketch, False)
         lines = [
             f"R_f  {_num(r.R_f)}   (no pull {_num(r.R_f0, fmt='.1f')})",

@@ -19,7 +19,7 @@ from ...datafile import load_tractor
 from ...errors import InputError, PhysicalLimitError
 from ...results import STATUS, Result, result
 from ...results import message as status_message
-from ...tractor import Tractor
+from ...tractor import _tractor as _checked_tractor
 
 __all__ = [
     "AppResult",
@@ -49,9 +49,7 @@ def _homework_tractor():
 
 def _tractor(tractor):
     """``tractor``, or the homework tractor for ``None``; anything else is refused."""
-    if tractor is None:
-        return _homework_tractor()
-    return v.instance("tractor", tractor, Tractor, "a Tractor")
+    return _homework_tractor() if tractor is None else _checked_tractor(tractor)
 
 
 @functools.lru_cache(maxsize=64)

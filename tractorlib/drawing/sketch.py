@@ -1,4 +1,4 @@
-"""Side-view tractor sketches and free-body arrows; mode shapes and animations re-exported.
+"""Side-view tractor sketches and free-body arrows (the core of :mod:`tractorlib.drawing`).
 
 Everything here draws from a :class:`~tractorlib.tractor.Tractor`'s geometry: the wheels are
 circles of the rolling radii ``r_f`` and ``r_r`` at the wheelbase ``L``; the CG sits ``l`` ahead
@@ -19,14 +19,6 @@ draw_forces        labelled free-body arrows (W, R_f, R_r, F_r, TF_f, TF_r, P at
 free_body_diagram  a figure: sketch plus arrows
 double_exposure    dashed undisturbed outline plus a displaced one (the book's still)
 
-Defined in the modules split off this one, and importable from here too:
-
-plan_view_tipping  plan view of the support triangle and tipping axis (:mod:`tractorlib.plan_view`)
-draw_mode_shape    one bounce--pitch mode as a displaced sketch (:mod:`tractorlib.mode_shapes`)
-mode_shapes_figure small multiples of the modes (:mod:`tractorlib.mode_shapes`)
-animate_modes      FuncAnimation of the bounce--pitch modes (:mod:`tractorlib.animation`)
-animate_overturn   FuncAnimation of a rearward overturn (:mod:`tractorlib.animation`)
-
 Figures returned by the functions that build their own figure are closed in pyplot, so a
 notebook shows each exactly once when it is the value of the cell's last line; show an
 animation with ``HTML(anim.to_jshtml())``.
@@ -36,7 +28,7 @@ Examples
 >>> import matplotlib
 >>> matplotlib.use("Agg")
 >>> from tractorlib import load_tractor
->>> from tractorlib.drawing import double_exposure
+>>> from tractorlib.drawing.sketch import double_exposure
 >>> fig = double_exposure(load_tractor(), pitch=0.2)
 >>> len(fig.axes)
 1
@@ -44,17 +36,15 @@ Examples
 
 from __future__ import annotations
 
-import importlib
 import math
-from typing import TYPE_CHECKING
 
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import Circle, FancyArrowPatch, Polygon
 
-from . import _validate as v
-from .errors import InputError
-from .plotting._common import (
+from .. import _validate as v
+from ..errors import InputError
+from ..plotting._common import (
     DRAW_SIZE,
     _check_axes,
     _flags,
@@ -65,23 +55,13 @@ from .plotting._common import (
     _tractor,
 )
 
-if TYPE_CHECKING:  # defined in the modules split off this one; see __getattr__ below
-    from .animation import animate_modes, animate_overturn
-    from .mode_shapes import draw_mode_shape, mode_shapes_figure
-    from .plan_view import plan_view_tipping
-
 __all__ = [
     "TractorSketch",
     "sketch_points",
     "draw_tractor",
     "draw_forces",
     "free_body_diagram",
-    "draw_mode_shape",
-    "mode_shapes_figure",
     "double_exposure",
-    "animate_modes",
-    "animate_overturn",
-    "plan_view_tipping",
     "FORCE_NAMES",
 ]
 
@@ -666,27 +646,3 @@ def double_exposure(
     ax.set_ylim(-0.4, 2.4 * tractor.r_r + 0.6 + tractor.wheelbase * abs(math.sin(pitch + slope)))
     ax.set_title(title or f"pitch {math.degrees(pitch):.1f} deg, bounce {bounce * 1e3:.0f} mm")
     return fig
-
-
-#: names of :data:`__all__` defined in the modules split off this one, imported on first use
-#: (PEP 562) so that those modules can import the sketch from here without a cycle
-_SPLIT_OFF = {
-    "draw_mode_shape": "mode_shapes",
-    "mode_shapes_figure": "mode_shapes",
-    "animate_modes": "animation",
-    "animate_overturn": "animation",
-    "plan_view_tipping": "plan_view",
-}
-
-
-def __getattr__(name):
-    module = _SPLIT_OFF.get(name)
-    if module is None:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(f"{__package__}.{module}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_SPLIT_OFF))
