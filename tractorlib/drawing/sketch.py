@@ -1,27 +1,5 @@
-"""Side-view tractor sketches and free-body arrows (the core of :mod:`tractorlib.drawing`).
-
-Everything here draws from a :class:`~tractorlib.tractor.Tractor`'s geometry: the wheels are
-circles of the rolling radii ``r_f`` and ``r_r`` at the wheelbase ``L``; the CG sits ``l`` ahead
-of and ``h`` above the rear-axle centre; the hitch ``behind``/``below`` the rear-axle centre
-(sec. 14.3 conventions, EQUATIONS.md sec. 0). The chassis outline (cab, hood, grille) is only a
-suggestive shape scaled by the wheel radii and the wheelbase.
-
-Plot coordinates are metres: ``x`` forward along the horizontal, ``y`` upward, with the origin at
-the ground point under the rear-axle centre. The tractor faces right, so a positive pitch
-(nose-up, counter-clockwise, the chapter's sign) is a counter-clockwise rotation on the page.
-A positive ``bounce`` is a *downward* CG displacement (the chapter's ``Z`` is positive down).
-A positive ``slope`` (the chapter's beta) tilts the ground so that the tractor faces uphill.
-
-Functions
----------
-draw_tractor       draw a sketch on an Axes; returns a :class:`TractorSketch` you can move
-draw_forces        labelled free-body arrows (W, R_f, R_r, F_r, TF_f, TF_r, P at alpha)
-free_body_diagram  a figure: sketch plus arrows
-double_exposure    dashed undisturbed outline plus a displaced one (the book's still)
-
-Figures returned by the functions that build their own figure are closed in pyplot, so a
-notebook shows each exactly once when it is the value of the cell's last line; show an
-animation with ``HTML(anim.to_jshtml())``.
+"""Side-view tractor sketches and free-body arrows: the core of :mod:`tractorlib.drawing`,
+whose page gives the geometry, the plot coordinates and the sign conventions (sec. 14.3).
 
 Examples
 --------

@@ -1,9 +1,7 @@
 """App of the design layer (issue 14): front and rear ballast -> efficiency, slip, margins.
 
-The view of the app: its painter, the app :func:`ballast_app` and its static twin
-:func:`static_ballast`. The pure logic (:func:`compute_ballast`, :class:`BallastResult`) is
-:mod:`tractorlib.widgets.compute.ballast`, importable without matplotlib; both names are
-importable from here too.
+Painter, :func:`ballast_app` and :func:`static_ballast`; the compute they call (re-exported here) is
+:mod:`tractorlib.widgets.compute.ballast`.
 """
 
 from __future__ import annotations

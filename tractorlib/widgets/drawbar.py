@@ -1,9 +1,7 @@
 """App of secs 14.4-14.5: drawbar pull, hitch height and slope -> axle reactions.
 
-The view of the app: its painter, the app :func:`drawbar_app` and its static twin
-:func:`static_drawbar`. The pure logic (:func:`compute_drawbar`, :class:`DrawbarResult`) is
-:mod:`tractorlib.widgets.compute.drawbar`, importable without matplotlib; both names are
-importable from here too.
+Painter, :func:`drawbar_app` and :func:`static_drawbar`; the compute they call (re-exported here) is
+:mod:`tractorlib.widgets.compute.drawbar`.
 """
 
 from __future__ import annotations

@@ -1,9 +1,7 @@
 """App of sec. 14.8: speed and steer angle -> understeer, yaw-rate gain, stability.
 
-The view of the app: its painter, the app :func:`handling_app` and its static twin
-:func:`static_handling`. The pure logic (:func:`compute_handling`, :class:`HandlingResult`) is
-:mod:`tractorlib.widgets.compute.handling`, importable without matplotlib; both names are
-importable from here too.
+Painter, :func:`handling_app` and :func:`static_handling`; the compute they call (re-exported here) is
+:mod:`tractorlib.widgets.compute.handling`.
 """
 
 from __future__ import annotations

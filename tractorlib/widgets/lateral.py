@@ -1,9 +1,7 @@
 """App of sec. 14.9: speed, turn radius and loader on/off -> lateral overturn margin.
 
-The view of the app: its painter, the app :func:`lateral_overturn_app` and its static twin
-:func:`static_lateral_overturn`. The pure logic (:func:`compute_lateral_overturn`, :class:`LateralOverturnAppResult`) is
-:mod:`tractorlib.widgets.compute.lateral`, importable without matplotlib; both names are
-importable from here too.
+Painter, :func:`lateral_overturn_app` and :func:`static_lateral_overturn`; the compute they call (re-exported here) is
+:mod:`tractorlib.widgets.compute.lateral`.
 """
 
 from __future__ import annotations

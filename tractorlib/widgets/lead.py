@@ -1,9 +1,7 @@
 """App of the design layer (issue 14): the 4WD lead G_f/G_r -> slips and wind-up power.
 
-The view of the app: its painter, the app :func:`lead_app` and its static twin
-:func:`static_lead`. The pure logic (:func:`compute_lead`, :class:`LeadResult`) is
-:mod:`tractorlib.widgets.compute.lead`, importable without matplotlib; both names are
-importable from here too.
+Painter, :func:`lead_app` and :func:`static_lead`; the compute they call (re-exported here) is
+:mod:`tractorlib.widgets.compute.lead`.
 """
 
 from __future__ import annotations

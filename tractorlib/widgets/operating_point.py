@@ -1,9 +1,7 @@
 """App of sec. 14.5: gear and drawbar pull -> slip, travel speed, powers, efficiencies.
 
-The view of the app: its painter, the app :func:`operating_point_app` and its static twin
-:func:`static_operating_point`. The pure logic (:func:`compute_operating_point`, :class:`OperatingPointResult`) is
-:mod:`tractorlib.widgets.compute.operating_point`, importable without matplotlib; both names are
-importable from here too.
+Painter, :func:`operating_point_app` and :func:`static_operating_point`; the compute they call (re-exported here) is
+:mod:`tractorlib.widgets.compute.operating_point`.
 """
 
 from __future__ import annotations

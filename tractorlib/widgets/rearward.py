@@ -1,9 +1,7 @@
 """App of sec. 14.6: slope, hitch height, drawbar angle and rotation -> overturn margin.
 
-The view of the app: its painter, the app :func:`rearward_overturn_app` and its static twin
-:func:`static_rearward_overturn`. The pure logic (:func:`compute_rearward_overturn`, :class:`RearwardOverturnResult`) is
-:mod:`tractorlib.widgets.compute.rearward`, importable without matplotlib; both names are
-importable from here too.
+Painter, :func:`rearward_overturn_app` and :func:`static_rearward_overturn`; the compute they call (re-exported here) is
+:mod:`tractorlib.widgets.compute.rearward`.
 """
 
 from __future__ import annotations

@@ -1,9 +1,7 @@
 """App of sec. 14.7: travel speed, tyre stiffness and damping -> ride response.
 
-The view of the app: its painter, the app :func:`ride_app` and its static twin
-:func:`static_ride`. The pure logic (:func:`compute_ride`, :class:`RideResult`) is
-:mod:`tractorlib.widgets.compute.ride`, importable without matplotlib; both names are
-importable from here too.
+Painter, :func:`ride_app` and :func:`static_ride`; the compute they call (re-exported here) is
+:mod:`tractorlib.widgets.compute.ride`.
 """
 
 from __future__ import annotations
