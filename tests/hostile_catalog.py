@@ -114,6 +114,7 @@ EXCLUDED = {
             "tractorlib.traction.TireForces",
             "tractorlib.rearward.ChassisPivot",
             "tractorlib.rearward.RearwardPitchResult",
+            "tractorlib.rearward.CriticalRateCurves",
             "tractorlib.lateral.LateralCG",
             "tractorlib.lateral.LateralOverturnResult",
             "tractorlib.bounce_pitch.SpringRates",
@@ -764,6 +765,21 @@ def _build():
         lambda: {"tractor": t(), "theta": 0.35, "slope": 0.26},
         theta="real",
         slope="real",
+    )
+    fn(
+        g,
+        rw,
+        "critical_rate_sweep",
+        lambda: {"tractor": t(), "slopes": [0.0, 0.2], "points": 21},
+        slopes="real",
+    )
+    meth(
+        g,
+        "tractorlib.rearward.CriticalRateCurves",
+        "plot",
+        lambda: tl.rearward.critical_rate_sweep(t(), [0.0], 5),
+        dict,
+        ax="ax?",
     )
     fn(
         g,
@@ -1536,6 +1552,14 @@ def _build():
         ax="ax?",
     )
     fn(g, pr, "plot_step_steer", lambda: {"resp": STEP()}, resp="obj:StepSteerResponse", ax="ax?")
+    fn(
+        g,
+        pr,
+        "plot_critical_rates",
+        lambda: {"curves": tl.rearward.critical_rate_sweep(t(), [0.0], 5)},
+        curves="obj:CriticalRateCurves",
+        ax="ax?",
+    )
     fn(
         g,
         pr,

@@ -115,3 +115,28 @@ def test_no_pep562_shims_outside_the_allow_list():
                 if (rel, node.name, ".") not in ALLOWED:
                     shims.append(f"{rel}: {node.name}")
     assert not shims, shims
+
+
+def test_critical_rate_sweep_is_the_analysis_and_plots_it():
+    """The sweep lives beside its analysis (rearward) and carries .plot(); its numbers are
+    the direct eq. 14.29 and 14.28 calls, and the plot draws exactly them."""
+    import math
+
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from tractorlib import load_tractor, plotting, rearward
+
+    t = load_tractor()
+    c = rearward.critical_rate_sweep(t, [0.0, 0.2], points=7)
+    for beta, theta, rate in zip(c.slopes, c.theta, c.rate):
+        assert theta[-1] == rearward.static_instability_angle(t, beta)
+        np.testing.assert_array_equal(rate, rearward.critical_pitch_rate(t, theta, beta))
+    lines = c.plot()
+    old = plotting.critical_rate_curves(t, [0.0, 0.2], points=7)
+    for a, b, theta, rate in zip(lines, old, c.theta, c.rate):
+        np.testing.assert_array_equal(a.get_xydata(), b.get_xydata())
+        np.testing.assert_array_equal(a.get_xdata(), np.degrees(theta))
+        np.testing.assert_array_equal(a.get_ydata(), rate)
+    assert lines[1].get_label() == f"slope {math.degrees(0.2):.3g} deg"
+    plt.close("all")

@@ -50,6 +50,8 @@ __all__ = [
     "chassis_pitch_acceleration",
     "static_instability_angle",
     "critical_pitch_rate",
+    "CriticalRateCurves",
+    "critical_rate_sweep",
     "RearwardPitchResult",
     "simulate_rearward_pitch",
 ]
@@ -338,6 +340,74 @@ def _check_below_static(c, th, beta, name, strict=False):
 
 #: status word of a rearward pitch -> the older ``outcome`` word (kept for callers)
 _OUTCOME = {"overturn": "overturns", "ok": "recovers", "undetermined": "undetermined"}
+
+
+@result
+class CriticalRateCurves(Result):
+    """Critical pitch rate (eq. 14.29) over the pitch angle, one curve per slope, from
+    :func:`critical_rate_sweep`.
+
+    Attributes
+    ----------
+    slopes : ndarray, rad -- beta of each curve
+    theta : tuple of ndarray, rad -- each curve's angles, 0 to its static-instability angle
+    rate : tuple of ndarray, rad/s -- the critical pitch rate at those angles
+    """
+
+    _summary = ("slopes",)
+    _units = {"slopes": "rad"}
+
+    slopes: np.ndarray
+    theta: tuple
+    rate: tuple
+
+    def plot(self, ax=None):
+        """Draw the curves (:func:`tractorlib.plotting.plot_critical_rates`); returns the
+        lines."""
+        from .plotting import plot_critical_rates
+
+        return plot_critical_rates(self, ax=ax)
+
+
+def critical_rate_sweep(tractor, slopes, points=141):
+    """Critical pitch rate (eq. 14.29) against the pitch angle, one curve per slope.
+
+    Each curve runs from theta = 0 to that slope's static-instability angle (eq. 14.28).
+
+    Parameters
+    ----------
+    tractor : Tractor
+    slopes : sequence of float, rad -- 1 to 50 slopes, each abs < pi/2
+    points : int -- points per curve, 2 to 10 000
+
+    Returns
+    -------
+    CriticalRateCurves
+
+    Examples
+    --------
+    >>> from tractorlib import load_tractor
+    >>> c = critical_rate_sweep(load_tractor(), [0.0, 0.26], points=5)
+    >>> [round(float(th[-1]), 3) for th in c.theta], round(float(c.rate[0][0]), 3)
+    ([1.412, 1.152], 2.184)
+    """
+    _tractor(tractor)
+    betas = np.atleast_1d(np.asarray(v.finite("slopes", slopes, "rad"), dtype=float))
+    if betas.ndim != 1 or not 1 <= betas.size <= 50:
+        raise InputError("slopes", v._describe(slopes), "1 to 50 values in a 1-D sequence")
+    v.in_range("slopes", betas, -_HALF_PI, _HALF_PI, "rad", lo_open=True, hi_open=True)
+    points = v.integer("points", points, 2, 10_000)
+    thetas, rates = [], []
+    for beta in betas:
+        top = max(float(static_instability_angle(tractor, beta)), 0.0)
+        theta = np.linspace(0.0, top, points)
+        rate = np.asarray(critical_pitch_rate(tractor, theta, beta), dtype=float)
+        for a in (theta, rate):
+            a.setflags(write=False)
+        thetas.append(theta)
+        rates.append(rate)
+    betas.setflags(write=False)
+    return CriticalRateCurves(slopes=betas, theta=tuple(thetas), rate=tuple(rates))
 
 
 @result

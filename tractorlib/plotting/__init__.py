@@ -28,6 +28,7 @@ Examples
 # each function once, in the module that defines it
 from .responses import critical_rate_curves as critical_rate_curves
 from .responses import overturn_speed_curves as overturn_speed_curves
+from .responses import plot_critical_rates as plot_critical_rates
 from .responses import plot_frequency_response as plot_frequency_response
 from .responses import plot_mode_frames as plot_mode_frames
 from .responses import plot_natural_modes as plot_natural_modes

@@ -12,13 +12,12 @@ from .. import _validate as v
 from ..errors import InputError
 from ..handling import eigenvalues, steady_state_steer
 from ..lateral import overturn_speed
-from ..rearward import critical_pitch_rate, static_instability_angle
+from ..rearward import critical_rate_sweep
 from ._common import (
     _DEG,
     _axes,
     _axes_column,
     _axes_pair,
-    _count,
     _instance,
     _quantity,
     _sweep,
@@ -70,10 +69,44 @@ def plot_rearward_pitch(res, ax=None):
     return lines
 
 
-def critical_rate_curves(tractor, slopes, ax=None, points=141):
-    """Critical pitch rate (eq. 14.29) against the pitch angle, one curve per slope.
+def plot_critical_rates(curves, ax=None):
+    """Draw a :class:`~tractorlib.rearward.CriticalRateCurves`: the critical pitch rate
+    (eq. 14.29) against the pitch angle, one line per slope.
 
-    Each curve runs from theta = 0 to that slope's static-instability angle.
+    Parameters
+    ----------
+    curves : CriticalRateCurves -- from :func:`tractorlib.rearward.critical_rate_sweep`
+    ax : Axes, optional
+
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor, rearward
+    >>> lines = plot_critical_rates(rearward.critical_rate_sweep(load_tractor(), [0.0]))
+    >>> lines[0].get_label()
+    'slope 0 deg'
+    >>> plt.close("all")
+    """
+    _instance("curves", curves, ("rearward:CriticalRateCurves",), "a CriticalRateCurves")
+    ax = _axes(ax)
+    lines = []
+    for beta, theta, rate in zip(curves.slopes, curves.theta, curves.rate):
+        lines += ax.plot(np.degrees(theta), rate, label=f"slope {math.degrees(beta):.3g} deg")
+    ax.set_xlabel("pitch theta (deg)")
+    ax.set_ylabel("critical pitch rate (rad/s)")
+    ax.set_title("faster than this at theta: overturns (eq. 14.29)")
+    ax.legend()
+    return lines
+
+
+def critical_rate_curves(tractor, slopes, ax=None, points=141):
+    """Critical pitch rate (eq. 14.29) against the pitch angle, one curve per slope:
+    ``critical_rate_sweep(tractor, slopes, points).plot(ax)`` (the sweep is
+    :func:`tractorlib.rearward.critical_rate_sweep`).
 
     Parameters
     ----------
@@ -95,23 +128,9 @@ def critical_rate_curves(tractor, slopes, ax=None, points=141):
     ['slope 0 deg', 'slope 14.9 deg']
     >>> plt.close("all")
     """
-    _tractor(tractor)
-    betas = _sweep("slopes", slopes, "rad", most=50)
-    half = math.pi / 2
-    v.in_range("slopes", betas, -half, half, "rad", lo_open=True, hi_open=True)
-    points = _count("points", points, 2, 10_000)
-    ax = _axes(ax)
-    lines = []
-    for beta in betas:
-        top = max(float(static_instability_angle(tractor, beta)), 0.0)
-        theta = np.linspace(0.0, top, points)
-        rate = critical_pitch_rate(tractor, theta, beta)
-        lines += ax.plot(np.degrees(theta), rate, label=f"slope {math.degrees(beta):.3g} deg")
-    ax.set_xlabel("pitch theta (deg)")
-    ax.set_ylabel("critical pitch rate (rad/s)")
-    ax.set_title("faster than this at theta: overturns (eq. 14.29)")
-    ax.legend()
-    return lines
+    if ax is not None:
+        _axes(ax)  # a wrong Axes is named before the sweep runs
+    return critical_rate_sweep(tractor, slopes, points).plot(ax=ax)
 
 
 # ------------------------------------------------------------ bounce and pitch (14.7)
