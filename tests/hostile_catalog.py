@@ -115,6 +115,7 @@ EXCLUDED = {
             "tractorlib.rearward.ChassisPivot",
             "tractorlib.rearward.RearwardPitchResult",
             "tractorlib.rearward.CriticalRateCurves",
+            "tractorlib.lateral.OverturnSpeedCurves",
             "tractorlib.lateral.LateralCG",
             "tractorlib.lateral.LateralOverturnResult",
             "tractorlib.bounce_pitch.SpringRates",
@@ -822,6 +823,22 @@ def _build():
         lambda: {"tractor": t(), "radius": 7.0},
         loader="obj:FrontLoader?",
         radius="real",
+    )
+    fn(
+        g,
+        lat,
+        "overturn_speed_sweep",
+        lambda: {"tractor": t(), "radius": [5.0, 10.0]},
+        radius="real",
+        loaders="skip",
+    )
+    meth(
+        g,
+        "tractorlib.lateral.OverturnSpeedCurves",
+        "plot",
+        lambda: tl.lateral.overturn_speed_sweep(t(), [5.0, 10.0]),
+        dict,
+        ax="ax?",
     )
     fn(
         g,
@@ -1585,6 +1602,14 @@ def _build():
         systems="obj:Tractor|BicycleModel",
         speed="real",
         yaw_inertia="skip",
+        ax="ax?",
+    )
+    fn(
+        g,
+        pr,
+        "plot_overturn_speeds",
+        lambda: {"curves": tl.lateral.overturn_speed_sweep(t(), [5.0, 10.0])},
+        curves="obj:OverturnSpeedCurves",
         ax="ax?",
     )
     fn(

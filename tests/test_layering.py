@@ -140,3 +140,25 @@ def test_critical_rate_sweep_is_the_analysis_and_plots_it():
         np.testing.assert_array_equal(a.get_ydata(), rate)
     assert lines[1].get_label() == f"slope {math.degrees(0.2):.3g} deg"
     plt.close("all")
+
+
+def test_overturn_speed_sweep_is_the_analysis_and_plots_it():
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from tractorlib import lateral, load_tractor, plotting
+
+    t = load_tractor()
+    loader = lateral.FrontLoader(9000.0, 2.0, 1.75)
+    loaders = {"none": None, "loader": loader}
+    r = np.linspace(3.0, 20.0, 9)
+    c = lateral.overturn_speed_sweep(t, r, loaders)
+    assert c.labels == ("none", "loader")
+    np.testing.assert_array_equal(c.speed[0], lateral.overturn_speed(t, r))
+    np.testing.assert_array_equal(c.speed[1], lateral.overturn_speed(t, r, loader))
+    lines = c.plot()
+    old = plotting.overturn_speed_curves(t, r, loaders)
+    for a, b, u in zip(lines, old, c.speed):
+        np.testing.assert_array_equal(a.get_xydata(), b.get_xydata())
+        np.testing.assert_array_equal(a.get_ydata(), u)
+    plt.close("all")

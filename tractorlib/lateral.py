@@ -50,6 +50,8 @@ __all__ = [
     "lateral_cg",
     "overturn_speed_from_geometry",
     "overturn_speed",
+    "OverturnSpeedCurves",
+    "overturn_speed_sweep",
     "tipping_moment",
     "LateralOverturnResult",
     "lateral_overturn",
@@ -349,6 +351,76 @@ def overturn_speed(tractor, radius, loader=None):
     """
     axis, cg, r = _tractor_geometry(tractor, radius, loader)
     return overturn_speed_from_geometry(cg.x, cg.y, cg.z, axis, r, tractor.gravity)
+
+
+@result
+class OverturnSpeedCurves(Result):
+    """Overturn speed (eq. 14.53) over the turn radius, one curve per loader, from
+    :func:`overturn_speed_sweep`.
+
+    Attributes
+    ----------
+    radius : ndarray, m -- the turn radii
+    labels : tuple of str -- one per curve
+    speed : tuple of ndarray, m/s -- the overturn speed over ``radius``, one per label
+    """
+
+    _summary = ("radius", "labels")
+    _units = {"radius": "m"}
+
+    radius: np.ndarray
+    labels: tuple
+    speed: tuple
+
+    def plot(self, ax=None):
+        """Draw the curves (:func:`tractorlib.plotting.plot_overturn_speeds`); returns the
+        lines."""
+        from .plotting import plot_overturn_speeds
+
+        return plot_overturn_speeds(self, ax=ax)
+
+
+def overturn_speed_sweep(tractor, radius, loaders=None):
+    """Overturn speed (eq. 14.53) against the turn radius, one curve per loader.
+
+    Parameters
+    ----------
+    tractor : Tractor
+    radius : array_like, m -- 1-D (1 to 100 000 radii), rear_tread/2 < R <= 1e6
+    loaders : dict label -> FrontLoader or None, optional -- default ``{"no loader": None}``
+        (1 to 20 entries)
+
+    Returns
+    -------
+    OverturnSpeedCurves
+
+    Examples
+    --------
+    >>> from tractorlib import load_tractor
+    >>> c = overturn_speed_sweep(load_tractor(), [5.0, 10.0])
+    >>> c.labels, [round(float(u), 2) for u in c.speed[0]]
+    (('no loader',), [5.49, 7.76])
+    """
+    _tractor(tractor)
+    r = np.atleast_1d(np.asarray(v.finite("radius", radius, "m"), dtype=float))
+    if r.ndim != 1 or not 1 <= r.size <= 100_000:
+        raise InputError("radius", v._describe(radius), "1 to 100000 values in a 1-D sequence")
+    loaders = {"no loader": None} if loaders is None else loaders
+    if not isinstance(loaders, dict) or not 1 <= len(loaders) <= 20:
+        raise InputError("loaders", v._describe(loaders), "None or a dict label -> FrontLoader")
+    for label, loader in loaders.items():
+        if not isinstance(label, str):
+            raise InputError("loaders", v._describe(loaders), "labels that are strings")
+        if loader is not None:
+            v.instance("loaders", loader, FrontLoader, "FrontLoader or None values")
+    overturn_speed(tractor, r)  # checks the radii
+    speeds = []
+    for loader in loaders.values():
+        u = np.array(overturn_speed(tractor, r, loader), dtype=float, ndmin=1)
+        u.setflags(write=False)
+        speeds.append(u)
+    r.setflags(write=False)
+    return OverturnSpeedCurves(radius=r, labels=tuple(loaders), speed=tuple(speeds))
 
 
 def _speed(speed):

@@ -32,6 +32,7 @@ from .responses import plot_critical_rates as plot_critical_rates
 from .responses import plot_frequency_response as plot_frequency_response
 from .responses import plot_mode_frames as plot_mode_frames
 from .responses import plot_natural_modes as plot_natural_modes
+from .responses import plot_overturn_speeds as plot_overturn_speeds
 from .responses import plot_rearward_pitch as plot_rearward_pitch
 from .responses import plot_ride_response as plot_ride_response
 from .responses import plot_simulation as plot_simulation

@@ -11,7 +11,7 @@ import numpy as np
 from .. import _validate as v
 from ..errors import InputError
 from ..handling import eigenvalues, steady_state_steer
-from ..lateral import overturn_speed
+from ..lateral import overturn_speed_sweep
 from ..rearward import critical_rate_sweep
 from ._common import (
     _DEG,
@@ -437,8 +437,43 @@ def stability_curves(systems, speed, ax=None, yaw_inertia=None):
 
 
 # ------------------------------------------------------------ lateral overturn (14.9)
+def plot_overturn_speeds(curves, ax=None):
+    """Draw a :class:`~tractorlib.lateral.OverturnSpeedCurves`: the overturn speed
+    (eq. 14.53) against the turn radius, one line per loader.
+
+    Parameters
+    ----------
+    curves : OverturnSpeedCurves -- from :func:`tractorlib.lateral.overturn_speed_sweep`
+    ax : Axes, optional
+
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import lateral, load_tractor
+    >>> lines = plot_overturn_speeds(lateral.overturn_speed_sweep(load_tractor(), [5.0, 10.0]))
+    >>> lines[0].axes.get_xlabel()
+    'turn radius R (m)'
+    >>> plt.close("all")
+    """
+    _instance("curves", curves, ("lateral:OverturnSpeedCurves",), "an OverturnSpeedCurves")
+    ax = _axes(ax)
+    lines = []
+    for label, speed in zip(curves.labels, curves.speed):
+        lines += ax.plot(curves.radius, speed, label=label)
+    ax.set_xlabel("turn radius R (m)")
+    ax.set_ylabel("overturn speed u_s (m/s)")
+    ax.legend()
+    return lines
+
+
 def overturn_speed_curves(tractor, radius, loaders=None, ax=None):
-    """Overturn speed (eq. 14.53) against the turn radius, one curve per loader.
+    """Overturn speed (eq. 14.53) against the turn radius, one curve per loader:
+    ``overturn_speed_sweep(tractor, radius, loaders).plot(ax)`` (the sweep is
+    :func:`tractorlib.lateral.overturn_speed_sweep`).
 
     Parameters
     ----------
@@ -461,25 +496,9 @@ def overturn_speed_curves(tractor, radius, loaders=None, ax=None):
     'turn radius R (m)'
     >>> plt.close("all")
     """
-    _tractor(tractor)
-    r = _sweep("radius", radius, "m")
-    loaders = {"no loader": None} if loaders is None else loaders
-    if not isinstance(loaders, dict) or not 1 <= len(loaders) <= 20:
-        raise InputError("loaders", v._describe(loaders), "None or a dict label -> FrontLoader")
-    for label, loader in loaders.items():
-        if not isinstance(label, str):
-            raise InputError("loaders", v._describe(loaders), "labels that are strings")
-        if loader is not None:
-            _instance("loaders", loader, ("lateral:FrontLoader",), "FrontLoader or None values")
-    overturn_speed(tractor, r)  # checks the radii
-    ax = _axes(ax)
-    lines = []
-    for label, loader in loaders.items():
-        lines += ax.plot(r, overturn_speed(tractor, r, loader), label=label)
-    ax.set_xlabel("turn radius R (m)")
-    ax.set_ylabel("overturn speed u_s (m/s)")
-    ax.legend()
-    return lines
+    if ax is not None:
+        _axes(ax)  # a wrong Axes is named before the sweep runs
+    return overturn_speed_sweep(tractor, radius, loaders).plot(ax=ax)
 
 
 # ------------------------------------------------------------ simulated runs (14.3)
