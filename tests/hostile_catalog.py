@@ -116,6 +116,7 @@ EXCLUDED = {
             "tractorlib.rearward.RearwardPitchResult",
             "tractorlib.rearward.CriticalRateCurves",
             "tractorlib.lateral.OverturnSpeedCurves",
+            "tractorlib.handling.SpeedCurves",
             "tractorlib.lateral.LateralCG",
             "tractorlib.lateral.LateralOverturnResult",
             "tractorlib.bounce_pitch.SpringRates",
@@ -1087,6 +1088,31 @@ def _build():
         sample=16,
     )
     meth(g, "tractorlib.handling.StepSteerResponse", "plot", STEP, dict, ax="ax?")
+    fn(
+        g,
+        hm,
+        "steer_angle_sweep",
+        lambda: {"systems": {"homework": t()}, "speed": [0.0, 5.0, 10.0], "radius": 20.0},
+        systems="skip",
+        speed="real",
+    )
+    fn(
+        g,
+        hm,
+        "stability_sweep",
+        lambda: {"systems": t(), "speed": [2.0, 10.0], "yaw_inertia": "pitch"},
+        systems="obj:Tractor|BicycleModel",
+        speed="real",
+        yaw_inertia="skip",
+    )
+    meth(
+        g,
+        "tractorlib.handling.SpeedCurves",
+        "plot",
+        lambda: tl.handling.stability_sweep(t(), [2.0, 10.0], yaw_inertia="pitch"),
+        dict,
+        ax="ax?",
+    )
 
     # -------------------------------------------------------------------- measurement
     g = "measurement"
@@ -1583,6 +1609,14 @@ def _build():
         "critical_rate_curves",
         lambda: {"tractor": t(), "slopes": [0.0, 0.2], "points": 21},
         slopes="real",
+        ax="ax?",
+    )
+    fn(
+        g,
+        pr,
+        "plot_speed_curves",
+        lambda: {"curves": tl.handling.steer_angle_sweep(t(), [0.0, 10.0], 20.0)},
+        curves="obj:SpeedCurves",
         ax="ax?",
     )
     fn(

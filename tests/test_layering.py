@@ -162,3 +162,29 @@ def test_overturn_speed_sweep_is_the_analysis_and_plots_it():
         np.testing.assert_array_equal(a.get_xydata(), b.get_xydata())
         np.testing.assert_array_equal(a.get_ydata(), u)
     plt.close("all")
+
+
+def test_speed_sweeps_are_the_analysis_and_plot_them():
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from tractorlib import handling, load_tractor, plotting
+
+    t = load_tractor()
+    both = {"2WD": t, "4WD": t.four_wheel_drive(t.drivetrain.front_to_rear_ratio * 1.02)}
+    u = np.linspace(1.0, 15.0, 8)
+    steer = handling.steer_angle_sweep(both, u, 20.0)
+    stab = handling.stability_sweep(both, u, yaw_inertia="pitch")
+    for system, a, b in zip(both.values(), steer.values, stab.values):
+        np.testing.assert_array_equal(a, handling.steady_state_steer(system, u, 20.0))
+        eig = handling.eigenvalues(system, u, yaw_inertia="pitch")
+        np.testing.assert_array_equal(b, eig.real.max(axis=-1))
+    for new, old in (
+        (steer.plot(), plotting.steer_angle_curves(both, u, 20.0)),
+        (stab.plot(), plotting.stability_curves(both, u, yaw_inertia="pitch")),
+    ):
+        assert len(new) == len(old)
+        for a, b in zip(new, old):
+            np.testing.assert_array_equal(a.get_xydata(), b.get_xydata())
+    np.testing.assert_array_equal(steer.plot()[0].get_ydata(), np.degrees(steer.values[0]))
+    plt.close("all")

@@ -71,6 +71,9 @@ __all__ = [
     "eigenvalues",
     "step_steer",
     "StepSteerResponse",
+    "SpeedCurves",
+    "steer_angle_sweep",
+    "stability_sweep",
 ]
 
 NEUTRAL_TOL = 1e-9  # abs(K_us) (rad) below which a vehicle is called neutral steer
@@ -615,3 +618,124 @@ def step_steer(system, speed, steer_angle, duration=5.0, sample_rate=100.0, yaw_
     return StepSteerResponse(
         t, states[:, 0], states[:, 1], lat, u, d, status, float(ss[1]), float(ss[0])
     )
+
+
+# ------------------------------------------------------------ sweeps over the speed
+@result
+class SpeedCurves(Result):
+    """One quantity against the speed, one curve per system, from
+    :func:`steer_angle_sweep` (eq. 14.52) or :func:`stability_sweep` (eqs 14.48-14.49).
+
+    Attributes
+    ----------
+    quantity : str -- ``"steer_angle"`` (rad) or ``"largest_real_part"`` (of the
+        eigenvalues, 1/s; above zero the vehicle is directionally unstable)
+    speed : ndarray, m/s
+    labels : tuple of (str or None) -- one per curve (``None`` for an unnamed system)
+    values : tuple of ndarray -- the quantity over ``speed``, one per label
+    radius : float or None, m -- the circle of the steer-angle sweep
+    """
+
+    _summary = ("quantity", "speed", "labels")
+    _units = {"speed": "m/s", "radius": "m"}
+
+    quantity: str
+    speed: np.ndarray
+    labels: tuple
+    values: tuple
+    radius: float | None = None
+
+    def plot(self, ax=None):
+        """Draw the curves (:func:`tractorlib.plotting.plot_speed_curves`); returns the
+        lines."""
+        from .plotting import plot_speed_curves
+
+        return plot_speed_curves(self, ax=ax)
+
+
+_SYSTEM = "a Tractor, a BicycleModel or a dict label -> one of those"
+
+
+def _systems(systems):
+    named = list(systems.items()) if isinstance(systems, dict) else [(None, systems)]
+    if not named or len(named) > 20:
+        raise InputError("systems", v._describe(systems), "1 to 20 systems")
+    for label, system in named:
+        if label is not None and not isinstance(label, str):
+            raise InputError("systems", v._describe(systems), "labels that are strings")
+        v.instance("systems", system, (Tractor, BicycleModel), _SYSTEM)
+    return named
+
+
+def _speeds(speed):
+    u = np.atleast_1d(np.asarray(v.finite("speed", speed, "m/s"), dtype=float))
+    if u.ndim != 1 or not 1 <= u.size <= 100_000:
+        raise InputError("speed", v._describe(speed), "1 to 100000 values in a 1-D sequence")
+    return u
+
+
+def _curves(quantity, systems, speed, y_of, radius=None):
+    named = _systems(systems)
+    u = _speeds(speed)
+    values = []
+    for _, system in named:
+        y = np.array(y_of(system, u), dtype=float, ndmin=1)
+        y.setflags(write=False)
+        values.append(y)
+    u.setflags(write=False)
+    labels = tuple(label for label, _ in named)
+    return SpeedCurves(quantity, u, labels, tuple(values), radius)
+
+
+def steer_angle_sweep(systems, speed, radius):
+    """Steer angle for a steady turn (eq. 14.52) against speed, one curve per system.
+
+    Parameters
+    ----------
+    systems : Tractor, BicycleModel, or dict label -> either (1 to 20)
+    speed : array_like, m/s -- 1-D, 0 <= u <= 1000
+    radius : float, m -- the CG's circle, 0 < R <= 1e6 (a single number)
+
+    Returns
+    -------
+    SpeedCurves -- ``quantity == "steer_angle"``, rad
+
+    Examples
+    --------
+    >>> from tractorlib import load_tractor
+    >>> c = steer_angle_sweep({"homework": load_tractor()}, [0.0, 10.0], 20.0)
+    >>> c.labels, c.values[0].shape
+    (('homework',), (2,))
+    """
+    radius = v.in_range("radius", radius, 0.0, 1e6, "m", lo_open=True, scalar=True)
+    return _curves(
+        "steer_angle", systems, speed, lambda s, u: steady_state_steer(s, u, radius), radius
+    )
+
+
+def stability_sweep(systems, speed, yaw_inertia=None):
+    """Largest real part of the bicycle model's eigenvalues (eqs 14.48-14.49) against
+    speed, one curve per system; above zero the vehicle is directionally unstable.
+
+    Parameters
+    ----------
+    systems : Tractor, BicycleModel, or dict label -> either (1 to 20)
+    speed : array_like, m/s -- 1-D, 1e-3 <= u <= 1000
+    yaw_inertia : float, None or "pitch" -- see the module
+
+    Returns
+    -------
+    SpeedCurves -- ``quantity == "largest_real_part"``, 1/s
+
+    Examples
+    --------
+    >>> from tractorlib import load_tractor
+    >>> c = stability_sweep(load_tractor(), [2.0, 10.0], yaw_inertia="pitch")
+    >>> c.quantity, c.labels
+    ('largest_real_part', (None,))
+    """
+
+    def largest_real_part(system, u):
+        return eigenvalues(system, u, yaw_inertia=yaw_inertia).real.max(axis=-1)
+
+    return _curves("largest_real_part", systems, speed, largest_real_part)

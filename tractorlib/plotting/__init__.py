@@ -36,6 +36,7 @@ from .responses import plot_overturn_speeds as plot_overturn_speeds
 from .responses import plot_rearward_pitch as plot_rearward_pitch
 from .responses import plot_ride_response as plot_ride_response
 from .responses import plot_simulation as plot_simulation
+from .responses import plot_speed_curves as plot_speed_curves
 from .responses import plot_step_steer as plot_step_steer
 from .responses import stability_curves as stability_curves
 from .responses import steer_angle_curves as steer_angle_curves

@@ -10,7 +10,7 @@ import numpy as np
 
 from .. import _validate as v
 from ..errors import InputError
-from ..handling import eigenvalues, steady_state_steer
+from ..handling import stability_sweep, steer_angle_sweep
 from ..lateral import overturn_speed_sweep
 from ..rearward import critical_rate_sweep
 from ._common import (
@@ -20,7 +20,6 @@ from ._common import (
     _axes_pair,
     _instance,
     _quantity,
-    _sweep,
     _tractor,
 )
 
@@ -338,39 +337,56 @@ def plot_step_steer(resp, ax=None):
     return lines
 
 
-_SYSTEMS = ("tractor:Tractor", "handling:BicycleModel")
-_SYSTEM = "a Tractor, a BicycleModel or a dict label -> one of those"
+_YLABEL = {
+    "steer_angle": "steer angle delta_f (deg)",
+    "largest_real_part": "largest real part of the eigenvalues (1/s)",
+}
 
 
-def _systems(systems):
-    named = list(systems.items()) if isinstance(systems, dict) else [(None, systems)]
-    if not named or len(named) > 20:
-        raise InputError("systems", v._describe(systems), "1 to 20 systems")
-    for label, system in named:
-        if label is not None and not isinstance(label, str):
-            raise InputError("systems", v._describe(systems), "labels that are strings")
-        _instance("systems", system, _SYSTEMS, _SYSTEM)
-    return named
+def plot_speed_curves(curves, ax=None):
+    """Draw a :class:`~tractorlib.handling.SpeedCurves` against the speed: the steer angle
+    (deg, eq. 14.52) or the largest real part of the eigenvalues (with the zero line).
 
+    Parameters
+    ----------
+    curves : SpeedCurves -- from :func:`tractorlib.handling.steer_angle_sweep` or
+        :func:`tractorlib.handling.stability_sweep`
+    ax : Axes, optional
 
-def _speed_curves(systems, speed, ax, y_of, ylabel):
-    """One curve ``y_of(system, u)`` against the speed ``u`` per system, labelled (with a
-    legend) when ``systems`` is a dict; returns the axes and the lines."""
-    named = _systems(systems)
-    u = _sweep("speed", speed, "m/s")
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import handling, load_tractor
+    >>> c = handling.steer_angle_sweep(load_tractor(), [0.0, 10.0], 20.0)
+    >>> plot_speed_curves(c)[0].axes.get_ylabel()
+    'steer angle delta_f (deg)'
+    >>> plt.close("all")
+    """
+    _instance("curves", curves, ("handling:SpeedCurves",), "a SpeedCurves")
+    steer = curves.quantity == "steer_angle"
     ax = _axes(ax)
     lines = []
-    for label, system in named:
-        lines += ax.plot(u, y_of(system, u), label=label)
+    for label, y in zip(curves.labels, curves.values):
+        lines += ax.plot(curves.speed, np.degrees(y) if steer else y, label=label)
     ax.set_xlabel("speed u (m/s)")
-    ax.set_ylabel(ylabel)
-    if any(label for label, _ in named):
+    ax.set_ylabel(_YLABEL[curves.quantity])
+    if any(curves.labels):
         ax.legend()
-    return ax, lines
+    if steer:
+        ax.set_title(f"holding a {curves.radius:g} m circle (eq. 14.52)")
+    else:
+        lines.append(ax.axhline(0.0, color="k", lw=0.8))
+    return lines
 
 
 def steer_angle_curves(systems, speed, radius, ax=None):
-    """Steer angle for a steady turn (eq. 14.52) against speed, one curve per system.
+    """Steer angle for a steady turn (eq. 14.52) against speed, one curve per system:
+    ``steer_angle_sweep(systems, speed, radius).plot(ax)`` (the sweep is
+    :func:`tractorlib.handling.steer_angle_sweep`).
 
     Parameters
     ----------
@@ -392,19 +408,16 @@ def steer_angle_curves(systems, speed, radius, ax=None):
     'steer angle delta_f (deg)'
     >>> plt.close("all")
     """
-    radius = v.in_range("radius", radius, 0.0, 1e6, "m", lo_open=True, scalar=True)
-
-    def steer_deg(system, u):
-        return np.degrees(steady_state_steer(system, u, radius))
-
-    ax, lines = _speed_curves(systems, speed, ax, steer_deg, "steer angle delta_f (deg)")
-    ax.set_title(f"holding a {radius:g} m circle (eq. 14.52)")
-    return lines
+    if ax is not None:
+        _axes(ax)  # a wrong Axes is named before the sweep runs
+    return steer_angle_sweep(systems, speed, radius).plot(ax=ax)
 
 
 def stability_curves(systems, speed, ax=None, yaw_inertia=None):
     """Largest real part of the bicycle model's eigenvalues (eqs 14.48--14.49) against speed;
-    above zero the vehicle is directionally unstable.
+    above zero the vehicle is directionally unstable:
+    ``stability_sweep(systems, speed, yaw_inertia).plot(ax)`` (the sweep is
+    :func:`tractorlib.handling.stability_sweep`).
 
     Parameters
     ----------
@@ -426,14 +439,9 @@ def stability_curves(systems, speed, ax=None, yaw_inertia=None):
     'largest real part of the eigenvalues (1/s)'
     >>> plt.close("all")
     """
-
-    def largest_real_part(system, u):
-        return eigenvalues(system, u, yaw_inertia=yaw_inertia).real.max(axis=-1)
-
-    ylabel = "largest real part of the eigenvalues (1/s)"
-    ax, lines = _speed_curves(systems, speed, ax, largest_real_part, ylabel)
-    lines.append(ax.axhline(0.0, color="k", lw=0.8))
-    return lines
+    if ax is not None:
+        _axes(ax)  # a wrong Axes is named before the sweep runs
+    return stability_sweep(systems, speed, yaw_inertia).plot(ax=ax)
 
 
 # ------------------------------------------------------------ lateral overturn (14.9)
