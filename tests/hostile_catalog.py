@@ -117,6 +117,9 @@ EXCLUDED = {
             "tractorlib.rearward.CriticalRateCurves",
             "tractorlib.lateral.OverturnSpeedCurves",
             "tractorlib.handling.SpeedCurves",
+            "tractorlib.traction.TractionRatioCurves",
+            "tractorlib.measurement.RaisedWeighingError",
+            "tractorlib.measurement.PendulumInertiaCurve",
             "tractorlib.lateral.LateralCG",
             "tractorlib.lateral.LateralOverturnResult",
             "tractorlib.bounce_pitch.SpringRates",
@@ -665,6 +668,22 @@ def _build():
     )
     co = dict(coeffs="obj:TractionCoefficients", mobility="real", slip="real")
     fn(g, tm, "gross_traction_ratio", lambda: {"mobility": 40.0, "slip": 0.1}, **co)
+    fn(
+        g,
+        tm,
+        "traction_ratio_sweep",
+        lambda: {"mobility_numbers": [20, 50]},
+        mobility_numbers="real",
+        slip="real?",
+    )
+    meth(
+        g,
+        "tractorlib.traction.TractionRatioCurves",
+        "plot",
+        lambda: tl.traction.traction_ratio_sweep([20.0]),
+        dict,
+        ax="ax?",
+    )
     fn(g, tm, "motion_resistance_ratio", lambda: {"mobility": 40.0, "slip": 0.1}, **co)
     fn(g, tm, "net_traction_ratio", lambda: {"mobility": 40.0, "slip": 0.1}, **co)
     fn(
@@ -1155,6 +1174,67 @@ def _build():
         lambda: {"period": 3.694, "mass": 10188.0, "pivot_to_cg": 2.0087, "gravity": 9.806},
     )
     fn(g, ms, "minimum_pendulum_period", lambda: {"pivot_to_cg": 2.0087, "gravity": 9.806})
+    fn(
+        g,
+        ms,
+        "raised_weighing_error_sweep",
+        lambda: dict(
+            cg_ahead=1.1965,
+            weight=99.9e3,
+            raised_front_load=40.7e3,
+            wheelbase=2.675,
+            front_radius=0.632,
+            rear_radius=0.846,
+            heights=[1.2, 1.6],
+        ),
+        heights="real",
+        scale_error="real",
+    )
+    meth(
+        g,
+        "tractorlib.measurement.RaisedWeighingError",
+        "plot",
+        lambda: tl.measurement.raised_weighing_error_sweep(
+            **dict(
+                cg_ahead=1.1965,
+                weight=99.9e3,
+                raised_front_load=40.7e3,
+                wheelbase=2.675,
+                front_radius=0.632,
+                rear_radius=0.846,
+                heights=[1.2, 1.6],
+            )
+        ),
+        dict,
+        ax="ax?",
+    )
+    fn(
+        g,
+        ms,
+        "pendulum_inertia_sweep",
+        lambda: {
+            "mass": 10188.0,
+            "pivot_to_cg": 2.0087,
+            "gravity": 9.806,
+            "measured_period": 3.694,
+        },
+        periods="real?",
+    )
+    meth(
+        g,
+        "tractorlib.measurement.PendulumInertiaCurve",
+        "plot",
+        lambda: tl.measurement.pendulum_inertia_sweep(
+            **{
+                "mass": 10188.0,
+                "pivot_to_cg": 2.0087,
+                "gravity": 9.806,
+                "measured_period": 3.694,
+            }
+        ),
+        dict,
+        ax="ax?",
+    )
     fn(g, ms, "measured_mass_properties", _measured_args, rear_wheel="skip")
     fn(g, ms, "Part", lambda: {"mass": 1.0, "x": 2.0, "z": 0.0, "inertia": 0.5})
     part = lambda m, x: tl.measurement.Part(m, x, 0.0)  # noqa: E731
@@ -1672,6 +1752,51 @@ def _build():
         res="skip",
         x="choice",
         y="skip",
+        ax="ax?",
+    )
+    fn(
+        g,
+        ps,
+        "plot_traction_ratios",
+        lambda: {"curves": tl.traction.traction_ratio_sweep([20.0])},
+        curves="obj:TractionRatioCurves",
+        ax="ax?",
+    )
+    fn(
+        g,
+        ps,
+        "plot_raised_weighing_error",
+        lambda: {
+            "err": tl.measurement.raised_weighing_error_sweep(
+                **dict(
+                    cg_ahead=1.1965,
+                    weight=99.9e3,
+                    raised_front_load=40.7e3,
+                    wheelbase=2.675,
+                    front_radius=0.632,
+                    rear_radius=0.846,
+                    heights=[1.2, 1.6],
+                )
+            )
+        },
+        err="obj:RaisedWeighingError",
+        ax="ax?",
+    )
+    fn(
+        g,
+        ps,
+        "plot_pendulum_inertia",
+        lambda: {
+            "curve": tl.measurement.pendulum_inertia_sweep(
+                **{
+                    "mass": 10188.0,
+                    "pivot_to_cg": 2.0087,
+                    "gravity": 9.806,
+                    "measured_period": 3.694,
+                }
+            )
+        },
+        curve="obj:PendulumInertiaCurve",
         ax="ax?",
     )
     fn(

@@ -188,3 +188,35 @@ def test_speed_sweeps_are_the_analysis_and_plot_them():
             np.testing.assert_array_equal(a.get_xydata(), b.get_xydata())
     np.testing.assert_array_equal(steer.plot()[0].get_ydata(), np.degrees(steer.values[0]))
     plt.close("all")
+
+
+def test_statics_and_measurement_sweeps_are_the_analyses_and_plot_them():
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from tractorlib import measurement, plotting, traction
+
+    c = traction.traction_ratio_sweep([20.0, 50.0], slip=[0.0, 0.1, 0.3])
+    for bn, mu, top in zip(c.mobility_numbers, c.ratio, c.ceiling):
+        np.testing.assert_array_equal(mu, traction.gross_traction_ratio(bn, c.slip))
+        assert top == traction.gross_traction_ratio(bn, 1.0 - 1e-12)
+    new, old = c.plot(), plotting.traction_ratio_curves([20.0, 50.0], [0.0, 0.1, 0.3])
+    for a, b in zip(new, old):
+        np.testing.assert_array_equal(a.get_xydata(), b.get_xydata())
+
+    args = (1.1965, 99.9e3, 40.7e3, 2.675, 0.632, 0.846)
+    e = measurement.raised_weighing_error_sweep(*args, [1.2, 1.6], scale_error=80.0)
+    h = measurement.cg_height_from_raised_weighing
+    want = h(*args[:2], 40.7e3 - 80.0, *args[3:], e.heights) - h(*args, e.heights)
+    np.testing.assert_array_equal(e.error, want)
+    old = plotting.raised_weighing_error_curve(*args, [1.2, 1.6], scale_error=80.0)
+    np.testing.assert_array_equal(e.plot()[0].get_xydata(), old[0].get_xydata())
+
+    p = measurement.pendulum_inertia_sweep(10188.0, 2.0087, 9.806, 3.694, [3.0, 3.694, 4.0])
+    np.testing.assert_array_equal(
+        p.inertia, measurement.pendulum_inertia(p.periods, 10188.0, 2.0087, 9.806)
+    )
+    assert p.shortest_period == measurement.minimum_pendulum_period(2.0087, 9.806)
+    old = plotting.pendulum_inertia_curve(10188.0, 2.0087, 9.806, 3.694, [3.0, 3.694, 4.0])
+    np.testing.assert_array_equal(p.plot()[0].get_xydata(), old[0].get_xydata())
+    plt.close("all")

@@ -364,3 +364,20 @@ def slope_and_drawbar_angle(slope, drawbar_angle):
 def resistance_ratio(name, value):
     """A motion-resistance ratio ``TF/R`` in ``[0, 1)`` as a float array."""
     return np.asarray(in_range(name, value, 0.0, 1.0, hi_open=True), dtype=float)
+
+
+def curve_values(name, values, unit="", most=100_000):
+    """``values`` as a 1-D float array of 1 to ``most`` finite numbers (the x values of a
+    curve), else an error naming ``name``.
+
+    >>> curve_values("speed", [1, 2]).tolist()
+    [1.0, 2.0]
+    >>> curve_values("speed", [[1.0]])
+    Traceback (most recent call last):
+    ...
+    tractorlib.errors.InputError: speed = array([[1.]]) is invalid: must be 1 to 100000 values in a 1-D sequence
+    """
+    a = np.atleast_1d(np.asarray(finite(name, values, unit), dtype=float))
+    if a.ndim != 1 or not 1 <= a.size <= most:
+        raise InputError(name, _describe(a), f"1 to {most} values in a 1-D sequence")
+    return a

@@ -667,16 +667,9 @@ def _systems(systems):
     return named
 
 
-def _speeds(speed):
-    u = np.atleast_1d(np.asarray(v.finite("speed", speed, "m/s"), dtype=float))
-    if u.ndim != 1 or not 1 <= u.size <= 100_000:
-        raise InputError("speed", v._describe(speed), "1 to 100000 values in a 1-D sequence")
-    return u
-
-
 def _curves(quantity, systems, speed, y_of, radius=None):
     named = _systems(systems)
-    u = _speeds(speed)
+    u = v.curve_values("speed", speed, "m/s")
     values = []
     for _, system in named:
         y = np.array(y_of(system, u), dtype=float, ndmin=1)

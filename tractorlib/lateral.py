@@ -402,9 +402,7 @@ def overturn_speed_sweep(tractor, radius, loaders=None):
     (('no loader',), [5.49, 7.76])
     """
     _tractor(tractor)
-    r = np.atleast_1d(np.asarray(v.finite("radius", radius, "m"), dtype=float))
-    if r.ndim != 1 or not 1 <= r.size <= 100_000:
-        raise InputError("radius", v._describe(radius), "1 to 100000 values in a 1-D sequence")
+    r = v.curve_values("radius", radius, "m")
     loaders = {"no loader": None} if loaders is None else loaders
     if not isinstance(loaders, dict) or not 1 <= len(loaders) <= 20:
         raise InputError("loaders", v._describe(loaders), "None or a dict label -> FrontLoader")

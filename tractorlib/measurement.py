@@ -33,7 +33,7 @@ import numpy as np
 
 from . import _validate as v
 from .errors import InputError
-from .results import scalar_or_array
+from .results import Result, result, scalar_or_array
 
 __all__ = [
     "cg_from_level_weighing",
@@ -45,6 +45,10 @@ __all__ = [
     "Part",
     "combine_parts",
     "remove_part",
+    "RaisedWeighingError",
+    "raised_weighing_error_sweep",
+    "PendulumInertiaCurve",
+    "pendulum_inertia_sweep",
 ]
 
 _LOAD, _MASS, _LENGTH = 1e9, 1e8, 100.0
@@ -419,3 +423,145 @@ def remove_part(whole, part):
             "kg m^2",
         )
     return Part(mr, x, z, max(i, 0.0))  # clamp round-off only
+
+
+# ------------------------------------------------------------ sweeps with .plot()
+@result
+class RaisedWeighingError(Result):
+    """Error in the CG height of eq. 14.60 from a scale error, against the lift height,
+    from :func:`raised_weighing_error_sweep`.
+
+    Attributes
+    ----------
+    heights : ndarray, m -- front wheel-centre heights n
+    error : ndarray, m -- h with ``R'_f`` read ``scale_error`` too low, minus h
+    scale_error : float, N
+    """
+
+    _summary = ("heights", "error", "scale_error")
+    _units = {"heights": "m", "error": "m", "scale_error": "N"}
+
+    heights: np.ndarray
+    error: np.ndarray
+    scale_error: float
+
+    def plot(self, ax=None):
+        """Draw the error (:func:`tractorlib.plotting.plot_raised_weighing_error`)."""
+        from .plotting import plot_raised_weighing_error
+
+        return plot_raised_weighing_error(self, ax=ax)
+
+
+def raised_weighing_error_sweep(
+    cg_ahead, weight, raised_front_load, wheelbase, front_radius, rear_radius, heights,
+    scale_error=50.0,
+):  # fmt: skip
+    """Error in the CG height of eq. 14.60 caused by a scale error, against the lift height.
+
+    The rear-axle reading is taken ``scale_error`` too high (so ``R'_f`` that much too low);
+    arguments as :func:`cg_height_from_raised_weighing`, with ``heights`` (m, 1 to 1000
+    values) the front wheel-centre heights ``n`` to try and ``scale_error`` (N, 0 to 1e6).
+
+    Returns
+    -------
+    RaisedWeighingError
+
+    Examples
+    --------
+    >>> e = raised_weighing_error_sweep(1.1965, 99.9e3, 40.7e3, 2.675, 0.632, 0.846, [1.2, 1.6])
+    >>> round(float(e.error[1]) * 1e3, 1)
+    3.6
+    """
+    err = v.in_range("scale_error", scale_error, 0.0, 1e6, "N", scalar=True)
+    args = (cg_ahead, weight, raised_front_load, wheelbase, front_radius, rear_radius)
+    names = ("cg_ahead", "weight", "raised_front_load", "wheelbase", "front_radius")
+    for name, value in zip((*names, "rear_radius"), args):
+        v.real(name, value, scalar=True)
+    n = v.curve_values("heights", heights, "m", most=1000)
+    try:
+        h0 = cg_height_from_raised_weighing(*args, n)
+        low = max(raised_front_load - err, 0.0)
+        dh = cg_height_from_raised_weighing(*args[:2], low, *args[3:], n) - h0
+    except InputError as e:
+        if e.name != "raised_height":
+            raise
+        raise InputError("heights", e.value, e.valid, "m") from None
+    dh = np.array(dh, dtype=float, ndmin=1)
+    for a in (n, dh):
+        a.setflags(write=False)
+    return RaisedWeighingError(n, dh, float(err))
+
+
+@result
+class PendulumInertiaCurve(Result):
+    """Inertia about the CG (eqs 14.61-14.62) against the pendulum period, from
+    :func:`pendulum_inertia_sweep`.
+
+    Attributes
+    ----------
+    periods : ndarray, s
+    inertia : ndarray, kg m^2 -- I_yyt at ``periods``
+    measured_period : float, s
+    shortest_period : float, s -- :func:`minimum_pendulum_period`
+    """
+
+    _summary = ("periods", "measured_period", "shortest_period")
+    _units = {"periods": "s", "inertia": "kg m^2", "measured_period": "s", "shortest_period": "s"}
+
+    periods: np.ndarray
+    inertia: np.ndarray
+    measured_period: float
+    shortest_period: float
+
+    def plot(self, ax=None):
+        """Draw the curve (:func:`tractorlib.plotting.plot_pendulum_inertia`)."""
+        from .plotting import plot_pendulum_inertia
+
+        return plot_pendulum_inertia(self, ax=ax)
+
+
+def pendulum_inertia_sweep(mass, pivot_to_cg, gravity, measured_period, periods=None):
+    """Inertia about the CG (eqs 14.61-14.62) against the pendulum period. ``periods`` (s,
+    1 to 1000 values) default from just above the shortest possible period
+    (:func:`minimum_pendulum_period`) to 4.5 s; ``mass``, ``pivot_to_cg``, ``gravity`` and
+    ``measured_period`` (0 < T <= 1000 s) are single numbers, as :func:`pendulum_inertia`
+    takes them.
+
+    Returns
+    -------
+    PendulumInertiaCurve
+
+    Examples
+    --------
+    >>> c = pendulum_inertia_sweep(10188.0, 2.0087, 9.806, 3.694)
+    >>> round(c.shortest_period, 3), c.periods.size
+    (2.844, 60)
+    """
+    for name, value in (("mass", mass), ("pivot_to_cg", pivot_to_cg), ("gravity", gravity)):
+        v.real(name, value, scalar=True)
+    measured_period = v.in_range(
+        "measured_period", measured_period, 0.0, 1e3, "s", lo_open=True, scalar=True
+    )
+    t_min = minimum_pendulum_period(pivot_to_cg, gravity)
+    if t_min > 999.0:
+        raise InputError(
+            "gravity",
+            gravity,
+            f"large enough that the shortest period (here {t_min:.3g} s, with pivot_to_cg = "
+            f"{pivot_to_cg:g} m) is under 1000 s",
+            "m/s^2",
+        )
+    if periods is None:
+        T = np.linspace(t_min + 0.05, max(4.5, t_min + 0.1), 60)
+    else:
+        T = v.curve_values("periods", periods, "s", most=1000)
+    try:
+        inertia = pendulum_inertia(T, mass, pivot_to_cg, gravity)
+    except InputError as e:
+        if e.name != "period":
+            raise
+        raise InputError("periods", e.value, e.valid, "s") from None
+    inertia = np.array(inertia, dtype=float, ndmin=1)
+    for a in (T, inertia):
+        a.setflags(write=False)
+    return PendulumInertiaCurve(T, inertia, float(measured_period), float(t_min))

@@ -392,9 +392,7 @@ def critical_rate_sweep(tractor, slopes, points=141):
     ([1.412, 1.152], 2.184)
     """
     _tractor(tractor)
-    betas = np.atleast_1d(np.asarray(v.finite("slopes", slopes, "rad"), dtype=float))
-    if betas.ndim != 1 or not 1 <= betas.size <= 50:
-        raise InputError("slopes", v._describe(slopes), "1 to 50 values in a 1-D sequence")
+    betas = v.curve_values("slopes", slopes, "rad", most=50)
     v.in_range("slopes", betas, -_HALF_PI, _HALF_PI, "rad", lo_open=True, hi_open=True)
     points = v.integer("points", points, 2, 10_000)
     thetas, rates = [], []

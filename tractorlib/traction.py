@@ -78,7 +78,7 @@ from .brixius import (
     tractive_efficiency,
 )
 from .errors import InputError
-from .results import scalar_or_array
+from .results import Result, result, scalar_or_array
 
 __all__ = [
     "TractionCoefficients",
@@ -95,6 +95,8 @@ __all__ = [
     "DeflectionLaw",
     "PowerLawDeflection",
     "AxleTires",
+    "TractionRatioCurves",
+    "traction_ratio_sweep",
     "TireForces",
 ]
 
@@ -563,3 +565,61 @@ class AxleTires:
             return 0.0, tf
         g = a * (1.0 - math.exp(-k * bn)) * (1.0 - math.exp(-c * sa))  # eq. 14.22
         return R * (math.copysign(g, slip) + mu0), tf
+
+
+@result
+class TractionRatioCurves(Result):
+    """Gross traction ratio against slip (eq. 14.22, radial tyres), one curve per mobility
+    number, from :func:`traction_ratio_sweep`.
+
+    Attributes
+    ----------
+    mobility_numbers : ndarray -- B_n of each curve
+    slip : ndarray -- the slips, 0 <= s < 1
+    ratio : tuple of ndarray -- mu_g over ``slip``, one per mobility number
+    ceiling : ndarray -- mu_g as s -> 1, one per mobility number
+    """
+
+    _summary = ("mobility_numbers", "slip")
+
+    mobility_numbers: np.ndarray
+    slip: np.ndarray
+    ratio: tuple
+    ceiling: np.ndarray
+
+    def plot(self, ax=None):
+        """Draw the curves (:func:`tractorlib.plotting.plot_traction_ratios`); returns the
+        lines."""
+        from .plotting import plot_traction_ratios
+
+        return plot_traction_ratios(self, ax=ax)
+
+
+def traction_ratio_sweep(mobility_numbers, slip=None):
+    """Gross traction ratio against slip (eq. 14.22, radial tyres), one curve per ``B_n``,
+    with its ceiling as the slip approaches 1.
+
+    Parameters
+    ----------
+    mobility_numbers : sequence of float -- B_n, 1 to 20 values, each 0 < B_n <= 1e6
+    slip : array_like, optional -- 1-D, 0 <= s < 1; default 0 to 0.6
+
+    Returns
+    -------
+    TractionRatioCurves
+
+    Examples
+    --------
+    >>> c = traction_ratio_sweep([20, 50], slip=[0.1, 0.2])
+    >>> c.ratio[0].round(3).tolist(), c.ceiling.round(3).tolist()
+    ([0.499, 0.68], [0.793, 0.907])
+    """
+    bns = v.curve_values("mobility_numbers", mobility_numbers, most=20)
+    v.in_range("mobility_numbers", bns, 0.0, 1e6, lo_open=True)
+    s = np.linspace(0.0, 0.6, 61) if slip is None else v.curve_values("slip", slip)
+    v.fraction("slip", s)
+    ratio = tuple(np.array(gross_traction_ratio(bn, s), dtype=float, ndmin=1) for bn in bns)
+    ceiling = np.array([float(gross_traction_ratio(bn, 1.0 - 1e-12)) for bn in bns])
+    for a in (bns, s, ceiling, *ratio):
+        a.setflags(write=False)
+    return TractionRatioCurves(bns, s, ratio, ceiling)

@@ -4,9 +4,11 @@ Computing and drawing live apart (python-control's pattern): a result object's `
 is a two-line delegate to a function here, so ``simulate_rearward_pitch(...).plot()``,
 ``natural_frequencies(t).plot()``, ``frequency_response(...).plot()``,
 ``ride_response(...).plot()`` and ``step_steer(...).plot()`` all draw with the code below.
-A few sweep plots (the critical pitch rate of eq. 14.29 over the angle, the steer angle of
-eq. 14.52 and the least-stable eigenvalue of eqs 14.48--14.49 over the speed, the overturn
-speed of eq. 14.53 over the radius) call the analyses once and draw the curves.
+The sweeps behind the curve plots live beside their analyses and return results with
+``.plot()`` (``rearward.critical_rate_sweep``, ``handling.steer_angle_sweep`` and
+``stability_sweep``, ``lateral.overturn_speed_sweep``, ``traction.traction_ratio_sweep``,
+``measurement.raised_weighing_error_sweep`` and ``pendulum_inertia_sweep``); the
+``*_curves`` functions here are ``sweep(...).plot(ax)`` in one call.
 
 Every function takes ``ax=None`` (a new figure is made) or the Axes to draw on, and returns
 the matplotlib artists it drew. Every axis label carries its unit.
@@ -41,6 +43,9 @@ from .responses import plot_step_steer as plot_step_steer
 from .responses import stability_curves as stability_curves
 from .responses import steer_angle_curves as steer_angle_curves
 from .statics import pendulum_inertia_curve as pendulum_inertia_curve
+from .statics import plot_pendulum_inertia as plot_pendulum_inertia
+from .statics import plot_raised_weighing_error as plot_raised_weighing_error
 from .statics import plot_statics_sweep as plot_statics_sweep
+from .statics import plot_traction_ratios as plot_traction_ratios
 from .statics import raised_weighing_error_curve as raised_weighing_error_curve
 from .statics import traction_ratio_curves as traction_ratio_curves

@@ -140,10 +140,7 @@ def _count(name, value, lo, hi):
 
 def _sweep(name, values, unit="", most=100_000):
     """A 1-D array of 1 to ``most`` finite values (the x values of a curve)."""
-    a = np.atleast_1d(np.asarray(v.finite(name, values, unit), dtype=float))
-    if a.ndim != 1 or not 1 <= a.size <= most:
-        raise InputError(name, _shown(a), f"1 to {most} values in a 1-D sequence")
-    return a
+    return v.curve_values(name, values, unit, most)
 
 
 # ------------------------------------------------ inputs of the drawings and animations

@@ -15,10 +15,9 @@ import numpy as np
 
 from .. import _validate as v
 from ..errors import InputError
-from ..measurement import cg_height_from_raised_weighing as h_of
-from ..measurement import minimum_pendulum_period, pendulum_inertia
-from ..traction import gross_traction_ratio
-from ._common import _LIMIT, _UNIT_WORD, _axes, _axes_column, _instance, _quantity, _sweep
+from ..measurement import pendulum_inertia_sweep, raised_weighing_error_sweep
+from ..traction import traction_ratio_sweep
+from ._common import _LIMIT, _UNIT_WORD, _axes, _axes_column, _instance, _quantity
 
 _SWEEPS = (
     "reactions:AxleReactions",
@@ -29,6 +28,9 @@ _SWEEPS = (
 
 __all__ = [
     "plot_statics_sweep",
+    "plot_traction_ratios",
+    "plot_raised_weighing_error",
+    "plot_pendulum_inertia",
     "traction_ratio_curves",
     "raised_weighing_error_curve",
     "pendulum_inertia_curve",
@@ -159,9 +161,44 @@ def plot_statics_sweep(res, x="drawbar_pull", y=None, ax=None):
     return art
 
 
+def plot_traction_ratios(curves, ax=None):
+    """Draw a :class:`~tractorlib.traction.TractionRatioCurves`: the gross traction ratio
+    against slip (eq. 14.22), one line per ``B_n``, each ceiling dotted.
+
+    Parameters
+    ----------
+    curves : TractionRatioCurves -- from :func:`tractorlib.traction.traction_ratio_sweep`
+    ax : Axes, optional
+
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import traction
+    >>> len(plot_traction_ratios(traction.traction_ratio_sweep([20, 50])))
+    4
+    >>> plt.close("all")
+    """
+    _instance("curves", curves, ("traction:TractionRatioCurves",), "a TractionRatioCurves")
+    ax = _axes(ax)
+    lines = []
+    for j, (bn, mu, top) in enumerate(zip(curves.mobility_numbers, curves.ratio, curves.ceiling)):
+        lines += ax.plot(curves.slip * 100, mu, color=f"C{j}", label=f"B_n = {bn:g}")
+        lines.append(ax.axhline(top, color=f"C{j}", ls=":", lw=0.8))
+    ax.set_xlabel("slip s (%)")
+    ax.set_ylabel("gross traction ratio mu_g = F/R (-)")
+    ax.set_title("traction saturates with slip (eq. 14.22); dotted: mu at s -> 1", fontsize=10)
+    ax.legend()
+    return lines
+
+
 def traction_ratio_curves(mobility_numbers, slip=None, ax=None):
     """Gross traction ratio against slip (eq. 14.22, radial tyres), one curve per ``B_n``,
-    each with its ceiling ``mu_max`` dashed.
+    each with its ceiling ``mu_max`` dotted: ``traction_ratio_sweep(...).plot(ax)`` (the
+    sweep is :func:`tractorlib.traction.traction_ratio_sweep`).
 
     Parameters
     ----------
@@ -180,28 +217,40 @@ def traction_ratio_curves(mobility_numbers, slip=None, ax=None):
     ['B_n = 20', 'B_n = 50']
     >>> plt.close("all")
     """
-    bns = _sweep("mobility_numbers", mobility_numbers, most=20)
-    v.in_range("mobility_numbers", bns, 0.0, 1e6, lo_open=True)
-    s = np.linspace(0.0, 0.6, 61) if slip is None else _sweep("slip", slip)
-    v.fraction("slip", s)
-    ax = _axes(ax)
-    lines = []
-    for j, bn in enumerate(bns):
-        lines += ax.plot(s * 100, gross_traction_ratio(bn, s), color=f"C{j}", label=f"B_n = {bn:g}")
-        top = gross_traction_ratio(bn, 1.0 - 1e-12)
-        lines.append(ax.axhline(top, color=f"C{j}", ls=":", lw=0.8))
-    ax.set_xlabel("slip s (%)")
-    ax.set_ylabel("gross traction ratio mu_g = F/R (-)")
-    ax.set_title("traction saturates with slip (eq. 14.22); dotted: mu at s -> 1", fontsize=10)
-    ax.legend()
-    return lines
+    if ax is not None:
+        _axes(ax)  # a wrong Axes is named before the sweep runs
+    return traction_ratio_sweep(mobility_numbers, slip).plot(ax=ax)
 
 
 # ------------------------------------------------------------ measurement (14.10-14.11)
+def plot_raised_weighing_error(err, ax=None):
+    """Draw a :class:`~tractorlib.measurement.RaisedWeighingError` (mm against the front
+    wheel-centre height).
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import measurement
+    >>> e = measurement.raised_weighing_error_sweep(1.2, 99.9e3, 40.7e3, 2.675, 0.632, 0.846, [1.2])
+    >>> plot_raised_weighing_error(e)[0].axes.get_ylabel()
+    'error in h (mm)'
+    >>> plt.close("all")
+    """
+    _instance("err", err, ("measurement:RaisedWeighingError",), "a RaisedWeighingError")
+    ax = _axes(ax)
+    lines = ax.plot(err.heights, err.error * 1e3, "o-")
+    ax.set_xlabel("front wheel-centre height n (m)")
+    ax.set_ylabel("error in h (mm)")
+    title = f"effect of a {err.scale_error:g} N scale error on the CG height (eq. 14.60)"
+    ax.set_title(title, fontsize=10)
+    return lines
+
+
 def raised_weighing_error_curve(
     cg_ahead, weight, raised_front_load, wheelbase, front_radius, rear_radius, heights, **kw
 ):
-    """Error in the CG height of eq. 14.60 caused by a scale error, against the lift height.
+    """Error in the CG height of eq. 14.60 caused by a scale error, against the lift height:
+    :func:`tractorlib.measurement.raised_weighing_error_sweep` drawn.
 
     The rear-axle reading is taken ``scale_error`` too high (so ``R'_f`` that much too low);
     arguments as :func:`tractorlib.measurement.cg_height_from_raised_weighing`, with
@@ -225,34 +274,42 @@ def raised_weighing_error_curve(
         raise InputError(
             unknown[0], v._describe(kw[unknown[0]]), "not a keyword here (scale_error, ax)"
         )
-    err = v.in_range("scale_error", kw.get("scale_error", 50.0), 0.0, 1e6, "N", scalar=True)
-    args = (cg_ahead, weight, raised_front_load, wheelbase, front_radius, rear_radius)
-    for name, value in zip(("cg_ahead", "weight", "raised_front_load"), args[:3]):
-        v.real(name, value, scalar=True)
-    for name, value in zip(("wheelbase", "front_radius", "rear_radius"), args[3:]):
-        v.real(name, value, scalar=True)
-    n = _sweep("heights", heights, "m", most=1000)
-    try:
-        h0 = h_of(*args, n)
-        dh = h_of(*args[:2], max(raised_front_load - err, 0.0), *args[3:], n) - h0
-    except InputError as e:
-        if e.name != "raised_height":
-            raise
-        raise InputError("heights", e.value, e.valid, "m") from None
-    ax = _axes(kw.get("ax"))
-    lines = ax.plot(n, np.asarray(dh) * 1e3, "o-")
-    ax.set_xlabel("front wheel-centre height n (m)")
-    ax.set_ylabel("error in h (mm)")
-    ax.set_title(f"effect of a {err:g} N scale error on the CG height (eq. 14.60)", fontsize=10)
+    args = (cg_ahead, weight, raised_front_load, wheelbase, front_radius, rear_radius, heights)
+    err = raised_weighing_error_sweep(*args, scale_error=kw.get("scale_error", 50.0))
+    ax = kw.get("ax")
+    return err.plot(ax=_axes(ax) if ax is not None else None)
+
+
+def plot_pendulum_inertia(curve, ax=None):
+    """Draw a :class:`~tractorlib.measurement.PendulumInertiaCurve`, the measured period
+    marked; returns the curve and the measured-period line.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import measurement
+    >>> c = measurement.pendulum_inertia_sweep(10188.0, 2.0087, 9.806, 3.694)
+    >>> len(plot_pendulum_inertia(c))
+    2
+    >>> plt.close("all")
+    """
+    _instance("curve", curve, ("measurement:PendulumInertiaCurve",), "a PendulumInertiaCurve")
+    ax = _axes(ax)
+    lines = ax.plot(curve.periods, curve.inertia / 1e3)
+    T = curve.measured_period
+    lines.append(ax.axvline(T, color="k", lw=0.8, ls="--", label=f"measured, {T:g} s"))
+    ax.set_xlabel("period T (s)")
+    ax.set_ylabel("I_yyt (1000 kg m^2)")
+    title = f"pendulum period and inertia (shortest period {curve.shortest_period:.3f} s)"
+    ax.set_title(title, fontsize=10)
+    ax.legend()
     return lines
 
 
 def pendulum_inertia_curve(mass, pivot_to_cg, gravity, measured_period, periods=None, ax=None):
     """Inertia about the CG (eqs 14.61--14.62) against the pendulum period, the measured
-    period marked. ``periods`` (s, 1 to 1000 values) default from just above the shortest
-    possible period (:func:`tractorlib.measurement.minimum_pendulum_period`) to 4.5 s;
-    ``mass``, ``pivot_to_cg``, ``gravity`` and ``measured_period`` (0 < T <= 1000 s) are
-    single numbers, as :func:`tractorlib.measurement.pendulum_inertia` takes them.
+    period marked: :func:`tractorlib.measurement.pendulum_inertia_sweep` drawn (its
+    arguments; ``ax`` the Axes to draw on).
 
     Returns
     -------
@@ -266,39 +323,7 @@ def pendulum_inertia_curve(mass, pivot_to_cg, gravity, measured_period, periods=
     'I_yyt (1000 kg m^2)'
     >>> plt.close("all")
     """
-    for name, value in (("mass", mass), ("pivot_to_cg", pivot_to_cg), ("gravity", gravity)):
-        v.real(name, value, scalar=True)
-    measured_period = v.in_range(
-        "measured_period", measured_period, 0.0, 1e3, "s", lo_open=True, scalar=True
-    )
-    t_min = minimum_pendulum_period(pivot_to_cg, gravity)
-    if t_min > 999.0:
-        raise InputError(
-            "gravity",
-            gravity,
-            f"large enough that the shortest period (here {t_min:.3g} s, with pivot_to_cg = "
-            f"{pivot_to_cg:g} m) is under 1000 s",
-            "m/s^2",
-        )
-    if periods is None:
-        T = np.linspace(t_min + 0.05, max(4.5, t_min + 0.1), 60)
-    else:
-        T = _sweep("periods", periods, "s", most=1000)
-    try:
-        inertia = pendulum_inertia(T, mass, pivot_to_cg, gravity)
-    except InputError as e:
-        if e.name != "period":
-            raise
-        raise InputError("periods", e.value, e.valid, "s") from None
-    ax = _axes(ax)
-    lines = ax.plot(T, np.asarray(inertia) / 1e3)
-    lines.append(
-        ax.axvline(
-            measured_period, color="k", lw=0.8, ls="--", label=f"measured, {measured_period:g} s"
-        )
-    )
-    ax.set_xlabel("period T (s)")
-    ax.set_ylabel("I_yyt (1000 kg m^2)")
-    ax.set_title(f"pendulum period and inertia (shortest period {t_min:.3f} s)", fontsize=10)
-    ax.legend()
-    return lines
+    if ax is not None:
+        _axes(ax)  # a wrong Axes is named before the sweep runs
+    curve = pendulum_inertia_sweep(mass, pivot_to_cg, gravity, measured_period, periods)
+    return curve.plot(ax=ax)
