@@ -81,8 +81,8 @@ COVERED_MODULES = [
     ("plotting", "tractorlib.plotting.responses"),
     ("plotting", "tractorlib.plotting.statics"),
     ("drawing", "tractorlib.drawing"),
-    ("animation", "tractorlib.animation"),
-    ("mode_shapes", "tractorlib.mode_shapes"),
+    ("animation", "tractorlib.drawing.animation"),
+    ("mode_shapes", "tractorlib.drawing.mode_shapes"),
     ("units", "tractorlib.units"),
     ("results", "tractorlib.results"),
     ("errors", "tractorlib.errors"),
@@ -1865,7 +1865,7 @@ def _build():
         color="skip",
         linestyle="skip",
     )
-    sk = "tractorlib.drawing.TractorSketch"
+    sk = "tractorlib.drawing.sketch.TractorSketch"
     sketch = lambda: tl.drawing.TractorSketch(  # noqa: E731
         new_axes(), t(), 0.0, 0.0, 0.0, "rear_axle", "C0", "-", 1.0, True, True, True
     )
@@ -1936,7 +1936,7 @@ def _build():
     # ---------------------------------------------------------- animation, mode_shapes
     fn(
         "animation",
-        "tractorlib.animation",
+        "tractorlib.drawing.animation",
         "animate_modes",
         lambda: {"tractor": t(), "modes": MODES().shapes, "frames": 4},
         modes="seq",
@@ -1944,7 +1944,7 @@ def _build():
     )
     fn(
         "animation",
-        "tractorlib.animation",
+        "tractorlib.drawing.animation",
         "animate_overturn",
         lambda: {
             "tractor": t(),
@@ -1959,7 +1959,7 @@ def _build():
     )
     fn(
         "mode_shapes",
-        "tractorlib.mode_shapes",
+        "tractorlib.drawing.mode_shapes",
         "draw_mode_shape",
         lambda: {"ax": new_axes(), "tractor": t(), "bounce": 0.3, "pitch": 0.9},
         ax="ax",
@@ -1967,7 +1967,7 @@ def _build():
     )
     fn(
         "mode_shapes",
-        "tractorlib.mode_shapes",
+        "tractorlib.drawing.mode_shapes",
         "mode_shapes_figure",
         lambda: {"tractor": t(), "modes": MODES().shapes},
         modes="seq",
