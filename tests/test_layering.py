@@ -21,8 +21,6 @@ ALLOWED = {
     "when it runs",
     ("__main__.py", "homework", ".homework"): "CLI subcommand, as above",
     ("__main__.py", "main", ".homework.classroom"): "CLI: the classroom subcommands",
-    ("plotting/responses.py", "plot_natural_modes", "..drawing"): "drawing half reaching the "
-    "sketches (drawing imports plotting._common: a cycle at module level)",
     ("widgets/_base.py", "_kernel", "IPython"): "the running kernel, if any (IPython is not "
     "a dependency)",
     ("widgets/explorer.py", "_apps", "."): "the apps registry (explorer.py is the book's)",

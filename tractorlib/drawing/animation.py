@@ -24,8 +24,8 @@ import numpy as np
 from matplotlib.animation import FuncAnimation
 
 from .. import _validate as v
+from .._figure_inputs import _flags, _frames, _state, _text, _tractor
 from ..errors import InputError
-from ..plotting._common import _flags, _frames, _state, _text, _tractor
 from .mode_shapes import _amplitude, _mode_label, _mode_scale, _modes
 from .sketch import draw_tractor
 

@@ -19,8 +19,8 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 
 from .. import _validate as v
+from .._figure_inputs import _check_axes, _shown, _text, _tractor
 from ..errors import InputError
-from ..plotting._common import _check_axes, _shown, _text, _tractor
 from .sketch import draw_tractor
 
 #: Most modes a figure or an animation draws (one panel each).

@@ -21,8 +21,8 @@ import numpy as np
 from matplotlib.patches import Polygon
 
 from .. import _validate as v
+from .._figure_inputs import DRAW_SIZE, _shown, _tractor
 from ..errors import InputError
-from ..plotting._common import DRAW_SIZE, _shown, _tractor
 from .sketch import _ax_or_new, _new_fig
 
 __all__ = ["plan_view_tipping"]

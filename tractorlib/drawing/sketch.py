@@ -21,8 +21,7 @@ import numpy as np
 from matplotlib.patches import Circle, FancyArrowPatch, Polygon
 
 from .. import _validate as v
-from ..errors import InputError
-from ..plotting._common import (
+from .._figure_inputs import (
     DRAW_SIZE,
     _check_axes,
     _flags,
@@ -32,6 +31,7 @@ from ..plotting._common import (
     _text,
     _tractor,
 )
+from ..errors import InputError
 
 __all__ = [
     "TractorSketch",

@@ -9,11 +9,7 @@ import math
 import numpy as np
 
 from .. import _validate as v
-from ..errors import InputError
-from ..handling import stability_sweep, steer_angle_sweep
-from ..lateral import overturn_speed_sweep
-from ..rearward import critical_rate_sweep
-from ._common import (
+from .._figure_inputs import (
     _DEG,
     _axes,
     _axes_column,
@@ -22,6 +18,11 @@ from ._common import (
     _quantity,
     _tractor,
 )
+from ..drawing import draw_mode_shape
+from ..errors import InputError
+from ..handling import stability_sweep, steer_angle_sweep
+from ..lateral import overturn_speed_sweep
+from ..rearward import critical_rate_sweep
 
 __all__ = [
     "plot_rearward_pitch",
@@ -175,8 +176,6 @@ def plot_natural_modes(modes, ax=None, tractor=None, amplitude=0.15):
     amplitude = v.in_range("amplitude", amplitude, 0.0, 10.0, "m", lo_open=True, scalar=True)
     shapes = modes.shapes  # checks: one set, stable
     if tractor is not None:
-        from ..drawing import draw_mode_shape
-
         pair = _axes_pair(ax, (7, 6.4), sharex=False)
         return [
             draw_mode_shape(a, tractor, z, th, amplitude, _mode_title(j, f, node))

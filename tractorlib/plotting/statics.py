@@ -14,10 +14,10 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
+from .._figure_inputs import _LIMIT, _UNIT_WORD, _axes, _axes_column, _instance, _quantity
 from ..errors import InputError
 from ..measurement import pendulum_inertia_sweep, raised_weighing_error_sweep
 from ..traction import traction_ratio_sweep
-from ._common import _LIMIT, _UNIT_WORD, _axes, _axes_column, _instance, _quantity
 
 _SWEEPS = (
     "reactions:AxleReactions",

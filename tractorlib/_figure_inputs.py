@@ -1,5 +1,7 @@
-"""Shared pieces of the plotting modules: Axes helpers and the quantity table (labels,
-units shown and factors from SI) that every plot uses for its axis labels."""
+"""What the plots (:mod:`tractorlib.plotting`) and the drawings (:mod:`tractorlib.drawing`)
+share: Axes helpers, the checks of their inputs and the quantity table (labels, units shown
+and factors from SI) that every plot uses for its axis labels. A leaf below both, so that
+plotting can use the drawings without an import cycle."""
 
 from __future__ import annotations
 
@@ -8,9 +10,9 @@ import math
 
 import numpy as np
 
-from .. import _validate as v
-from ..errors import InputError
-from ..tractor import _tractor as _checked_tractor
+from . import _validate as v
+from .errors import InputError
+from .tractor import _tractor as _checked_tractor
 
 
 def _is_axes(ax):
