@@ -90,8 +90,8 @@ COVERED_MODULES = [
     ("plotting", "tractorlib.plotting.statics"),
     ("plotting", "tractorlib.plotting.symbols"),
     ("drawing", "tractorlib.drawing"),
-    ("animation", "tractorlib.animation"),
-    ("mode_shapes", "tractorlib.mode_shapes"),
+    ("animation", "tractorlib.drawing.animation"),
+    ("mode_shapes", "tractorlib.drawing.mode_shapes"),
     ("units", "tractorlib.units"),
     ("results", "tractorlib.results"),
     ("errors", "tractorlib.errors"),
@@ -123,6 +123,12 @@ EXCLUDED = {
             "tractorlib.traction.TireForces",
             "tractorlib.rearward.ChassisPivot",
             "tractorlib.rearward.RearwardPitchResult",
+            "tractorlib.rearward.CriticalRateCurves",
+            "tractorlib.lateral.OverturnSpeedCurves",
+            "tractorlib.handling.SpeedCurves",
+            "tractorlib.traction.TractionRatioCurves",
+            "tractorlib.measurement.RaisedWeighingError",
+            "tractorlib.measurement.PendulumInertiaCurve",
             "tractorlib.lateral.LateralCG",
             "tractorlib.lateral.LateralOverturnResult",
             "tractorlib.bounce_pitch.SpringRates",
@@ -133,16 +139,16 @@ EXCLUDED = {
             "tractorlib.ride_forced.RideResponse",
             "tractorlib.simulation.Simulation",
             "tractorlib.handling.StepSteerResponse",
-            "tractorlib.widgets._base.AppResult",
-            "tractorlib.widgets._base.AppError",
-            "tractorlib.widgets.drawbar.DrawbarResult",
-            "tractorlib.widgets.operating_point.OperatingPointResult",
-            "tractorlib.widgets.rearward.RearwardOverturnResult",
-            "tractorlib.widgets.ride.RideResult",
-            "tractorlib.widgets.handling.HandlingResult",
-            "tractorlib.widgets.lateral.LateralOverturnAppResult",
-            "tractorlib.widgets.ballast.BallastResult",
-            "tractorlib.widgets.lead.LeadResult",
+            "tractorlib.widgets.compute._common.AppResult",
+            "tractorlib.widgets.compute._common.AppError",
+            "tractorlib.widgets.compute.drawbar.DrawbarResult",
+            "tractorlib.widgets.compute.operating_point.OperatingPointResult",
+            "tractorlib.widgets.compute.rearward.RearwardOverturnResult",
+            "tractorlib.widgets.compute.ride.RideResult",
+            "tractorlib.widgets.compute.handling.HandlingResult",
+            "tractorlib.widgets.compute.lateral.LateralOverturnAppResult",
+            "tractorlib.widgets.compute.ballast.BallastResult",
+            "tractorlib.widgets.compute.lead.LeadResult",
             "tractorlib.widgets.explorer.Axis",
             "tractorlib.design.ballast.MassProperties",
             "tractorlib.design.ballast.SetupCheck",
@@ -689,6 +695,22 @@ def _build():
     )
     co = dict(coeffs="obj:TractionCoefficients", mobility="real", slip="real")
     fn(g, tm, "gross_traction_ratio", lambda: {"mobility": 40.0, "slip": 0.1}, **co)
+    fn(
+        g,
+        tm,
+        "traction_ratio_sweep",
+        lambda: {"mobility_numbers": [20, 50]},
+        mobility_numbers="real",
+        slip="real?",
+    )
+    meth(
+        g,
+        "tractorlib.traction.TractionRatioCurves",
+        "plot",
+        lambda: tl.traction.traction_ratio_sweep([20.0]),
+        dict,
+        ax="ax?",
+    )
     fn(g, tm, "motion_resistance_ratio", lambda: {"mobility": 40.0, "slip": 0.1}, **co)
     fn(g, tm, "net_traction_ratio", lambda: {"mobility": 40.0, "slip": 0.1}, **co)
     fn(
@@ -795,6 +817,21 @@ def _build():
     fn(
         g,
         rw,
+        "critical_rate_sweep",
+        lambda: {"tractor": t(), "slopes": [0.0, 0.2], "points": 21},
+        slopes="real",
+    )
+    meth(
+        g,
+        "tractorlib.rearward.CriticalRateCurves",
+        "plot",
+        lambda: tl.rearward.critical_rate_sweep(t(), [0.0], 5),
+        dict,
+        ax="ax?",
+    )
+    fn(
+        g,
+        rw,
         "simulate_rearward_pitch",
         lambda: {"tractor": t(), "theta0": 0.35, "theta_dot0": 1.2, "slope": 0.26},
         declutch_angle="scalar?",
@@ -833,6 +870,22 @@ def _build():
         lambda: {"tractor": t(), "radius": 7.0},
         loader="obj:FrontLoader?",
         radius="real",
+    )
+    fn(
+        g,
+        lat,
+        "overturn_speed_sweep",
+        lambda: {"tractor": t(), "radius": [5.0, 10.0]},
+        radius="real",
+        loaders="skip",
+    )
+    meth(
+        g,
+        "tractorlib.lateral.OverturnSpeedCurves",
+        "plot",
+        lambda: tl.lateral.overturn_speed_sweep(t(), [5.0, 10.0]),
+        dict,
+        ax="ax?",
     )
     fn(
         g,
@@ -1081,6 +1134,31 @@ def _build():
         sample=16,
     )
     meth(g, "tractorlib.handling.StepSteerResponse", "plot", STEP, dict, ax="ax?")
+    fn(
+        g,
+        hm,
+        "steer_angle_sweep",
+        lambda: {"systems": {"homework": t()}, "speed": [0.0, 5.0, 10.0], "radius": 20.0},
+        systems="skip",
+        speed="real",
+    )
+    fn(
+        g,
+        hm,
+        "stability_sweep",
+        lambda: {"systems": t(), "speed": [2.0, 10.0], "yaw_inertia": "pitch"},
+        systems="obj:Tractor|BicycleModel",
+        speed="real",
+        yaw_inertia="skip",
+    )
+    meth(
+        g,
+        "tractorlib.handling.SpeedCurves",
+        "plot",
+        lambda: tl.handling.stability_sweep(t(), [2.0, 10.0], yaw_inertia="pitch"),
+        dict,
+        ax="ax?",
+    )
 
     # -------------------------------------------------------------------- measurement
     g = "measurement"
@@ -1123,6 +1201,67 @@ def _build():
         lambda: {"period": 3.694, "mass": 10188.0, "pivot_to_cg": 2.0087, "gravity": 9.806},
     )
     fn(g, ms, "minimum_pendulum_period", lambda: {"pivot_to_cg": 2.0087, "gravity": 9.806})
+    fn(
+        g,
+        ms,
+        "raised_weighing_error_sweep",
+        lambda: dict(
+            cg_ahead=1.1965,
+            weight=99.9e3,
+            raised_front_load=40.7e3,
+            wheelbase=2.675,
+            front_radius=0.632,
+            rear_radius=0.846,
+            heights=[1.2, 1.6],
+        ),
+        heights="real",
+        scale_error="real",
+    )
+    meth(
+        g,
+        "tractorlib.measurement.RaisedWeighingError",
+        "plot",
+        lambda: tl.measurement.raised_weighing_error_sweep(
+            **dict(
+                cg_ahead=1.1965,
+                weight=99.9e3,
+                raised_front_load=40.7e3,
+                wheelbase=2.675,
+                front_radius=0.632,
+                rear_radius=0.846,
+                heights=[1.2, 1.6],
+            )
+        ),
+        dict,
+        ax="ax?",
+    )
+    fn(
+        g,
+        ms,
+        "pendulum_inertia_sweep",
+        lambda: {
+            "mass": 10188.0,
+            "pivot_to_cg": 2.0087,
+            "gravity": 9.806,
+            "measured_period": 3.694,
+        },
+        periods="real?",
+    )
+    meth(
+        g,
+        "tractorlib.measurement.PendulumInertiaCurve",
+        "plot",
+        lambda: tl.measurement.pendulum_inertia_sweep(
+            **{
+                "mass": 10188.0,
+                "pivot_to_cg": 2.0087,
+                "gravity": 9.806,
+                "measured_period": 3.694,
+            }
+        ),
+        dict,
+        ax="ax?",
+    )
     fn(g, ms, "measured_mass_properties", _measured_args, rear_wheel="skip")
     fn(g, ms, "Part", lambda: {"mass": 1.0, "x": 2.0, "z": 0.0, "inertia": 0.5})
     part = lambda m, x: tl.measurement.Part(m, x, 0.0)  # noqa: E731
@@ -1699,9 +1838,25 @@ def _build():
     fn(
         g,
         pr,
+        "plot_critical_rates",
+        lambda: {"curves": tl.rearward.critical_rate_sweep(t(), [0.0], 5)},
+        curves="obj:CriticalRateCurves",
+        ax="ax?",
+    )
+    fn(
+        g,
+        pr,
         "critical_rate_curves",
         lambda: {"tractor": t(), "slopes": [0.0, 0.2], "points": 21},
         slopes="real",
+        ax="ax?",
+    )
+    fn(
+        g,
+        pr,
+        "plot_speed_curves",
+        lambda: {"curves": tl.handling.steer_angle_sweep(t(), [0.0, 10.0], 20.0)},
+        curves="obj:SpeedCurves",
         ax="ax?",
     )
     fn(
@@ -1721,6 +1876,14 @@ def _build():
         systems="obj:Tractor|BicycleModel",
         speed="real",
         yaw_inertia="skip",
+        ax="ax?",
+    )
+    fn(
+        g,
+        pr,
+        "plot_overturn_speeds",
+        lambda: {"curves": tl.lateral.overturn_speed_sweep(t(), [5.0, 10.0])},
+        curves="obj:OverturnSpeedCurves",
         ax="ax?",
     )
     fn(
@@ -1749,6 +1912,51 @@ def _build():
         res="skip",
         x="choice",
         y="skip",
+        ax="ax?",
+    )
+    fn(
+        g,
+        ps,
+        "plot_traction_ratios",
+        lambda: {"curves": tl.traction.traction_ratio_sweep([20.0])},
+        curves="obj:TractionRatioCurves",
+        ax="ax?",
+    )
+    fn(
+        g,
+        ps,
+        "plot_raised_weighing_error",
+        lambda: {
+            "err": tl.measurement.raised_weighing_error_sweep(
+                **dict(
+                    cg_ahead=1.1965,
+                    weight=99.9e3,
+                    raised_front_load=40.7e3,
+                    wheelbase=2.675,
+                    front_radius=0.632,
+                    rear_radius=0.846,
+                    heights=[1.2, 1.6],
+                )
+            )
+        },
+        err="obj:RaisedWeighingError",
+        ax="ax?",
+    )
+    fn(
+        g,
+        ps,
+        "plot_pendulum_inertia",
+        lambda: {
+            "curve": tl.measurement.pendulum_inertia_sweep(
+                **{
+                    "mass": 10188.0,
+                    "pivot_to_cg": 2.0087,
+                    "gravity": 9.806,
+                    "measured_period": 3.694,
+                }
+            )
+        },
+        curve="obj:PendulumInertiaCurve",
         ax="ax?",
     )
     fn(
@@ -1817,7 +2025,7 @@ def _build():
         color="skip",
         linestyle="skip",
     )
-    sk = "tractorlib.drawing.TractorSketch"
+    sk = "tractorlib.drawing.sketch.TractorSketch"
     sketch = lambda: tl.drawing.TractorSketch(  # noqa: E731
         new_axes(), t(), 0.0, 0.0, 0.0, "rear_axle", "C0", "-", 1.0, True, True, True
     )
@@ -1888,7 +2096,7 @@ def _build():
     # ---------------------------------------------------------- animation, mode_shapes
     fn(
         "animation",
-        "tractorlib.animation",
+        "tractorlib.drawing.animation",
         "animate_modes",
         lambda: {"tractor": t(), "modes": MODES().shapes, "frames": 4},
         modes="seq",
@@ -1896,7 +2104,7 @@ def _build():
     )
     fn(
         "animation",
-        "tractorlib.animation",
+        "tractorlib.drawing.animation",
         "animate_overturn",
         lambda: {
             "tractor": t(),
@@ -1911,7 +2119,7 @@ def _build():
     )
     fn(
         "mode_shapes",
-        "tractorlib.mode_shapes",
+        "tractorlib.drawing.mode_shapes",
         "draw_mode_shape",
         lambda: {"ax": new_axes(), "tractor": t(), "bounce": 0.3, "pitch": 0.9},
         ax="ax",
@@ -1919,7 +2127,7 @@ def _build():
     )
     fn(
         "mode_shapes",
-        "tractorlib.mode_shapes",
+        "tractorlib.drawing.mode_shapes",
         "mode_shapes_figure",
         lambda: {"tractor": t(), "modes": MODES().shapes},
         modes="seq",

@@ -24,6 +24,8 @@ from . import (  # sections 14.7 and 14.8
     units,
 )
 from .calibration import calibrate_soil
+from .components import Axle, Drivetrain, EngineCurve, Hitch, Tire
+from .datafile import load_tires, load_tractor
 from .errors import (
     DataFileError,
     EngineTorqueLimitError,
@@ -42,7 +44,7 @@ from .statics import (
     stability_limited_pull,
 )
 from .tire_size import parse_tire_size, tire_from_size
-from .tractor import Axle, Drivetrain, EngineCurve, Hitch, Tire, Tractor, load_tires, load_tractor
+from .tractor import Tractor
 
 __version__ = "0.1.0"
 

@@ -22,6 +22,8 @@ import argparse
 import json
 import sys
 
+from .errors import DataFileError, InputError
+
 
 def _fmt(x):
     if isinstance(x, bool) or isinstance(x, str):
@@ -151,8 +153,6 @@ def main(argv=None):
 
     add_spec_command(sub)
     args = parser.parse_args(argv)
-    from .errors import DataFileError, InputError
-
     try:
         return args.func(args)
     except (InputError, DataFileError) as err:

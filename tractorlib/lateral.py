@@ -39,7 +39,7 @@ from . import _validate as v
 from .errors import InputError
 from .measurement import Part, combine_parts
 from .results import Result, result, scalar_or_array
-from .tractor import Tractor
+from .tractor import _tractor
 from .units import GRAVITY
 
 __all__ = [
@@ -50,6 +50,8 @@ __all__ = [
     "lateral_cg",
     "overturn_speed_from_geometry",
     "overturn_speed",
+    "OverturnSpeedCurves",
+    "overturn_speed_sweep",
     "tipping_moment",
     "LateralOverturnResult",
     "lateral_overturn",
@@ -59,10 +61,6 @@ __all__ = [
 #: Largest length accepted here (wheelbase, treads, CG coordinates, turn radius), m: it
 #: keeps every product of the formulas finite.
 _SIZE = 1e3
-
-
-def _tractor(tractor):
-    return v.instance("tractor", tractor, Tractor, "a Tractor")
 
 
 def _length(name, value, scalar=False):
@@ -353,6 +351,74 @@ def overturn_speed(tractor, radius, loader=None):
     """
     axis, cg, r = _tractor_geometry(tractor, radius, loader)
     return overturn_speed_from_geometry(cg.x, cg.y, cg.z, axis, r, tractor.gravity)
+
+
+@result
+class OverturnSpeedCurves(Result):
+    """Overturn speed (eq. 14.53) over the turn radius, one curve per loader, from
+    :func:`overturn_speed_sweep`.
+
+    Attributes
+    ----------
+    radius : ndarray, m -- the turn radii
+    labels : tuple of str -- one per curve
+    speed : tuple of ndarray, m/s -- the overturn speed over ``radius``, one per label
+    """
+
+    _summary = ("radius", "labels")
+    _units = {"radius": "m"}
+
+    radius: np.ndarray
+    labels: tuple
+    speed: tuple
+
+    def plot(self, ax=None):
+        """Draw the curves (:func:`tractorlib.plotting.plot_overturn_speeds`); returns the
+        lines."""
+        from .plotting import plot_overturn_speeds
+
+        return plot_overturn_speeds(self, ax=ax)
+
+
+def overturn_speed_sweep(tractor, radius, loaders=None):
+    """Overturn speed (eq. 14.53) against the turn radius, one curve per loader.
+
+    Parameters
+    ----------
+    tractor : Tractor
+    radius : array_like, m -- 1-D (1 to 100 000 radii), rear_tread/2 < R <= 1e6
+    loaders : dict label -> FrontLoader or None, optional -- default ``{"no loader": None}``
+        (1 to 20 entries)
+
+    Returns
+    -------
+    OverturnSpeedCurves
+
+    Examples
+    --------
+    >>> from tractorlib import load_tractor
+    >>> c = overturn_speed_sweep(load_tractor(), [5.0, 10.0])
+    >>> c.labels, [round(float(u), 2) for u in c.speed[0]]
+    (('no loader',), [5.49, 7.76])
+    """
+    _tractor(tractor)
+    r = v.curve_values("radius", radius, "m")
+    loaders = {"no loader": None} if loaders is None else loaders
+    if not isinstance(loaders, dict) or not 1 <= len(loaders) <= 20:
+        raise InputError("loaders", v._describe(loaders), "None or a dict label -> FrontLoader")
+    for label, loader in loaders.items():
+        if not isinstance(label, str):
+            raise InputError("loaders", v._describe(loaders), "labels that are strings")
+        if loader is not None:
+            v.instance("loaders", loader, FrontLoader, "FrontLoader or None values")
+    overturn_speed(tractor, r)  # checks the radii
+    speeds = []
+    for loader in loaders.values():
+        u = np.array(overturn_speed(tractor, r, loader), dtype=float, ndmin=1)
+        u.setflags(write=False)
+        speeds.append(u)
+    r.setflags(write=False)
+    return OverturnSpeedCurves(radius=r, labels=tuple(loaders), speed=tuple(speeds))
 
 
 def _speed(speed):

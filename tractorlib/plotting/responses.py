@@ -9,18 +9,20 @@ import math
 import numpy as np
 
 from .. import _validate as v
-from ..errors import InputError
-from ._common import (
+from .._figure_inputs import (
     _DEG,
     _axes,
     _axes_column,
     _axes_pair,
-    _count,
     _instance,
     _quantity,
-    _sweep,
     _tractor,
 )
+from ..drawing import draw_mode_shape
+from ..errors import InputError
+from ..handling import stability_sweep, steer_angle_sweep
+from ..lateral import overturn_speed_sweep
+from ..rearward import critical_rate_sweep
 
 __all__ = [
     "plot_rearward_pitch",
@@ -29,6 +31,9 @@ __all__ = [
     "plot_frequency_response",
     "plot_ride_response",
     "plot_step_steer",
+    "plot_critical_rates",
+    "plot_speed_curves",
+    "plot_overturn_speeds",
     "critical_rate_curves",
     "steer_angle_curves",
     "stability_curves",
@@ -67,10 +72,44 @@ def plot_rearward_pitch(res, ax=None):
     return lines
 
 
-def critical_rate_curves(tractor, slopes, ax=None, points=141):
-    """Critical pitch rate (eq. 14.29) against the pitch angle, one curve per slope.
+def plot_critical_rates(curves, ax=None):
+    """Draw a :class:`~tractorlib.rearward.CriticalRateCurves`: the critical pitch rate
+    (eq. 14.29) against the pitch angle, one line per slope.
 
-    Each curve runs from theta = 0 to that slope's static-instability angle.
+    Parameters
+    ----------
+    curves : CriticalRateCurves -- from :func:`tractorlib.rearward.critical_rate_sweep`
+    ax : Axes, optional
+
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import load_tractor, rearward
+    >>> lines = plot_critical_rates(rearward.critical_rate_sweep(load_tractor(), [0.0]))
+    >>> lines[0].get_label()
+    'slope 0 deg'
+    >>> plt.close("all")
+    """
+    _instance("curves", curves, ("rearward:CriticalRateCurves",), "a CriticalRateCurves")
+    ax = _axes(ax)
+    lines = []
+    for beta, theta, rate in zip(curves.slopes, curves.theta, curves.rate):
+        lines += ax.plot(np.degrees(theta), rate, label=f"slope {math.degrees(beta):.3g} deg")
+    ax.set_xlabel("pitch theta (deg)")
+    ax.set_ylabel("critical pitch rate (rad/s)")
+    ax.set_title("faster than this at theta: overturns (eq. 14.29)")
+    ax.legend()
+    return lines
+
+
+def critical_rate_curves(tractor, slopes, ax=None, points=141):
+    """Critical pitch rate (eq. 14.29) against the pitch angle, one curve per slope:
+    ``critical_rate_sweep(tractor, slopes, points).plot(ax)`` (the sweep is
+    :func:`tractorlib.rearward.critical_rate_sweep`).
 
     Parameters
     ----------
@@ -92,25 +131,9 @@ def critical_rate_curves(tractor, slopes, ax=None, points=141):
     ['slope 0 deg', 'slope 14.9 deg']
     >>> plt.close("all")
     """
-    from ..rearward import critical_pitch_rate, static_instability_angle
-
-    _tractor(tractor)
-    betas = _sweep("slopes", slopes, "rad", most=50)
-    half = math.pi / 2
-    v.in_range("slopes", betas, -half, half, "rad", lo_open=True, hi_open=True)
-    points = _count("points", points, 2, 10_000)
-    ax = _axes(ax)
-    lines = []
-    for beta in betas:
-        top = max(float(static_instability_angle(tractor, beta)), 0.0)
-        theta = np.linspace(0.0, top, points)
-        rate = critical_pitch_rate(tractor, theta, beta)
-        lines += ax.plot(np.degrees(theta), rate, label=f"slope {math.degrees(beta):.3g} deg")
-    ax.set_xlabel("pitch theta (deg)")
-    ax.set_ylabel("critical pitch rate (rad/s)")
-    ax.set_title("faster than this at theta: overturns (eq. 14.29)")
-    ax.legend()
-    return lines
+    if ax is not None:
+        _axes(ax)  # a wrong Axes is named before the sweep runs
+    return critical_rate_sweep(tractor, slopes, points).plot(ax=ax)
 
 
 # ------------------------------------------------------------ bounce and pitch (14.7)
@@ -153,8 +176,6 @@ def plot_natural_modes(modes, ax=None, tractor=None, amplitude=0.15):
     amplitude = v.in_range("amplitude", amplitude, 0.0, 10.0, "m", lo_open=True, scalar=True)
     shapes = modes.shapes  # checks: one set, stable
     if tractor is not None:
-        from ..drawing import draw_mode_shape
-
         pair = _axes_pair(ax, (7, 6.4), sharex=False)
         return [
             draw_mode_shape(a, tractor, z, th, amplitude, _mode_title(j, f, node))
@@ -318,39 +339,56 @@ def plot_step_steer(resp, ax=None):
     return lines
 
 
-_SYSTEMS = ("tractor:Tractor", "handling:BicycleModel")
-_SYSTEM = "a Tractor, a BicycleModel or a dict label -> one of those"
+_YLABEL = {
+    "steer_angle": "steer angle delta_f (deg)",
+    "largest_real_part": "largest real part of the eigenvalues (1/s)",
+}
 
 
-def _systems(systems):
-    named = list(systems.items()) if isinstance(systems, dict) else [(None, systems)]
-    if not named or len(named) > 20:
-        raise InputError("systems", v._describe(systems), "1 to 20 systems")
-    for label, system in named:
-        if label is not None and not isinstance(label, str):
-            raise InputError("systems", v._describe(systems), "labels that are strings")
-        _instance("systems", system, _SYSTEMS, _SYSTEM)
-    return named
+def plot_speed_curves(curves, ax=None):
+    """Draw a :class:`~tractorlib.handling.SpeedCurves` against the speed: the steer angle
+    (deg, eq. 14.52) or the largest real part of the eigenvalues (with the zero line).
 
+    Parameters
+    ----------
+    curves : SpeedCurves -- from :func:`tractorlib.handling.steer_angle_sweep` or
+        :func:`tractorlib.handling.stability_sweep`
+    ax : Axes, optional
 
-def _speed_curves(systems, speed, ax, y_of, ylabel):
-    """One curve ``y_of(system, u)`` against the speed ``u`` per system, labelled (with a
-    legend) when ``systems`` is a dict; returns the axes and the lines."""
-    named = _systems(systems)
-    u = _sweep("speed", speed, "m/s")
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import handling, load_tractor
+    >>> c = handling.steer_angle_sweep(load_tractor(), [0.0, 10.0], 20.0)
+    >>> plot_speed_curves(c)[0].axes.get_ylabel()
+    'steer angle delta_f (deg)'
+    >>> plt.close("all")
+    """
+    _instance("curves", curves, ("handling:SpeedCurves",), "a SpeedCurves")
+    steer = curves.quantity == "steer_angle"
     ax = _axes(ax)
     lines = []
-    for label, system in named:
-        lines += ax.plot(u, y_of(system, u), label=label)
+    for label, y in zip(curves.labels, curves.values):
+        lines += ax.plot(curves.speed, np.degrees(y) if steer else y, label=label)
     ax.set_xlabel("speed u (m/s)")
-    ax.set_ylabel(ylabel)
-    if any(label for label, _ in named):
+    ax.set_ylabel(_YLABEL[curves.quantity])
+    if any(curves.labels):
         ax.legend()
-    return ax, lines
+    if steer:
+        ax.set_title(f"holding a {curves.radius:g} m circle (eq. 14.52)")
+    else:
+        lines.append(ax.axhline(0.0, color="k", lw=0.8))
+    return lines
 
 
 def steer_angle_curves(systems, speed, radius, ax=None):
-    """Steer angle for a steady turn (eq. 14.52) against speed, one curve per system.
+    """Steer angle for a steady turn (eq. 14.52) against speed, one curve per system:
+    ``steer_angle_sweep(systems, speed, radius).plot(ax)`` (the sweep is
+    :func:`tractorlib.handling.steer_angle_sweep`).
 
     Parameters
     ----------
@@ -372,21 +410,16 @@ def steer_angle_curves(systems, speed, radius, ax=None):
     'steer angle delta_f (deg)'
     >>> plt.close("all")
     """
-    from ..handling import steady_state_steer
-
-    radius = v.in_range("radius", radius, 0.0, 1e6, "m", lo_open=True, scalar=True)
-
-    def steer_deg(system, u):
-        return np.degrees(steady_state_steer(system, u, radius))
-
-    ax, lines = _speed_curves(systems, speed, ax, steer_deg, "steer angle delta_f (deg)")
-    ax.set_title(f"holding a {radius:g} m circle (eq. 14.52)")
-    return lines
+    if ax is not None:
+        _axes(ax)  # a wrong Axes is named before the sweep runs
+    return steer_angle_sweep(systems, speed, radius).plot(ax=ax)
 
 
 def stability_curves(systems, speed, ax=None, yaw_inertia=None):
     """Largest real part of the bicycle model's eigenvalues (eqs 14.48--14.49) against speed;
-    above zero the vehicle is directionally unstable.
+    above zero the vehicle is directionally unstable:
+    ``stability_sweep(systems, speed, yaw_inertia).plot(ax)`` (the sweep is
+    :func:`tractorlib.handling.stability_sweep`).
 
     Parameters
     ----------
@@ -408,20 +441,49 @@ def stability_curves(systems, speed, ax=None, yaw_inertia=None):
     'largest real part of the eigenvalues (1/s)'
     >>> plt.close("all")
     """
-    from ..handling import eigenvalues
-
-    def largest_real_part(system, u):
-        return eigenvalues(system, u, yaw_inertia=yaw_inertia).real.max(axis=-1)
-
-    ylabel = "largest real part of the eigenvalues (1/s)"
-    ax, lines = _speed_curves(systems, speed, ax, largest_real_part, ylabel)
-    lines.append(ax.axhline(0.0, color="k", lw=0.8))
-    return lines
+    if ax is not None:
+        _axes(ax)  # a wrong Axes is named before the sweep runs
+    return stability_sweep(systems, speed, yaw_inertia).plot(ax=ax)
 
 
 # ------------------------------------------------------------ lateral overturn (14.9)
+def plot_overturn_speeds(curves, ax=None):
+    """Draw a :class:`~tractorlib.lateral.OverturnSpeedCurves`: the overturn speed
+    (eq. 14.53) against the turn radius, one line per loader.
+
+    Parameters
+    ----------
+    curves : OverturnSpeedCurves -- from :func:`tractorlib.lateral.overturn_speed_sweep`
+    ax : Axes, optional
+
+    Returns
+    -------
+    list of Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from tractorlib import lateral, load_tractor
+    >>> lines = plot_overturn_speeds(lateral.overturn_speed_sweep(load_tractor(), [5.0, 10.0]))
+    >>> lines[0].axes.get_xlabel()
+    'turn radius R (m)'
+    >>> plt.close("all")
+    """
+    _instance("curves", curves, ("lateral:OverturnSpeedCurves",), "an OverturnSpeedCurves")
+    ax = _axes(ax)
+    lines = []
+    for label, speed in zip(curves.labels, curves.speed):
+        lines += ax.plot(curves.radius, speed, label=label)
+    ax.set_xlabel("turn radius R (m)")
+    ax.set_ylabel("overturn speed u_s (m/s)")
+    ax.legend()
+    return lines
+
+
 def overturn_speed_curves(tractor, radius, loaders=None, ax=None):
-    """Overturn speed (eq. 14.53) against the turn radius, one curve per loader.
+    """Overturn speed (eq. 14.53) against the turn radius, one curve per loader:
+    ``overturn_speed_sweep(tractor, radius, loaders).plot(ax)`` (the sweep is
+    :func:`tractorlib.lateral.overturn_speed_sweep`).
 
     Parameters
     ----------
@@ -444,27 +506,9 @@ def overturn_speed_curves(tractor, radius, loaders=None, ax=None):
     'turn radius R (m)'
     >>> plt.close("all")
     """
-    from ..lateral import overturn_speed
-
-    _tractor(tractor)
-    r = _sweep("radius", radius, "m")
-    loaders = {"no loader": None} if loaders is None else loaders
-    if not isinstance(loaders, dict) or not 1 <= len(loaders) <= 20:
-        raise InputError("loaders", v._describe(loaders), "None or a dict label -> FrontLoader")
-    for label, loader in loaders.items():
-        if not isinstance(label, str):
-            raise InputError("loaders", v._describe(loaders), "labels that are strings")
-        if loader is not None:
-            _instance("loaders", loader, ("lateral:FrontLoader",), "FrontLoader or None values")
-    overturn_speed(tractor, r)  # checks the radii
-    ax = _axes(ax)
-    lines = []
-    for label, loader in loaders.items():
-        lines += ax.plot(r, overturn_speed(tractor, r, loader), label=label)
-    ax.set_xlabel("turn radius R (m)")
-    ax.set_ylabel("overturn speed u_s (m/s)")
-    ax.legend()
-    return lines
+    if ax is not None:
+        _axes(ax)  # a wrong Axes is named before the sweep runs
+    return overturn_speed_sweep(tractor, radius, loaders).plot(ax=ax)
 
 
 # ------------------------------------------------------------ simulated runs (14.3)
