@@ -32,8 +32,6 @@ ALLOWED = {
     ("simulation.py", "Simulation.from_states", ".planar"): "cycle: planar -> integration -> "
     "simulation",
     ("traction.py", "AxleTires.__init__", ".components"): "cycle: components imports traction",
-    ("tractor.py", "__getattr__", "."): "the PEP 562 shim kept only for tractorlib/homework, "
-    "which imports load_tractor from here; remove it once homework imports from datafile",
 }
 
 

@@ -66,19 +66,8 @@ GRAVITY_RANGE = (0.0, 30.0)
 #: The front types a tractor may declare (``front_type``).
 FRONT_TYPES = ("tricycle", "wide")
 
+
 #: names that live in :mod:`tractorlib.datafile` and stay importable from here
-_FROM_DATAFILE = ("load_tractor", "load_tires", "DATA_DIR", "HOMEWORK_TRACTOR", "TIRES")
-
-
-def __getattr__(name):
-    # the loader imports these dataclasses, so it is imported on first use, not at the top
-    if name in _FROM_DATAFILE:
-        from . import datafile
-
-        return getattr(datafile, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
 def _tractor(tractor):
     """The ``tractor`` argument of an analysis, checked: a :class:`Tractor`, else an
     :class:`~tractorlib.errors.InputError` naming ``tractor`` (the one check every module

@@ -313,7 +313,7 @@ def _held_work(out):
 
 def _backup(out):
     out = out.resolve()
-    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    stamp = datetime.datetime.now(datetime.UTC).strftime("%Y%m%dT%H%M%SZ")
     target = out.with_name(f"{out.name}.backup-{stamp}")
     k = 1
     while target.exists():

@@ -5,7 +5,7 @@ hitch points, pull, gears, slopes, soil, drive ratio, stiffnesses, turn, loader)
 units a student reads them in. :data:`BOOK` is the book's set; a variant
 (:mod:`tractorlib.homework.variants`) is another instance. :func:`homework_tractor`
 builds the :class:`~tractorlib.tractor.Tractor` from the inputs exactly as
-:func:`~tractorlib.tractor.load_tractor` does from the data file: for :data:`BOOK` the two
+:func:`~tractorlib.datafile.load_tractor` does from the data file: for :data:`BOOK` the two
 agree field for field.
 
 >>> t = homework_tractor(BOOK)
@@ -22,9 +22,11 @@ from functools import lru_cache
 
 from .. import _validate as v
 from .. import measurement
+from ..components import Hitch
+from ..datafile import load_tractor
 from ..errors import InputError
 from ..stability import FrontLoader
-from ..tractor import Hitch, Tractor, load_tractor
+from ..tractor import Tractor
 from ..units import deg, kN, kPa, mm
 
 __all__ = ["HomeworkInputs", "BOOK", "homework_tractor", "mass_properties"]
@@ -199,7 +201,7 @@ def homework_tractor(inputs=BOOK, deflection=None):
     Parameters
     ----------
     inputs : HomeworkInputs
-    deflection : {None, "handbook"} -- as in :func:`~tractorlib.tractor.load_tractor`
+    deflection : {None, "handbook"} -- as in :func:`~tractorlib.datafile.load_tractor`
 
     >>> homework_tractor() == load_tractor()
     True

@@ -33,8 +33,9 @@ from types import MappingProxyType
 
 from .. import _validate as _v
 from .. import handling, measurement, stability, statics
+from ..datafile import load_tractor
 from ..errors import PhysicalLimitError
-from ..tractor import Tractor, load_tractor
+from ..tractor import Tractor
 from ..units import deg, kN, mm
 from .core import find_answer
 from .inputs import BOOK, HomeworkInputs, homework_tractor

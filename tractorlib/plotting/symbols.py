@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from ._common import _axes, _tractor
+from .._figure_inputs import _axes, _tractor
 
 __all__ = ["symbols_figure"]
 
