@@ -2172,7 +2172,7 @@ def _build():
         what="skip",
         hint="skip",
     )
-    _build_spec(tl)  # issue 23, at the end of this file
+    _build_spec(tl)  # at the end of this file
 
 
 def _book():
@@ -2373,7 +2373,7 @@ def infer_kind(param: inspect.Parameter, value: Any, doctype: str) -> str:
     return "obj:" + type(probe).__name__ + q
 
 
-# ------------------------------------------------------- spec sheets, calibration (issue 23)
+# ------------------------------------------------------- spec sheets, calibration
 COVERED_MODULES += [
     ("spec", "tractorlib.spec"),
     ("spec", "tractorlib.tire_size"),

@@ -1,6 +1,6 @@
 """Every numbered equation of Chapter 14 is displayed, numbered, in its section's notebook.
 
-Issue 22, item 1: eqs 14.1-14.62 each appear as a display equation ``$$ ... \\tag{14.N} $$``
+Eqs 14.1-14.62 each appear as a display equation ``$$ ... \\tag{14.N} $$``
 in a markdown cell of the notebook of the section that derives it (the percent source and
 the generated ``.ipynb``), and, when the book is built, in that page of the HTML book
 (marked ``book``, like the other tests that need the built book).

@@ -1,4 +1,4 @@
-"""``python -m tractorlib homework --variant SEED``: a personal problem set (issue 19 item 2)."""
+"""``python -m tractorlib homework --variant SEED``: a personal problem set."""
 
 import json
 import re

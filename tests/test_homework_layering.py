@@ -1,4 +1,4 @@
-"""Issue 19 item 8: the homework package is layered one way, its cached values are
+"""The homework package is layered one way, its cached values are
 read-only, and a wrong answer id is one line in a notebook."""
 
 import ast

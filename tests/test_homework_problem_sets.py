@@ -1,4 +1,4 @@
-"""Issue 19 item 4 / issue 22 item 2: every problem set is self-contained.
+"""Every problem set is self-contained.
 
 The solver here reads ONLY the structured given data of the assigned set
 (``ProblemSet.values()``, the numbers the statements print): it rebuilds a tractor from

@@ -308,7 +308,7 @@ def test_personal_notebook_solutions_show_the_variants_answers(personal):
         assert missing == [], (key, missing)
 
 
-# -- by-hand cells (issue 22 item 2) ------------------------------------------------------
+# -- by-hand cells ------------------------------------------------------
 
 
 BY_HAND = {

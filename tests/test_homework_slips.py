@@ -1,4 +1,4 @@
-"""Issue 19 item 3: for every numeric answer id, each common slip that applies gives a hint
+"""For every numeric answer id, each common slip that applies gives a hint
 that names it.
 
 Each slip is applied HERE to the right answer, independently of

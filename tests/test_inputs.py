@@ -11,16 +11,10 @@ from importlib.resources import files
 import pytest
 
 from tractorlib import measurement, traction
+from tractorlib.components import Axle, EngineCurve, Hitch
+from tractorlib.datafile import DATA_DIR, load_tires, load_tractor
 from tractorlib.errors import DataFileError, InputError
-from tractorlib.tractor import (
-    DATA_DIR,
-    Axle,
-    EngineCurve,
-    Hitch,
-    Tractor,
-    load_tires,
-    load_tractor,
-)
+from tractorlib.tractor import Tractor
 from tractorlib.units import GRAVITY
 
 T = load_tractor()

@@ -17,10 +17,15 @@ SKIP = ("homework",)
 
 #: (file relative to tractorlib/, function qualname, imported module) -> why it is lazy
 ALLOWED = {
-    ("__main__.py", "variant_homework", ".homework"): "CLI subcommand: imports its package "
-    "when it runs",
+    ("__main__.py", "problem_set_homework", ".homework"): "CLI subcommand: imports its "
+    "package when it runs",
+    ("__main__.py", "problem_set_homework", ".homework.notebook"): "CLI --notebook: the "
+    "writer needs nbformat (notebooks extra); the rest of the CLI runs on a core install",
     ("__main__.py", "homework", ".homework"): "CLI subcommand, as above",
-    ("__main__.py", "main", ".homework.classroom"): "CLI: the classroom subcommands",
+    ("__main__.py", "main", ".homework.classroom_cli"): "CLI: the classroom subcommands",
+    ("__main__.py", "main", ".spec"): "CLI: the spec subcommand",
+    ("spec.py", "homework_round_trip", ".homework"): "the round trip runs the homework "
+    "solvers, a package above the analyses",
     ("widgets/_base.py", "_kernel", "IPython"): "the running kernel, if any (IPython is not "
     "a dependency)",
     ("widgets/explorer.py", "_apps", "."): "the apps registry (explorer.py is the book's)",

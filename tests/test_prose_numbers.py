@@ -1,4 +1,4 @@
-"""Numbers in the notebooks' prose come from the code (issue 22, item 4).
+"""Numbers in the notebooks' prose come from the code.
 
 The markdown of a notebook source may contain a number in three ways only:
 

@@ -1,4 +1,4 @@
-"""Issue 23: tyre designations, spec-sheet tractors, their sensitivity table, the homework
+"""Tyre designations, spec-sheet tractors, their sensitivity table, the homework
 round trip, soil calibration, the field comparison and the ``spec`` command."""
 
 from __future__ import annotations

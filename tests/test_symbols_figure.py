@@ -1,4 +1,4 @@
-"""The 14-01 symbols figure (issue 22, item 5): the geometry it draws is the tractor's own."""
+"""The 14-01 symbols figure: the geometry it draws is the tractor's own."""
 
 from __future__ import annotations
 

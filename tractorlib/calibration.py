@@ -42,9 +42,13 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import minimize_scalar
+from scipy.stats import t as student
 
 from . import _validate as v
 from .errors import InputError
+from .forces import solve_forces
+from .operating import operating_point
 from .results import scalar_or_array
 from .tractor import Tractor
 
@@ -167,8 +171,6 @@ def calibrate_soil(
     ...
     tractorlib.errors.InputError: measured = [0.05] is invalid: must be at least 2 points: one point fits a factor exactly and leaves no estimate of its uncertainty
     """
-    from .forces import solve_forces
-    from .operating import operating_point
 
     v.instance("tractor", tractor, Tractor, "a Tractor")
     v.choice("measure", measure, MEASURES)
@@ -232,7 +234,6 @@ def calibrate_soil(
             "pull give a steady state (traction or engine limits)",
         )
     i = int(np.nanargmin(np.where(np.isfinite(costs), costs, np.nan)))
-    from scipy.optimize import minimize_scalar
 
     left, right = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
     best = minimize_scalar(cost, bounds=(left, right), method="bounded", options={"xatol": 1e-10})
@@ -259,7 +260,6 @@ def calibrate_soil(
     n = int(pulls.size)
     ssr = float(np.sum(res * res))
     std = math.sqrt(ssr / (n - 1) / float(np.sum(jac * jac)))
-    from scipy.stats import t as student
 
     q = float(student.ppf(0.975, n - 1))
     k = math.exp(x)

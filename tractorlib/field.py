@@ -32,6 +32,7 @@ Examples
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, fields
 
@@ -39,8 +40,10 @@ import numpy as np
 
 from . import _validate as v
 from ._datareader import Reader
+from .datafile import _source
 from .errors import InputError
-from .spec import DATA
+from .forces import solve_forces
+from .spec import ASSUMED, DATA, SpecSheet, tractor_from_spec
 from .tractor import Tractor
 
 __all__ = [
@@ -129,7 +132,6 @@ def load_field_trials(path):
     >>> round(load_field_trials(KIM2022)[2].cone_index / 1e3, 1)
     864.7
     """
-    from .datafile import _source
 
     path = _source(path, "field data file")
     rd = Reader(path)
@@ -252,7 +254,6 @@ def compare_field(tractor, trials, drawbar_angle=0.0, cone_index_factor=1.0):
     -------
     FieldComparison
     """
-    from .forces import solve_forces
 
     v.instance("tractor", tractor, Tractor, "a Tractor")
     if not isinstance(trials, (list, tuple)) or not trials:
@@ -351,9 +352,6 @@ def field_variants(spec, trials, variants, drawbar_angle=0.0):
     >>> fv.labels
     ('as assumed', 'mass 4072 kg')
     """
-    import dataclasses
-
-    from .spec import SpecSheet, tractor_from_spec
 
     v.instance("spec", spec, SpecSheet, "a SpecSheet")
     if not isinstance(variants, dict):
@@ -362,7 +360,6 @@ def field_variants(spec, trials, variants, drawbar_angle=0.0):
         ["as assumed"],
         [compare_field(tractor_from_spec(spec).tractor, trials, drawbar_angle)],
     )
-    from .spec import ASSUMED
 
     names = {f.name for f in dataclasses.fields(SpecSheet)} | {"drawbar_angle"} | set(ASSUMED)
     for label, changes in variants.items():

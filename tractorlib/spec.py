@@ -61,8 +61,11 @@ import numpy as np
 
 from . import _validate as v
 from ._datareader import Reader
+from .bounce_pitch import natural_frequencies
 from .components import Axle, Drivetrain, EngineCurve, Hitch
+from .datafile import _source
 from .errors import InputError, PhysicalLimitError
+from .operating import max_drawbar_pull, operating_point
 from .tire_size import DEFAULTS as TIRE_DEFAULTS
 from .tire_size import RULES as TIRE_RULES
 from .tire_size import parse_tire_size, tire_from_size
@@ -710,7 +713,6 @@ def load_spec(path):
     >>> s.drive, s.rear_tire, s.front_tire
     ('4WD', '14.9-30', '11.2-20')
     """
-    from .datafile import _source
 
     path = _source(path, "spec sheet")
     rd = Reader(path)
@@ -875,8 +877,6 @@ def chapter_numbers(tractor, gear=None, drawbar_pull=None, drawbar_angle=0.0, co
     >>> n.status, round(n.slip, 3), round(n.f1, 2)
     ('ok', 0.074, 1.68)
     """
-    from .bounce_pitch import natural_frequencies
-    from .operating import max_drawbar_pull, operating_point
 
     v.instance("tractor", tractor, Tractor, "a Tractor")
     gear = _nearest_gear(tractor) if gear is None else gear
@@ -1089,7 +1089,6 @@ def homework_round_trip():
     >>> r["unit"], round(r["rel_diff"], 6)
     ('mm', 0.0)
     """
-    import dataclasses as dc
 
     from .homework import solve_all
 
@@ -1099,8 +1098,12 @@ def homework_round_trip():
     cf, cr = HOMEWORK_GIVENS["cornering_stiffness"]
     t = t.replace(
         hitches=t.hitches + (("raised", raised),),
-        front=dc.replace(t.front, tire=dc.replace(t.front.tire, cornering_stiffness=cf)),
-        rear=dc.replace(t.rear, tire=dc.replace(t.rear.tire, cornering_stiffness=cr)),
+        front=dataclasses.replace(
+            t.front, tire=dataclasses.replace(t.front.tire, cornering_stiffness=cf)
+        ),
+        rear=dataclasses.replace(
+            t.rear, tire=dataclasses.replace(t.rear.tire, cornering_stiffness=cr)
+        ),
     )
     rows = []
     for a, b in zip(solve_all(), solve_all(tractor=t)):

@@ -1,4 +1,4 @@
-"""Numbers in the notebooks' prose, computed when the notebook is built (issue 22, item 4).
+"""Numbers in the notebooks' prose, computed when the notebook is built.
 
 A markdown cell of a percent source may contain placeholders ``{{ expression }}`` or
 ``{{ fmt(value, ".1f") }}``. At build time (``build.py``) the code cells tagged ``prose`` of

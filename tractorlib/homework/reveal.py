@@ -455,11 +455,14 @@ def _display(value):
 
 
 def _shell():
+    """The kernel's shell when running in Jupyter (a front end that renders Markdown and
+    figures), else None: in a terminal IPython or plain Python, text is printed."""
     try:
         from IPython import get_ipython
     except ImportError:  # pragma: no cover - IPython comes with the notebooks extra
         return None
-    return get_ipython()
+    shell = get_ipython()
+    return shell if getattr(shell, "kernel", None) is not None else None
 
 
 def _show_markdown(src):

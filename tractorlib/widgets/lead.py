@@ -1,4 +1,4 @@
-"""App of the design layer (issue 14): the 4WD lead G_f/G_r -> slips and wind-up power.
+"""App of the design layer (docs/DECISIONS.md#design-layer): the 4WD lead G_f/G_r -> slips and wind-up power.
 
 Painter, :func:`lead_app` and :func:`static_lead`; the compute they call (re-exported here) is
 :mod:`tractorlib.widgets.compute.lead`.

@@ -1,4 +1,4 @@
-"""App of the design layer (issue 14): front and rear ballast -> efficiency, slip, margins.
+"""App of the design layer (docs/DECISIONS.md#design-layer): front and rear ballast -> efficiency, slip, margins.
 
 The pure logic of the app: :func:`compute_ballast` and its :class:`BallastResult`. No matplotlib,
 no ipywidgets: the view (painter, :func:`~tractorlib.widgets.ballast.ballast_app`, its static twin

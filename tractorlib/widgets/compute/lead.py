@@ -1,4 +1,4 @@
-"""App of the design layer (issue 14): the 4WD lead G_f/G_r -> slips and wind-up power.
+"""App of the design layer (docs/DECISIONS.md#design-layer): the 4WD lead G_f/G_r -> slips and wind-up power.
 
 The pure logic of the app: :func:`compute_lead` and its :class:`LeadResult`. No matplotlib,
 no ipywidgets: the view (painter, :func:`~tractorlib.widgets.lead.lead_app`, its static twin
@@ -125,7 +125,7 @@ def _studies(t, pulls, gear, drawbar_angle, cone_index):
 @functools.lru_cache(maxsize=8)
 def _table(t, gear, drawbar_angle, cone_index):
     """Every setting the two sliders can produce, solved at once (one vectorised solve
-    per lead, about 0.1-0.3 s here): pull (N) -> (study, sweep, recommended lead).
+    per lead): pull (N) -> (study, sweep, recommended lead).
 
     Dragging a slider is then a look-up; each study equals
     :func:`~tractorlib.design.lead_study` at its pull (points are solved on their own)."""
