@@ -51,6 +51,10 @@ ALLOWED = {
     # the literature's weight-split ranges and slip targets (D497 as commonly quoted), and
     # the optimiser's constraints (slip at most 15 %, front share at least 20 %)
     "14-13": {"25", "30", "35", "40", "45", "55", "60", "65", "70", "75", "15", "20", "8"},
+    # a tyre designation read aloud (480/70R34, 11.2-20), the field paper's published masses
+    # (Kim et al. 2022: 3894 kg in the text, 4072 kg in Table 1) and the spec sheet's stated
+    # assumptions (60 % on the rear axle, 120/160 kPa)
+    "14-14": {"480", "70", "34", "11.2", "3894", "4072", "60", "160"},
 }
 
 
