@@ -78,6 +78,7 @@ from .gradebook import (
     write_gradebook,
 )
 from .notebook import answer_ids, instructor_notebook, parse_problems, student_notebook
+from .problem_sets import problem_set
 from .roster import file_stem, match_submissions, read_roster
 from .variants import variant
 
@@ -357,6 +358,7 @@ def assign(roster, out, problems=None, assignment=None, feedback=True, force=Fal
     problems = _problem_list(problems)
     if assignment is not None:
         assignment = check_assignment(assignment)
+    problem_set(problems, None)  # refuses a set that is not self-contained, before writing
     students = read_roster(_path("roster", roster))
     assignment = assignment or f"ch14-{problems[0]}-{problems[-1]}"
     held = _held_work(out)

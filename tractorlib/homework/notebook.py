@@ -33,8 +33,9 @@ from .. import _validate as _v
 from ..errors import InputError
 from .checking import check_assignment, check_student, seed_for
 from .core import find_answer
+from .problem_sets import problem_set
 from .reveal import split_solutions
-from .statements import STATEMENTS, statement, vehicle
+from .statements import STATEMENTS
 from .variants import variant
 
 __all__ = [
@@ -242,12 +243,10 @@ def _build(student, assignment, problems, feedback, solutions):
     cells = [
         _cell("md", title, "title", "title"),
         _cell("code", _setup_source(student, assignment, feedback), "setup", "setup"),
-        _cell("md", vehicle(v).text, "statement", "statement-vehicle"),
     ]
+    texts = _set_cells(problems, v, cells)
     for number in problems:
-        cells.append(
-            _cell("md", statement(number, v).text, "statement", f"statement-{_cid(number)}")
-        )
+        cells.append(_cell("md", texts[number], "statement", f"statement-{_cid(number)}"))
         cells.append(_cell("code", "# your working", "work", f"work-{_cid(number)}"))
         for aid in answer_ids(number):
             src = f"check({aid!r}, {PLACEHOLDER})  # {_answer_hint(aid)}".replace("'", '"')
@@ -269,6 +268,30 @@ def _build(student, assignment, problems, feedback, solutions):
     nb.cells = cells
     nbformat.validate(nb)
     return nb
+
+
+def _set_cells(problems, v, cells):
+    """Append the set's data cells to ``cells``; return problem -> statement text.
+
+    The statements and data are those of :func:`~tractorlib.homework.problem_sets.problem_set`
+    (the data sheet, the data carried from problems not in the set -- weight, CG, inertia,
+    wheels -- and the set's assumptions), so every notebook of a subset carries every
+    input its problems need; a set that cannot be made self-contained raises the
+    :class:`~tractorlib.errors.InputError` of ``problem_set`` (problem and input named).
+    """
+    ps = problem_set(list(problems), v)
+    texts = {}
+    for st in ps.statements:
+        if st.number == "data":
+            cells.append(_cell("md", st.text, "statement", "statement-vehicle"))
+        elif st.number == "carried":
+            cells.append(_cell("md", st.text, "statement", "statement-carried"))
+        else:
+            texts[st.number] = st.text
+    if ps.assumptions:
+        text = "**Assumed in this set.** " + " ".join(ps.assumptions)
+        cells.append(_cell("md", text, "statement", "statement-assumptions"))
+    return texts
 
 
 def key_table(v, ids=None):
@@ -351,6 +374,11 @@ def instructor_notebook(student, assignment, problems=None, feedback=True):
     return _build(student, assignment, _problems(problems), feedback, True)
 
 
+def _span(numbers):
+    """ "14.1-14.11" for all problems, else the numbers ("14.4, 14.5, 14.6")."""
+    return "14.1-14.11" if list(numbers) == list(_ORDER) else ", ".join(numbers)
+
+
 def _solution_cells(number, v):
     """The worked solution of ``number`` for variant ``v`` as ``solution``-tagged cells."""
     head = _cell(
@@ -420,7 +448,7 @@ def personal_notebook(seed, path, problems=None, force=False):
     v = variant(seed)
     name = "the book's data" if seed is None else f"variant {seed}"
     title = (
-        f"# Homework 14.1-14.11, {name}: try first, then reveal\n\n"
+        f"# Homework {_span(numbers)}, {name}: try first, then reveal\n\n"
         "Your own numbers are in the statements below. Work in the empty cells, then replace "
         "each `...` in the answer cells with your value (in the unit asked; True/False for "
         "yes-or-no questions) and run the cell: `check` says whether it is right and names "
@@ -437,13 +465,11 @@ def personal_notebook(seed, path, problems=None, force=False):
     cells = [
         _cell("md", title, "title", "title"),
         _cell("code", setup, "setup", "setup"),
-        _cell("md", vehicle(v).text, "statement", "statement-vehicle"),
     ]
+    texts = _set_cells(numbers, v, cells)
     for number in numbers:
         cells.append(_cell("md", f"## Problem {number}", "statement", f"head-{_cid(number)}"))
-        cells.append(
-            _cell("md", statement(number, v).text, "statement", f"statement-{_cid(number)}")
-        )
+        cells.append(_cell("md", texts[number], "statement", f"statement-{_cid(number)}"))
         cells.append(_cell("code", "# your working", "work", f"work-{_cid(number)}"))
         for aid in answer_ids(number):
             src = f"check({aid!r}, {PLACEHOLDER})  # {_answer_hint(aid)}".replace("'", '"')

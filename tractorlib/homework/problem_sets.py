@@ -121,7 +121,7 @@ NEEDS = MappingProxyType(
         "14.4": ("g", "wheelbase_mm", "p14_4", *_CG, *_TRACTION),
         "14.5": ("g", "wheelbase_mm", "p14_4", "p14_5", "engine", *_CG, *_TRACTION),
         "14.6": ("g", "wheelbase_mm", "p14_4", "p14_6", "engine", *_CG, *_TRACTION),
-        "14.7": ("g", "wheelbase_mm", "p14_4", "p14_6", "p14_7", "engine", *_CG, *_TRACTION),
+        "14.7": ("g", "wheelbase_mm", "p14_4", "p14_6a", "p14_7", "engine", *_CG, *_TRACTION),
         "14.8": ("g", "p14_8", "rolling", "pitch_inertia_kg_m2", *_CG, *_WHEELS),
         "14.9": (
             "g",
@@ -234,6 +234,7 @@ _PROBLEM_INPUTS = {
     ),
     "p14_5": ("hitch_raise_mm", "gear_14_5"),
     "p14_6": ("pull_kN", "gear_14_6", "slope_14_6_deg"),
+    "p14_6a": ("pull_kN", "gear_14_6"),  # 14.7 runs as 14.6(a): level ground
     "p14_7": ("front_to_rear_ratio",),
     "p14_8": ("slope_14_8_deg", "theta_14_8_deg", "pitch_rate_14_8"),
     "p14_10": ("cornering_front_kN_per_rad", "cornering_rear_kN_per_rad"),

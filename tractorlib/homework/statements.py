@@ -122,8 +122,9 @@ centre. Rolling radii from here on.
 mu_g = 0.88 (1 - e^(-0.1 B_n)) (1 - e^(-9.5 s)) + 0.0325 (single-tyre relations, cone index
 {cone_index_kPa} kN/m² -- an assumption: the book states this soil only in 14.5(b)), can the tractor develop the tractive force that pull needs? True or
 False. `14.4b.traction_sufficient`""",
-    "14.5": """**Problem 14.5 -- a higher hitch.** The hitch of 14.4 is raised {hitch_raise_mm}
-mm: it is now {hitch_behind_mm} mm behind and {raised_where} the rear-axle centre.
+    "14.5": """**Problem 14.5 -- a higher hitch.** The hitch of 14.4 ({hitch_behind_mm} mm behind and
+{hitch_below_mm} mm below the rear-axle centre) is raised {hitch_raise_mm} mm: it is now
+{hitch_behind_mm} mm behind and {raised_where} the rear-axle centre.
 Drawbar angle {drawbar_angle_deg}° downward, level ground, TF_r/R_r = {rear_resistance_ratio}.
 
 (a) Find the new pull P_s cos(alpha) (kN) at which R_f = 0. `14.5a.Ps_cos_alpha`
@@ -151,8 +152,8 @@ torque (True/False)? `14.5c.torque_sufficient` Find the engine speed (rpm)
 
 (a) Two-wheel drive, drawbar pull P cos(alpha) = {pull_kN} kN in {gear_14_6_word} gear
 (G_r = {gear_14_6_ratio}) on level ground; drawbar angle {drawbar_angle_deg}° downward; the
-hitch back at its 14.4 position; firm soil of cone index {cone_index_kPa} kN/m² under all
-tyres. Motion resistance now follows TF/R = 0.9/B_n + 0.0325 + 0.5 s / sqrt(B_n) for both
+hitch back at its 14.4 position ({hitch_behind_mm} mm behind and {hitch_below_mm} mm below the
+rear-axle centre); firm soil of cone index {cone_index_kPa} kN/m² under all tyres. Motion resistance now follows TF/R = 0.9/B_n + 0.0325 + 0.5 s / sqrt(B_n) for both
 axles, in e_r = (TF_r/R_r) r_r and e_f = (TF_f/R_f) r_f (an iterative solution). Find the
 axle loads R_f `14.6a.Rf` and R_r `14.6a.Rr`, the motion resistances TF_f `14.6a.TFf` and
 TF_r `14.6a.TFr`, the rear tractive force F_r `14.6a.Fr` (all kN), the slip `14.6a.sr` and
@@ -162,7 +163,8 @@ the forward speed (m/s) `14.6a.speed`.
 `14.6b.speed`""",
     "14.7": """**Problem 14.7 -- four-wheel drive.** Drive the front axle as well, with
 G_f/G_r = {front_to_rear_ratio} in every gear; everything else as in 14.6(a) ({pull_kN} kN,
-{gear_14_6_word} gear, {drawbar_angle_deg}°, CI = {cone_index_kPa} kN/m²). Find R_f
+{gear_14_6_word} gear, {drawbar_angle_deg}°, the hitch {hitch_behind_mm} mm behind and
+{hitch_below_mm} mm below the rear-axle centre, CI = {cone_index_kPa} kN/m²). Find R_f
 `14.7.Rf`, R_r `14.7.Rr`, TF_f `14.7.TFf`, TF_r `14.7.TFr`, F_f `14.7.Ff`, F_r `14.7.Fr`
 (kN), the front `14.7.sf` and rear `14.7.sr` slips and the forward speed (m/s)
 `14.7.speed`. How would you choose G_f/G_r sensibly?""",
