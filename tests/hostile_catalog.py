@@ -1507,6 +1507,7 @@ def _build():
         force="flag",
         sample=6,
     )
+    fn(g, hn, "backup_name", lambda: {"path": "me.ipynb"}, path="str")
     hr = "tractorlib.homework.reveal"
     fn(g, hr, "solution_blocks", lambda: {"cells": _solution_notebook().cells}, cells="obj:list")
     fn(g, hr, "split_solutions", lambda: {"nb": _solution_notebook()}, nb="obj:NotebookNode")

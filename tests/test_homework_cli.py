@@ -69,7 +69,7 @@ def test_notebook_flag_calls_the_writer(capsys, monkeypatch, tmp_path):
     calls = []
     import tractorlib.homework.notebook as writer
 
-    def fake(seed, path, problems=None):
+    def fake(seed, path, problems=None, force=False):
         calls.append((seed, path, problems))
 
     monkeypatch.setattr(writer, "personal_notebook", fake)
@@ -87,3 +87,35 @@ def test_notebook_flag_writes_a_notebook(tmp_path):
     )
     assert res.returncode == 0, res.stderr
     nbformat.validate(nbformat.read(path, as_version=4))
+
+
+def test_notebook_refuses_an_existing_file_in_cli_words(capsys, tmp_path):
+    """Item 2 at the seam: the refusal speaks of the CLI (--force), not of force=True."""
+    path = tmp_path / "me.ipynb"
+    assert run(capsys, "--variant", "9", "--notebook", str(path))[0] == 0
+    first = path.read_bytes()
+    code, out, err = run(capsys, "--variant", "4", "--notebook", str(path))
+    assert code == 2 and not out and len(err.strip().splitlines()) == 1
+    assert err.startswith(f"error: --notebook = {str(path)!r} is invalid")
+    assert "--force" in err and "me.bak.ipynb" in err and "force=True" not in err
+    assert path.read_bytes() == first  # nothing touched
+
+
+def test_notebook_force_backs_the_old_file_up(capsys, tmp_path):
+    path = tmp_path / "me.ipynb"
+    run(capsys, "--variant", "9", "--notebook", str(path))
+    first = path.read_bytes()
+    path.write_bytes(first + b"\n")  # the student's own edits
+    edited = path.read_bytes()
+    code, _, err = run(capsys, "--variant", "4", "--notebook", str(path), "--force")
+    assert code == 0 and "me.bak.ipynb" in err
+    assert (tmp_path / "me.bak.ipynb").read_bytes() == edited
+    assert nbformat.read(path, as_version=4).metadata["tractorlib"]["seed"] == 4
+    code, _, err = run(capsys, "--variant", "5", "--notebook", str(path), "--force")
+    assert code == 0 and (tmp_path / "me.bak2.ipynb").exists() and "me.bak2.ipynb" in err
+    assert (tmp_path / "me.bak.ipynb").read_bytes() == edited  # an older backup is kept
+
+
+def test_force_without_notebook_is_refused(capsys):
+    code, out, err = run(capsys, "--variant", "9", "--force")
+    assert code == 2 and err.startswith("error: --force") and "--notebook" in err

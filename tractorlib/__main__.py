@@ -3,9 +3,10 @@
 * ``python -m tractorlib homework [--json] [--handbook-deflection]``: every answer, book
   versus computed;
 * ``python -m tractorlib homework --variant SEED [--problems 14.4-14.7] [--answers]
-  [--notebook FILE] [--json]``: a personal problem set -- the statements in words with
+  [--notebook FILE [--force]] [--json]``: a personal problem set -- the statements in words with
   that variant's numbers and units and every datum they need, no answers unless
-  ``--answers``; ``--notebook`` writes the personal self-study notebook;
+  ``--answers``; ``--notebook`` writes the personal self-study notebook (an existing
+  file only with ``--force``, which keeps the old one as ``FILE.bak.ipynb``);
 * ``python -m tractorlib assign --roster ROSTER.csv --out DIR [--problems 14.4-14.7]
   [--assignment NAME] [--no-feedback] [--force]``
 * ``python -m tractorlib grade DIR [--key DIR/answer_key.csv] [--submissions FOLDER]
@@ -21,6 +22,7 @@ naming it (the library's :class:`~tractorlib.errors.InputError` or
 import argparse
 import json
 import sys
+from pathlib import Path
 
 
 def _fmt(x):
@@ -40,14 +42,29 @@ def _answer_lines(v, ids):
 def problem_set_homework(args):
     """A personal problem set: the statements with the variant's numbers; the answers
     only with --answers; --notebook FILE writes the self-study notebook."""
+    from .errors import InputError
     from .homework import problem_set, variant
 
     ps = problem_set(args.problems, args.variant)
+    if args.force and not args.notebook:
+        raise InputError("--force", "given", "only with --notebook FILE (it replaces FILE)")
     if args.notebook:
-        from .homework.notebook import personal_notebook
+        from .homework.notebook import backup_name, personal_notebook
 
-        personal_notebook(args.variant, args.notebook, problems=args.problems)
+        old = Path(args.notebook)
+        if old.suffix == ".ipynb" and old.exists():
+            if not args.force:
+                raise InputError(
+                    "--notebook",
+                    args.notebook,
+                    "a file that does not exist yet; add --force to keep the old one as "
+                    f"{backup_name(old).name} and write a new one",
+                )
+            backup = backup_name(old)
+        personal_notebook(args.variant, args.notebook, problems=args.problems, force=args.force)
         print(f"wrote {args.notebook} (variant {args.variant})", file=sys.stderr)
+        if old.suffix == ".ipynb" and args.force and backup.exists():
+            print(f"the old {old.name} is kept as {backup}", file=sys.stderr)
         if not args.json and not args.answers:
             return 0
     v = variant(args.variant)
@@ -77,7 +94,8 @@ def problem_set_homework(args):
 def homework(args):
     from .homework import solve_all
 
-    if any(x is not None for x in (args.variant, args.problems, args.notebook)) or args.answers:
+    named = (args.variant, args.problems, args.notebook)
+    if any(x is not None for x in named) or args.answers or args.force:
         return problem_set_homework(args)
 
     answers = solve_all(deflection="handbook" if args.handbook_deflection else None)
@@ -142,6 +160,12 @@ def main(argv=None):
         default=None,
         metavar="FILE",
         help="write the personal self-study notebook of --variant SEED to FILE",
+    )
+    hw.add_argument(
+        "--force",
+        action="store_true",
+        help="with --notebook: replace an existing FILE, keeping the old one as "
+        "FILE.bak.ipynb (.bak2, ... if that exists)",
     )
     hw.set_defaults(func=homework)
     from .homework.classroom_cli import add_commands

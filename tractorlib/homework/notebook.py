@@ -48,6 +48,7 @@ __all__ = [
     "collapse_solutions",
     "PLACEHOLDER",
     "personal_notebook",
+    "backup_name",
 ]
 
 #: what a student replaces in an answer cell
@@ -506,10 +507,23 @@ def personal_notebook(seed, path, problems=None, force=False):
             cell["id"] = "solution-pack"
     nbformat.validate(nb)
     if path.exists():
-        backup, n = path.with_suffix(".bak.ipynb"), 1
-        while backup.exists():
-            n += 1
-            backup = path.with_suffix(f".bak{n}.ipynb")
-        path.rename(backup)
+        path.rename(backup_name(path))
     nbformat.write(nb, path)
     return path
+
+
+def backup_name(path):
+    """Where :func:`personal_notebook` (``force``) moves an existing ``path``:
+    ``<name>.bak.ipynb``, or ``.bak2.ipynb``, ... if that exists too.
+
+    >>> backup_name(Path("/nonexistent/me.ipynb")).name
+    'me.bak.ipynb'
+    """
+    if not isinstance(path, (str, os.PathLike)) or not str(path).endswith(".ipynb"):
+        raise InputError("path", _v._describe(path), "a file name ending in .ipynb")
+    path = Path(path)
+    backup, n = path.with_suffix(".bak.ipynb"), 1
+    while backup.exists():
+        n += 1
+        backup = path.with_suffix(f".bak{n}.ipynb")
+    return backup
