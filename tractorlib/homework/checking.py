@@ -405,6 +405,8 @@ class Session:
         x = as_number(value)
         if isinstance(value, (bool, str)):
             stored = value
+        elif isinstance(value, np.bool_):
+            stored = bool(value)  # a numpy verdict (``rate <= 1.2``) is graded as check marks it
         elif x is not None and math.isfinite(x):
             stored = x
         else:

@@ -54,7 +54,6 @@ import difflib
 import hashlib
 import json
 import math
-import numbers
 import os
 import shutil
 import tempfile
@@ -70,6 +69,7 @@ from nbclient.exceptions import CellTimeoutError, DeadKernelError
 from .. import _validate as _v
 from ..errors import DataFileError, InputError
 from .checking import RECORD_ENV, check, check_assignment, seed_for, tolerance
+from .core import as_number, as_verdict
 from .gradebook import (
     WRITTEN_QUESTIONS,
     AnswerGrade,
@@ -96,9 +96,6 @@ __all__ = [
 TIMEOUT_RANGE = (1.0, 3600.0)
 #: Notebooks ``grade`` runs at a time.
 JOBS_RANGE = (1, 64)
-
-_YES = {"yes", "true", "y", "1"}
-_NO = {"no", "false", "n", "0"}
 
 
 def safe_name(student):
@@ -408,14 +405,6 @@ def assign(roster, out, problems=None, assignment=None, feedback=True, force=Fal
     return {**meta, "backup": None if backup is None else str(backup)}
 
 
-def _as_number(value):
-    if isinstance(value, (bool, str, bytes)) or type(value).__name__ == "bool_":
-        return None
-    if isinstance(value, numbers.Real):
-        return float(value)
-    return None
-
-
 def _book_answer(answer_id):
     """The book's Answer ``answer_id``, or an InputError naming the nearest ids."""
     answers = variant(None).answers
@@ -431,8 +420,11 @@ def _book_answer(answer_id):
 def grade_value(answer_id, submitted, key):
     """Is ``submitted`` right for the key value (a string from answer_key.csv)?
 
-    The rule of :func:`~tractorlib.homework.checking.check`: 1 % or the printed rounding;
-    a yes/no answer as ``True``/``False`` or "yes"/"no"; a word in any case.
+    The rule of :func:`~tractorlib.homework.checking.check`, by the same functions
+    (:func:`~tractorlib.homework.checking.tolerance`, :func:`~tractorlib.homework.core.as_number`,
+    :func:`~tractorlib.homework.core.as_verdict`): 1 % or the printed rounding; a yes/no
+    answer as ``True``/``False`` or "yes"/"no"; a word in any case; a number given as text
+    is wrong, as in ``check``; for the book's own data the printed answer counts too.
 
     >>> grade_value("14.6a.Rf", 34.5, "34.178"), grade_value("14.4b.traction_sufficient", "no", "False")
     (True, True)
@@ -440,20 +432,26 @@ def grade_value(answer_id, submitted, key):
     book = _book_answer(answer_id)
     if not isinstance(key, str):
         raise InputError("key", _v._describe(key), "the key's value as text (from answer_key.csv)")
-    if isinstance(book.computed, bool):
-        if isinstance(submitted, str) and submitted.strip().lower() in _YES | _NO:
-            submitted = submitted.strip().lower() in _YES
-        return isinstance(submitted, bool) and submitted is (key == "True")
-    if isinstance(book.computed, str):
-        return isinstance(submitted, str) and submitted.strip().lower() == key.strip().lower()
-    x = _as_number(submitted)
+    if isinstance(book.computed, (bool, str)):
+        if isinstance(book.computed, bool):
+            if key not in ("True", "False"):
+                raise InputError("key", key, f"True or False for the yes/no answer {answer_id}")
+            expected = key == "True"
+        else:
+            expected = key.strip().lower()
+        got = as_verdict(submitted, expected)
+        return got is not None and got == expected
+    x = as_number(submitted)
     try:
         k = float(key)
     except ValueError:
         raise InputError("key", key, f"a number for the numeric answer {answer_id}") from None
     if x is None or not math.isfinite(x) or not math.isfinite(k):
         return False
-    return abs(x - k) <= tolerance(book, k) * (1 + 1e-9)
+    if abs(x - k) <= tolerance(book, k) * (1 + 1e-9):
+        return True
+    # the book's own data (the key is the book's value): its printed answer counts too
+    return k == float(book.computed) and abs(x - book.printed_value) <= book.abs_tol * (1 + 1e-9)
 
 
 def _kernel_env(record):
