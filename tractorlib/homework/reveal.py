@@ -463,7 +463,9 @@ def _shell():
 
 
 def _show_markdown(src):
-    if _shell() is None:
+    # only a kernel (JupyterLab, Notebook, VS Code) renders Markdown; a terminal IPython
+    # shell would print "<IPython.core.display.Markdown object>" instead of the text
+    if getattr(_shell(), "kernel", None) is None:
         print(src)
         return
     from IPython.display import Markdown, display
