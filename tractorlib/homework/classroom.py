@@ -27,7 +27,8 @@ notebook past its time limit is stopped and graded on what ran), collects every
 ``check(...)`` it made (the session appends each one to a record file), compares it with
 the key by the :func:`~tractorlib.homework.checking.check` rule and writes the grade book
 of :mod:`~tractorlib.homework.gradebook` beside ``grades.csv``. A submission is only read:
-``grade`` never writes to the submissions folder. ``--jobs N`` runs N notebooks at a time.
+``grade`` never writes to the submissions folder; run again, it first copies the earlier
+grade book to ``previous/<UTC time>/``. ``--jobs N`` runs N notebooks at a time.
 The console gets one line per student (the kernels' own logs go to a file in the
 temporary folder), then the returned files that match no student with the names
 expected.
@@ -629,7 +630,9 @@ def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, ec
     dict student -> {"correct", "total", "no_answer", "score", "out_of", "status",
     "message"}; ``status`` is one of :data:`~tractorlib.homework.gradebook.STATUSES`.
     The returned files that belong to no student are listed on the console and in
-    ``unmatched.txt`` beside ``grades.csv``, with the names expected.
+    ``unmatched.txt`` beside ``grades.csv``, with the names expected. Run again, it first
+    copies the earlier grade book to ``previous/<UTC time>/`` beside it (and says so), then
+    writes the new one; the marks of ``written_answers.csv`` are carried over.
 
     Raises
     ------
@@ -661,6 +664,9 @@ def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, ec
     out = _path("out", out) if out is not None else directory / "grades.csv"
     report = out.parent
     report.mkdir(parents=True, exist_ok=True)
+    kept = _keep_previous(report, out)
+    if kept is not None:
+        echo(f"the previous grade book is kept in {kept}")
     executed = report / "executed"
     executed.mkdir(exist_ok=True)
     if executed.resolve() == subs.resolve():
@@ -711,6 +717,35 @@ def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, ec
             **book[g.student],
         }
     return summary
+
+
+#: the files of a grade book (beside the grades file), kept by a second ``grade``
+_BOOK_FILES = ("summary.csv", "written_answers.csv", "canvas.csv", "moodle.csv", "unmatched.txt")
+
+
+def _keep_previous(report, out):
+    """Copy an earlier run's grade book to ``report/previous/<UTC time>/`` (None if none).
+
+    A second ``grade`` rewrites ``grades.csv``, the summary, the LMS files, the feedback
+    and the executed copies; the marks of ``written_answers.csv`` are carried into the new
+    book, and this copy keeps the earlier book as it was (a resubmission or a changed key
+    would otherwise leave no trace of the first grades).
+    """
+    if not out.is_file() and not (report / "summary.csv").is_file():
+        return None
+    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    target, k = report / "previous" / stamp, 1
+    while target.exists():
+        k += 1
+        target = report / "previous" / f"{stamp}-{k}"
+    target.mkdir(parents=True)
+    for name in (out.name, *_BOOK_FILES):
+        if (report / name).is_file():
+            shutil.copy2(report / name, target / name)
+    for sub in ("feedback", "executed"):
+        if (report / sub).is_dir():
+            shutil.copytree(report / sub, target / sub)
+    return target
 
 
 def _line(g):

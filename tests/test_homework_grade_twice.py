@@ -1,0 +1,83 @@
+"""Issue 19 item 5 at the seam of assign and grade: grading twice loses nothing.
+
+The first run grades a class where bob has returned nothing; bob then hands in a notebook
+and the instructor marks alice's written answer; the second run must keep the first grade
+book byte for byte under ``previous/<UTC time>/``, carry the written mark into the new
+book, and leave the submissions untouched.
+"""
+
+import csv
+import hashlib
+
+import nbformat
+
+from tractorlib.homework.classroom import assign, grade
+
+ROSTER = "\ufeffStudent;Email\r\nalice;alice@example.org\r\nbob;bob@example.org\r\n"
+BOOK = ("grades.csv", "summary.csv", "written_answers.csv", "canvas.csv", "moodle.csv")
+
+
+def _digests(folder):
+    return {
+        str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
+        for p in sorted(folder.rglob("*"))
+        if p.is_file()
+    }
+
+
+def _answered(path, key, student):
+    nb = nbformat.read(path, as_version=4)
+    for c in nb.cells:
+        t = c.metadata.get("tractorlib", {})
+        if t.get("role") == "answer":
+            v = key[(student, t["answer_id"])]
+            c.source = c.source.replace("...", v if v in ("True", "False") else repr(float(v)))
+        elif t.get("role") == "written":
+            c.source = "Make G_f/G_r equal to r_f/r_r so both axles slip alike."
+    return nb
+
+
+def test_grading_twice_keeps_the_first_grade_book(tmp_path):
+    (tmp_path / "roster.csv").write_text(ROSTER, encoding="utf-8", newline="")
+    hw, returned = tmp_path / "hw", tmp_path / "returned"
+    assign(tmp_path / "roster.csv", hw, "14.7", "twice")
+    with open(hw / "answer_key.csv", encoding="utf-8") as fh:
+        key = {(r["student"], r["answer_id"]): r["value"] for r in csv.DictReader(fh)}
+    returned.mkdir()
+    nbformat.write(_answered(hw / "students/alice.ipynb", key, "alice"), returned / "alice.ipynb")
+    lines = []
+    first = grade(hw, submissions=returned, echo=lines.append, timeout=120)
+    assert first["alice"]["status"] == "graded" and first["bob"]["status"] == "missing"
+    assert not any("previous grade book" in x for x in lines)  # nothing to keep yet
+    before = {n: (hw / n).read_bytes() for n in BOOK}
+    feedback = _digests(hw / "feedback")
+    executed = _digests(hw / "executed")
+    # the instructor marks alice's written answer; bob hands in late
+    rows = list(csv.DictReader(open(hw / "written_answers.csv", encoding="utf-8-sig")))
+    for r in rows:
+        r["mark"] = "1" if r["student"] == "alice" else ""
+    with open(hw / "written_answers.csv", "w", encoding="utf-8-sig", newline="") as fh:
+        w = csv.DictWriter(fh, list(rows[0]), lineterminator="\r\n")
+        w.writeheader()
+        w.writerows(rows)
+    marked = (hw / "written_answers.csv").read_bytes()
+    nbformat.write(_answered(hw / "students/bob.ipynb", key, "bob"), returned / "bob (1).ipynb")
+    subs = _digests(returned)
+    lines = []
+    second = grade(hw, submissions=returned, echo=lines.append, timeout=120)
+    kept = [x for x in lines if x.startswith("the previous grade book is kept in ")]
+    assert len(kept) == 1
+    prev = hw / "previous"
+    (stamp,) = list(prev.iterdir())
+    assert str(stamp) in kept[0]
+    for n in BOOK:
+        want = marked if n == "written_answers.csv" else before[n]
+        assert (stamp / n).read_bytes() == want, n  # the book as it was before this run
+    assert _digests(stamp / "feedback") == feedback
+    assert _digests(stamp / "executed") == executed
+    # the new book: bob graded, alice's written mark carried over and scored
+    assert second["bob"]["status"] == "graded"
+    assert second["alice"]["score"] == first["alice"]["score"] + 1
+    summary = (hw / "summary.csv").read_text(encoding="utf-8-sig")
+    assert summary != before["summary.csv"].decode("utf-8-sig")
+    assert _digests(returned) == subs  # grade never changes a submission
