@@ -81,3 +81,29 @@ def test_grading_twice_keeps_the_first_grade_book(tmp_path):
     summary = (hw / "summary.csv").read_text(encoding="utf-8-sig")
     assert summary != before["summary.csv"].decode("utf-8-sig")
     assert _digests(returned) == subs  # grade never changes a submission
+
+
+def test_assign_force_over_a_graded_folder(tmp_path):
+    """--force backs the graded folder up, and the old written marks do not reach the new
+    assignment's grades (same question id 14.7.choose_ratio)."""
+    (tmp_path / "roster.csv").write_text(ROSTER, encoding="utf-8", newline="")
+    hw = tmp_path / "hw"
+    assign(tmp_path / "roster.csv", hw, "14.7", "one")
+    grade(hw, echo=None)  # nothing returned: all missing, no kernel runs
+    rows = list(csv.DictReader(open(hw / "written_answers.csv", encoding="utf-8-sig")))
+    for r in rows:
+        r["mark"] = "1"
+    with open(hw / "written_answers.csv", "w", encoding="utf-8-sig", newline="") as fh:
+        w = csv.DictWriter(fh, list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    before = _digests(hw)
+    res = assign(tmp_path / "roster.csv", hw, "14.7", "two", force=True)
+    backup = tmp_path / res["backup"]
+    assert _digests(backup) == before  # the graded folder, byte for byte
+    for name in BOOK:
+        assert not (hw / name).exists(), name
+    assert not (hw / "feedback").exists() and not (hw / "executed").exists()
+    grade(hw, echo=None)
+    rows = list(csv.DictReader(open(hw / "written_answers.csv", encoding="utf-8-sig")))
+    assert rows and all(r["mark"] == "" for r in rows)  # no old mark carried over

@@ -17,7 +17,9 @@ student), so running ``assign`` again writes the same numbers.
 **Nothing lost.** ``assign`` refuses a folder that holds an assignment
 (``assignment.json``) or any notebook, which may be returned work. With ``--force`` it
 first copies the whole folder to ``DIR.backup-YYYYMMDDTHHMMSSZ`` beside it (UTC), then
-writes the new assignment in place of ``students/`` and ``instructor/``.
+writes the new assignment in place of ``students/`` and ``instructor/`` and removes the old
+assignment's grade book (``grades.csv``, ``summary.csv``, ``written_answers.csv``, the LMS
+files, ``feedback/``, ``executed/``, ``previous/``), so no old mark reaches the new grades.
 
 ``grade DIR [--key DIR/answer_key.csv] [--submissions DIR/students] [--timeout 60]
 [--jobs N]`` finds each student's returned notebook in the submissions folder by the
@@ -372,8 +374,12 @@ def assign(roster, out, problems=None, assignment=None, feedback=True, force=Fal
         )
     if held:
         backup = _backup(out)
-        for sub in ("students", "instructor"):
+        # the old assignment's grade book goes too (it is in the backup): its written marks
+        # would otherwise be merged into the new assignment's grades
+        for sub in ("students", "instructor", "feedback", "executed", "previous"):
             shutil.rmtree(out / sub, ignore_errors=True)
+        for name in ("grades.csv", *_BOOK_FILES):
+            (out / name).unlink(missing_ok=True)
     (out / "students").mkdir(parents=True, exist_ok=True)
     (out / "instructor").mkdir(parents=True, exist_ok=True)
     meta = {"assignment": assignment, "problems": problems, "feedback": feedback, "students": {}}
