@@ -31,7 +31,11 @@ def _answered(path, key, student):
         t = c.metadata.get("tractorlib", {})
         if t.get("role") == "answer":
             v = key[(student, t["answer_id"])]
-            c.source = c.source.replace("...", v if v in ("True", "False") else repr(float(v)))
+            try:
+                lit = repr(float(v))
+            except ValueError:
+                lit = v if v in ("True", "False") else repr(v)
+            c.source = c.source.replace("...", lit)
         elif t.get("role") == "written":
             c.source = "Make G_f/G_r equal to r_f/r_r so both axles slip alike."
     return nb
@@ -107,3 +111,36 @@ def test_assign_force_over_a_graded_folder(tmp_path):
     grade(hw, echo=None)
     rows = list(csv.DictReader(open(hw / "written_answers.csv", encoding="utf-8-sig")))
     assert rows and all(r["mark"] == "" for r in rows)  # no old mark carried over
+
+
+def test_a_notebook_handed_out_by_an_older_library_is_not_tampered(tmp_path, monkeypatch):
+    """The reference for tampering is the notebook handed out, not today's generator: a
+    statement reworded by an upgrade between assign and grade is no tampering."""
+    import tractorlib.homework.classroom as cls
+
+    (tmp_path / "roster.csv").write_text(ROSTER, encoding="utf-8", newline="")
+    hw, returned = tmp_path / "hw", tmp_path / "returned"
+    assign(tmp_path / "roster.csv", hw, "14.10", "upgrade")
+    with open(hw / "answer_key.csv", encoding="utf-8") as fh:
+        key = {(r["student"], r["answer_id"]): r["value"] for r in csv.DictReader(fh)}
+    returned.mkdir()
+    nb = _answered(hw / "students/alice.ipynb", key, "alice")
+    nbformat.write(nb, returned / "alice.ipynb")
+    bad = _answered(hw / "students/bob.ipynb", key, "bob")
+    for c in bad.cells:
+        if c.get("id") == "statement-14_10":
+            c.source = c.source.replace("One front tyre", "One FRONT tyre")
+    nbformat.write(bad, returned / "bob.ipynb")
+    real = cls.student_notebook
+
+    def reworded(*args, **kw):
+        out = real(*args, **kw)
+        for c in out.cells:
+            if c.get("id") == "statement-14_10":
+                c.source += "\n\n(reworded by a later version)"
+        return out
+
+    monkeypatch.setattr(cls, "student_notebook", reworded)
+    res = grade(hw, submissions=returned, echo=None, timeout=120)
+    assert res["alice"]["status"] == "graded" and res["alice"]["correct"] == 2
+    assert res["bob"]["status"] == "tampered"  # changed against what was handed out

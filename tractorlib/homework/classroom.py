@@ -520,11 +520,13 @@ def _hint(aid, value, seed):
     return res.hint or res.message.split(": ", 1)[-1]
 
 
-def _grade_one(student, info, ids, key, meta, paths, timeout, executed_dir):
+def _grade_one(student, info, ids, key, meta, paths, timeout, executed_dir, directory=None):
     """Grade one student (runs in a worker thread); returns a StudentGrade. Whatever goes
     wrong with one student's files is that student's ``error``, never the class's."""
     try:
-        return _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir)
+        return _grade_student(
+            student, info, ids, key, meta, paths, timeout, executed_dir, directory
+        )
     except (OSError, ValueError, KeyError, TypeError) as err:
         what = f"{type(err).__name__}: {err}"
         answers = tuple(
@@ -535,7 +537,18 @@ def _grade_one(student, info, ids, key, meta, paths, timeout, executed_dir):
         )
 
 
-def _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir):
+def _handed_out(directory, info):
+    """The notebook ``assign`` handed out (``students/<name>.ipynb``, its sha256 as in
+    ``assignment.json``), or None when it is gone or changed."""
+    if directory is None or not info or not info.get("notebook") or not info.get("sha256"):
+        return None
+    path = Path(directory) / info["notebook"]
+    if not path.is_file() or _sha256(path) != info["sha256"]:
+        return None
+    return _read_notebook(path)
+
+
+def _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir, directory=None):
     stem = safe_name(student)
     fields = MappingProxyType(dict((info or {}).get("fields", {})))
     problems = meta["problems"]
@@ -563,7 +576,9 @@ def _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir):
         status = "error"
         notes.insert(0, f"unreadable notebook {path.name} (not a Jupyter notebook)")
     else:
-        expected = written_cells(
+        # the notebook handed out is the reference (a library upgrade between assign and
+        # grade that rewords a statement is no tampering); regenerated if it is gone
+        expected = _handed_out(directory, info) or written_cells(
             student_notebook(student, meta["assignment"], problems, meta["feedback"]), problems
         )
         tampered = _tampering(nb, expected)
@@ -690,6 +705,7 @@ def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, ec
                 found.get(s, []),
                 timeout,
                 executed,
+                directory,
             )
             for s, k in key.items()
         ]
