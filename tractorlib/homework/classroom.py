@@ -17,7 +17,9 @@ student), so running ``assign`` again writes the same numbers.
 **Nothing lost.** ``assign`` refuses a folder that holds an assignment
 (``assignment.json``) or any notebook, which may be returned work. With ``--force`` it
 first copies the whole folder to ``DIR.backup-YYYYMMDDTHHMMSSZ`` beside it (UTC), then
-writes the new assignment in place of ``students/`` and ``instructor/``.
+writes the new assignment in place of ``students/`` and ``instructor/`` and removes the old
+assignment's grade book (``grades.csv``, ``summary.csv``, ``written_answers.csv``, the LMS
+files, ``feedback/``, ``executed/``, ``previous/``), so no old mark reaches the new grades.
 
 ``grade DIR [--key DIR/answer_key.csv] [--submissions DIR/students] [--timeout 60]
 [--jobs N]`` finds each student's returned notebook in the submissions folder by the
@@ -27,7 +29,8 @@ notebook past its time limit is stopped and graded on what ran), collects every
 ``check(...)`` it made (the session appends each one to a record file), compares it with
 the key by the :func:`~tractorlib.homework.checking.check` rule and writes the grade book
 of :mod:`~tractorlib.homework.gradebook` beside ``grades.csv``. A submission is only read:
-``grade`` never writes to the submissions folder. ``--jobs N`` runs N notebooks at a time.
+``grade`` never writes to the submissions folder; run again, it first copies the earlier
+grade book to ``previous/<UTC time>/``. ``--jobs N`` runs N notebooks at a time.
 The console gets one line per student (the kernels' own logs go to a file in the
 temporary folder), then the returned files that match no student with the names
 expected.
@@ -54,7 +57,6 @@ import difflib
 import hashlib
 import json
 import math
-import numbers
 import os
 import shutil
 import tempfile
@@ -70,6 +72,7 @@ from nbclient.exceptions import CellTimeoutError, DeadKernelError
 from .. import _validate as _v
 from ..errors import DataFileError, InputError
 from .checking import RECORD_ENV, check, check_assignment, seed_for, tolerance
+from .core import as_number, as_verdict
 from .gradebook import (
     WRITTEN_QUESTIONS,
     AnswerGrade,
@@ -78,6 +81,7 @@ from .gradebook import (
     write_gradebook,
 )
 from .notebook import answer_ids, instructor_notebook, parse_problems, student_notebook
+from .problem_sets import problem_set
 from .roster import file_stem, match_submissions, read_roster
 from .variants import variant
 
@@ -95,9 +99,6 @@ __all__ = [
 TIMEOUT_RANGE = (1.0, 3600.0)
 #: Notebooks ``grade`` runs at a time.
 JOBS_RANGE = (1, 64)
-
-_YES = {"yes", "true", "y", "1"}
-_NO = {"no", "false", "n", "0"}
 
 
 def safe_name(student):
@@ -357,6 +358,7 @@ def assign(roster, out, problems=None, assignment=None, feedback=True, force=Fal
     problems = _problem_list(problems)
     if assignment is not None:
         assignment = check_assignment(assignment)
+    problem_set(problems, None)  # refuses a set that is not self-contained, before writing
     students = read_roster(_path("roster", roster))
     assignment = assignment or f"ch14-{problems[0]}-{problems[-1]}"
     held = _held_work(out)
@@ -372,8 +374,12 @@ def assign(roster, out, problems=None, assignment=None, feedback=True, force=Fal
         )
     if held:
         backup = _backup(out)
-        for sub in ("students", "instructor"):
+        # the old assignment's grade book goes too (it is in the backup): its written marks
+        # would otherwise be merged into the new assignment's grades
+        for sub in ("students", "instructor", "feedback", "executed", "previous"):
             shutil.rmtree(out / sub, ignore_errors=True)
+        for name in ("grades.csv", *_BOOK_FILES):
+            (out / name).unlink(missing_ok=True)
     (out / "students").mkdir(parents=True, exist_ok=True)
     (out / "instructor").mkdir(parents=True, exist_ok=True)
     meta = {"assignment": assignment, "problems": problems, "feedback": feedback, "students": {}}
@@ -406,14 +412,6 @@ def assign(roster, out, problems=None, assignment=None, feedback=True, force=Fal
     return {**meta, "backup": None if backup is None else str(backup)}
 
 
-def _as_number(value):
-    if isinstance(value, (bool, str, bytes)) or type(value).__name__ == "bool_":
-        return None
-    if isinstance(value, numbers.Real):
-        return float(value)
-    return None
-
-
 def _book_answer(answer_id):
     """The book's Answer ``answer_id``, or an InputError naming the nearest ids."""
     answers = variant(None).answers
@@ -429,8 +427,11 @@ def _book_answer(answer_id):
 def grade_value(answer_id, submitted, key):
     """Is ``submitted`` right for the key value (a string from answer_key.csv)?
 
-    The rule of :func:`~tractorlib.homework.checking.check`: 1 % or the printed rounding;
-    a yes/no answer as ``True``/``False`` or "yes"/"no"; a word in any case.
+    The rule of :func:`~tractorlib.homework.checking.check`, by the same functions
+    (:func:`~tractorlib.homework.checking.tolerance`, :func:`~tractorlib.homework.core.as_number`,
+    :func:`~tractorlib.homework.core.as_verdict`): 1 % or the printed rounding; a yes/no
+    answer as ``True``/``False`` or "yes"/"no"; a word in any case; a number given as text
+    is wrong, as in ``check``; for the book's own data the printed answer counts too.
 
     >>> grade_value("14.6a.Rf", 34.5, "34.178"), grade_value("14.4b.traction_sufficient", "no", "False")
     (True, True)
@@ -438,20 +439,26 @@ def grade_value(answer_id, submitted, key):
     book = _book_answer(answer_id)
     if not isinstance(key, str):
         raise InputError("key", _v._describe(key), "the key's value as text (from answer_key.csv)")
-    if isinstance(book.computed, bool):
-        if isinstance(submitted, str) and submitted.strip().lower() in _YES | _NO:
-            submitted = submitted.strip().lower() in _YES
-        return isinstance(submitted, bool) and submitted is (key == "True")
-    if isinstance(book.computed, str):
-        return isinstance(submitted, str) and submitted.strip().lower() == key.strip().lower()
-    x = _as_number(submitted)
+    if isinstance(book.computed, (bool, str)):
+        if isinstance(book.computed, bool):
+            if key not in ("True", "False"):
+                raise InputError("key", key, f"True or False for the yes/no answer {answer_id}")
+            expected = key == "True"
+        else:
+            expected = key.strip().lower()
+        got = as_verdict(submitted, expected)
+        return got is not None and got == expected
+    x = as_number(submitted)
     try:
         k = float(key)
     except ValueError:
         raise InputError("key", key, f"a number for the numeric answer {answer_id}") from None
     if x is None or not math.isfinite(x) or not math.isfinite(k):
         return False
-    return abs(x - k) <= tolerance(book, k) * (1 + 1e-9)
+    if abs(x - k) <= tolerance(book, k) * (1 + 1e-9):
+        return True
+    # the book's own data (the key is the book's value): its printed answer counts too
+    return k == float(book.computed) and abs(x - book.printed_value) <= book.abs_tol * (1 + 1e-9)
 
 
 def _kernel_env(record):
@@ -513,11 +520,13 @@ def _hint(aid, value, seed):
     return res.hint or res.message.split(": ", 1)[-1]
 
 
-def _grade_one(student, info, ids, key, meta, paths, timeout, executed_dir):
+def _grade_one(student, info, ids, key, meta, paths, timeout, executed_dir, directory=None):
     """Grade one student (runs in a worker thread); returns a StudentGrade. Whatever goes
     wrong with one student's files is that student's ``error``, never the class's."""
     try:
-        return _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir)
+        return _grade_student(
+            student, info, ids, key, meta, paths, timeout, executed_dir, directory
+        )
     except (OSError, ValueError, KeyError, TypeError) as err:
         what = f"{type(err).__name__}: {err}"
         answers = tuple(
@@ -528,7 +537,18 @@ def _grade_one(student, info, ids, key, meta, paths, timeout, executed_dir):
         )
 
 
-def _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir):
+def _handed_out(directory, info):
+    """The notebook ``assign`` handed out (``students/<name>.ipynb``, its sha256 as in
+    ``assignment.json``), or None when it is gone or changed."""
+    if directory is None or not info or not info.get("notebook") or not info.get("sha256"):
+        return None
+    path = Path(directory) / info["notebook"]
+    if not path.is_file() or _sha256(path) != info["sha256"]:
+        return None
+    return _read_notebook(path)
+
+
+def _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir, directory=None):
     stem = safe_name(student)
     fields = MappingProxyType(dict((info or {}).get("fields", {})))
     problems = meta["problems"]
@@ -556,7 +576,9 @@ def _grade_student(student, info, ids, key, meta, paths, timeout, executed_dir):
         status = "error"
         notes.insert(0, f"unreadable notebook {path.name} (not a Jupyter notebook)")
     else:
-        expected = written_cells(
+        # the notebook handed out is the reference (a library upgrade between assign and
+        # grade that rewords a statement is no tampering); regenerated if it is gone
+        expected = _handed_out(directory, info) or written_cells(
             student_notebook(student, meta["assignment"], problems, meta["feedback"]), problems
         )
         tampered = _tampering(nb, expected)
@@ -629,7 +651,9 @@ def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, ec
     dict student -> {"correct", "total", "no_answer", "score", "out_of", "status",
     "message"}; ``status`` is one of :data:`~tractorlib.homework.gradebook.STATUSES`.
     The returned files that belong to no student are listed on the console and in
-    ``unmatched.txt`` beside ``grades.csv``, with the names expected.
+    ``unmatched.txt`` beside ``grades.csv``, with the names expected. Run again, it first
+    copies the earlier grade book to ``previous/<UTC time>/`` beside it (and says so), then
+    writes the new one; the marks of ``written_answers.csv`` are carried over.
 
     Raises
     ------
@@ -661,6 +685,9 @@ def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, ec
     out = _path("out", out) if out is not None else directory / "grades.csv"
     report = out.parent
     report.mkdir(parents=True, exist_ok=True)
+    kept = _keep_previous(report, out)
+    if kept is not None:
+        echo(f"the previous grade book is kept in {kept}")
     executed = report / "executed"
     executed.mkdir(exist_ok=True)
     if executed.resolve() == subs.resolve():
@@ -678,6 +705,7 @@ def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, ec
                 found.get(s, []),
                 timeout,
                 executed,
+                directory,
             )
             for s, k in key.items()
         ]
@@ -711,6 +739,35 @@ def grade(directory, key_path=None, submissions=None, timeout=60.0, out=None, ec
             **book[g.student],
         }
     return summary
+
+
+#: the files of a grade book (beside the grades file), kept by a second ``grade``
+_BOOK_FILES = ("summary.csv", "written_answers.csv", "canvas.csv", "moodle.csv", "unmatched.txt")
+
+
+def _keep_previous(report, out):
+    """Copy an earlier run's grade book to ``report/previous/<UTC time>/`` (None if none).
+
+    A second ``grade`` rewrites ``grades.csv``, the summary, the LMS files, the feedback
+    and the executed copies; the marks of ``written_answers.csv`` are carried into the new
+    book, and this copy keeps the earlier book as it was (a resubmission or a changed key
+    would otherwise leave no trace of the first grades).
+    """
+    if not out.is_file() and not (report / "summary.csv").is_file():
+        return None
+    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    target, k = report / "previous" / stamp, 1
+    while target.exists():
+        k += 1
+        target = report / "previous" / f"{stamp}-{k}"
+    target.mkdir(parents=True)
+    for name in (out.name, *_BOOK_FILES):
+        if (report / name).is_file():
+            shutil.copy2(report / name, target / name)
+    for sub in ("feedback", "executed"):
+        if (report / sub).is_dir():
+            shutil.copytree(report / sub, target / sub)
+    return target
 
 
 def _line(g):
