@@ -374,3 +374,15 @@ def test_book_gets_every_solution_back_closed():
         if c["cell_type"] == "code"
     ]
     assert code == [src for b in blocks for src in b.code]
+
+
+def test_reveal_cell_is_valid_python_for_any_heading():
+    """A block named after a heading with quotes or an apostrophe still gives a reveal
+    cell that parses and names the block exactly (14-04: "the front tyres' ruts")."""
+    import ast
+
+    from tractorlib.homework.reveal import _reveal_source
+
+    for key in ["14.6", "the front tyres' ruts", 'say "hi"', "back\\slash", "Zoë"]:
+        call = ast.parse(_reveal_source(key)).body[0].value
+        assert call.func.id == "reveal" and call.args[0].value == key

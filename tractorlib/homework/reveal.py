@@ -183,9 +183,8 @@ def _pack_source(blocks):
 
 
 def _reveal_source(key):
-    return (
-        f"reveal({key!r})  # the worked solution, when you ask: click (or solution({key!r}))"
-    ).replace("'", '"')
+    q = json.dumps(key, ensure_ascii=False)  # a Python string literal too, quotes escaped
+    return f"reveal({q})  # the worked solution, when you ask: click (or solution({q}))"
 
 
 def _new_cell(kind, source, tags=(), **meta):
@@ -466,9 +465,8 @@ def _shell():
 
 
 def _show_markdown(src):
-    # only a kernel (JupyterLab, Notebook, VS Code) renders Markdown; a terminal IPython
-    # shell would print "<IPython.core.display.Markdown object>" instead of the text
-    if getattr(_shell(), "kernel", None) is None:
+    # only a kernel (JupyterLab, Notebook, VS Code) renders Markdown (see _shell)
+    if _shell() is None:
         print(src)
         return
     from IPython.display import Markdown, display
