@@ -755,7 +755,7 @@ def _keep_previous(report, out):
     """
     if not out.is_file() and not (report / "summary.csv").is_file():
         return None
-    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    stamp = datetime.datetime.now(datetime.UTC).strftime("%Y%m%dT%H%M%SZ")
     target, k = report / "previous" / stamp, 1
     while target.exists():
         k += 1
