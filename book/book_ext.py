@@ -62,6 +62,10 @@ MATHJAX_KEEP = (
 )
 
 
+#: The kernel startup file that gives every figure output a description (its ``alt`` text).
+FIGURE_ALT = Path(__file__).resolve().parent / "figure_alt.py"
+
+
 def library_hash(root: Path = ROOT) -> str:
     """Hash of every file of the ``tractorlib`` package (code and its ``data/`` TOML files)
     and of a top-level ``data/`` folder if there is one (names and contents)."""
@@ -97,12 +101,17 @@ def page_note(notebook: str, has_widgets: bool) -> str:
     )
 
 
-def twin_note(notebook: str) -> str:
-    """The note put in front of every static-twin cell."""
+def twin_note(notebook: str, explorer: bool = False) -> str:
+    """The note put in front of every static-twin cell (``explorer``: one is shown above)."""
+    above = (
+        " The explorer above shows it over a grid of slider values, drawn by the app itself."
+        if explorer
+        else ""
+    )
     return (
         ":::{note}\n"
-        f"In the notebook (`make lab`, then open `{notebook}`) a slider app sits here. The "
-        "figure below is its static twin: the same analysis over the sliders' range.\n"
+        f"In the notebook (`make lab`, then open `{notebook}`) a slider app sits here.{above} "
+        "The figure below is its static twin: the same analysis over the sliders' range.\n"
         ":::\n"
     )
 
@@ -130,9 +139,16 @@ def explorer_html(app: str, prefix: str = "../") -> str:
         "it.</p>\n"
         '<div class="tl-explorer-controls"></div>\n'
         '<p class="tl-explorer-message" role="status" aria-live="polite"></p>\n'
+        '<div class="tl-explorer-figure">\n'
         f'<img class="tl-explorer-frame" src="{base}{ex.frame_name(default)}" '
-        f'alt="the {app} app at its default slider values">\n'
-        '<pre class="tl-explorer-readout" aria-live="polite"></pre>\n'
+        f'alt="Figure of the {app} app at its default slider values">\n'
+        '<div class="tl-explorer-panels" role="img" hidden></div>\n'
+        "</div>\n"
+        '<button type="button" class="tl-explorer-enlarge">Enlarge the figure</button>\n'
+        '<dialog class="tl-explorer-zoom" aria-label="the figure at full size">'
+        '<button type="button" class="tl-explorer-close">Close</button>'
+        '<img alt=""></dialog>\n'
+        '<p class="tl-explorer-readout" aria-live="polite"></p>\n'
         f'<p class="tl-explorer-grid">Values snap to a grid (frames rendered when the book '
         f"was built by the app's own code): {grid} For continuous sliders and every "
         "input, run the notebook (<code>make lab</code>).</p>\n"
@@ -221,12 +237,14 @@ def preprocess_notebook(
     out: list[dict] = []
     problems: list[str] = []
     has_widgets = False
+    shown = False  # an explorer stands in for the last widget cell
     for i, cell in enumerate(cells):
         tags = _tags(cell)
         if WIDGET_TAG in tags:
             has_widgets = True
             app = widget_app(cell) if explorers else None
-            if app in (explorers or {}):
+            shown = app in (explorers or {})
+            if shown:
                 out.append(_markdown_cell(explorers[app], f"book-explorer-{i}"))
             if "remove-cell" not in tags:
                 cell.setdefault("metadata", {})["tags"] = tags + ["remove-cell"]
@@ -237,7 +255,7 @@ def preprocess_notebook(
                     f"{TWIN_TAG!r} (every slider app needs a static twin; see book/README.md)"
                 )
         if TWIN_TAG in tags:
-            out.append(_markdown_cell(twin_note(notebook), f"book-twin-note-{i}"))
+            out.append(_markdown_cell(twin_note(notebook, shown), f"book-twin-note-{i}"))
         if SOLUTION_TAG in tags and cell.get("cell_type") == "markdown":
             cell["source"] = collapse_solution_text(cell.get("source", ""))
         out.append(cell)
@@ -291,8 +309,12 @@ def _source_read(app, docname: str, source: list[str]) -> None:
 
     path = Path(app.env.doc2path(docname))
     if path.suffix == ".ipynb":
+        alt = hashlib.sha256(FIGURE_ALT.read_bytes()).hexdigest()[:8]
         nb, problems = preprocess_notebook(
-            json.loads(source[0]), path.name, app.env.tractorlib_hash, _page_explorers(app)
+            json.loads(source[0]),
+            path.name,
+            f"{app.env.tractorlib_hash} (figure text {alt})",
+            _page_explorers(app),
         )
         for problem in problems:
             logging.getLogger(__name__).warning("%s: %s", docname, problem, location=docname)
@@ -362,6 +384,9 @@ def _quiet_kernels(app):
     (profile / "ipython_kernel_config.py").write_text(
         'c.IPKernelApp.log_level = "ERROR"  # written by book_ext: a quiet book build\n'
     )
+    # every figure's output carries a text alternative (book/figure_alt.py)
+    (profile / "startup").mkdir(exist_ok=True)
+    shutil.copyfile(FIGURE_ALT, profile / "startup" / "50-figure-alt.py")
     os.environ["IPYTHONDIR"] = str(profile.parent)
 
 
@@ -449,7 +474,9 @@ def _finish_explorers(app, exc) -> None:
     for name in app.tractorlib_explorer_html:
         shutil.copytree(cache / name, out / name, ignore=shutil.ignore_patterns("*.json"))
     trim_mathjax(Path(app.outdir) / "_static" / "mathjax")
+    fix_pages(Path(app.outdir))
     write_search_snippets(Path(app.outdir))
+    rank_equations(Path(app.outdir))
     for line, over in size_report(Path(app.outdir)):
         if over:
             log.warning("%s", line)
@@ -534,60 +561,274 @@ def _search_language():
 
 
 class _SectionText:
-    """Text of each ``<section id=...>`` of a page's main block (for search snippets)."""
+    """Text of each ``<section id=...>`` of a page's main block (for search snippets), with
+    its formulas as plain text (:func:`tex_to_text`) and the equation numbers its display
+    math defines: ``sections = [[id, text, [tag, ...]], ...]``."""
 
     def __init__(self, text: str):
         from html.parser import HTMLParser
 
-        self.sections: list[list[str]] = []
+        self.sections: list[list] = []
         stack: list[int] = []
         skip = [0]
         main = [False]
+        math: list = []  # [tag name, depth, display?, tex] while inside a formula
         sections = self.sections
+
+        def add(data):
+            ids = [i for i in stack if i >= 0]
+            if main[0] and not skip[0] and ids:
+                sections[ids[-1]][1] += data
+                return sections[ids[-1]]
+            return None
 
         class Parser(HTMLParser):
             def handle_starttag(self, tag, attrs):
                 a = dict(attrs)
+                classes = (a.get("class") or "").split()
+                if math:
+                    if tag == math[0]:
+                        math[1] += 1
+                    return
+                if "math" in classes and tag in ("span", "div"):
+                    math[:] = [tag, 1, tag == "div", ""]
+                    return
                 if tag == "main" or a.get("role") == "main":
                     main[0] = True
-                if tag in ("script", "style") or "headerlink" in (a.get("class") or ""):
+                if tag in ("script", "style") or "headerlink" in classes:
                     skip[0] += 1
                 if main[0] and tag == "section" and a.get("id"):
-                    sections.append([a["id"], ""])
+                    sections.append([a["id"], "", []])
                     stack.append(len(sections) - 1)
                 elif tag == "section":
                     stack.append(-1)
 
             def handle_endtag(self, tag):
+                if math:
+                    if tag == math[0]:
+                        math[1] -= 1
+                        if math[1] == 0:
+                            tex = math[3]
+                            section = add(" " + tex_to_text(tex) + " ")
+                            if section is not None and math[2]:
+                                section[2].extend(_TAG.findall(tex))
+                            math.clear()
+                    return
                 if tag in ("script", "style") or (tag == "a" and skip[0] > 0):
                     skip[0] = max(0, skip[0] - 1)
                 if tag == "section" and stack:
                     stack.pop()
 
             def handle_data(self, data):
-                ids = [i for i in stack if i >= 0]
-                if main[0] and not skip[0] and ids:
-                    sections[ids[-1]][1] += data
+                if math:
+                    math[3] += data
+                else:
+                    add(data)
 
         Parser().feed(text)
         for item in self.sections:
             item[1] = " ".join(item[1].split())
 
 
-def write_search_snippets(html_dir: Path) -> Path:
-    """``_static/search_snippets.js``: every page's text by section, for the search page."""
+def _pages(html_dir: Path) -> dict[str, list[list]]:
+    """Every content page of the built book: page name -> :class:`_SectionText` sections."""
     pages = {}
     for page in sorted(html_dir.rglob("*.html")):
         rel = page.relative_to(html_dir)
         if rel.parts[0] in ("_static", "_sources") or rel.name in ("search.html", "genindex.html"):
             continue
         pages[rel.with_suffix("").as_posix()] = _SectionText(page.read_text("utf-8")).sections
+    return pages
+
+
+def write_search_snippets(html_dir: Path) -> Path:
+    """``_static/search_snippets.js``: every page's text by section, for the search page."""
+    pages = {doc: [s[:2] for s in sections] for doc, sections in _pages(html_dir).items()}
     out = html_dir / "_static" / "search_snippets.js"
     out.write_text(
         "window.tractorlibSnippets = " + json.dumps(pages, separators=(",", ":")) + ";\n",
         encoding="utf-8",
     )
     return out
+
+
+# -- accessibility (WCAG 2.1 AA): what the theme and the docutils writer leave out -----------
+
+#: pydata-sphinx-theme's navigation toggle: a ``<summary>`` holding only a chevron icon
+#: (axe ``summary-name``). The link it follows names the subsections it opens.
+_NAV_TOGGLE = re.compile(
+    r'(<a class="reference internal"[^>]*>(?P<text>(?:(?!</a>).)*)</a>\s*'
+    r'<details(?: open="open")?>\s*'
+    r"<summary>)(?P<toggle>\s*<span class=\"toctree-toggle\")",
+    re.DOTALL,
+)
+#: A summary that is still nameless after that (a toggle with no link before it).
+_BARE_TOGGLE = re.compile(r'<summary>(\s*<span class="toctree-toggle")')
+
+
+def _strip_tags(text: str) -> str:
+    return " ".join(html.unescape(re.sub(r"<[^>]+>", " ", text)).split())
+
+
+def fix_page_html(text: str) -> str:
+    """A built page with what axe-core's WCAG 2.0/2.1 A and AA rules miss in the theme added.
+
+    * every navigation toggle (``<summary>`` with an icon only) gets a visually hidden name,
+      "subsections of <page>";
+    * the bibliography's entries (docutils ``role="doc-biblioentry"``, a role deprecated in
+      DPUB-ARIA 1.1) become the ``listitem`` children that their ``role="list"`` needs.
+
+    Applying it twice changes nothing.
+
+    >>> page = ('<a class="reference internal" href="a.html">14.4 Static</a><details>'
+    ...         '<summary><span class="toctree-toggle" role="presentation"></span></summary>')
+    >>> print(fix_page_html(page).split("<summary>")[1][:67])
+    <span class="tl-sr-only">Show the subsections of 14.4 Static</span>
+    >>> two = '<a class="reference internal" href="b.html">B</a></li><li>' + page
+    >>> print(fix_page_html(two).split("<summary>")[1][:67])
+    <span class="tl-sr-only">Show the subsections of 14.4 Static</span>
+    """
+
+    def name(m):
+        label = html.escape(f"Show the subsections of {_strip_tags(m.group('text'))}")
+        return f'{m.group(1)}<span class="tl-sr-only">{label}</span>{m.group("toggle")}'
+
+    if "tl-sr-only" in text:  # fixed already
+        return text
+    text = _NAV_TOGGLE.sub(name, text)
+    text = _BARE_TOGGLE.sub(
+        r'<summary><span class="tl-sr-only">Show the subsections</span>\1', text
+    )
+    return text.replace('role="doc-biblioentry"', 'role="listitem"')
+
+
+def fix_pages(html_dir: Path) -> int:
+    """Apply :func:`fix_page_html` to every page of the built book; returns pages changed."""
+    changed = 0
+    for page in html_dir.rglob("*.html"):
+        if "_static" in page.relative_to(html_dir).parts:
+            continue
+        text = page.read_text("utf-8")
+        fixed = fix_page_html(text)
+        if fixed != text:
+            page.write_text(fixed, "utf-8")
+            changed += 1
+    return changed
+
+
+def _image_alt_from_output():
+    """Let myst-nb give a figure's ``<img>`` the ``alt`` text its output metadata carries
+    (``book/figure_alt.py`` puts it there); without one, the image keeps myst-nb's."""
+    from myst_nb.core.render import NbElementRenderer
+
+    original = NbElementRenderer.render_image
+    if getattr(original, "_tractorlib", False):
+        return
+
+    def render_image(self, data):
+        nodes_ = original(self, data)
+        alt = (data.output_metadata or {}).get(data.mime_type, {}).get("alt")
+        if alt:
+            for node in nodes_:
+                if "alt" not in node.attributes or not node["alt"]:
+                    node["alt"] = str(alt)
+        return nodes_
+
+    render_image._tractorlib = True
+    NbElementRenderer.render_image = render_image
+
+
+# -- search: equations ranked at the section that defines them, plain-text snippets ----------
+
+_GREEK = {
+    "alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "epsilon": "ε", "varepsilon": "ε",
+    "zeta": "ζ", "eta": "η", "theta": "θ", "vartheta": "θ", "iota": "ι", "kappa": "κ",
+    "lambda": "λ", "mu": "μ", "nu": "ν", "xi": "ξ", "pi": "π", "rho": "ρ", "sigma": "σ",
+    "tau": "τ", "upsilon": "υ", "phi": "φ", "varphi": "φ", "chi": "χ", "psi": "ψ",
+    "omega": "ω", "Gamma": "Γ", "Delta": "Δ", "Theta": "Θ", "Lambda": "Λ", "Xi": "Ξ",
+    "Pi": "Π", "Sigma": "Σ", "Phi": "Φ", "Psi": "Ψ", "Omega": "Ω",
+    "cdot": "·", "times": "×", "le": "≤", "leq": "≤", "ge": "≥", "geq": "≥", "ne": "≠",
+    "neq": "≠", "approx": "≈", "pm": "±", "infty": "∞", "partial": "∂", "sum": "Σ",
+    "int": "∫", "to": "→", "rightarrow": "→", "Rightarrow": "⇒", "degree": "°", "circ": "°",
+    "prime": "′", "ldots": "...", "dots": "...", "cdots": "...", "sim": "~", "propto": "∝",
+}  # fmt: skip
+_TEX_GROUP = r"\{([^{}]*)\}"
+
+
+def tex_to_text(tex: str) -> str:
+    r"""A TeX formula as plain text for a search snippet (no backslash commands left).
+
+    >>> tex_to_text(r"\(B_n = \frac{CI\,b\,d}{W}\)")
+    'B_n = (CI b d)/(W)'
+    >>> tex_to_text(r"\[\tan\theta \le \mu \tag{14.14}\]")
+    'tan θ ≤ μ (14.14)'
+    """
+    s = tex.strip()
+    s = re.sub(r"^(\\\(|\\\[|\$\$?)|(\\\)|\\\]|\$\$?)$", "", s).strip()
+    s = re.sub(r"\\tag\*?" + _TEX_GROUP, r" (\1)", s)
+    s = re.sub(r"\\(?:begin|end)" + _TEX_GROUP + r"(?:\{[^{}]*\})?", " ", s)
+    s = re.sub(
+        r"\\(?:text|mathrm|mathit|mathbf|mathsf|operatorname|textrm|textit|mbox|boldsymbol)"
+        + _TEX_GROUP,
+        r"\1",
+        s,
+    )
+    for _ in range(6):  # innermost first
+        s = re.sub(r"\\[dt]?frac\s*" + _TEX_GROUP + r"\s*" + _TEX_GROUP, r"(\1)/(\2)", s)
+        s = re.sub(r"\\sqrt\s*" + _TEX_GROUP, r"√(\1)", s)
+        s = re.sub(r"\\(?:bar|hat|tilde|vec|dot|ddot|overline)\s*" + _TEX_GROUP, r"\1", s)
+    s = re.sub(r"\\(left|right|big|Big|bigg|Bigg)\b", "", s)
+    s = re.sub(r"\\([A-Za-z]+)\s?", lambda m: _GREEK.get(m.group(1), m.group(1)) + " ", s)
+    s = re.sub(r"\\\\", "; ", s)
+    s = re.sub(r"\\.", " ", s)  # \, \; \! \  and escaped characters
+    s = s.replace("\\", " ").replace("&", " ").replace("{", "").replace("}", "")
+    s = re.sub(r"\s+([,.;:)])", r"\1", " ".join(s.split()))
+    return re.sub(r"([(])\s+", r"\1", s).strip()
+
+
+#: The chapter's pages, where its equations are defined (others may show them again).
+CHAPTER_PAGES = ("notebooks/14-",)
+#: ``\tag{14.21}`` in a display equation's TeX.
+_TAG = re.compile(r"\\tag\*?\{\s*([0-9][0-9.]*[0-9])\s*\}")
+
+
+def equation_sections(html_dir: Path) -> dict[str, list[tuple[str, str]]]:
+    """Equation number -> ``[(page, section id), ...]`` of the sections whose display math
+    defines it (carries its ``\\tag``)."""
+    found: dict[str, list[tuple[str, str]]] = {}
+    for doc, sections in _pages(html_dir).items():
+        for ident, _text, tags in sections:
+            for tag in tags:
+                if (doc, ident) not in found.setdefault(tag, []):
+                    found[tag].append((doc, ident))
+    return found
+
+
+def rank_equations(html_dir: Path) -> int:
+    """Put every numbered equation into Sphinx's search index as an index entry of the
+    section that defines it, so that searching "14.21" lists that section first (index
+    entries score above full-text matches); returns the entries added."""
+    index_file = html_dir / "searchindex.js"
+    if not index_file.is_file():
+        return 0
+    text = index_file.read_text("utf-8")
+    head, tail = "Search.setIndex(", ")"
+    body = text.strip()
+    if not (body.startswith(head) and body.endswith(tail)):
+        return 0
+    index = json.loads(body[len(head) : -len(tail)])
+    docs = {d: i for i, d in enumerate(index["docnames"])}
+    entries = index.setdefault("indexentries", {})
+    added = 0
+    for tag, places in equation_sections(html_dir).items():
+        # an equation shown again (the homework, the summary) is defined on its chapter page
+        chapter = [(d, i) for d, i in places if d.startswith(CHAPTER_PAGES)]
+        rows = [[docs[d], ident, True] for d, ident in chapter or places if d in docs]
+        if rows:
+            entries[tag] = rows
+            added += len(rows)
+    index_file.write_text(head + json.dumps(index, separators=(",", ":")) + tail, "utf-8")
+    return added
 
 
 def _page_context(app, pagename, templatename, context, doctree):
@@ -614,6 +855,7 @@ def setup(app):
     for name in ("sphinx.myst_parser.sphinx_ext.main", "sphinx.myst_nb.sphinx_ext"):
         logging.getLogger(name).addFilter(_NoConfigDump())
     search.languages["en"] = _search_language()
+    _image_alt_from_output()
     # before autosummary generates the stubs (its builder-inited handler has priority 500)
     app.connect("builder-inited", _clean_api_stubs, priority=400)
     app.connect("builder-inited", _builder_inited)

@@ -17,7 +17,9 @@ True
 
 from __future__ import annotations
 
+import html
 import math
+import re
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -33,6 +35,58 @@ __all__ = ["animate_modes", "animate_overturn"]
 
 #: smallest pixels per point at which the frames' text stays readable
 _MIN_DPI = 80.0
+
+
+#: matplotlib's to_jshtml buttons draw Font Awesome 4 icons from a CDN stylesheet; these
+#: plain characters (in every system font) replace them, so the HTML loads nothing from
+#: outside (JupyterLab has no Font Awesome 4; the offline book cannot reach the CDN).
+_BUTTON_GLYPHS = {
+    "fa-minus": "\u2212",
+    "fa-fast-backward": "|\u25c0\u25c0",
+    "fa-step-backward": "|\u25c0",
+    "fa-play fa-flip-horizontal": "\u25c0",
+    "fa-pause": "||",
+    "fa-play": "\u25b6",
+    "fa-step-forward": "\u25b6|",
+    "fa-fast-forward": "\u25b6\u25b6|",
+    "fa-plus": "+",
+}
+_CDN_LINK = re.compile(r"<link\b[^>]*\bhref=[\"']?(?:https?:)?//[^>]*>", re.IGNORECASE)
+_ICON = re.compile(r'<i class="fa ([^"]*)"></i>')
+
+
+def _accessible_html(text, description):
+    """``to_jshtml`` output that loads nothing from outside and says what it shows.
+
+    The Font Awesome stylesheet link (a CDN) is dropped and the button icons become plain
+    characters (hidden from screen readers: every button has an ``aria-label``); the frame
+    image gets ``description`` as its ``alt`` text and the frame slider a label.
+    """
+    text = _CDN_LINK.sub("", text)
+    text = _ICON.sub(
+        lambda m: f'<span aria-hidden="true">{_BUTTON_GLYPHS.get(m.group(1), "")}</span>', text
+    )
+    alt = html.escape(description, quote=True)
+    text = re.sub(r'<img id="(_anim_img\w+)">', rf'<img id="\1" alt="{alt}">', text)
+    return re.sub(
+        r'(<input id="_anim_slider\w+" type="range")',
+        r'\1 aria-label="animation frame"',
+        text,
+    )
+
+
+class _Animation(FuncAnimation):
+    """A :class:`~matplotlib.animation.FuncAnimation` whose ``to_jshtml`` (and notebook HTML)
+    loads nothing from outside and carries a text alternative, :attr:`description`."""
+
+    def __init__(self, fig, func, description, **kwargs):
+        super().__init__(fig, func, **kwargs)
+        self.description = description
+
+    def to_jshtml(self, fps=None, embed_frames=True, default_mode=None):
+        return _accessible_html(
+            super().to_jshtml(fps, embed_frames, default_mode), self.description
+        )
 
 
 def _font_scale():
@@ -102,7 +156,14 @@ def animate_modes(tractor, modes, amplitude=0.15, frames=40, interval=50):
             changed += sk.update(pitch=s * Th, bounce=s * Z)
         return changed
 
-    anim = FuncAnimation(fig, update, frames=frames, interval=interval, blit=False)
+    description = (
+        f"Animation ({frames} frames, buttons and a slider to step through them): the "
+        "tractor sketch, side view, swinging through one cycle of each bounce-pitch mode "
+        "over its dashed static outline; "
+        + "; ".join(_mode_label(i, f, Z, Th, tractor) for i, (f, Z, Th) in enumerate(ms))
+        + "."
+    )
+    anim = _Animation(fig, update, description, frames=frames, interval=interval, blit=False)
     plt.close(fig)
     return anim
 
@@ -206,6 +267,14 @@ def animate_overturn(
         return sk.artists + [dot, label]
 
     update(0)
-    anim = FuncAnimation(fig, update, frames=frames, interval=interval, blit=False)
+    description = (
+        f"Animation ({frames} frames, buttons and a slider to step through them): {title}. "
+        f"Left, the tractor sketch pitching about the rear axle on a "
+        f"{math.degrees(slope):.0f} deg slope, with a dotted vertical through the axle; "
+        f"right, pitch theta against time from {tt[0]:.2f} to {tt[-1]:.2f} s, reaching "
+        f"{math.degrees(float(np.max(th))):.1f} deg, with the balance angle "
+        f"{balance:.1f} deg (CG over the axle) as a dotted line."
+    )
+    anim = _Animation(fig, update, description, frames=frames, interval=interval, blit=False)
     plt.close(fig)
     return anim

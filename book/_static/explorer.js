@@ -7,6 +7,11 @@
  * values (a toggle is a check box); moving one shows the frame the live app rendered at
  * those values, with its on-figure message and readout. No physics here: only a file name.
  *
+ * Narrow screens (below 600 px): the frame's panels (manifest "panels", the columns of the
+ * figure as fractions of its width) are shown one under the other, each a crop of the same
+ * frame at about its drawn size; a tap on the figure (or the "Enlarge" button) opens the
+ * whole frame at full size in a dialog. Readout values never break inside a value.
+ *
  * For tests: the root element's data-frame is the frame shown; data-shown-at the
  * performance.now() at which its image had loaded.
  */
@@ -40,6 +45,54 @@
       stride *= m.axes[k].values.length;
     }
     var cache = {};
+    var figure = root.querySelector(".tl-explorer-figure");
+    var panelBox = root.querySelector(".tl-explorer-panels");
+    var panelImgs = [];
+    var narrow = window.matchMedia ? window.matchMedia("(max-width: 600px)") : null;
+    var panels = m.panels && m.panels.length > 1 ? m.panels : null;
+    if (panelBox && panels) {
+      panels.forEach(function (p) {
+        var w = p[1] - p[0];
+        var box = document.createElement("div");
+        box.className = "tl-explorer-panel";
+        var im = document.createElement("img");
+        im.alt = "";
+        im.style.width = (100 / w).toFixed(3) + "%";
+        im.style.marginLeft = (-100 * p[0] / w).toFixed(3) + "%";
+        box.appendChild(im);
+        panelBox.appendChild(box);
+        panelImgs.push(im);
+      });
+    }
+    function layout() {
+      var on = !!(panels && narrow && narrow.matches);
+      root.classList.toggle("tl-narrow", on);
+      if (panelBox) panelBox.hidden = !on;
+    }
+    layout();
+    if (narrow) {
+      if (narrow.addEventListener) narrow.addEventListener("change", layout);
+      else if (narrow.addListener) narrow.addListener(layout);
+    }
+    // a tap on the figure, or the button, shows the whole frame at full size
+    var dialog = root.querySelector("dialog.tl-explorer-zoom");
+    var zoomImg = dialog ? dialog.querySelector("img") : null;
+    function enlarge() {
+      if (!dialog) return;
+      zoomImg.src = img.getAttribute("src");
+      zoomImg.alt = img.alt;
+      if (dialog.showModal) dialog.showModal();
+      else dialog.setAttribute("open", "");
+    }
+    if (dialog) {
+      var open = root.querySelector(".tl-explorer-enlarge");
+      if (open) open.addEventListener("click", enlarge);
+      figure.addEventListener("click", enlarge);
+      dialog.addEventListener("click", function (e) {
+        if (e.target === dialog || e.target.closest(".tl-explorer-close") ||
+            e.target === zoomImg) dialog.close();
+      });
+    }
 
     function url(i) { return base + "f" + pad(i, m.pad) + "." + m.ext; }
     function index(st) {
@@ -129,6 +182,24 @@
       }
     });
 
+    // one line per readout line, one unbreakable box per value ("R_f 43.4 kN")
+    function showReadout(text) {
+      while (readout.firstChild) readout.removeChild(readout.firstChild);
+      text.split("\n").forEach(function (line) {
+        var row = document.createElement("span");
+        row.className = "tl-readout-line";
+        line.trim().split(/\s{2,}/).forEach(function (item) {
+          if (!item) return;
+          var cell = document.createElement("span");
+          cell.className = "tl-readout-value";
+          cell.textContent = item.replace(/ /g, "\u00a0");
+          row.appendChild(cell);
+          row.appendChild(document.createTextNode(" "));
+        });
+        readout.appendChild(row);
+      });
+    }
+
     function show() {
       var i = index(state);
       root.setAttribute("data-frame", String(i));
@@ -140,12 +211,17 @@
       var msg = m.texts[m.messages[i]];
       message.textContent = msg;
       message.hidden = !msg;
-      readout.textContent = m.texts[m.readouts[i]];
-      img.alt = "The " + m.app.replace(/_/g, " ") + " app at " +
+      var text = m.texts[m.readouts[i]];
+      showReadout(text);
+      // the text alternative: the settings, the key numbers and the message
+      img.alt = "Figure of the " + m.app.replace(/_/g, " ") + " app at " +
         m.axes.map(function (a, k) { return a.label + " " + valueText(a, state[k]); }).join(", ") +
-        (msg ? ". " + msg : "");
+        ". " + text.split("\n").map(function (l) { return l.trim().split(/\s{2,}/).join(", "); })
+          .join("; ") + "." + (msg ? " " + msg : "");
+      if (panelBox) panelBox.setAttribute("aria-label", img.alt);
       img.setAttribute("data-frame", String(i));
       var src = url(i);
+      panelImgs.forEach(function (p) { if (p.getAttribute("src") !== src) p.src = src; });
       if (img.getAttribute("src") !== src) img.setAttribute("src", src);
       else if (img.complete) {
         root.setAttribute("data-shown-at", String(performance.now()));

@@ -110,7 +110,7 @@ for name, f in [("2WD", fs), ("4WD", f4)]:
 # ## Try it: the drawbar app
 #
 # Move the drawbar pull, the hitch height and the slope; the app redraws the axle loads and says
-# which limit is near. (In the static book this cell is replaced by the sweep below it.)
+# which limit is near. (In the static book an explorer of this app and the sweep below stand here.)
 
 # %% tags=["widget", "nbval-ignore-output"]
 widgets.drawbar_app()

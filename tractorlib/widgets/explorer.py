@@ -450,20 +450,63 @@ def render_frame(app, values, fmt="png"):
     return _encode(bytes(app.image.value), fmt)
 
 
+def _figure_panels(fig):
+    """The columns of panels of a drawn figure, as ``[x0, x1]`` fractions of its width.
+
+    Each axes' extent (its labels and title included) is taken from the last draw; axes
+    whose extents overlap horizontally form one column. The book's explorer shows each
+    column as its own image on a narrow screen (the panels stacked).
+
+    Examples
+    --------
+    >>> from matplotlib.backends.backend_agg import FigureCanvasAgg
+    >>> from matplotlib.figure import Figure
+    >>> fig = Figure(figsize=(8, 3), layout="constrained")
+    >>> _ = fig.subplots(1, 2)
+    >>> FigureCanvasAgg(fig).draw()
+    >>> [[round(x, 1) for x in p] for p in _figure_panels(fig)]
+    [[0.0, 0.5], [0.5, 1.0]]
+    """
+    renderer = fig._get_renderer()
+    width = fig.bbox.width
+    spans = []
+    for ax in fig.axes:
+        if not ax.get_visible():
+            continue
+        box = ax.get_tightbbox(renderer)
+        if box is not None and box.width > 0:
+            spans.append([max(0.0, box.x0 / width), min(1.0, box.x1 / width)])
+    columns = []
+    for x0, x1 in sorted(spans):
+        if columns and x0 < columns[-1][1] - 0.01:
+            columns[-1][1] = max(columns[-1][1], x1)
+        else:
+            columns.append([x0, x1])
+    if not columns:
+        return [[0.0, 1.0]]
+    # the cuts half-way between columns; the outer edges at the figure's
+    cuts = [0.0] + [(a[1] + b[0]) / 2 for a, b in zip(columns, columns[1:])] + [1.0]
+    return [[round(float(cuts[i]), 4), round(float(cuts[i + 1]), 4)] for i in range(len(columns))]
+
+
 def _render_chunk(name, grid, indices, folder, fmt):
     """Worker: render frames ``indices`` of the explorer of ``name`` into ``folder``.
 
-    Returns ``[(index, message, readout, status), ...]``.
+    Returns ``([(index, message, readout, status), ...], panels)`` (:func:`_figure_panels`
+    of the first frame).
     """
     app = _make_app(name)
     axes = explorer_axes(ExplorerSpec(name, grid), app.controls)
     out = []
+    panels = None
     for index in indices:
         data = render_frame(app, grid_values(axes, index), fmt)
         (Path(folder) / frame_name(index, fmt)).write_bytes(data)
+        if panels is None:
+            panels = _figure_panels(app.figure)
         message = " ".join(app.message_text.get_text().split())
         out.append((index, message, app._painter.info.get_text(), app.result.status))
-    return out
+    return out, panels
 
 
 def _chunks(n, size):
@@ -550,7 +593,8 @@ def build_explorer(spec, folder, fmt=FRAME_FORMAT, executor=None, chunk=60):
 
 def _write_manifest(spec, folder, fmt, axes, controls, parts):
     n = frame_count(axes)
-    rows = sorted(r for part in parts for r in part)
+    rows = sorted(r for part, _ in parts for r in part)
+    panels = next((p for _, p in parts if p), [[0.0, 1.0]])
     texts: list[str] = []
     where: dict[str, int] = {}
 
@@ -579,6 +623,7 @@ def _write_manifest(spec, folder, fmt, axes, controls, parts):
             for a in axes
         ],
         "fixed": fixed_controls(spec, controls),
+        "panels": panels,
         "texts": texts,
         "messages": [text_id(r[1]) for r in rows],
         "readouts": [text_id(r[2]) for r in rows],

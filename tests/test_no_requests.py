@@ -1,0 +1,120 @@
+"""No request out: every page of the built book and every notebook in JupyterLab (issue 21).
+
+* the book: every built page opened from ``file://`` in headless Chromium; every request is
+  recorded and any that is not a file of the book (or a ``data:``/``blob:`` URL) is aborted
+  and fails the test;
+* JupyterLab: a server on 127.0.0.1 (``tests/lab_helpers.py``) with a copy of
+  ``notebooks/*.ipynb``; each notebook is opened (its saved outputs rendered: figures,
+  animations, HTML) and every request not to that server fails the test. Opening 14-07 used
+  to load matplotlib's Font Awesome stylesheet from a CDN (``to_jshtml``): the library's
+  animations no longer link it (``tractorlib/animation.py``).
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+import pytest
+from a11y_helpers import book_pages, open_ready
+from book_helpers import HTML, book_is_stale, build_book, open_browser
+from lab_helpers import LabServer
+
+pytestmark = pytest.mark.browser
+
+ROOT = Path(__file__).resolve().parent.parent
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+
+
+@pytest.fixture(scope="module")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        chromium = open_browser(playwright)
+        yield chromium
+        chromium.close()
+
+
+@pytest.mark.book
+def test_no_book_page_requests_anything_outside(browser):
+    if book_is_stale() and not os.environ.get("TRACTORLIB_BOOK_AS_IS"):
+        result = build_book()
+        assert result.returncode == 0, "\n".join((result.stdout + result.stderr).splitlines()[-60:])
+    pages = book_pages(HTML)
+    assert len(pages) > 50
+    outside = {}
+    for path in pages:
+        with open_ready(browser, path, HTML) as (_page, visit):
+            pass
+        if visit.outside:
+            outside[str(path.relative_to(HTML))] = visit.outside
+    assert not outside, outside
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    root = tmp_path_factory.mktemp("lab-root")
+    for nb in NOTEBOOKS:
+        shutil.copy(nb, root / nb.name)
+    server = LabServer(root, tmp_path_factory.mktemp("lab-work"))
+    server.start()
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+#: The notebook is open and its saved outputs are in the page, images loaded.
+NOTEBOOK_SHOWN = r"""async (name) => {
+  const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;
+  if (!w || !w.context || w.context.path !== name || !w.content || !w.content.isVisible) return false;
+  if (!w.context.isReady) return false;
+  const cells = w.content.widgets;
+  if (!cells.length || !w.node.querySelector('.jp-Cell')) return false;
+  const imgs = Array.from(w.node.querySelectorAll('.jp-OutputArea img'));
+  return imgs.every(i => i.complete);
+}"""
+
+
+def test_no_notebook_in_jupyterlab_requests_anything_outside(lab, browser):
+    assert len(NOTEBOOKS) >= 13
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    outside: dict[str, list[str]] = {}
+    current = ["(start)"]
+
+    def route(r):
+        url = r.request.url
+        if url.startswith(lab.url + "/") or url.startswith(("data:", "blob:")):
+            r.continue_()
+        else:
+            outside.setdefault(current[0], []).append(url)
+            r.abort()
+
+    context.route("**/*", route)
+    page = context.new_page()
+    page.set_default_timeout(180_000)
+    try:
+        for nb in NOTEBOOKS:
+            current[0] = nb.name
+            page.goto(lab.lab_url(nb.name), wait_until="load")
+            page.wait_for_function(NOTEBOOK_SHOWN, arg=nb.name)
+            # a kernel-choice dialog appears only if the notebook's kernel is unknown
+            dialog = page.locator(".jp-Dialog .jp-mod-accept")
+            if dialog.count():
+                dialog.first.click()
+            # scroll through the notebook so that every output is attached and rendered
+            page.evaluate("""async () => {
+                const w = window.jupyterapp.shell.currentWidget;
+                const cells = w.content.widgets;
+                for (let i = 0; i < cells.length; i++) {
+                  w.content.activeCellIndex = i;
+                  w.content.scrollToItem(i);
+                  await new Promise(r => requestAnimationFrame(() => r()));
+                }
+              }""")
+            page.wait_for_function(NOTEBOOK_SHOWN, arg=nb.name)
+    finally:
+        context.close()
+    assert not outside, outside
