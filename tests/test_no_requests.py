@@ -7,7 +7,7 @@
   ``notebooks/*.ipynb``; each notebook is opened (its saved outputs rendered: figures,
   animations, HTML) and every request not to that server fails the test. Opening 14-07 used
   to load matplotlib's Font Awesome stylesheet from a CDN (``to_jshtml``): the library's
-  animations no longer link it (``tractorlib/animation.py``).
+  animations no longer link it (``tractorlib/drawing/animation.py``).
 """
 
 from __future__ import annotations

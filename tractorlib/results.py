@@ -120,8 +120,8 @@ STATUS = {
         EngineTorqueLimitError,
     ),
     "stall": (
-        "the engine gives the torque needed only below its lowest running speed "
-        "(EngineCurve.lowest_speed): at full throttle it lugs down and stalls (eq. 14.23)",
+        "the engine gives the torque needed only below its lowest running speed: at full "
+        "throttle it lugs down and stalls (eq. 14.23)",
         EngineStallError,
     ),
     "immobile": (
@@ -156,7 +156,7 @@ STATUS = {
         PhysicalLimitError,
     ),
     "overload": (
-        "a tyre would carry more than its rated load (tractor.front/rear.tire.rated_load)",
+        "a tyre would carry more than its rated load (the tyre maker's limit)",
         PhysicalLimitError,
     ),
     "infeasible": (

@@ -126,14 +126,17 @@ def draw_mode_shape(ax, tractor, bounce, pitch, amplitude=0.15, label=None):
         xn = tractor.cg_ahead + bounce / pitch
         yn = tractor.r_r + tractor.cg_height
         ax.plot([xn], [yn], "v", color="C3", ms=8, zorder=9)
-        ax.annotate(
+        ax.annotate(  # above the body, with a leader line down to the marker
             "node",
             (xn, yn),
-            (0, 8),
+            (0, 34),
             textcoords="offset points",
             color="C3",
             ha="center",
             fontsize=8,
+            arrowprops=dict(arrowstyle="-", color="C3", lw=0.8, shrinkA=1, shrinkB=5),
+            bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.85),
+            zorder=10,
         )
     if label:
         ax.set_title(label, fontsize=10)

@@ -110,7 +110,7 @@ def plan_view_tipping(
         ax.annotate(
             f"{name}: A = {A:.3f} m",
             (x, y),
-            (10, 10 + 14 * k),
+            (10, -8 - 14 * k),  # below the CG: the tipping axis runs above it
             textcoords="offset points",
             color=col,
             fontsize=9,

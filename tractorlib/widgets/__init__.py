@@ -18,7 +18,8 @@ Each app has three parts, in two modules: the pure logic in
     ``ipywidgets.Image`` with a PNG rendered from a matplotlib Agg figure. A
     :class:`Painter` draws the figure once; every slider change calls ``compute_<app>``,
     moves the artists (``set_data``/``set_xy``/``set_text``) and re-renders the PNG.
-    Impossible states are written ON the figure in red (``app.message_text``). This works
+    Impossible states are said once, in red words above the figure (``app.message``),
+    never drawn over the data. This works
     the same in JupyterLab, under nbval and in a headless browser, without
     ``%matplotlib widget``.
 ``static_<app>(tractor=None) -> Figure``

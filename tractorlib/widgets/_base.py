@@ -162,7 +162,9 @@ class App(_w.VBox if _w is not None else object):
     image : ipywidgets.Image -- the rendered PNG (``image.value`` are its bytes)
     readout : ipywidgets.HTML -- the main numbers as text below the figure
     figure : matplotlib.figure.Figure -- drawn once, updated in place
-    message_text : matplotlib Text -- the on-figure message (empty when all is well)
+    message : ipywidgets.HTML -- the message (what went wrong, which bound), shown once
+        above the figure; empty when all is well
+    message_text : matplotlib Text -- the same message as an (invisible) figure text
     result : AppResult -- the last ``compute_<app>`` result
     timings : list of float -- seconds per update (callback plus redraw)
     live : bool -- slider changes are coalesced in a background thread (True in a Jupyter
@@ -194,13 +196,18 @@ class App(_w.VBox if _w is not None else object):
         painter.setup(self.figure)
         self.figure.canvas.draw()  # fix the constrained layout once
         self.figure.set_layout_engine("none")
+        # the message is shown once, as text above the figure (self.message), never drawn
+        # over the data; message_text keeps it for the explorer and the tests
         self.message_text = self.figure.text(0.5, 0.985, "", **_MSG_KW)
+        self.message_text.set_visible(False)
         self._background = None
         self._palette = None  # the PNG palette of the last frame (see encode_png)
         self.image = _w.Image(format="png", layout=_w.Layout(max_width="100%"))
         self.image.add_class("tractorlib-figure")
         self.readout = _w.HTML()
         self.readout.add_class("tractorlib-readout")
+        self.message = _w.HTML()
+        self.message.add_class("tractorlib-message")
         self.timings = []
         self.result = None
         self._hold = False
@@ -216,7 +223,7 @@ class App(_w.VBox if _w is not None else object):
         box = _w.Box(
             list(controls.values()), layout=_w.Layout(display="flex", flex_flow="row wrap")
         )
-        super().__init__([box, self.image, self.readout])
+        super().__init__([box, self.message, self.image, self.readout])
         self.add_class(f"tractorlib-app-{name}")
         self.update()
 
@@ -365,6 +372,12 @@ class App(_w.VBox if _w is not None else object):
         except (InputError, PhysicalLimitError, ValueError) as err:  # pragma: no cover
             msg += f" (drawing: {err})"
         self.message_text.set_text(_wrap(msg))
+        self.message.value = (
+            "<div role='status' style='color:#b00000; font-weight:600; margin:2px 8px'>"
+            f"\u26a0 {html.escape(msg)}</div>"
+            if msg
+            else ""
+        )
         self.image.value = self._render()
         text = self._painter.info.get_text()
         self.readout.value = (

@@ -47,7 +47,7 @@ class _BallastPainter(Painter):
         ax.set_xlim(0, _REAR_SWEEP[-1])
         ax.set_ylim(0.6, 0.9)
         ax.set_xlabel("rear-wheel ballast (kg)")
-        ax.set_ylabel("tractive efficiency")
+        ax.set_ylabel("tractive efficiency (-)")
         ax.grid(alpha=0.3)
         (self.sl,) = ax2.plot([], [], "C3-", label="rear slip (%)")
         (self.sh,) = ax2.plot([], [], "C0-", label="front share under pull (%)")
@@ -56,9 +56,11 @@ class _BallastPainter(Painter):
         ax2.set_xlim(0, _REAR_SWEEP[-1])
         ax2.set_ylim(0, 60)
         ax2.set_xlabel("rear-wheel ballast (kg)")
+        ax2.set_ylabel("slip, front share (%)")
         ax2.legend(loc="upper right", fontsize=8)
         ax2.grid(alpha=0.3)
-        self.title = ax.set_title("", fontsize=10)
+        # the title of both panels, laid out at its longest (the layout is fixed once)
+        self.title = fig.suptitle("front weights 2000 kg, pull 100 kN", fontsize=10)
 
     def draw(self, r):
         if isinstance(r, AppError) or r.rear_sweep is None:
@@ -79,8 +81,9 @@ class _BallastPainter(Painter):
                 f"speed {r.travel_speed * 3.6:.2f} km/h\n"
                 f"front share {r.front_share * 100:.0f} % (rest {r.front_share_static * 100:.0f} %)"
                 f"  tyres {r.front_load_ratio * 100:.0f} / {r.rear_load_ratio * 100:.0f} % rated\n"
-                f"14.21 pull ratio {r.stability_ratio:.2f}  14.29 {r.critical_pitch_rate:.2f} rad/s"
-                f"  14.53 {r.overturn_speed:.2f} m/s  ride {r.f1:.2f}/{r.f2:.2f} Hz"
+                f"front-lift pull ratio {r.stability_ratio:.2f}  "
+                f"critical pitch rate {r.critical_pitch_rate:.2f} rad/s  "
+                f"overturn speed {r.overturn_speed:.2f} m/s  ride {r.f1:.2f}/{r.f2:.2f} Hz"
             )
         else:
             self.info.set_text("")

@@ -100,7 +100,7 @@ class _Still(matplotlib.artist.Artist):
 
 
 class _Note(matplotlib.artist.Artist):
-    """The limits note low on the left of the curves: lines of words around a number.
+    """The limits note high on the left of the curves: lines of words around a number.
 
     It reads as the one multi-line text it stands for (left-aligned, the block's bottom
     at ``xy`` in axes coordinates, matplotlib's line spacing), but each line is drawn in
@@ -212,10 +212,11 @@ class _DrawbarPainter(Painter):
         (self.pr,) = ax.plot([], [], "C0o")
         self.span = ax.axvspan(160, 170, color="C3", alpha=0.12)
         self.low = ax.axvspan(-2, -1, color="C4", alpha=0.12)
-        # the limits note sits low on the left, clear of the message box at the top
-        self.lim = _Note(ax, (0.02, 0.03), fontsize=9)
+        # the limits note sits high on the left, above the reaction curves (which start
+        # stay below about 130 kN); the message is shown above the figure, not on it
+        self.lim = _Note(ax, (0.02, 0.86), fontsize=9)
         ax.set_xlim(0, _DRAWBAR_GRID[-1] / kN)
-        ax.set_ylim(0, 130)
+        ax.set_ylim(0, 160)  # headroom: the limits note stays above the curves
         ax.set_xlabel("drawbar pull P cos(alpha) (kN)")
         ax.set_ylabel("axle reaction (kN)")
         ax.legend(loc="lower right", fontsize=8)
@@ -276,6 +277,13 @@ class _DrawbarPainter(Painter):
         if self.arrows is None:
             self.arrows = _ForceArrows(ax2, list(forces), 9, math_labels=False, bare=True)
         self.arrows.update(t, mags, r.drawbar_angle, r.slope, _ARROW_SCALE, self.sketch, False)
+        # R_r's label beside the middle of its arrow: at the head it sat on the drawbar line
+        label = self.arrows.artists["R_r"][1]
+        if label.get_visible():  # the arrow starts at the rear contact, along the normal
+            half = 0.5 * abs(r.R_r) * _ARROW_SCALE
+            label.set_position((-half * math.sin(r.slope) + 0.08, half * math.cos(r.slope)))
+            label.set_verticalalignment("center")
+            label.set_horizontalalignment("left")
         lines = [
             f"R_f  {_num(r.R_f)}   (no pull {_num(r.R_f0, fmt='.1f')})",
             f"R_r  {_num(r.R_r)}   (no pull {_num(r.R_r0, fmt='.1f')})",

@@ -72,7 +72,7 @@ class _OpPainter(Painter):
         ax2.set_xlim(0, _OP_SWEEP[-1] / kN)
         ax2.set_ylim(0, 1)
         ax2.set_xlabel("drawbar pull (kN)")
-        ax2.set_ylabel("efficiency")
+        ax2.set_ylabel("efficiency (-)")
         ax2.legend(loc="lower right", fontsize=8)
         ax2.grid(alpha=0.3)
         self.title = ax.set_title("gear 1", fontsize=10)

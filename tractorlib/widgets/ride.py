@@ -50,7 +50,7 @@ class _RidePainter(Painter):
         ax.set_yscale("log")
         ax.set_ylim(0.01, 30)
         ax.set_xlabel("frequency (Hz)")
-        ax.set_ylabel("response amplitude")
+        ax.set_ylabel("response amplitude (per m of wave)")
         ax.legend(fontsize=7.5, loc="upper right")
         ax.grid(alpha=0.3)
         ax2 = self.ax2

@@ -184,9 +184,12 @@ def compute_ballast(
             f"front tyres {values['front_load_ratio'] * 100:.0f} %, rear "
             f"{values['rear_load_ratio'] * 100:.0f} % of rated load"
         ),
-        "traction": f"pull {drawbar_pull / kN:.0f} kN: add ballast or shift down",
-        "torque": f"gear {gear} cannot pull {drawbar_pull / kN:.0f} kN",
-        "stall": f"gear {gear} stalls the engine at {drawbar_pull / kN:.0f} kN: shift down",
+        "traction": f"pull {drawbar_pull / kN:.0f} kN: add ballast or pull less",
+        "torque": f"gear {gear} (fixed here) cannot pull {drawbar_pull / kN:.0f} kN: pull less",
+        "stall": (
+            f"gear {gear} stalls the engine at {drawbar_pull / kN:.0f} kN (the gear is fixed "
+            "in this app): pull less"
+        ),
         "front_lift": "the front axle is unloaded",
     }.get(status, "")
     swept = _sweep(t, front_mass, duty) if sweep else {}

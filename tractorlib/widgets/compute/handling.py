@@ -259,11 +259,14 @@ def compute_handling(
         context = f"above the critical speed u_c = {critical:.2f} m/s"
     elif u > u_s:
         status = "overturn"
-        context = "this steady turn tips the tractor sideways (faster than 14.9's u_s)"
+        context = (
+            "this steady turn tips the tractor sideways (faster than the overturn speed of 14.9)"
+        )
     elif abs(a_y) > LINEAR_LIMIT:
         status = "nonlinear"
         context = (
-            f"beyond the linear bicycle model (a_y above 0.3 g = {LINEAR_LIMIT:.2f} m/s^2): "
+            f"beyond the linear bicycle model (lateral acceleration above 0.3 g = "
+            f"{LINEAR_LIMIT:.2f} m/s\u00b2): "
             "indicative only"
         )
     else:

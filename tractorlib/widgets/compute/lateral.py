@@ -11,7 +11,7 @@ Examples
 --------
 >>> from tractorlib.widgets.compute.lateral import compute_lateral_overturn
 >>> print(compute_lateral_overturn(6.2, 7.0, loader=True).message)
-the chassis passes its point of static instability and overturns; speed 6.20 m/s is above u_s = 6.05 m/s for R = 7.0 m with the loader raised
+the chassis passes its point of static instability and overturns; speed 6.20 m/s is above the overturn speed 6.05 m/s of a 7.0 m turn with the loader raised: slow down or turn wider
 """
 
 from __future__ import annotations
@@ -162,8 +162,10 @@ def compute_lateral_overturn(
     context = (
         ""
         if status == "ok"
-        else f"speed {u:.2f} m/s is above u_s = {us:.2f} m/s for R = {turn_radius:.1f} m"
+        else f"speed {u:.2f} m/s is above the overturn speed {us:.2f} m/s of a "
+        f"{turn_radius:.1f} m turn"
         + (" with the loader raised" if loader else "")
+        + ": slow down or turn wider"
     )
     return LateralOverturnAppResult(
         **common,

@@ -222,7 +222,7 @@ def compute_lead(
         status = "windup"
         context = f"{pc / 1e3:.1f} kW at lead {lead * 100:+.1f} %: less lead or more pull"
     elif status != "ok":
-        context = f"pull {pull / kN:.0f} kN in gear {gear}"
+        context = f"pull {pull / kN:.0f} kN in gear {gear} (fixed here): pull less"
     if not sweep:
         swept, rec = {}, None
     return LeadResult(
