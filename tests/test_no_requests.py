@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -55,27 +57,59 @@ def test_no_book_page_requests_anything_outside(browser):
 
 @pytest.fixture(scope="module")
 def lab(tmp_path_factory):
+    """JupyterLab on copies of the notebooks, each *trusted* (signed in a data folder of the
+    test's own), so that their saved HTML outputs render as after a run: an untrusted
+    notebook's HTML is sanitized, which would hide a stylesheet link of an animation."""
     root = tmp_path_factory.mktemp("lab-root")
+    data = tmp_path_factory.mktemp("lab-data")
     for nb in NOTEBOOKS:
         shutil.copy(nb, root / nb.name)
-    server = LabServer(root, tmp_path_factory.mktemp("lab-work"))
-    server.start()
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("JUPYTER_DATA_DIR", str(data))
+        subprocess.run(
+            [sys.executable, "-m", "jupyter", "trust", *sorted(str(p) for p in root.iterdir())],
+            check=True,
+            capture_output=True,
+        )
+        server = LabServer(root, tmp_path_factory.mktemp("lab-work"))
+        server.start()
     try:
         yield server
     finally:
         server.stop()
 
 
+#: The notebook panel of ``name`` among JupyterLab's main-area widgets (or null).
+PANEL = """(name) => { const app = window.jupyterapp; if (!app) return null;
+  for (const w of app.shell.widgets('main')) {
+    if (w.context && w.context.path === name) return w; }
+  return null; }"""
+
 #: The notebook is open and its saved outputs are in the page, images loaded.
-NOTEBOOK_SHOWN = r"""async (name) => {
-  const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;
-  if (!w || !w.context || w.context.path !== name || !w.content || !w.content.isVisible) return false;
-  if (!w.context.isReady) return false;
-  const cells = w.content.widgets;
-  if (!cells.length || !w.node.querySelector('.jp-Cell')) return false;
-  const imgs = Array.from(w.node.querySelectorAll('.jp-OutputArea img'));
-  return imgs.every(i => i.complete);
+NOTEBOOK_SHOWN = (
+    """(name) => { const w = ("""
+    + PANEL
+    + """)(name);
+  if (!w || !w.context.isReady || !w.content || !w.content.widgets.length) return false;
+  if (!w.node.querySelector('.jp-Cell')) return false;
+  return Array.from(w.node.querySelectorAll('.jp-OutputArea img')).every(i => i.complete);
 }"""
+)
+
+#: Visit every cell (the notebook attaches the outputs of the cells it shows).
+VISIT_CELLS = (
+    """async (name) => { const w = ("""
+    + PANEL
+    + """)(name);
+  const cells = w.content.widgets;
+  for (let i = 0; i < cells.length; i++) {
+    w.content.activeCellIndex = i;
+    if (w.content.scrollToItem) await w.content.scrollToItem(i);
+    await new Promise(r => requestAnimationFrame(() => r()));
+  }
+  return cells.length;
+}"""
+)
 
 
 def test_no_notebook_in_jupyterlab_requests_anything_outside(lab, browser):
@@ -104,16 +138,8 @@ def test_no_notebook_in_jupyterlab_requests_anything_outside(lab, browser):
             dialog = page.locator(".jp-Dialog .jp-mod-accept")
             if dialog.count():
                 dialog.first.click()
-            # scroll through the notebook so that every output is attached and rendered
-            page.evaluate("""async () => {
-                const w = window.jupyterapp.shell.currentWidget;
-                const cells = w.content.widgets;
-                for (let i = 0; i < cells.length; i++) {
-                  w.content.activeCellIndex = i;
-                  w.content.scrollToItem(i);
-                  await new Promise(r => requestAnimationFrame(() => r()));
-                }
-              }""")
+            # go through the notebook so that every output is attached and rendered
+            assert page.evaluate(VISIT_CELLS, nb.name) > 0
             page.wait_for_function(NOTEBOOK_SHOWN, arg=nb.name)
     finally:
         context.close()
