@@ -52,23 +52,38 @@
     var panels = m.panels && m.panels.length > 1 ? m.panels : null;
     if (panelBox && panels) {
       panels.forEach(function (p) {
-        var w = p[1] - p[0];
         var box = document.createElement("div");
         box.className = "tl-explorer-panel";
+        box.tabIndex = 0;  // a panel wider than the screen scrolls, also by keyboard
         var im = document.createElement("img");
         im.alt = "";
-        im.style.width = (100 / w).toFixed(3) + "%";
-        im.style.marginLeft = (-100 * p[0] / w).toFixed(3) + "%";
         box.appendChild(im);
         panelBox.appendChild(box);
         panelImgs.push(im);
+      });
+    }
+    // each panel as wide as the screen, or wider (then it scrolls sideways) so that the
+    // figure's smallest text is about 10 CSS px
+    function sizePanels() {
+      var full = img.naturalWidth;
+      if (!full || !panelImgs.length) return;
+      var small = m.min_text_px || 10;
+      panels.forEach(function (p, k) {
+        var box = panelImgs[k].parentElement;
+        var fit = box.clientWidth / ((p[1] - p[0]) * full);
+        var scale = Math.max(fit, 10 / small);
+        panelImgs[k].style.width = (full * scale).toFixed(1) + "px";
+        panelImgs[k].style.marginLeft = (-p[0] * full * scale).toFixed(1) + "px";
+        panelImgs[k].style.marginRight = (-(1 - p[1]) * full * scale).toFixed(1) + "px";
       });
     }
     function layout() {
       var on = !!(panels && narrow && narrow.matches);
       root.classList.toggle("tl-narrow", on);
       if (panelBox) panelBox.hidden = !on;
+      if (on) sizePanels();
     }
+    img.addEventListener("load", function () { if (root.classList.contains("tl-narrow")) sizePanels(); });
     layout();
     if (narrow) {
       if (narrow.addEventListener) narrow.addEventListener("change", layout);

@@ -60,7 +60,10 @@ class _BallastPainter(Painter):
         ax2.legend(loc="upper right", fontsize=8)
         ax2.grid(alpha=0.3)
         # the title of both panels, laid out at its longest (the layout is fixed once)
-        self.title = fig.suptitle("front weights 2000 kg, pull 100 kN", fontsize=10)
+        # (over the left panel: a phone shows the panels apart)
+        self.title = fig.suptitle(
+            "front weights 2000 kg, pull 100 kN", fontsize=10, x=0.02, ha="left"
+        )
 
     def draw(self, r):
         if isinstance(r, AppError) or r.rear_sweep is None:

@@ -198,6 +198,7 @@ _DIGIT = re.compile(r"[0-9]")
 class _DrawbarPainter(Painter):
     def dynamic_artists(self):
         arts = [self.lf, self.lr, self.now, self.pf, self.pr, self.span, self.low, self.lim]
+        arts += [self.legend]  # drawn after (over) the moving pull line: never crossed
         arts += [self.still] if self.still is not None else []
         arts += self.arrows.all_artists() if self.arrows is not None else []
         return arts
@@ -219,7 +220,7 @@ class _DrawbarPainter(Painter):
         ax.set_ylim(0, 160)  # headroom: the limits note stays above the curves
         ax.set_xlabel("drawbar pull P cos(alpha) (kN)")
         ax.set_ylabel("axle reaction (kN)")
-        ax.legend(loc="lower right", fontsize=8)
+        self.legend = ax.legend(loc="lower right", fontsize=8, framealpha=1.0)
         ax.grid(alpha=0.3)
         self.sketch = None
         self.still = None  # the sketch's artists as one, kept as pixels while it stands

@@ -541,7 +541,9 @@ def start_explorer(spec, folder, fmt=FRAME_FORMAT, executor=None, chunk=60):
     chunk = v.integer("chunk", chunk, 1, MAX_FRAMES)
     if not isinstance(folder, (str, os.PathLike)):
         raise InputError("folder", f"a {type(folder).__name__}", "a path (str or Path)")
-    controls = _make_app(spec.app).controls
+    first = _make_app(spec.app)
+    controls = first.controls
+    small = _smallest_text_px(first.figure)
     axes = explorer_axes(spec, controls)
     n = frame_count(axes)
     if n > MAX_FRAMES:
@@ -556,7 +558,7 @@ def start_explorer(spec, folder, fmt=FRAME_FORMAT, executor=None, chunk=60):
             parts = [_render_chunk(*a) for a in args]
         else:
             parts = [f.result() for f in futures]
-        return _write_manifest(spec, folder, fmt, axes, controls, parts)
+        return _write_manifest(spec, folder, fmt, axes, controls, parts, small)
 
     return finish
 
@@ -591,7 +593,20 @@ def build_explorer(spec, folder, fmt=FRAME_FORMAT, executor=None, chunk=60):
     return start_explorer(spec, folder, fmt, executor, chunk)()
 
 
-def _write_manifest(spec, folder, fmt, axes, controls, parts):
+def _smallest_text_px(fig):
+    """Height, in frame pixels, of the smallest visible text of a drawn app figure (the
+    book's explorer shows a phone's panels large enough for it to be about 10 CSS px)."""
+    from matplotlib.text import Text
+
+    sizes = [
+        t.get_fontsize() * fig.dpi / 72.0
+        for t in fig.findobj(Text)
+        if t.get_visible() and t.get_text().strip()
+    ]
+    return round(min(sizes), 2) if sizes else 10.0
+
+
+def _write_manifest(spec, folder, fmt, axes, controls, parts, small=10.0):
     n = frame_count(axes)
     rows = sorted(r for part, _ in parts for r in part)
     panels = next((p for _, p in parts if p), [[0.0, 1.0]])
@@ -624,6 +639,7 @@ def _write_manifest(spec, folder, fmt, axes, controls, parts):
         ],
         "fixed": fixed_controls(spec, controls),
         "panels": panels,
+        "min_text_px": small,
         "texts": texts,
         "messages": [text_id(r[1]) for r in rows],
         "readouts": [text_id(r[2]) for r in rows],
