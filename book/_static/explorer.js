@@ -203,8 +203,14 @@
       text.split("\n").forEach(function (line) {
         var row = document.createElement("span");
         row.className = "tl-readout-line";
+        var items = [];
         line.trim().split(/\s{2,}/).forEach(function (item) {
-          if (!item) return;
+          // a name without a number ("a_y") stays with the value after it
+          var last = items[items.length - 1];
+          if (last !== undefined && !/\d/.test(last)) items[items.length - 1] = last + " " + item;
+          else if (item) items.push(item);
+        });
+        items.forEach(function (item) {
           var cell = document.createElement("span");
           cell.className = "tl-readout-value";
           cell.textContent = item.replace(/ /g, "\u00a0");
