@@ -676,7 +676,8 @@ def fix_page_html(text: str) -> str:
     * every navigation toggle (``<summary>`` with an icon only) gets a visually hidden name,
       "subsections of <page>";
     * the bibliography's entries (docutils ``role="doc-biblioentry"``, a role deprecated in
-      DPUB-ARIA 1.1) become the ``listitem`` children that their ``role="list"`` needs.
+      DPUB-ARIA 1.1) become the ``listitem`` children that their ``role="list"`` needs;
+    * the module index's toggle images (alt text "-") say what they do.
 
     Applying it twice changes nothing.
 
@@ -693,11 +694,14 @@ def fix_page_html(text: str) -> str:
         label = html.escape(f"Show the subsections of {_strip_tags(m.group('text'))}")
         return f'{m.group(1)}<span class="tl-sr-only">{label}</span>{m.group("toggle")}'
 
-    if "tl-sr-only" in text:  # fixed already
-        return text
-    text = _NAV_TOGGLE.sub(name, text)
-    text = _BARE_TOGGLE.sub(
-        r'<summary><span class="tl-sr-only">Show the subsections</span>\1', text
+    if "tl-sr-only" not in text:  # not fixed already
+        text = _NAV_TOGGLE.sub(name, text)
+        text = _BARE_TOGGLE.sub(
+            r'<summary><span class="tl-sr-only">Show the subsections</span>\1', text
+        )
+    # the module index's collapse toggles are images with the alt text "-"
+    text = re.sub(
+        r'(<img [^>]*class="toggler"[^>]*)alt="-"', r'\1alt="Show or hide the submodules"', text
     )
     return text.replace('role="doc-biblioentry"', 'role="listitem"')
 

@@ -77,11 +77,38 @@ def describe_figure(fig) -> str:
 
 
 def install() -> None:
-    """Make the inline backend put the description into each figure's output metadata."""
+    """Make the inline backend put the description into each figure's output metadata:
+    for figures it shows (``plt.show``, the end of a cell) and for figures displayed as
+    values (``display(fig)``, a figure as a cell's last expression: IPython's PNG formatter,
+    which may return ``(data, metadata)``)."""
     try:
+        from IPython.core import pylabtools
         from matplotlib_inline import backend_inline
     except ImportError:  # no inline backend: nothing to describe
         return
+
+    def described(printer):
+        def print_figure(fig, *args, **kwargs):
+            data = printer(fig, *args, **kwargs)
+            if data is None or isinstance(data, tuple):
+                return data
+            try:
+                return data, {"alt": describe_figure(fig)}
+            except Exception:  # a figure we cannot read: the image as it was
+                return data
+
+        return print_figure
+
+    # for formatters registered from now on, and for the one registered already
+    pylabtools.print_figure = described(pylabtools.print_figure)
+    try:
+        from IPython import get_ipython
+        from matplotlib.figure import Figure
+
+        png = get_ipython().display_formatter.formatters["image/png"]
+        png.for_type(Figure, described(png.lookup_by_type(Figure)))
+    except (AttributeError, KeyError, ImportError):  # no kernel, or no figure formatter yet
+        pass
     original = backend_inline._fetch_figure_metadata
 
     def with_alt(fig):
