@@ -203,17 +203,24 @@
       text.split("\n").forEach(function (line) {
         var row = document.createElement("span");
         row.className = "tl-readout-line";
-        var items = [];
+        var items = [];  // [name or "", value]
+        var name = "";
         line.trim().split(/\s{2,}/).forEach(function (item) {
-          // a name without a number ("a_y") stays with the value after it
-          var last = items[items.length - 1];
-          if (last !== undefined && !/\d/.test(last)) items[items.length - 1] = last + " " + item;
-          else if (item) items.push(item);
+          // a name without a number ("front wheels lift at pull") goes with the value after it
+          if (!/\d/.test(item)) name = name ? name + " " + item : item;
+          else { items.push([name, item]); name = ""; }
         });
-        items.forEach(function (item) {
+        if (name) items.push([name, ""]);
+        items.forEach(function (it) {
           var cell = document.createElement("span");
-          cell.className = "tl-readout-value";
-          cell.textContent = item.replace(/ /g, "\u00a0");
+          cell.className = "tl-readout-item";
+          if (it[0]) cell.appendChild(document.createTextNode(it[0] + " "));
+          if (it[1]) {
+            var value = document.createElement("span");
+            value.className = "tl-readout-value";  // never broken inside
+            value.textContent = it[1].replace(/ /g, "\u00a0");
+            cell.appendChild(value);
+          }
           row.appendChild(cell);
           row.appendChild(document.createTextNode(" "));
         });
