@@ -1,4 +1,4 @@
-"""Helpers of the book's accessibility, request and search tests (issue 21).
+"""Helpers of the book's accessibility, request and search tests.
 
 * :func:`book_pages` lists every built page;
 * :func:`open_ready` opens one with every request outside the book aborted and recorded,

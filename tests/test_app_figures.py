@@ -1,4 +1,4 @@
-"""Every app's figure is readable at its smallest, middle and largest settings (issue 21).
+"""Every app's figure is readable at its smallest, middle and largest settings.
 
 For every app of :data:`tractorlib.widgets.APPS`, with all sliders at their minimum, all at
 their middle, all at their maximum, and each slider alone at its minimum and maximum (the

@@ -1,4 +1,4 @@
-"""WCAG 2.1 AA on every page of the built book (issue 21).
+"""WCAG 2.1 AA on every page of the built book.
 
 * axe-core (bundled by ``axe-playwright-python``) with the WCAG 2.0/2.1 A and AA rules over
   every built page in Debian's headless Chromium, network cut: zero violations; the explorer

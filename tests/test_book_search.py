@@ -1,4 +1,4 @@
-"""The book's offline search (issue 21): an equation number finds the section that defines
+"""The book's offline search: an equation number finds the section that defines
 the equation first, and result snippets are plain text (no TeX commands).
 
 The page that defines an equation is found from the notebook sources (the notebook whose

@@ -1,4 +1,4 @@
-"""The explorers on a phone (375 x 812) and on a desktop (issue 21).
+"""The explorers on a phone (375 x 812) and on a desktop.
 
 For every explorer of the book, in headless Chromium (network cut):
 

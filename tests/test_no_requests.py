@@ -1,4 +1,4 @@
-"""No request out: every page of the built book and every notebook in JupyterLab (issue 21).
+"""No request out: every page of the built book and every notebook in JupyterLab.
 
 * the book: every built page opened from ``file://`` in headless Chromium; every request is
   recorded and any that is not a file of the book (or a ``data:``/``blob:`` URL) is aborted

@@ -243,14 +243,15 @@ def _problem_list(problems):
 
 
 def written_cells(nb, problems):
-    """Add a written-answer cell for each question of :data:`~tractorlib.homework.
-    gradebook.WRITTEN_QUESTIONS` in ``problems`` (after the problem's last answer cell);
-    returns ``nb``. ``grade`` collects what the student writes there.
+    """Add a written-answer cell for each question of
+    :data:`~tractorlib.homework.gradebook.WRITTEN_QUESTIONS` in ``problems`` (after the
+    problem's last answer cell); returns ``nb``. ``grade`` collects what the student
+    writes there.
 
     Parameters
     ----------
-    nb : nbformat.NotebookNode -- a notebook of :func:`~tractorlib.homework.notebook.
-        student_notebook` (or the instructor's)
+    nb : nbformat.NotebookNode -- a notebook of
+        :func:`~tractorlib.homework.notebook.student_notebook` (or the instructor's)
     problems : list of str -- its problems
 
     >>> nb = written_cells(student_notebook("alice", "hw", "14.7"), ["14.7"])
