@@ -175,7 +175,7 @@ EXCLUDED = {
             "tractorlib.results.TyreDeflectionError",
         ]
     },
-    "tractorlib.traction.DeflectionLaw": "a typing Protocol (the interface of a deflection "
+    "tractorlib.deflection_law.DeflectionLaw": "a typing Protocol (the interface of a deflection "
     "law), not constructible",
     "tractorlib.widgets._base.App": "built by the *_app factories (covered) from a compute "
     "function and control specs; its public methods are covered on a factory-built app",
@@ -230,9 +230,9 @@ EXCLUDED_METHODS = {
     "tractorlib.widgets._base.Painter.draw": "abstract, as Painter.setup",
     "tractorlib.simulation.Simulation.from_states": "the simulations' constructor from the "
     "integrator's output (a model and its state arrays); covered through every simulation",
-    "tractorlib.traction.DeflectionLaw.deflection": "a Protocol's method (no implementation); "
+    "tractorlib.deflection_law.DeflectionLaw.deflection": "a Protocol's method (no implementation); "
     "covered on PowerLawDeflection and AxleTires",
-    "tractorlib.traction.DeflectionLaw.spring_rate": "as DeflectionLaw.deflection",
+    "tractorlib.deflection_law.DeflectionLaw.spring_rate": "as DeflectionLaw.deflection",
     "tractorlib.traction.AxleTires.traction": "solver helper called inside the 14.20 solver "
     "on validated arrays; covered through solve_forces",
 }
@@ -738,7 +738,7 @@ def _build():
         lambda: fields_of(t().rear.tire.deflection_law),
         provenance="str",
     )
-    pl = "tractorlib.traction.PowerLawDeflection"
+    pl = "tractorlib.deflection_law.PowerLawDeflection"
     law = lambda: t().rear.tire.deflection_law  # noqa: E731
     meth(
         g,

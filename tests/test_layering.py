@@ -36,7 +36,6 @@ ALLOWED = {
     ("integration.py", "integrate", ".planar"): "cycle: planar imports integration",
     ("simulation.py", "Simulation.from_states", ".planar"): "cycle: planar -> integration -> "
     "simulation",
-    ("traction.py", "AxleTires.__init__", ".components"): "cycle: components imports traction",
 }
 
 

@@ -26,9 +26,10 @@ import numpy as np
 
 from . import _validate as v
 from ._summary import _num, _Summary
+from .brixius import coefficients_for
+from .deflection_law import DeflectionLaw, PowerLawDeflection
 from .errors import EngineTorqueLimitError, InputError
 from .results import EngineStallError
-from .traction import DeflectionLaw, PowerLawDeflection, coefficients_for
 
 __all__ = [
     "Tire",
@@ -153,8 +154,8 @@ class Tire(_Summary):
     deflection_law : DeflectionLaw
         The load--deflection relation (the stand-in for Problem 13.3): any object with
         ``deflection(load)`` and ``spring_rate(load)``, see
-        :class:`tractorlib.traction.DeflectionLaw` (the data files give a
-        :class:`~tractorlib.traction.PowerLawDeflection`). At the rated load it must
+        :class:`tractorlib.deflection_law.DeflectionLaw` (the data files give a
+        :class:`~tractorlib.deflection_law.PowerLawDeflection`). At the rated load it must
         deflect the tyre by at least 1 % and less than 100 % of its section height.
     cornering_stiffness : float or None
         N/rad per tyre (sec. 14.8).

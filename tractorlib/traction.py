@@ -37,6 +37,8 @@ otherwise computed: by Newton's method on ``ln(delta)`` versus ``ln(W)``, to ful
 precision, and by a 32-point Gauss--Legendre rule on ``delta(W)``. The library's law is
 :class:`PowerLawDeflection`, :math:`\\delta = \\delta_{ref}(W/W_{ref})^k`, all four in
 closed form; ``data/README.md`` and ``data/TIRE_DEFLECTION.md`` give its provenance.
+Both names are defined in :mod:`tractorlib.deflection_law` (a leaf that
+:mod:`tractorlib.components` imports too) and re-exported here.
 
 A tyre deflected to its section height has its rim on the ground, beyond the mobility
 number's ``1 + 5 delta/h``: :meth:`AxleTires.forces` reports the deflection so that the
@@ -55,8 +57,7 @@ Examples
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import NamedTuple, Protocol, runtime_checkable
+from typing import NamedTuple
 
 import numpy as np
 
@@ -77,6 +78,8 @@ from .brixius import (
     slip_for_gross_traction,
     tractive_efficiency,
 )
+from .components import Axle, Tire
+from .deflection_law import DeflectionLaw, PowerLawDeflection, _finite_result
 from .errors import InputError
 from .results import Result, result, scalar_or_array
 
@@ -99,135 +102,6 @@ __all__ = [
     "traction_ratio_sweep",
     "TireForces",
 ]
-
-
-# --------------------------------------------------------------- load--deflection laws
-@runtime_checkable
-class DeflectionLaw(Protocol):
-    """What a tyre load--deflection law must provide (per tyre; see the module notes).
-
-    ``deflection(load)`` (N -> m) and ``spring_rate(load)`` (N -> N/m, ``dW/d(delta)``),
-    both for loads > 0 and vectorised over arrays. Optional, used when present:
-    ``load_at(deflection)`` (m -> N, the inverse, 0 at zero deflection) and
-    ``energy(deflection)`` (m -> J, ``integral of W d(delta)`` from 0).
-
-    Examples
-    --------
-    >>> class Linear:          # a user's own law, 400 kN/m
-    ...     def deflection(self, load): return np.asarray(load) / 400e3
-    ...     def spring_rate(self, load): return np.full(np.shape(load), 400e3)
-    >>> isinstance(Linear(), DeflectionLaw)
-    True
-    """
-
-    def deflection(self, load): ...
-
-    def spring_rate(self, load): ...
-
-
-@dataclass(frozen=True)
-class PowerLawDeflection:
-    """Tyre load--deflection law :math:`\\delta = \\delta_{ref}\\,(W/W_{ref})^k`.
-
-    Stands in for the Chapter 13 (Problem 13.3) relation, which is not in our source.
-    It implements the whole :class:`DeflectionLaw` protocol in closed form.
-
-    Parameters
-    ----------
-    reference_deflection : float, m -- deflection at the reference load
-    reference_load : float, N
-    exponent : float -- k, 0 < k <= 2
-    provenance : str -- where the constants come from (shown in notebooks)
-
-    Examples
-    --------
-    Rear 18.4R42 tyre of the homework tractor, constants fitted to the printed answers
-    (c = 6.7947e-3 m at 1 kN, k = 0.74966):
-
-    >>> law = PowerLawDeflection(6.7947e-3, 1e3, 0.74966)
-    >>> round(law.deflection(18.44e3) * 1e3, 2)       # mm
-    60.4
-    >>> round(law.spring_rate(13.804e3) / 1e3, 1)      # kN/m per tyre
-    378.8
-    """
-
-    reference_deflection: float
-    reference_load: float
-    exponent: float
-    provenance: str = ""
-
-    def __post_init__(self):
-        for name, check, unit in (
-            ("reference_deflection", v.positive, "m"),
-            ("reference_load", v.positive, "N"),
-        ):
-            object.__setattr__(self, name, check(name, getattr(self, name), unit, scalar=True))
-        k = v.in_range("exponent", self.exponent, 0.0, 2.0, lo_open=True, scalar=True)
-        object.__setattr__(self, "exponent", k)
-        v.instance("provenance", self.provenance, str, "a string (where the constants come from)")
-
-    @classmethod
-    def from_handbook(
-        cls, overall_diameter, static_loaded_radius, rated_load, exponent=0.75, provenance=None
-    ):
-        """Build the law from handbook data alone: deflection at rated load is
-        ``d/2 - static_loaded_radius``.
-
-        >>> law = PowerLawDeflection.from_handbook(1.862, 0.846, 30.889e3)
-        >>> round(law.reference_deflection * 1e3, 1)
-        85.0
-        """
-        d = v.positive("overall_diameter", overall_diameter, "m", scalar=True)
-        r = v.positive("static_loaded_radius", static_loaded_radius, "m", scalar=True)
-        if r >= d / 2:
-            raise InputError("static_loaded_radius", r, f"< overall_diameter/2 = {d / 2:g} m", "m")
-        if provenance is not None:
-            v.instance("provenance", provenance, str, "None or a string")
-        return cls(
-            d / 2 - r,
-            v.positive("rated_load", rated_load, "N", scalar=True),
-            v.in_range("exponent", exponent, 0.0, 2.0, lo_open=True, scalar=True),
-            provenance
-            or "handbook rated-point law: deflection at rated load = "
-            "d/2 - static loaded radius, exponent 3/4",
-        )
-
-    def deflection(self, load):
-        """Deflection (m) under a vertical load (N) on one tyre."""
-        w = np.asarray(v.positive("load", load, "N"))
-        return scalar_or_array(
-            self.reference_deflection * (w / self.reference_load) ** self.exponent
-        )
-
-    def spring_rate(self, load):
-        """Vertical spring rate dW/d(delta) (N/m) of one tyre at a load (N)."""
-        w = np.asarray(v.positive("load", load, "N"))
-        return scalar_or_array(w / (self.exponent * np.asarray(self.deflection(w))))
-
-    def load_at(self, deflection):
-        """Inverse: load (N) that gives a deflection (m); zero for zero deflection."""
-        dl = np.asarray(v.nonnegative("deflection", deflection, "m"))
-        with np.errstate(over="ignore"):
-            w = self.reference_load * (dl / self.reference_deflection) ** (1 / self.exponent)
-        return scalar_or_array(_finite_result("deflection", dl, w, "m"))
-
-    def energy(self, deflection):
-        """Spring energy (J) of one tyre deflected by ``deflection`` (m) from unloaded:
-        ``W_ref delta_ref (delta/delta_ref)^(1+1/k) / (1+1/k)``."""
-        dl = np.asarray(v.nonnegative("deflection", deflection, "m"))
-        with np.errstate(over="ignore"):
-            e = dl * np.asarray(self.load_at(dl)) / (1.0 + 1.0 / self.exponent)
-        return scalar_or_array(_finite_result("deflection", dl, e, "m"))
-
-
-def _finite_result(name, value, out, unit=""):
-    """``out``, or an InputError naming the input where it overflowed (absurd input such
-    as a deflection of 1e300 m)."""
-    bad = ~np.isfinite(out)
-    if np.any(bad):
-        first = v.first_where(value, bad)
-        raise InputError(name, first, "small enough for a finite result", unit)
-    return out
 
 
 # ------------------------------------------------------------------- the tyre model
@@ -306,8 +180,6 @@ class AxleTires:
     """
 
     def __init__(self, axle, cone_index=1750e3):
-        from .components import Axle, Tire  # components builds on this module
-
         if axle.__class__ is Axle:
             tire, n = axle.tire, axle.tires
         else:
