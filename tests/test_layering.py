@@ -32,10 +32,6 @@ ALLOWED = {
     ("widgets/explorer.py", "_encode", "PIL"): "matplotlib's image library (explorer.py is "
     "the book's)",
     ("widgets/explorer.py", "render_frame", "._base"): "the App class (explorer.py is the book's)",
-    # import cycles still to break (each an arrow pointing up)
-    ("integration.py", "integrate", ".planar"): "cycle: planar imports integration",
-    ("simulation.py", "Simulation.from_states", ".planar"): "cycle: planar -> integration -> "
-    "simulation",
 }
 
 

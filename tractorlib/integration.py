@@ -50,6 +50,7 @@ from scipy import integrate as _ivp
 from scipy.optimize import brentq
 
 from . import _validate as v
+from ._planar_system import PlanarSystem
 from .errors import InputError
 from .simulation import Simulation
 
@@ -271,9 +272,7 @@ def integrate(
     -------
     Simulation
     """
-    from .planar import PlanarModel  # (planar imports this module)
-
-    v.instance("model", model, PlanarModel, "a PlanarModel")
+    v.instance("model", model, PlanarSystem, "a PlanarModel")
     duration, y, declutch_angle, stop, rate, method, rtol, atol, max_step = _check_settings(
         model,
         duration,

@@ -116,6 +116,7 @@ import math
 import numpy as np
 
 from . import _validate as v
+from ._planar_system import PlanarSystem
 from .errors import InputError
 from .integration import NonFiniteInput, integrate
 from .traction import AxleTires
@@ -229,7 +230,7 @@ def _slip(r_omega, speed, eps):
     return _clip((r_omega - speed) / den, -1.0, 1.0)
 
 
-class PlanarModel:
+class PlanarModel(PlanarSystem):
     """The tractor's planar equations of motion (14.1--14.14) with the chapter's forces.
 
     Parameters

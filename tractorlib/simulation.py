@@ -38,6 +38,7 @@ import math
 import numpy as np
 
 from . import _validate as v
+from ._planar_system import PlanarSystem
 from .errors import InputError
 from .results import STATUS, Result, message, result
 
@@ -127,9 +128,7 @@ class Simulation(Result):
         Samples from the first non-finite one on are dropped and the status becomes
         ``"undetermined"`` (``events["undetermined_reason"]`` says so): a run never returns
         NaN or inf as a valid result."""
-        from .planar import PlanarModel
-
-        v.instance("model", model, PlanarModel, "a PlanarModel")
+        v.instance("model", model, PlanarSystem, "a PlanarModel")
         t = np.array(v.real("t", t, "s"), dtype=float, ndmin=1)
         y = np.array(v.real("y", y), dtype=float, ndmin=2)
         if t.ndim != 1 or t.size == 0 or y.shape != (4 + model.nu, t.size):
