@@ -3,11 +3,14 @@
 Function-level imports are allowed only where a result's ``.plot()`` reaches its drawing
 half in :mod:`tractorlib.plotting`, for matplotlib, and at the few seams listed in
 :data:`ALLOWED` with their reason. Every other import sits at the top of its module, so the
-import graph is the one the modules declare. ``tractorlib/homework/`` is left out: its own
-layering belongs to the learning-loop issue (another engineer's package).
+import graph is the one the modules declare, and that graph has no cycle (every arrow
+points down). ``tractorlib/homework/`` is left out of the function-level check (its own
+layering belongs to the learning-loop issue, ``tests/test_homework_layering.py``) but not
+out of the cycle check.
 """
 
 import ast
+import sys
 from pathlib import Path
 
 import tractorlib
@@ -15,23 +18,25 @@ import tractorlib
 ROOT = Path(tractorlib.__file__).parent
 SKIP = ("homework",)
 
-#: (file relative to tractorlib/, function qualname, imported module) -> why it is lazy
+#: (file relative to tractorlib/, function qualname, imported module) -> why it is lazy.
+#: Two kinds: an optional dependency's seam (the import fails on a core install, and the
+#: function says what to install or does without), and arrows still pointing up, to move.
 ALLOWED = {
-    ("__main__.py", "problem_set_homework", ".homework"): "CLI subcommand: imports its "
-    "package when it runs",
-    ("__main__.py", "problem_set_homework", ".homework.notebook"): "CLI --notebook: the "
-    "writer needs nbformat (notebooks extra); the rest of the CLI runs on a core install",
-    ("__main__.py", "homework", ".homework"): "CLI subcommand, as above",
-    ("__main__.py", "main", ".homework.classroom_cli"): "CLI: the classroom subcommands",
-    ("__main__.py", "main", ".spec"): "CLI: the spec subcommand",
-    ("spec.py", "homework_round_trip", ".homework"): "the round trip runs the homework "
-    "solvers, a package above the analyses",
-    ("widgets/_base.py", "_kernel", "IPython"): "the running kernel, if any (IPython is not "
-    "a dependency)",
-    ("widgets/explorer.py", "_apps", "."): "the apps registry (explorer.py is the book's)",
-    ("widgets/explorer.py", "_encode", "PIL"): "matplotlib's image library (explorer.py is "
-    "the book's)",
-    ("widgets/explorer.py", "render_frame", "._base"): "the App class (explorer.py is the book's)",
+    # optional dependencies (not in the core install) and matplotlib's own image library
+    ("__main__.py", "problem_set_homework", ".homework.notebook"): "optional dependency: "
+    "the --notebook writer needs nbformat (notebooks extra); the rest of the CLI runs on a "
+    "core install",
+    ("widgets/_base.py", "_kernel", "IPython"): "optional dependency: the running kernel, if "
+    "any (IPython is not a dependency)",
+    ("widgets/explorer.py", "_encode", "PIL"): "for matplotlib: Pillow is matplotlib's image "
+    "library, needed only for the WebP frames",
+    # arrows pointing up, no cycle today; each could move (owners' files, listed in the note)
+    ("spec.py", "homework_round_trip", ".homework"): "upward: the round trip runs the "
+    "homework solvers, a package above the analyses (would belong in tractorlib.homework)",
+    ("widgets/explorer.py", "_apps", "."): "not needed: importing explorer runs "
+    "widgets/__init__ first, which builds APPS (could be a top-level import)",
+    ("widgets/explorer.py", "render_frame", "._base"): "not needed: widgets/__init__ already "
+    "imports _base (could be a top-level import)",
 }
 
 
@@ -99,6 +104,104 @@ def test_the_walk_finds_what_it_should():
         "class C:\n    import re\n    def plot(self):\n        from .plotting import x\n"
     )
     assert _imports(tree) == [("f", "json", 3), ("C.plot", ".plotting", 7)]
+
+
+def _module_graph():
+    """Module name -> the tractorlib modules it imports at module level (what runs on
+    import: the body and its ``if``/``try`` blocks, not ``if TYPE_CHECKING:``)."""
+    mods = {}
+    for path in ROOT.rglob("*.py"):
+        parts = list(path.relative_to(ROOT.parent).with_suffix("").parts)
+        mods[".".join(parts[:-1] if parts[-1] == "__init__" else parts)] = path
+
+    def top(body):
+        for node in body:
+            if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+                continue
+            if isinstance(node, (ast.If, ast.Try)):
+                yield from top(node.body + node.orelse + getattr(node, "finalbody", []))
+                for h in getattr(node, "handlers", []):
+                    yield from top(h.body)
+            elif isinstance(node, (ast.Import, ast.ImportFrom)):
+                yield node
+
+    graph = {}
+    for name, path in mods.items():
+        pkg = name if path.name == "__init__.py" else name.rpartition(".")[0]
+        out = set()
+        for node in top(ast.parse(path.read_text(encoding="utf-8")).body):
+            if isinstance(node, ast.Import):
+                out |= {a.name for a in node.names if a.name in mods}
+                continue
+            base = node.module or ""
+            if node.level:
+                up = pkg.split(".")[: len(pkg.split(".")) - node.level + 1]
+                base = ".".join(up + ([node.module] if node.module else []))
+            if base in mods:  # a name of the module, or one of its submodules
+                out |= {
+                    f"{base}.{a.name}" if f"{base}.{a.name}" in mods else base for a in node.names
+                }
+        out.discard(name)
+        graph[name] = out
+    return graph
+
+
+def _cycles(graph):
+    """The strongly connected components with more than one module (Tarjan)."""
+    index, low, stack, on, found = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in graph.get(v, ()):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = set()
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.add(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                found.append(sorted(comp))
+
+    limit = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(limit, 10 * len(graph) + 100))
+    try:
+        for v in sorted(graph):
+            if v not in index:
+                visit(v)
+    finally:
+        sys.setrecursionlimit(limit)
+    return found
+
+
+def test_module_level_imports_have_no_cycle():
+    """With function-level imports only at the seams, the module-level graph is the whole
+    import graph: it has no cycle (every arrow points down; homework included)."""
+    graph = _module_graph()
+    assert {"tractorlib.planar", "tractorlib.integration", "tractorlib.traction"} <= set(graph)
+    assert "tractorlib.simulation" in graph["tractorlib.integration"]
+    assert "tractorlib.components" in graph["tractorlib.traction"]
+    assert not _cycles(graph), _cycles(graph)
+    # the upward arrows removed (two lazy imports of planar; components importing traction
+    # for the deflection laws, now in deflection_law) would each close a cycle again
+    for a, b in (("integration", "planar"), ("simulation", "planar"), ("components", "traction")):
+        g = {k: set(v) for k, v in graph.items()}
+        g[f"tractorlib.{a}"].add(f"tractorlib.{b}")
+        assert any({f"tractorlib.{a}", f"tractorlib.{b}"} <= set(c) for c in _cycles(g)), (a, b)
+
+
+def test_the_cycle_finder_finds_cycles():
+    g = {"a": {"b"}, "b": {"c"}, "c": {"a", "d"}, "d": set(), "e": {"e"}}
+    assert _cycles(g) == [["a", "b", "c"]]
+    assert _cycles({"a": {"b"}, "b": set()}) == []
 
 
 def test_no_pep562_shims_outside_the_allow_list():

@@ -25,6 +25,9 @@ import sys
 from pathlib import Path
 
 from .errors import DataFileError, InputError
+from .homework import problem_set, solve_all, variant
+from .homework.classroom_cli import add_commands
+from .spec import add_command as add_spec_command
 
 
 def _fmt(x):
@@ -44,8 +47,6 @@ def _answer_lines(v, ids):
 def problem_set_homework(args):
     """A personal problem set: the statements with the variant's numbers; the answers
     only with --answers; --notebook FILE writes the self-study notebook."""
-    from .homework import problem_set, variant
-
     ps = problem_set(args.problems, args.variant)
     if args.force and not args.notebook:
         raise InputError("--force", "given", "only with --notebook FILE (it replaces FILE)")
@@ -93,8 +94,6 @@ def problem_set_homework(args):
 
 
 def homework(args):
-    from .homework import solve_all
-
     named = (args.variant, args.problems, args.notebook)
     if any(x is not None for x in named) or args.answers or args.force:
         return problem_set_homework(args)
@@ -169,11 +168,7 @@ def main(argv=None):
         "FILE.bak.ipynb (.bak2, ... if that exists)",
     )
     hw.set_defaults(func=homework)
-    from .homework.classroom_cli import add_commands
-
     add_commands(sub)
-    from .spec import add_command as add_spec_command
-
     add_spec_command(sub)
     args = parser.parse_args(argv)
     try:
