@@ -319,3 +319,29 @@ def test_statics_and_measurement_sweeps_are_the_analyses_and_plot_them():
     old = plotting.pendulum_inertia_curve(10188.0, 2.0087, 9.806, 3.694, [3.0, 3.694, 4.0])
     np.testing.assert_array_equal(p.plot()[0].get_xydata(), old[0].get_xydata())
     plt.close("all")
+
+
+def test_the_moved_names_are_the_same_objects_and_checks():
+    """The cycles were broken without a behaviour change: the deflection laws are one class
+    under both names, and the integrator and a run still accept a PlanarModel and refuse
+    anything else in the same words."""
+    import pytest
+
+    from tractorlib import deflection_law, integration, load_tractor, planar, traction
+    from tractorlib.errors import InputError
+    from tractorlib.simulation import Simulation
+
+    assert traction.PowerLawDeflection is deflection_law.PowerLawDeflection
+    assert traction.DeflectionLaw is deflection_law.DeflectionLaw
+    assert traction.AxleTires(load_tractor().rear).tires == 4
+    with pytest.raises(InputError, match=r"^axle = .* must be an Axle or a Tire"):
+        traction.AxleTires("rear")
+    m = planar.PlanarModel(load_tractor())
+    run = integration.integrate(m, 0.01)
+    assert run.status == "ok" and run.model is m
+    for call in (
+        lambda: integration.integrate("model", 0.01),
+        lambda: Simulation.from_states(object(), run.t, run.states, "ok", {}),
+    ):
+        with pytest.raises(InputError, match=r"^model = .* must be a PlanarModel"):
+            call()

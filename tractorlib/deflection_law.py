@@ -1,6 +1,6 @@
 """Tyre load--deflection laws: the :class:`DeflectionLaw` protocol and the library's
-:class:`PowerLawDeflection` (per tyre; see :mod:`tractorlib.traction`, "The load--deflection
-law").
+:class:`PowerLawDeflection` (per tyre; the module notes of :mod:`tractorlib.traction`, "The
+load--deflection law", say how the tyre model uses them).
 
 A leaf below both the tyre model (:mod:`tractorlib.traction`) and the components
 (:mod:`tractorlib.components`, a :class:`~tractorlib.components.Tire` carries its law): both

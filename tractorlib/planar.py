@@ -38,7 +38,7 @@ Forces (all from the chapter)
   ground, on the chassis CG and on the rear axle.
 * **Tyres.** Each axle is a vertical spring in parallel with a damper between the axle
   centre and the ground point below it (Fig. 14.7). The spring is the tyre's own
-  load--deflection law (default; any :class:`~tractorlib.traction.DeflectionLaw`, its
+  load--deflection law (default; any :class:`~tractorlib.deflection_law.DeflectionLaw`, its
   load at a deflection from :meth:`~tractorlib.traction.AxleTires.load_at`) or its
   linearisation at the static load (``tire.spring_rate``, ``tire_model="linear"``). The
   undeflected radius is placed so that the static equilibrium on level ground has the

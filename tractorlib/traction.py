@@ -29,14 +29,16 @@ slip mirrors the slip terms: ``mu_g - mu0`` is odd and ``rho`` even in ``s``.
 The load--deflection law
 ------------------------
 The tyre load--deflection relation (Problem 13.3 of Chapter 13, not in our source) is
-any object with the methods of the :class:`DeflectionLaw` protocol, ``deflection(load)``
-and ``spring_rate(load)`` (``tire = dataclasses.replace(tire, deflection_law=my_law)``).
+any object with the methods of the :class:`~tractorlib.deflection_law.DeflectionLaw`
+protocol, ``deflection(load)`` and ``spring_rate(load)``
+(``tire = dataclasses.replace(tire, deflection_law=my_law)``).
 The mobility number's derivative uses ``d(delta)/dW = 1/spring_rate(W)`` (no finite
 differences). The optional ``load_at(deflection)`` and ``energy(deflection)`` are
 otherwise computed: by Newton's method on ``ln(delta)`` versus ``ln(W)``, to full
 precision, and by a 32-point Gauss--Legendre rule on ``delta(W)``. The library's law is
-:class:`PowerLawDeflection`, :math:`\\delta = \\delta_{ref}(W/W_{ref})^k`, all four in
-closed form; ``data/README.md`` and ``data/TIRE_DEFLECTION.md`` give its provenance.
+:class:`~tractorlib.deflection_law.PowerLawDeflection`,
+:math:`\\delta = \\delta_{ref}(W/W_{ref})^k`, all four in closed form; ``data/README.md``
+and ``data/TIRE_DEFLECTION.md`` give its provenance.
 Both names are defined in :mod:`tractorlib.deflection_law` (a leaf that
 :mod:`tractorlib.components` imports too) and re-exported here.
 
@@ -236,7 +238,8 @@ class AxleTires:
         The law's own ``load_at`` if it has one, else Newton's method on
         ``ln(delta)`` versus ``ln(W)`` (slope ``W / (delta spring_rate)``: one step for a
         power law), iterated until the step is below 1e-14. A plain float with the
-        :class:`PowerLawDeflection` law takes a float-only path (the dynamics' spring).
+        :class:`~tractorlib.deflection_law.PowerLawDeflection` law takes a float-only path
+        (the dynamics' spring).
 
         >>> from tractorlib import load_tractor
         >>> rear = AxleTires(load_tractor().rear)
