@@ -38,7 +38,7 @@ Forces (all from the chapter)
   ground, on the chassis CG and on the rear axle.
 * **Tyres.** Each axle is a vertical spring in parallel with a damper between the axle
   centre and the ground point below it (Fig. 14.7). The spring is the tyre's own
-  load--deflection law (default; any :class:`~tractorlib.traction.DeflectionLaw`, its
+  load--deflection law (default; any :class:`~tractorlib.deflection_law.DeflectionLaw`, its
   load at a deflection from :meth:`~tractorlib.traction.AxleTires.load_at`) or its
   linearisation at the static load (``tire.spring_rate``, ``tire_model="linear"``). The
   undeflected radius is placed so that the static equilibrium on level ground has the
@@ -116,6 +116,7 @@ import math
 import numpy as np
 
 from . import _validate as v
+from ._planar_system import PlanarSystem
 from .errors import InputError
 from .integration import NonFiniteInput, integrate
 from .traction import AxleTires
@@ -229,7 +230,7 @@ def _slip(r_omega, speed, eps):
     return _clip((r_omega - speed) / den, -1.0, 1.0)
 
 
-class PlanarModel:
+class PlanarModel(PlanarSystem):
     """The tractor's planar equations of motion (14.1--14.14) with the chapter's forces.
 
     Parameters
