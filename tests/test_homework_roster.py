@@ -131,7 +131,7 @@ def test_assign_again_keeps_returned_work_and_force_backs_it_up(tmp_path):
         text=True,
     )
     assert res.returncode == 2 and res.stdout == "" and "Traceback" not in res.stderr
-    assert res.stderr.startswith("error: out = ") and "--force" in res.stderr
+    assert res.stderr.startswith("error: --out = ") and "--force" in res.stderr
     assert _tree(out) == before  # byte for byte, nothing added, nothing removed
     meta = assign(roster, out, "14.10", "hw", force=True)
     backup = tmp_path / os.path.basename(meta["backup"])

@@ -1,7 +1,8 @@
 """Command line.
 
 * ``python -m tractorlib homework [--json] [--handbook-deflection]``: every answer, book
-  versus computed;
+  versus computed, each marked ``ok``, ``fitted`` (a match by construction: the tyre
+  deflection law was fitted to it) or ``NO``;
 * ``python -m tractorlib homework --variant SEED [--problems 14.4-14.7] [--answers]
   [--notebook FILE [--force]] [--json]``: a personal problem set -- the statements in words with
   that variant's numbers and units and every datum they need, no answers unless
@@ -22,6 +23,7 @@ naming it (the library's :class:`~tractorlib.errors.InputError` or
 import argparse
 import json
 import sys
+import textwrap
 from pathlib import Path
 
 from .errors import DataFileError, InputError
@@ -104,7 +106,7 @@ def homework(args):
     if args.json:
         print(json.dumps([a.as_dict() for a in answers], indent=2))
     else:
-        rows = [("id", "book", "computed", "unit", "rel diff", "ok")]
+        rows = [("id", "book", "computed", "unit", "rel diff", "status")]
         for a in answers:
             rows.append(
                 (
@@ -113,16 +115,25 @@ def homework(args):
                     _fmt(a.computed),
                     a.unit,
                     f"{a.rel_diff:+.2e}" if a.is_numeric else "",
-                    "yes" if a.within else "NO",
+                    a.status,
                 )
             )
         widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
         for r in rows:
             print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
         bad = sum(not a.within for a in answers)
+        fitted = sum(a.within and a.by_construction for a in answers)
         print(
-            f"\n{len(answers) - bad} of {len(answers)} answers within the book's printed rounding"
+            f"\n{len(answers) - bad} of {len(answers)} answers within the book's printed rounding."
         )
+        footnote = (
+            f"fitted: {fitted} of them match by construction, not as checks. The tyre "
+            "deflection law's two constants per tyre were fitted to the printed 14.6(a) "
+            "TF_f, TF_r and 14.9(a) K_f, K_r (tractorlib/data/TIRE_DEFLECTION.md); the rest "
+            "of 14.9 follows from those rates. 14.5(b), 14.6(b) and 14.7 are the "
+            "independent checks of that calibration."
+        )
+        print(textwrap.fill(footnote, 90))
     return 0 if all(a.within for a in answers) or args.handbook_deflection else 1
 
 

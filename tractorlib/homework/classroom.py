@@ -312,6 +312,29 @@ def _held_work(out):
     return sorted(str(p.relative_to(out)) for p in held)
 
 
+class _HeldWork(InputError):
+    """:func:`assign` refuses a folder that holds an assignment or returned work.
+
+    The message speaks Python (``force=True``); :meth:`for_cli` gives the same refusal in
+    the command line's words (``--out``, ``--force``).
+    """
+
+    def __init__(self, out, held, name="out", remedy="pass force=True"):
+        self.out, self.held = out, tuple(held)
+        shown = ", ".join(held[:5]) + (f" and {len(held) - 5} more" if len(held) > 5 else "")
+        super().__init__(
+            name,
+            str(out),
+            f"a folder without an assignment or returned work; it holds {shown}. Grade or "
+            f"move them first, or {remedy} to back the folder up beside it and write the "
+            "new assignment",
+        )
+
+    def for_cli(self):
+        """The same refusal, worded for ``python -m tractorlib assign``."""
+        return _HeldWork(self.out, list(self.held), "--out", "add --force")
+
+
 def _backup(out):
     out = out.resolve()
     stamp = datetime.datetime.now(datetime.UTC).strftime("%Y%m%dT%H%M%SZ")
@@ -364,14 +387,7 @@ def assign(roster, out, problems=None, assignment=None, feedback=True, force=Fal
     held = _held_work(out)
     backup = None
     if held and not force:
-        shown = ", ".join(held[:5]) + (f" and {len(held) - 5} more" if len(held) > 5 else "")
-        raise InputError(
-            "out",
-            str(out),
-            f"a folder without an assignment or returned work; it holds {shown}. Grade or "
-            "move them first, or pass --force (force=True) to back the folder up beside "
-            "it and write the new assignment",
-        )
+        raise _HeldWork(out, held)
     if held:
         backup = _backup(out)
         # the old assignment's grade book goes too (it is in the backup): its written marks
@@ -755,7 +771,7 @@ def _keep_previous(report, out):
     """
     if not out.is_file() and not (report / "summary.csv").is_file():
         return None
-    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    stamp = datetime.datetime.now(datetime.UTC).strftime("%Y%m%dT%H%M%SZ")
     target, k = report / "previous" / stamp, 1
     while target.exists():
         k += 1

@@ -28,9 +28,12 @@ def _classroom():
 
 def _assign_cmd(args):
     classroom = _classroom()
-    meta = classroom.assign(
-        args.roster, args.out, args.problems, args.assignment, not args.no_feedback, args.force
-    )
+    try:
+        meta = classroom.assign(
+            args.roster, args.out, args.problems, args.assignment, not args.no_feedback, args.force
+        )
+    except classroom._HeldWork as err:  # its message speaks Python (force=True)
+        raise err.for_cli() from None
     n = len(meta["students"])
     out = Path(args.out)
     if meta["backup"]:

@@ -16,8 +16,8 @@ Layering, bottom up (each module imports only from the ones above it in this lis
    package ``__init__``, which only re-exports.
 
 >>> a = Answer("14.1a.l", "1196.5", 1196.52, "mm")
->>> a.within, a.abs_tol
-(True, 0.05)
+>>> a.within, a.abs_tol, a.status
+(True, 0.05, 'ok')
 >>> find_answer({"14.6a.Rf": a}, "14.6.Rf").id
 Traceback (most recent call last):
 ...
@@ -50,7 +50,16 @@ __all__ = [
     "find_answer",
     "as_number",
     "as_verdict",
+    "BY_CONSTRUCTION_NOTE",
 ]
+
+#: the note of an answer that matches the book by construction (``Answer.by_construction``)
+BY_CONSTRUCTION_NOTE = (
+    "matches by construction, not an independent check: the tyre deflection law's two "
+    "constants per tyre were fitted to the printed 14.6(a) TF_f, TF_r and 14.9(a) K_f, K_r "
+    "(Problem 13.3's relation is not available; data/TIRE_DEFLECTION.md); 14.5(b), 14.6(b) "
+    "and 14.7 test that calibration"
+)
 
 #: the chapter's problem numbers, in order
 PROBLEM_NUMBERS = tuple(f"14.{i}" for i in range(1, 12))
@@ -71,6 +80,10 @@ class Answer:
     rel_tol : float, optional -- explicit relative tolerance where the book disagrees
         with its own data; ``note`` must then say why
     note : str
+    by_construction : bool, optional -- True where the book's printed value is one the
+        model was calibrated to (the fitted tyre deflection law, ``TIRE_DEFLECTION.md``),
+        or follows from such values alone: agreement then checks nothing, and
+        :attr:`status` says ``"fitted"`` instead of ``"ok"``
     """
 
     id: str
@@ -79,6 +92,7 @@ class Answer:
     unit: str = ""
     rel_tol: float | None = None
     note: str = ""
+    by_construction: bool = False
 
     @property
     def is_numeric(self):
@@ -120,6 +134,14 @@ class Answer:
             return err <= self.rel_tol * abs(self.printed_value)
         return err <= self.abs_tol * (1 + 1e-9)
 
+    @property
+    def status(self):
+        """``"ok"`` (an independent match), ``"fitted"`` (a match by construction, see
+        ``by_construction``) or ``"NO"`` (outside the tolerance)."""
+        if not self.within:
+            return "NO"
+        return "fitted" if self.by_construction else "ok"
+
     def as_dict(self):
         return {
             "id": self.id,
@@ -136,6 +158,8 @@ class Answer:
                 else "exact"
             ),
             "note": self.note,
+            "by_construction": self.by_construction,
+            "status": self.status,
         }
 
 

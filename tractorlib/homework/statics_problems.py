@@ -14,7 +14,7 @@ the speed relation of eq. 14.20 then gives ``s_f = s_r``), see :func:`matched_fr
 
 from .. import statics
 from ..units import deg, kN, rpm
-from .core import Answer, problem
+from .core import BY_CONSTRUCTION_NOTE, Answer, problem
 
 # The book's values, kept for callers; the solvers read theirs from the inputs.
 ALPHA = 15 * deg  # drawbar force inclination, downward
@@ -143,8 +143,22 @@ def p14_6(t, inp):
     return [
         Answer("14.6a.Rf", "34.178", a.R_f / kN, "kN"),
         Answer("14.6a.Rr", "73.762", a.R_r / kN, "kN", rel_tol=5e-4, note=_RR_NOTE),
-        Answer("14.6a.TFf", "1.590", a.TF_f / kN, "kN"),
-        Answer("14.6a.TFr", "3.488", a.TF_r / kN, "kN"),
+        Answer(
+            "14.6a.TFf",
+            "1.590",
+            a.TF_f / kN,
+            "kN",
+            note=BY_CONSTRUCTION_NOTE,
+            by_construction=True,
+        ),
+        Answer(
+            "14.6a.TFr",
+            "3.488",
+            a.TF_r / kN,
+            "kN",
+            note=BY_CONSTRUCTION_NOTE,
+            by_construction=True,
+        ),
         Answer("14.6a.Fr", "35.078", a.F_r / kN, "kN"),
         Answer("14.6a.sr", "0.074", a.s_r, ""),
         Answer("14.6a.speed", "1.977", a.travel_speed, "m/s"),
