@@ -44,9 +44,9 @@ def test_answers_only_with_the_flag(capsys):
 
 def test_a_subset_is_self_contained_in_the_cli(capsys):
     _, out, _ = run(capsys, "--variant", "3", "--problems", "14.4-14.7")
-    assert "Given from 14.1 (not in this set)" in out
+    assert "Given from Prob. 14.1 (not in this set)" in out
     assert "B_n = (CI b d / W)" in out and "**Problem 14.3" not in out
-    assert "14.4(b): the book gives the cone index only in 14.5(b)" in out
+    assert "Prob. 14.4(b): the book gives the cone index only in Prob. 14.5(b)" in out
 
 
 def test_json_is_the_problem_set(capsys):

@@ -203,7 +203,7 @@ def test_every_given_number_is_printed_in_the_text(seed):
 def test_carried_data_only_when_the_source_is_not_assigned():
     alone = problem_set("14.4", 5)
     assert {"weight_kN", "cg_ahead_mm", "cg_height_mm"} <= set(alone.given)
-    assert "Given from 14.1 (not in this set)" in alone.text
+    assert "Given from Prob. 14.1 (not in this set)" in alone.text
     chain = problem_set("14.1-14.4", 5)
     assert "cg_height_mm" not in chain.given and "level_front_kN" in chain.given
     assert "not in this set" not in chain.text

@@ -1,11 +1,19 @@
 # %% [markdown]
-# # Homework 14.1-14.11: try, check, then read the worked solution
+# # Homework, Probs. 14.1-14.11: try, check, then read the worked solution
 #
-# **What this notebook answers.** Every homework problem of Chapter 14, worked step by step
-# with the library, each step naming the equation it uses, for the 120 kW homework tractor. Later
+# **What this notebook answers.** Every homework problem of Chapter 14 (Probs. 14.1-14.11),
+# worked step by step with the library, each step naming the equation it uses, for the 120 kW
+# homework tractor. Later
 # problems use our own earlier results, never the book's printed answers. The "explain/show"
 # parts are answered in words and numbers. The last sections show where the book's printed
-# numbers and ours disagree, and why, and the full book-versus-computed table.
+# numbers and ours disagree, and why, and the full book-versus-computed table, which marks the
+# answers that match by construction (the tyre deflection law was fitted to them) apart from
+# the independent checks.
+#
+# **Numbering and pulls.** §14.5 is a section of the chapter, eq. (14.21) an equation, Prob. 14.5
+# a homework problem. The drawbar force $P$ acts along the drawbar, $\alpha$ = 15° below the
+# horizontal; the *drawbar pull* the problems quote is its horizontal part $P\cos\alpha$
+# ($P_s\cos\alpha$ at the stability limit of Probs. 14.4-14.5).
 #
 # **How to use it for self-study.** Each problem starts with its statement (in our words, with
 # all its data) and one answer cell per answer: replace the `...` in `check("14.6a.Rf", ...)`
@@ -17,12 +25,12 @@
 # **Try first, then reveal.** Running the cells (even Run All) shows no worked solution and no
 # answer: each problem ends with a button, *Show the worked solution (14.6)*, that shows that
 # one problem's solution when you click it (`solution("14.6")` does the same). The solutions
-# of 14.4(a), 14.6(a) and 14.9(a) also work the numbers by hand, next to the library call. For new numbers, `python -m tractorlib homework --variant 7`
+# of Probs. 14.4(a), 14.6(a) and 14.9(a) also work the numbers by hand, next to the library call. For new numbers, `python -m tractorlib homework --variant 7`
 # gives a whole variant; `check(..., variant=7)` checks against it and
 # `statement("14.6", variant=7)` states it.
 #
 # Inputs are the book's data (stored in `tractorlib/data/homework_tractor.toml` and `tires.toml`).
-# $g$ = 9.806 m/s². Problem 14.1 uses the static loaded radii; all others use the rolling
+# $g$ = 9.806 m/s². Prob. 14.1 uses the static loaded radii; all others use the rolling
 # radii (circumference / 2π).
 
 # %%
@@ -35,13 +43,13 @@ from tractorlib.homework.statics_problems import matched_front_ratio
 from tractorlib.units import deg, kN, kW, mm, rpm
 
 t = tl.load_tractor()
-alpha = 15 * deg  # drawbar force 15 deg below the horizontal (14.4-14.7)
+alpha = 15 * deg  # drawbar force 15 deg below the horizontal (Probs. 14.4-14.7)
 
 # %% tags=["remove-input"]
 statement("vehicle")
 
 # %% [markdown]
-# ## 14.1 Centre of gravity by weighing
+# ## Prob. 14.1: Centre of gravity by weighing
 
 # %% tags=["remove-input"]
 statement("14.1")
@@ -84,7 +92,7 @@ h = measurement.cg_height_from_raised_weighing(l, W, R_f_raised, L, r_f0, r_r0, 
 print(f"lambda = {lam / deg:.3f} deg, R'_f = {R_f_raised / kN:.4f} kN, h = {h / mm:.1f} mm")
 
 # %% [markdown]
-# ## 14.2 Pitch inertia by pendulum
+# ## Prob. 14.2: Pitch inertia by pendulum
 
 # %% tags=["remove-input"]
 statement("14.2")
@@ -114,7 +122,7 @@ print(
 )
 
 # %% [markdown]
-# ## 14.3 Chassis properties
+# ## Prob. 14.3: Chassis properties
 
 # %% tags=["remove-input"]
 statement("14.3")
@@ -170,7 +178,7 @@ print(
 )
 
 # %% [markdown]
-# ## 14.4 Stability-limited pull, standard hitch
+# ## Prob. 14.4: Stability-limited pull $P_s\cos\alpha$, standard hitch
 
 # %% tags=["remove-input"]
 statement("14.4")
@@ -192,7 +200,7 @@ check("14.4b.traction_sufficient", ...)  # True or False
 # $$ L_2 = (h_{1t}\cos\theta_{1t} - e_r)\cos\beta - (r_r + h_{1t}\sin\theta_{1t})\sin\beta, \quad
 #    y_r = (r_r - h_3\cos\phi_3)\cos\alpha + (h_3\sin\phi_3 + e_r)\sin\alpha $$
 #
-# and the front wheels lift ($R_f = 0$ in eq. 14.18) at
+# and the front wheels lift ($R_f = 0$ in eq. (14.18)) at
 #
 # $$ P_s = \frac{W_t L_2}{y_r} \tag{14.21} $$
 
@@ -206,7 +214,7 @@ print(
 print(f"P_s = {lim4.P_s / kN:.3f} kN, P_s cos(alpha) = {lim4.pull / kN:.3f} kN")
 
 # %% [markdown] tags=["solution"]
-# **(a) by hand.** The same with plain arithmetic (SI units): $W_t$, $l$ and $h$ from 14.1,
+# **(a) by hand.** The same with plain arithmetic (SI units): $W_t$, $l$ and $h$ from Prob. 14.1,
 # rolling radii $r = c/2\pi$ from the tyre table, level ground so $\beta = 0$ and
 # $L_2 = l - e_r$:
 
@@ -214,13 +222,13 @@ print(f"P_s = {lim4.P_s / kN:.3f} kN, P_s cos(alpha) = {lim4.pull / kN:.3f} kN")
 # NBVAL_CHECK_OUTPUT
 import math
 
-W_t, l_cg, h_cg, L_wb = 99.9035e3, 1.1965, 0.1913, 2.675  # N, m (14.1, data)
+W_t, l_cg, h_cg, L_wb = 99.9035e3, 1.1965, 0.1913, 2.675  # N, m (Prob. 14.1, data)
 r_f, r_r = 4.251 / (2 * math.pi), 5.601 / (2 * math.pi)  # rolling radii, m
 a = math.radians(15)
 e_r = 0.0325 * r_r
 L2 = l_cg - e_r
 y_r = (r_r - 0.337) * math.cos(a) + (0.907 + e_r) * math.sin(a)
-P_s = W_t * L2 / y_r  # eq. 14.21
+P_s = W_t * L2 / y_r  # eq. (14.21)
 print(f"by hand: e_r = {e_r * 1e3:.2f} mm, L2 = {L2 * 1e3:.2f} mm, y_r = {y_r * 1e3:.2f} mm")
 print(f"by hand: P_s = {P_s / 1e3:.3f} kN, P_s cos(alpha) = {P_s * math.cos(a) / 1e3:.3f} kN")
 
@@ -230,8 +238,14 @@ assert f"{P_s * math.cos(a) / 1e3:.3f}" == f"{lim4.pull / kN:.3f}"  # by hand = 
 # %% [markdown] tags=["solution"]
 # **(b) Show that the tractor cannot develop this pull.** With $R_f = 0$ the rear axle carries
 # $W_t + P_s\sin\alpha$, and its tyres must push $F_r = P_s\cos\alpha + TF_r$. The largest traction
-# ratio eq. 14.22 allows is $\mu_{max} = 0.88(1 - e^{-0.1B_n}) + 0.0325$ (infinite slip), with the
-# mobility number of one rear tyre at its load:
+# ratio eq. (14.22) allows is $\mu_{max} = 0.88(1 - e^{-0.1B_n}) + 0.0325$ (the limit of large
+# slip; at $s = 1$ the factor $1 - e^{-9.5 s}$ is already within 0.01 % of 1), with the mobility
+# number of one rear tyre at its load.
+#
+# **The soil is our assumption.** Prob. 14.4(b) names no soil; the book gives the cone index
+# only in Prob. 14.5(b), "firm soil" of $CI$ = 1750 kN/m². We take the same soil here (the
+# statement above says so too). On softer soil $B_n$ and $\mu_{max}$ are smaller, so the
+# verdict *insufficient* only gets firmer:
 
 # %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
@@ -247,7 +261,7 @@ print(
 # the front.
 
 # %% [markdown]
-# ## 14.5 Raised hitch (37 mm below the axle)
+# ## Prob. 14.5: Raised hitch (37 mm below the axle)
 
 # %% tags=["remove-input"]
 statement("14.5")
@@ -292,7 +306,7 @@ check("14.5g.power_delivery_efficiency", ...)  # no unit
 # **Worked solution**
 #
 #
-# **(a)** Eq. 14.21 again, with the smaller $h_3\cos\phi_3$ (a longer arm $y_r$):
+# **(a)** Eq. (14.21) again, with the smaller $h_3\cos\phi_3$ (a longer arm $y_r$):
 
 # %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
@@ -302,7 +316,7 @@ print(f"P_s cos(alpha) = {lim5.pull / kN:.3f} kN")
 
 # %% [markdown] tags=["solution"]
 # **(b) Show that traction is sufficient, and find the slip.** The required ratio is now below
-# $\mu_{max}$, so eq. 14.22 can be solved for the slip:
+# $\mu_{max}$, so eq. (14.22) can be solved for the slip:
 # $s = -\ln\!\big(1 - (\mu_g - 0.0325)/(0.88(1 - e^{-0.1B_n}))\big)/9.5$.
 
 # %% tags=["solution"]
@@ -314,8 +328,8 @@ print(f"mu needed = {chk5.mu_required:.4f} < mu_max = {chk5.mu_max:.4f}; slip = 
 # The tyres can develop the thrust, but at almost 30 % slip: the tractor is near the top of its
 # traction curve and would dig in on weaker soil.
 #
-# **(c)-(g) Third gear.** Engine torque needed (14.23, rear drive only), then the engine speed on
-# the full-throttle curve, the axle speed (14.24) and the travel speed (14.25):
+# **(c)-(g) Third gear.** Engine torque needed (eq. (14.23), rear drive only), then the engine
+# speed on the full-throttle curve, the axle speed (eq. (14.24)) and the travel speed (eq. (14.25)):
 #
 # $$ T_e = \frac{F_r r_r}{\eta\,G_r} \tag{14.23} $$
 #
@@ -348,7 +362,7 @@ print(f"(f) tractive efficiency {op5.tractive_efficiency:.3f}")
 print(f"(g) power delivery efficiency {op5.power_delivery_efficiency:.3f}")
 
 # %% [markdown]
-# ## 14.6 Two-wheel drive, 30 kN in seventh gear
+# ## Prob. 14.6: Two-wheel drive, a 30 kN pull $P\cos\alpha$ in seventh gear
 
 # %% tags=["remove-input"]
 statement("14.6")
@@ -382,9 +396,9 @@ check("14.6b.speed", ...)  # in m/s
 #
 #
 # Now nothing is fixed: each tyre's motion resistance
-# $TF/R = 0.9/B_n + 0.0325 + 0.5\,s/\sqrt{B_n}$ and traction (14.22) depend on its load through
+# $TF/R = 0.9/B_n + 0.0325 + 0.5\,s/\sqrt{B_n}$ and traction (eq. (14.22)) depend on its load through
 # its deflection and mobility number, and the loads depend on the resistances through
-# $e_i = (TF_i/R_i)\,r_i$. Eq. 14.20 collects these equations, solved simultaneously; the towed
+# $e_i = (TF_i/R_i)\,r_i$. Eq. (14.20) collects these equations, solved simultaneously; the towed
 # front tyres run at $s_f = 0$.
 #
 # **(a)** Level ground:
@@ -400,18 +414,18 @@ print(
 )
 
 # %% [markdown] tags=["solution"]
-# **(a) by hand.** Eq. 14.20 as a fixed-point iteration in plain arithmetic. Each tyre: the
+# **(a) by hand.** Eq. (14.20) as a fixed-point iteration in plain arithmetic. Each tyre: the
 # deflection law $\delta = \delta_0 (W/1\,\text{kN})^k$ with $\delta_0$ and $k$ from
 # `tractorlib/data/tires.toml`, the section height $h_s = (d - \text{rim})/2$, and the
 # mobility number
 #
 # $$ B_n = \frac{CI\,b\,d}{W}\;\frac{1 + 5\delta/h_s}{1 + 3b/d} $$
 #
-# Start from $TF/R = 0.0325$ on both axles; the loads (14.18, 14.19) give $B_n$, the front
+# Start from $TF/R = 0.0325$ on both axles; the loads (eqs. (14.18), (14.19)) give $B_n$, the front
 # resistance (towed, $s_f = 0$), the rear thrust $F_r = P\cos\alpha + TF_f + TF_r$, the slip
-# (14.22 solved for $s$) and the rear resistance; repeat until nothing changes. Then the engine
-# torque (14.23), the engine speed on the governed part of its curve
-# ($T_e = 2.0\,(2400 - n_e)$ N m) and the speed (14.24-14.25).
+# (eq. (14.22) solved for $s$) and the rear resistance; repeat until nothing changes. Then the
+# engine torque (eq. (14.23)), the engine speed on the governed part of its curve
+# ($T_e = 2.0\,(2400 - n_e)$ N m) and the speed (eqs. (14.24)-(14.25)).
 
 # %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
@@ -437,16 +451,16 @@ for _ in range(30):
     e_f, e_r = rho_f * r_f, rho_r * r_r
     L1, L2 = L_wb + e_f - e_r, l_cg - e_r
     y_r = (r_r - 0.337) * math.cos(a) + (0.907 + e_r) * math.sin(a)
-    R_f = (W_t * L2 - P * y_r) / L1  # 14.18
-    R_r = W_t - W_t * L2 / L1 + P * (y_r + L1 * math.sin(a)) / L1  # 14.19
+    R_f = (W_t * L2 - P * y_r) / L1  # eq. (14.18)
+    R_r = W_t - W_t * L2 / L1 + P * (y_r + L1 * math.sin(a)) / L1  # eq. (14.19)
     B_f, B_r = mobility("front", R_f), mobility("rear", R_r)
     rho_f = 0.9 / B_f + 0.0325
     F_r = Pc + rho_f * R_f + rho_r * R_r
     s = -math.log(1 - (F_r / R_r - 0.0325) / (0.88 * (1 - math.exp(-0.1 * B_r)))) / 9.5
     rho_r = 0.9 / B_r + 0.0325 + 0.5 * s / math.sqrt(B_r)
-T_e = F_r * r_r / (0.85 * 96.66)  # 14.23, seventh gear
+T_e = F_r * r_r / (0.85 * 96.66)  # eq. (14.23), seventh gear
 n_e = 2400 - T_e / 2.0  # rpm
-v = r_r * (n_e * 2 * math.pi / 60) / 96.66 * (1 - s)  # 14.24-14.25
+v = r_r * (n_e * 2 * math.pi / 60) / 96.66 * (1 - s)  # eqs. (14.24)-(14.25)
 print(
     f"by hand: R_f {R_f / 1e3:.3f}  R_r {R_r / 1e3:.3f}  TF_f {rho_f * R_f / 1e3:.3f}  "
     f"TF_r {rho_r * R_r / 1e3:.3f}  F_r {F_r / 1e3:.3f} kN"
@@ -462,7 +476,11 @@ for mine, lib in ((R_f, op6.R_f), (R_r, op6.R_r), (rho_f * R_f, op6.TF_f), (F_r,
 assert f"{s:.4f} {v:.3f}" == f"{op6.s_r:.4f} {op6.travel_speed:.3f}"
 
 # %% [markdown] tags=["solution"]
-# **(b)** The same pull up a 10° slope: the weight's component adds
+# That $TF_f$ and $TF_r$ agree with the book is no test of the model: the deflection law's
+# constants were fitted to these two printed values (see *The missing tyre-deflection law*
+# below). Part (b) and Prob. 14.7 are the real checks.
+#
+# **(b)** The same pull $P\cos\alpha$ = 30 kN up a 10° slope: the weight's component adds
 # $W_t\sin 10°$ = 17.3 kN to the thrust needed, the slip grows and the tractor slows.
 
 # %% tags=["solution"]
@@ -471,7 +489,7 @@ op6b = statics.operating_point(t, 30 * kN, 7, slope=10 * deg, drawbar_angle=alph
 print(f"slip {op6b.s_r:.4f}, speed {op6b.travel_speed:.3f} m/s")
 
 # %% [markdown]
-# ## 14.7 Four-wheel drive
+# ## Prob. 14.7: Four-wheel drive
 
 # %% tags=["remove-input"]
 statement("14.7")
@@ -512,7 +530,7 @@ check("14.7.speed", ...)  # in m/s
 # $r_f\dot\phi_{wf}(1 - s_f) = r_r\dot\phi_{wr}(1 - s_r)$. A sensible ratio makes the two axles'
 # *theoretical* (no-slip) speeds equal, $r_f\dot\phi_{wf} = r_r\dot\phi_{wr}$, i.e.
 # $G_f/G_r = \dot\phi_{wr}/\dot\phi_{wf} = r_f/r_r$ (the smaller front wheels must turn faster,
-# in the ratio $r_r/r_f$). Then the speed relation of eq. 14.20 gives $s_f = s_r$: neither axle
+# in the ratio $r_r/r_f$). Then the speed relation of eq. (14.20) gives $s_f = s_r$: neither axle
 # drives against the other (no drive-line "wind-up"), and the thrust is shared in proportion to
 # the axles' traction. For these tyres:
 
@@ -526,7 +544,7 @@ print(
 # In practice manufacturers give the front axle a small lead (1-5 % faster) so that it never
 # brakes as tyres wear or loads change; a larger mismatch wastes power in tyre scrub.
 #
-# The same conditions as 14.6(a), front axle driven:
+# The same conditions as Prob. 14.6(a) (the same pull $P\cos\alpha$ = 30 kN), front axle driven:
 
 # %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
@@ -541,7 +559,7 @@ print(f"s_f {op7.s_f:.4f}, s_r {op7.s_r:.4f}, speed {op7.travel_speed:.3f} m/s")
 # With the thrust shared, the slip falls from 7.4 % to 4.25 % and the tractor is 3 % faster.
 
 # %% [markdown]
-# ## 14.8 Freeing a stuck tractor with a chained post
+# ## Prob. 14.8: Freeing a stuck tractor with a chained post
 
 # %% tags=["remove-input"]
 statement("14.8")
@@ -572,10 +590,10 @@ print(f"critical rate {rate:.3f} rad/s < 1.6 rad/s: the tractor is in danger of 
 
 # %% [markdown] tags=["solution"]
 # At 1.6 rad/s the chassis has $(1.6/1.31)^2 \approx 1.5$ times the kinetic energy needed to
-# reach the balance point (section 14.6 simulates and animates it).
+# reach the balance point (the notebook of §14.6 simulates and animates it).
 
 # %% [markdown]
-# ## 14.9 Ride
+# ## Prob. 14.9: Ride
 
 # %% tags=["remove-input"]
 statement("14.9")
@@ -609,8 +627,8 @@ check("14.9b.rear_f2", ...)  # in m/s
 #
 #
 # **(a)** Each tyre's spring rate is the slope $dW/d\delta$ of its load-deflection law at its
-# static load ($R_{fs}/2$, $R_{rs}/4$, eqs 14.32-14.33). The axle rates of the model are the sums
-# ($\times 2$ front, $\times 4$ rear duals). The natural frequencies follow from eq. 14.44:
+# static load ($R_{fs}/2$, $R_{rs}/4$, eqs. (14.32)-(14.33)). The axle rates of the model are the sums
+# ($\times 2$ front, $\times 4$ rear duals). The natural frequencies follow from eq. (14.44):
 #
 # $$ \omega^2 = \frac{(K_3+K_8) \pm \sqrt{(K_3+K_8)^2 - 4(K_3K_8 - K_4K_7)}}{2} \tag{14.44} $$
 
@@ -628,13 +646,13 @@ print(
 # %% [markdown] tags=["solution"]
 # **(a) by hand.** At rest the axles carry $R_{fs} = W_t l/L$ and $R_{rs} = W_t (L - l)/L$.
 # With $\delta = \delta_0 (W/W_0)^k$ the slope is $dW/d\delta = W/(k\delta)$ per tyre. The
-# model's $K_3, K_4, K_7, K_8$ (eqs 14.36-14.37, axle rates $2K_f$, $4K_r$, axles $a_1 = l$
+# model's $K_3, K_4, K_7, K_8$ (eqs. (14.36)-(14.37), axle rates $2K_f$, $4K_r$, axles $a_1 = l$
 # behind and $a_2 = L - l$ ahead of the CG, their centres $b_1 = h$ and $b_2 = h + r_r - r_f$
-# below it) go into eq. 14.44:
+# below it) go into eq. (14.44):
 
 # %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
-m_t, I_t = W_t / 9.806, 28256.0  # kg, kg m^2 (14.2)
+m_t, I_t = W_t / 9.806, 28256.0  # kg, kg m^2 (Prob. 14.2)
 R_fs, R_rs = W_t * l_cg / L_wb, W_t * (L_wb - l_cg) / L_wb
 axle_rates = []
 for axle, R in (("front", R_fs), ("rear", R_rs)):
@@ -663,6 +681,9 @@ assert f"{axle_rates[0] / 2e3:.0f} {axle_rates[1] / 4e3:.0f}" == (
 )
 
 # %% [markdown] tags=["solution"]
+# These spring rates, and so the frequencies and the speeds of (b), match the book by
+# construction: the deflection law's constants were fitted to the printed $K_f$ and $K_r$.
+#
 # The modes (compare Fig. 14.15; dashed: the undisturbed tractor). The 1.68 Hz mode rocks about a
 # point between the axles (mostly pitch); the 2.45 Hz mode about a point ahead of the front axle
 # (mostly bounce):
@@ -685,7 +706,7 @@ print(
 )
 
 # %% [markdown]
-# ## 14.10 Steering behaviour in a turn
+# ## Prob. 14.10: Steering behaviour in a turn
 
 # %% tags=["remove-input"]
 statement("14.10")
@@ -703,7 +724,7 @@ check("14.10b.behaviour", ...)  # a word
 # **(a)** Axle-total cornering stiffnesses: 2 × 176 = 352 kN/rad front, 4 × 158 = 632 kN/rad
 # rear. With the static axle loads,
 #
-# $$ K_{us} = \frac{W_f}{C_{\alpha f}} - \frac{W_r}{C_{\alpha r}} \quad\text{(the bracket of eq. 14.52)} $$
+# $$ K_{us} = \frac{W_f}{C_{\alpha f}} - \frac{W_r}{C_{\alpha r}} \quad\text{(the bracket of eq. (14.52))} $$
 
 # %% tags=["solution"]
 # NBVAL_CHECK_OUTPUT
@@ -723,7 +744,7 @@ print(f"K_us = {handling.understeer_coefficient(t):.4f} rad -> {handling.steer_b
 print(f"characteristic speed {handling.characteristic_speed(t):.1f} m/s")
 
 # %% [markdown]
-# ## 14.11 Lateral overturn of a tricycle tractor
+# ## Prob. 14.11: Lateral overturn of a tricycle tractor
 
 # %% tags=["remove-input"]
 statement("14.11")
@@ -746,7 +767,7 @@ check("14.11b.in_danger", ...)  # True or False
 #
 # Tipping axis from the left rear contact to the left front contact, $y_1$ = (2 - 0.5)/2 = 0.75 m
 # inboard over the wheelbase. CG at $x_{cg} = l$, $y_{cg}$ = 1 m, $z_{cg} = r_r + h$. Arm of the
-# weight $A$ (eq. 14.56), then
+# weight $A$ (eq. (14.56)), then
 #
 # $$ u_s = \sqrt{\frac{g A R}{z_{cg}\cos\gamma}},\qquad \gamma = \tan^{-1}(y_1/L) \tag{14.53} $$
 
@@ -784,21 +805,22 @@ print(
 # (this names the answers, so try the problems first).
 
 # %% [markdown] tags=["solution:disagreements"]
-# Every printed answer is reproduced within its printed rounding (table below). A few printed
+# Every printed answer is reproduced within its printed rounding (table below; the rows marked
+# *fitted* match by construction, see the deflection law below). A few printed
 # values do not follow *exactly* from the book's own data. The library's tests accept them with an
 # explicit tolerance, each with its reason:
 #
-# * **14.3(b)** $h_{1c}\cos\theta_{1c}$: the data give 1392.15 mm ($l W_t/W_c$); the book prints
+# * **Prob. 14.3(b)** $h_{1c}\cos\theta_{1c}$: the data give 1392.15 mm ($l W_t/W_c$); the book prints
 #   1392.2, a rounded intermediate.
-# * **14.4(a), 14.5(a)**: the stated geometry gives 144.855 and 105.536 kN; the book prints
+# * **Probs. 14.4(a), 14.5(a)**: the stated geometry gives $P_s\cos\alpha$ = 144.855 and 105.536 kN; the book prints
 #   144.864 and 105.540 (differences of 6 and 4 in 10⁵, consistent with rounded sines and
-#   cosines). The printed 14.5(c) engine speed 1827.2 rpm follows from the printed 105.540 kN;
+#   cosines). The printed Prob. 14.5(c) engine speed 1827.2 rpm follows from the printed 105.540 kN;
 #   from our 105.536 kN it is 1827.3 rpm.
-# * **14.5(e)**: 69.60 kW of drawbar power needs a slip of 0.29293. The printed slip 0.293 and
+# * **Prob. 14.5(e)**: 69.60 kW of drawbar power needs a slip of 0.29293. The printed slip 0.293 and
 #   speed 0.659 m/s themselves give 69.59 kW.
-# * **14.6(a), 14.7**: the printed $R_f + R_r$ is 107.940 kN, but the vertical balance (14.15)
+# * **Probs. 14.6(a), 14.7**: the printed $R_f + R_r$ is 107.940 kN, but the vertical balance (eq. (14.15))
 #   needs $W_t + P\sin\alpha$ = 107.942 kN: the printed $R_r$ is 0.002 kN low.
-# * **14.9(a)**: the printed spring rates (353, 379 kN/m) are per tyre. Taken as axle totals
+# * **Prob. 14.9(a)**: the printed spring rates (353, 379 kN/m) are per tyre. Taken as axle totals
 #   (as Fig. 14.7's $K_f$, $K_r$ are), they would give 1.07 and 1.35 Hz, not the printed 1.68 and
 #   2.45 Hz:
 
@@ -810,7 +832,7 @@ print(f"353 and 379 kN/m as axle totals: {wrong.frequency[0]:.2f} and {wrong.fre
 # %% [markdown]
 # ### The missing tyre-deflection law
 #
-# Problems 14.4-14.9 compute tyre deflections from "the relation of Problem 13.3", which is in
+# Probs. 14.4-14.9 compute tyre deflections from "the relation of Problem 13.3", which is in
 # Chapter 13 and not available to us. Two stand-ins, both power laws
 # $\delta = \delta_0\,(W/W_0)^k$:
 #
@@ -818,8 +840,11 @@ print(f"353 and 379 kN/m as axle totals: {wrong.frequency[0]:.2f} and {wrong.fre
 #   unloaded radius less the static loaded radius, $\delta_0 = d/2 - r_{SLR}$, $W_0$ = rated load,
 #   $k = 3/4$. No constant is fitted;
 # * **fitted law** (the library's default) - $\delta_0$ and $k$ per tyre, fitted to the printed
-#   answers of 14.6(a) and 14.9(a). This calibrates a missing input; it is not a correction of the
-#   physics.
+#   answers of Probs. 14.6(a) and 14.9(a). This calibrates a missing input; it is not a correction of the
+#   physics. Those printed answers ($TF_f$, $TF_r$ of Prob. 14.6(a); all of Prob. 14.9, which
+#   follows from $K_f$, $K_r$) therefore match *by construction*: they are marked *fitted* in
+#   the answers table and test nothing. Prob. 14.5(b), Prob. 14.6(b) and Prob. 14.7 are the
+#   independent checks.
 
 # %%
 hb = t.with_handbook_deflection()
@@ -848,9 +873,10 @@ for key, a in fit.items():
         )
 
 # %% [markdown] tags=["solution:deflection-law"]
-# The handbook-only law misses by up to 1.1 % in the motion resistances of 14.6-14.7 and by
-# 2-4.5 % in 14.9 (spring rates, frequencies, speeds), far more than the printed rounding. The
-# fitted law matches every answer within its rounding. Its two tyres need different exponents
+# The handbook-only law misses by up to 1.1 % in the motion resistances of Probs. 14.6-14.7 and by
+# 2-4.5 % in Prob. 14.9 (spring rates, frequencies, speeds), far more than the printed rounding. The
+# fitted law matches every answer within its rounding: by construction where it was fitted,
+# and as a real check in Probs. 14.5(b), 14.6(b) and 14.7. Its two tyres need different exponents
 # (0.733 and 0.750), so no single law in any units fits both tyres exactly. We conclude that the
 # Chapter 13 relation differs somewhat from the rated-point law, perhaps by an inflation-pressure
 # factor (the handbook law scaled by 1.046 already fits to within 0.4 %). That is a guess we
@@ -862,6 +888,14 @@ for key, a in fit.items():
 # Every answer, the book's printed value beside ours, behind the button;
 # `python -m tractorlib homework` prints the same table and `tests/test_homework.py`
 # checks every row.
+#
+# **Not every match is a check.** The status column says *ok* for an independent match and
+# *fitted* for a match by construction: the deflection law's two constants per tyre (above)
+# were fitted to the printed Prob. 14.6(a) $TF_f$, $TF_r$ and Prob. 14.9(a) $K_f$, $K_r$, and
+# the rest of Prob. 14.9 follows from those spring rates, so those rows agree because we made
+# them agree. The independent checks of that calibration are Prob. 14.5(b) (the slip at a
+# rear tyre load far from the fitted one), Prob. 14.6(b) (the slope) and Prob. 14.7 (four-wheel
+# drive).
 
 # %% tags=["solution:all-answers"]
 # NBVAL_CHECK_OUTPUT
@@ -872,9 +906,9 @@ status = main(["homework"])
 # %% [markdown]
 # ## Exercises
 #
-# 1. Redo 14.6(a) in eighth gear. Is the engine still able to deliver the torque?
-# 2. Redo 14.11(b) with the bucket lowered to 0.5 m above the rear axle. Is the turn safe now?
-# 3. Redo 14.9(a) with the handbook-only deflection law. By how much do the natural frequencies
+# 1. Redo Prob. 14.6(a) in eighth gear (the same pull $P\cos\alpha$ = 30 kN). Is the engine still able to deliver the torque?
+# 2. Redo Prob. 14.11(b) with the bucket lowered to 0.5 m above the rear axle. Is the turn safe now?
+# 3. Redo Prob. 14.9(a) with the handbook-only deflection law. By how much do the natural frequencies
 #    rise, and why do stiffer tyres matter for the road-lope speeds?
 #
 # <details><summary>Solutions</summary>

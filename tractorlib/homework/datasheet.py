@@ -210,7 +210,7 @@ def data_sheet(given, t):
     if "front_static_radius_mm" in given:
         lines.append(
             f"- Static loaded radius (front / rear): {G['front_static_radius_mm']} / "
-            f"{G['rear_static_radius_mm']} mm -- used in 14.1 only (the tractor stands on "
+            f"{G['rear_static_radius_mm']} mm -- used in Prob. 14.1 only (the tractor stands on "
             "its tyres while it is weighed)."
         )
     if "front_rolling_circumference_mm" in given:
@@ -219,7 +219,7 @@ def data_sheet(given, t):
         lines.append(
             f"- Rolling circumference (front / rear): {G['front_rolling_circumference_mm']} / "
             f"{G['rear_rolling_circumference_mm']} mm; rolling radius r = circumference / 2 pi "
-            f"= {rf:.2f} / {rr:.2f} mm, used in every problem after 14.1."
+            f"= {rf:.2f} / {rr:.2f} mm, used in every problem after Prob. 14.1."
         )
     if "front_section_width_mm" in given:
         hf = (given["front_overall_diameter_mm"].value - given["front_rim_diameter_mm"].value) / 2
@@ -237,7 +237,9 @@ def data_sheet(given, t):
             f"mm at W_ref = {G['front_deflection_ref_load_kN']} kN and k = "
             f"{G['front_deflection_exponent']} / {G['rear_deflection_exponent']} (front / "
             "rear; a power law fitted to the book's answers, which stands in for the "
-            "relation of Problem 13.3). Its vertical spring rate is dW/d(delta) = "
+            "relation of Prob. 13.3, so the printed answers it was fitted to -- TF_f and TF_r "
+            "of Prob. 14.6(a), K_f and K_r of Prob. 14.9(a) -- follow from it by "
+            "construction). Its vertical spring rate is dW/d(delta) = "
             "W / (k delta)."
         )
     if "brixius_a" in given:
@@ -248,7 +250,7 @@ def data_sheet(given, t):
             "deflection and h its section height."
         )
         lines.append(
-            f"- Gross traction ratio F/R = {b['a']} (1 - e^(-{b['k']} B_n)) (1 - e^(-{b['c']} s))"
+            f"- Gross traction ratio (eq. (14.22)) F/R = {b['a']} (1 - e^(-{b['k']} B_n)) (1 - e^(-{b['c']} s))"
             f" + {b['mu0']}; its largest value (s -> 1 and beyond) {b['a']} (1 - e^(-{b['k']} "
             f"B_n)) + {b['mu0']}. Motion resistance ratio TF/R = {b['rho1']}/B_n + "
             f"{b['rho0']} + {b['rho2']} s / sqrt(B_n) (unless a problem fixes TF_r/R_r). The "

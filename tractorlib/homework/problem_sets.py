@@ -190,36 +190,36 @@ def parse_problem_numbers(problems=None):
 
 # -------------------------------------------------------------------------- the data
 _INPUT_WORDS = {
-    "level_front_kN": ("kN", "14.1(a) front axle load, level"),
-    "level_rear_kN": ("kN", "14.1(a) rear axle load, level"),
-    "raised_height_mm": ("mm", "14.1(b) front wheel centres above the floor"),
-    "raised_rear_kN": ("kN", "14.1(b) rear axle load, front raised"),
-    "pivot_above_axle_mm": ("mm", "14.2 pivot above the rear-axle centre"),
-    "period_s": ("s", "14.2 pendulum period"),
+    "level_front_kN": ("kN", "Prob. 14.1(a) front axle load, level"),
+    "level_rear_kN": ("kN", "Prob. 14.1(a) rear axle load, level"),
+    "raised_height_mm": ("mm", "Prob. 14.1(b) front wheel centres above the floor"),
+    "raised_rear_kN": ("kN", "Prob. 14.1(b) rear axle load, front raised"),
+    "pivot_above_axle_mm": ("mm", "Prob. 14.2 pivot above the rear-axle centre"),
+    "period_s": ("s", "Prob. 14.2 pendulum period"),
     "drawbar_angle_deg": ("deg", "drawbar force below the horizontal"),
-    "rear_resistance_ratio": ("", "TF_r/R_r of 14.4-14.5"),
+    "rear_resistance_ratio": ("", "TF_r/R_r of Probs. 14.4-14.5"),
     "hitch_behind_mm": ("mm", "hitch point behind the rear-axle centre"),
     "hitch_below_mm": ("mm", "standard hitch point below the rear-axle centre"),
-    "hitch_raise_mm": ("mm", "14.5 hitch raised by"),
+    "hitch_raise_mm": ("mm", "Prob. 14.5 hitch raised by"),
     "cone_index_kPa": ("kPa", "cone index of the soil"),
-    "gear_14_5": ("", "14.5 gear"),
-    "pull_kN": ("kN", "14.6-14.7 drawbar pull P cos(alpha)"),
-    "gear_14_6": ("", "14.6-14.7 gear"),
-    "slope_14_6_deg": ("deg", "14.6(b) slope climbed"),
-    "front_to_rear_ratio": ("", "14.7 G_f/G_r"),
-    "slope_14_8_deg": ("deg", "14.8 effective slope"),
-    "theta_14_8_deg": ("deg", "14.8 pitch angle when the clutch is disengaged"),
-    "pitch_rate_14_8": ("rad/s", "14.8 pitch rate then"),
-    "cornering_front_kN_per_rad": ("kN/rad", "14.10 cornering stiffness of one front tyre"),
-    "cornering_rear_kN_per_rad": ("kN/rad", "14.10 cornering stiffness of one rear tyre"),
-    "turn_radius_m": ("m", "14.11 radius of the CG's circle"),
-    "turn_speed_m_s": ("m/s", "14.11 forward speed"),
-    "front_tread_m": ("m", "14.11 front tread"),
-    "rear_tread_m": ("m", "14.11 rear tread"),
-    "loader_weight_N": ("N", "14.11(b) loader weight"),
-    "bucket_load_N": ("N", "14.11(b) load in the bucket"),
-    "loader_ahead_m": ("m", "14.11(b) loader CG ahead of the rear-axle centre"),
-    "loader_above_m": ("m", "14.11(b) loader CG above the rear-axle centre"),
+    "gear_14_5": ("", "Prob. 14.5 gear"),
+    "pull_kN": ("kN", "Probs. 14.6-14.7 drawbar pull P cos(alpha)"),
+    "gear_14_6": ("", "Probs. 14.6-14.7 gear"),
+    "slope_14_6_deg": ("deg", "Prob. 14.6(b) slope climbed"),
+    "front_to_rear_ratio": ("", "Prob. 14.7 G_f/G_r"),
+    "slope_14_8_deg": ("deg", "Prob. 14.8 effective slope"),
+    "theta_14_8_deg": ("deg", "Prob. 14.8 pitch angle when the clutch is disengaged"),
+    "pitch_rate_14_8": ("rad/s", "Prob. 14.8 pitch rate then"),
+    "cornering_front_kN_per_rad": ("kN/rad", "Prob. 14.10 cornering stiffness of one front tyre"),
+    "cornering_rear_kN_per_rad": ("kN/rad", "Prob. 14.10 cornering stiffness of one rear tyre"),
+    "turn_radius_m": ("m", "Prob. 14.11 radius of the CG's circle"),
+    "turn_speed_m_s": ("m/s", "Prob. 14.11 forward speed"),
+    "front_tread_m": ("m", "Prob. 14.11 front tread"),
+    "rear_tread_m": ("m", "Prob. 14.11 rear tread"),
+    "loader_weight_N": ("N", "Prob. 14.11(b) loader weight"),
+    "bucket_load_N": ("N", "Prob. 14.11(b) load in the bucket"),
+    "loader_ahead_m": ("m", "Prob. 14.11(b) loader CG ahead of the rear-axle centre"),
+    "loader_above_m": ("m", "Prob. 14.11(b) loader CG above the rear-axle centre"),
 }
 
 _PROBLEM_INPUTS = {
@@ -353,6 +353,11 @@ _GROUP_NAMES = {
 
 
 # ---------------------------------------------------------------------------- the text
+def _probs(numbers):
+    """ "Prob. 14.1" or "Probs. 14.1, 14.3": problem numbers, never read as equations."""
+    return ("Probs. " if len(numbers) > 1 else "Prob. ") + ", ".join(numbers)
+
+
 def _carried_text(given, carried):
     if not carried:
         return None
@@ -376,7 +381,7 @@ def _carried_text(given, carried):
         )
     src = sorted({_CARRIED[k] for k in carried}, key=problem_key)
     text = (
-        f"**Given from {', '.join(src)} (not in this set).** "
+        f"**Given from {_probs(src)} (not in this set).** "
         + ("; ".join(parts)[:1].upper() + "; ".join(parts)[1:])
         + ". Use these values wherever a problem below says to use an earlier result."
     )
@@ -384,8 +389,8 @@ def _carried_text(given, carried):
 
 
 _ASSUME_CI = (
-    "14.4(b): the book gives the cone index only in 14.5(b); this set assumes the same "
-    "soil in 14.4(b)."
+    "Prob. 14.4(b): the book gives the cone index only in Prob. 14.5(b); this set assumes "
+    "the same soil in Prob. 14.4(b) (our assumption, not the book's)."
 )
 
 

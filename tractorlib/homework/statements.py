@@ -94,7 +94,7 @@ CG (h, in mm)? `14.1b.h`""",
     "14.2": """**Problem 14.2 -- pitch inertia from a pendulum test.** The tractor is hung from
 a pivot by cables attached to both axles, adjusted so that it hangs level at rest. The pivot
 is {pivot_above_axle_mm} mm straight above the rear-axle centre (the distance from the pivot
-to the CG is not measured; use your h from 14.1). Swinging in pitch, the tractor has a mean
+to the CG is not measured; use your h from Prob. 14.1). Swinging in pitch, the tractor has a mean
 period of {period_s} s. Neglect the cables. Find the tractor's moment of inertia about a
 transverse axis through its CG (I_yyt, kg m²). `14.2.Iyyt`""",
     "14.3": """**Problem 14.3 -- the chassis without its rear wheels.** Each of the four rear
@@ -119,10 +119,11 @@ centre. Rolling radii from here on.
 `14.4a.Ps_cos_alpha`
 
 (b) With the gross traction coefficient
-mu_g = 0.88 (1 - e^(-0.1 B_n)) (1 - e^(-9.5 s)) + 0.0325 (single-tyre relations, cone index
-{cone_index_kPa} kN/m² -- an assumption: the book states this soil only in 14.5(b)), can the tractor develop the tractive force that pull needs? True or
-False. `14.4b.traction_sufficient`""",
-    "14.5": """**Problem 14.5 -- a higher hitch.** The hitch of 14.4 ({hitch_behind_mm} mm behind and
+mu_g = 0.88 (1 - e^(-0.1 B_n)) (1 - e^(-9.5 s)) + 0.0325 (eq. (14.22), single-tyre
+relations) on soil of cone index {cone_index_kPa} kN/m² -- our assumption: the book names
+the soil only in Prob. 14.5(b) -- can the tractor develop the tractive force that the pull
+P_s cos(alpha) of (a) needs? True or False. `14.4b.traction_sufficient`""",
+    "14.5": """**Problem 14.5 -- a higher hitch.** The hitch of Prob. 14.4 ({hitch_behind_mm} mm behind and
 {hitch_below_mm} mm below the rear-axle centre) is raised {hitch_raise_mm} mm: it is now
 {hitch_behind_mm} mm behind and {raised_where} the rear-axle centre.
 Drawbar angle {drawbar_angle_deg}° downward, level ground, TF_r/R_r = {rear_resistance_ratio}.
@@ -130,7 +131,7 @@ Drawbar angle {drawbar_angle_deg}° downward, level ground, TF_r/R_r = {rear_res
 (a) Find the new pull P_s cos(alpha) (kN) at which R_f = 0. `14.5a.Ps_cos_alpha`
 
 (b) On firm soil of cone index {cone_index_kPa} kN/m², is there enough traction for that pull
-(True/False) `14.5b.traction_sufficient`, and what is the drive-wheel slip?
+P_s cos(alpha) (True/False) `14.5b.traction_sufficient`, and what is the drive-wheel slip?
 `14.5b.slip`
 
 (c) The full-throttle engine torque (N m, engine speed n in rpm) is T_e = 2.0 (2400 - n) from
@@ -152,7 +153,7 @@ torque (True/False)? `14.5c.torque_sufficient` Find the engine speed (rpm)
 
 (a) Two-wheel drive, drawbar pull P cos(alpha) = {pull_kN} kN in {gear_14_6_word} gear
 (G_r = {gear_14_6_ratio}) on level ground; drawbar angle {drawbar_angle_deg}° downward; the
-hitch back at its 14.4 position ({hitch_behind_mm} mm behind and {hitch_below_mm} mm below the
+hitch back at its Prob. 14.4 position ({hitch_behind_mm} mm behind and {hitch_below_mm} mm below the
 rear-axle centre); firm soil of cone index {cone_index_kPa} kN/m² under all tyres. Motion resistance now follows TF/R = 0.9/B_n + 0.0325 + 0.5 s / sqrt(B_n) for both
 axles, in e_r = (TF_r/R_r) r_r and e_f = (TF_f/R_f) r_f (an iterative solution). Find the
 axle loads R_f `14.6a.Rf` and R_r `14.6a.Rr`, the motion resistances TF_f `14.6a.TFf` and
@@ -162,7 +163,8 @@ the forward speed (m/s) `14.6a.speed`.
 (b) The same, climbing a {slope_14_6_deg}° slope: find the forward speed (m/s).
 `14.6b.speed`""",
     "14.7": """**Problem 14.7 -- four-wheel drive.** Drive the front axle as well, with
-G_f/G_r = {front_to_rear_ratio} in every gear; everything else as in 14.6(a) ({pull_kN} kN,
+G_f/G_r = {front_to_rear_ratio} in every gear; everything else as in Prob. 14.6(a)
+(P cos(alpha) = {pull_kN} kN,
 {gear_14_6_word} gear, {drawbar_angle_deg}°, the hitch {hitch_behind_mm} mm behind and
 {hitch_below_mm} mm below the rear-axle centre, CI = {cone_index_kPa} kN/m²). Find R_f
 `14.7.Rf`, R_r `14.7.Rr`, TF_f `14.7.TFf`, TF_r `14.7.TFr`, F_f `14.7.Ff`, F_r `14.7.Fr`
