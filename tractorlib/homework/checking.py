@@ -246,8 +246,8 @@ METHODS = {
     "14.3b": "the chassis is the tractor less its four rear wheels: subtract their weight, "
     "take moments for the CG, and the parallel-axis theorem for the inertia",
     "14.4a": "set R_f = 0 in the moment balance about the rear-wheel contact: "
-    "P_s = W_t L_2 / y_r (eq. 14.21), then the pull is P_s cos(alpha)",
-    "14.5a": "as 14.4(a) with the raised hitch: P_s = W_t L_2 / y_r (eq. 14.21)",
+    "P_s = W_t L_2 / y_r (eq. 14.21), then the drawbar pull is P_s cos(alpha)",
+    "14.5a": "as Prob. 14.4(a) with the raised hitch: P_s = W_t L_2 / y_r (eq. 14.21)",
     "14.5b": "mu_g the pull needs is F_r / R_r with R_f = 0; invert eq. 14.22 for the slip "
     "with B_n of one rear tyre at its share of R_r",
     "14.5c": "the axle torque is F_r r_r; the engine torque T_e = F_r r_r / (G_r eta) "
@@ -259,8 +259,8 @@ METHODS = {
     "14.5g": "power delivery efficiency = drawbar power / engine power",
     "14.6a": "iterate: axle loads from the moment balance with the motion-resistance arms "
     "e = (TF/R) r (eqs 14.15-14.19), B_n per tyre, then TF, F and the slip",
-    "14.6b": "as 14.6(a) with the slope beta in the weight's components and the arms",
-    "14.7": "as 14.6(a) with both axles driven; the speeds of both axles must agree "
+    "14.6b": "as Prob. 14.6(a) with the slope beta in the weight's components and the arms",
+    "14.7": "as Prob. 14.6(a) with both axles driven; the speeds of both axles must agree "
     "(eq. 14.25 with G_f/G_r), which sets the two slips",
     "14.8": "energy from theta to the balance angle: eq. 14.29 with the chassis' inertia "
     "about the rear axle I_yyc + m_c h_1c^2",

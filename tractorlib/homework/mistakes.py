@@ -128,7 +128,7 @@ SCENARIOS = [
         "static_radius",
         "static vs rolling radius",
         "the static loaded radius used where the rolling radius (circumference / 2 pi) "
-        "belongs: only 14.1 uses the static loaded radius",
+        "belongs: only Prob. 14.1 uses the static loaded radius",
         ("14.4", "14.5", "14.6", "14.7", "14.8", "14.9", "14.11"),
         lambda t, i: (
             _tyres(t, rolling_circumference=lambda y: 2 * math.pi * y.static_loaded_radius),
@@ -138,8 +138,8 @@ SCENARIOS = [
     (
         "rolling_radius_in_14_1",
         "static vs rolling radius",
-        "the rolling radius used in 14.1: the tractor stands on its tyres while it is "
-        "weighed, so 14.1 uses the static loaded radii",
+        "the rolling radius used in Prob. 14.1: the tractor stands on its tyres while it is "
+        "weighed, so Prob. 14.1 uses the static loaded radii",
         ("14.1", "14.2", "14.3"),
         lambda t, i: (_tyres(t, static_loaded_radius=lambda y: y.rolling_radius), i),
     ),
@@ -197,7 +197,7 @@ SCENARIOS = [
         "slope_sign",
         "sign of the slope",
         "the slope's sign flipped: the tractor climbs the slope, so W sin(beta) resists "
-        "the motion (14.6b), and in 14.8 the effective slope tilts the tractor backward",
+        "the motion (Prob. 14.6(b)), and in Prob. 14.8 the effective slope tilts the tractor backward",
         ("14.6", "14.8"),
         lambda t, i: (
             t,
@@ -346,7 +346,7 @@ def _steps(v):
             "14.2.Iyyt",
             t.weight * ro * (inp.period_s / (2 * math.pi)) ** 2 - mass * ro**2,
             "R_o taken as the pivot height above the axle: R_o is measured to the CG, so "
-            "subtract h from 14.1",
+            "subtract h from Prob. 14.1",
         ),
     ]
     for pid in ("14.4a.Ps_cos_alpha", "14.5a.Ps_cos_alpha"):
