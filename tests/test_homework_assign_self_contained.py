@@ -1,4 +1,4 @@
-"""Issue 19 item 4 at the seam: ``assign --problems`` hands out self-contained notebooks.
+"""At the seam: ``assign --problems`` hands out self-contained notebooks.
 
 For each assigned subset, every student's notebook (as ``assign`` wrote it to disk) must
 print every given number of :func:`~tractorlib.homework.problem_set` for that student's

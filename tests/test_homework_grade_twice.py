@@ -1,4 +1,4 @@
-"""Issue 19 item 5 at the seam of assign and grade: grading twice loses nothing.
+"""At the seam of assign and grade: grading twice loses nothing.
 
 The first run grades a class where bob has returned nothing; bob then hands in a notebook
 and the instructor marks alice's written answer; the second run must keep the first grade

@@ -1,4 +1,4 @@
-"""Issue 19 at the seam of check and grade: the student's ``check()`` and the grader's
+"""At the seam of check and grade: the student's ``check()`` and the grader's
 ``grade_value`` give the same verdict on every answer.
 
 The value goes the way it goes in a graded notebook: the student's session records it

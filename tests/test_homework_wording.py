@@ -1,11 +1,12 @@
 """The homework's text never writes a problem or a section like an equation number.
 
-Issue 22, correction 18: "(14.5)" read as eq. 14.5 where Prob. 14.5 or §14.5 was meant.
+The review of the teaching text found "(14.5)" read as eq. 14.5 where Prob. 14.5 or §14.5
+was meant.
 Every chapter number in the homework notebook's prose, the statements, the data sheet and
 ``book/homework.md`` must say what it is: ``Prob. 14.5``/``Probs. 14.4-14.7``, ``eq. (14.21)``,
 ``§14.6``, ``Fig. 14.15`` (a list or range continues its prefix: "Probs. 14.4(a), 14.6(a) and
 14.9(a)", "eqs. (14.18), (14.19)"). Answer ids in code (```14.6a.Rf```) and ``\\tag{}`` labels
-are not prose. Correction 21: the 14.4(b) cone index is flagged as our assumption.
+are not prose. Also: the 14.4(b) cone index is flagged as our assumption.
 """
 
 import re

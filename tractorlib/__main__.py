@@ -46,7 +46,6 @@ def _answer_lines(v, ids):
 def problem_set_homework(args):
     """A personal problem set: the statements with the variant's numbers; the answers
     only with --answers; --notebook FILE writes the self-study notebook."""
-    from .errors import InputError
     from .homework import problem_set, variant
 
     ps = problem_set(args.problems, args.variant)
