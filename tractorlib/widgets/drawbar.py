@@ -99,6 +99,38 @@ class _Still(matplotlib.artist.Artist):
         self._key = key
 
 
+class _OpaqueOverlay(matplotlib.artist.Artist):
+    """An opaque artist that never changes (the legend, framealpha 1), drawn over the
+    moving lines from the pixels of its first draw.
+
+    Its box covers what lies under it, so putting its pixels back is the same picture as
+    drawing it again (up to the anti-aliased rim of its frame), at a copy's cost instead
+    of a text layout per label.
+    """
+
+    def __init__(self, artist):
+        super().__init__()
+        self.artist = artist
+        self._key = self._region = None
+        self.set_zorder(artist.get_zorder())
+        self.set_figure(artist.get_figure())
+        artist.set_animated(True)  # drawn through this artist only
+
+    def get_children(self):
+        return [self.artist]
+
+    def draw(self, renderer):
+        key = (id(renderer), renderer.width, renderer.height, renderer.dpi)
+        if self._key == key:
+            renderer.restore_region(self._region)
+            return
+        self.artist.draw(renderer)
+        x0, y0, x1, y1 = self.artist.get_window_extent(renderer).extents
+        box = matplotlib.transforms.Bbox.from_extents(x0 - 1, y0 - 1, x1 + 1, y1 + 1)
+        self._region = renderer.copy_from_bbox(box)
+        self._key = key
+
+
 class _Note(matplotlib.artist.Artist):
     """The limits note high on the left of the curves: lines of words around a number.
 
@@ -198,7 +230,7 @@ _DIGIT = re.compile(r"[0-9]")
 class _DrawbarPainter(Painter):
     def dynamic_artists(self):
         arts = [self.lf, self.lr, self.now, self.pf, self.pr, self.span, self.low, self.lim]
-        arts += [self.legend]  # drawn after (over) the moving pull line: never crossed
+        arts += [self.legend_still]  # drawn after (over) the moving lines: never crossed
         arts += [self.still] if self.still is not None else []
         arts += self.arrows.all_artists() if self.arrows is not None else []
         return arts
@@ -221,6 +253,7 @@ class _DrawbarPainter(Painter):
         ax.set_xlabel("drawbar pull P cos(alpha) (kN)")
         ax.set_ylabel("axle reaction (kN)")
         self.legend = ax.legend(loc="lower right", fontsize=8, framealpha=1.0)
+        self.legend_still = _OpaqueOverlay(self.legend)
         ax.grid(alpha=0.3)
         self.sketch = None
         self.still = None  # the sketch's artists as one, kept as pixels while it stands
