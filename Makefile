@@ -34,7 +34,7 @@ lint: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
-## make check: the quick loop while editing (under a minute): library tests and doctests.
+## make check: the quick loop while editing (about two minutes): library tests and doctests.
 ## Deselected by marker: browser, slow and book (needs the built book) tests; not collected:
 ## the notebooks (only tests/ and tractorlib/ are given, so nbval finds none).
 ## Extra pytest options for `make check` or `make test`: PYTEST_ARGS="-x -k ride".
