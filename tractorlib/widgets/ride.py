@@ -51,7 +51,15 @@ class _RidePainter(Painter):
         ax.set_ylim(0.01, 30)
         ax.set_xlabel("frequency (Hz)")
         ax.set_ylabel("response amplitude (per m of wave)")
-        ax.legend(fontsize=7.5, loc="upper right")
+        # the legend above the axes: inside, it covered the resonance peaks
+        ax.legend(
+            fontsize=7.5,
+            loc="lower left",
+            bbox_to_anchor=(0, 1.01),
+            ncol=2,
+            frameon=False,
+            borderaxespad=0,
+        )
         ax.grid(alpha=0.3)
         ax2 = self.ax2
         self.lopes = ax2.barh([0, 1, 2, 3], [0, 0, 0, 0], color=["C2", "C2", "C3", "C3"], alpha=0.7)
