@@ -110,11 +110,14 @@ def plan_view_tipping(
         ax.annotate(
             f"{name}: A = {A:.3f} m",
             (x, y),
-            (10, -8 - 14 * k),  # below the CG: the tipping axis runs above it
+            # below and left of the CG: the tipping axis runs above it, the rear tyres
+            # stand to its right
+            (-10, -8 - 14 * k),
             textcoords="offset points",
             color=col,
             fontsize=9,
             va="top",
+            ha="right",
         )
     ax.set_aspect("equal")
     ax.set_xlim(-0.8, L + 0.8)
