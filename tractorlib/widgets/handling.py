@@ -86,7 +86,7 @@ class _HandlingPainter(Painter):
         tip = f"   tips above {us:.2f} m/s" if math.isfinite(us) else ""
         self.info.set_text(
             f"K_us {r.understeer:+.4f} rad ({r.character})\n"
-            f"radius {rad:6.1f} m   a_y {r.lateral_acceleration:5.2f} m/s2 "
+            f"radius {rad:6.1f} m   lateral acceleration {r.lateral_acceleration:5.2f} m/s2 "
             f"(linear model to {LINEAR_LIMIT:.2f}){tip}"
             if math.isfinite(rad)
             else f"K_us {r.understeer:+.4f} rad ({r.character})\nno steady turn"
