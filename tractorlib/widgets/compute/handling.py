@@ -8,7 +8,7 @@ Examples
 --------
 >>> from tractorlib.widgets.compute.handling import compute_handling
 >>> r = compute_handling(15.0, 0.05, rear_stiffness_scale=0.3)
->>> r.status, r.message.endswith("; above the critical speed u_c = 12.64 m/s")
+>>> r.status, r.message.endswith("; above the critical speed of 12.64 m/s: slow down")
 ('yaw_unstable', True)
 """
 
@@ -256,11 +256,12 @@ def compute_handling(
     # readout): a message that stays the same while a slider is dragged
     if not stable:
         status = "yaw_unstable"
-        context = f"above the critical speed u_c = {critical:.2f} m/s"
+        context = f"above the critical speed of {critical:.2f} m/s: slow down"
     elif u > u_s:
         status = "overturn"
         context = (
-            "this steady turn tips the tractor sideways (faster than the overturn speed of 14.9)"
+            "this steady turn tips the tractor sideways (faster than the overturn speed on "
+            "this radius, eq. 14.53): slow down or steer less"
         )
     elif abs(a_y) > LINEAR_LIMIT:
         status = "nonlinear"
