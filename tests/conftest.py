@@ -42,3 +42,34 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
     if timed:
         config.hook.pytest_deselected(items=timed)
         items[:] = [item for item in items if item.get_closest_marker("benchmark") is None]
+
+
+@pytest.fixture(scope="module")
+def book():
+    """The built HTML book (``book/_build/html``), rebuilt with ``make book`` when it is older
+    than its sources; the build must succeed (Sphinx warnings are errors).
+    ``TRACTORLIB_BOOK_AS_IS=1`` takes the built book as it is (while sources change under a
+    long test session)."""
+    from book_helpers import HTML, book_is_stale, build_book
+
+    if book_is_stale() and not os.environ.get("TRACTORLIB_BOOK_AS_IS"):
+        result = build_book()
+        assert result.returncode == 0, (
+            "`make book` failed (Sphinx warnings are errors):\n"
+            + "\n".join((result.stdout + result.stderr).splitlines()[-60:])
+        )
+        assert not book_is_stale(), "the book is still older than its sources after `make book`"
+    return HTML
+
+
+@pytest.fixture(scope="module")
+def browser():
+    """Debian's headless Chromium through Playwright, one per test module (this conftest
+    has already skipped, or under CI=true failed, the browser tests when it is missing)."""
+    from book_helpers import open_browser
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        chromium = open_browser(playwright)
+        yield chromium
+        chromium.close()

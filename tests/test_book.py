@@ -31,13 +31,9 @@ import pytest
 from book_helpers import (
     ARTIFACTS,
     BOOK,
-    HTML,
     ROOT,
-    book_is_stale,
-    build_book,
     check_links,
     inspect_page,
-    open_browser,
 )
 
 sys.path.insert(0, str(BOOK))
@@ -52,30 +48,6 @@ REQUIRED_PAGES = {
     "homework-notebooks": "notebooks/homework*.html",
 }
 TAG = re.compile(r"^14\.\d+[a-z]?$")
-
-
-@pytest.fixture(scope="module")
-def book() -> Path:
-    """The built book, (re)built with ``make book`` when stale; the build must succeed."""
-    if book_is_stale():
-        result = build_book()
-        assert result.returncode == 0, (
-            "`make book` failed (Sphinx warnings are errors):\n"
-            + "\n".join((result.stdout + result.stderr).splitlines()[-60:])
-        )
-    assert not book_is_stale(), "the book is still older than its sources after `make book`"
-    return HTML
-
-
-@pytest.fixture(scope="module")
-def browser():
-    # tests/conftest.py has already skipped (or, under CI=true, failed) when Chromium is missing
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as playwright:
-        chromium = open_browser(playwright)
-        yield chromium
-        chromium.close()
 
 
 def _pages(book: Path, name: str) -> list[Path]:

@@ -12,35 +12,12 @@
 
 from __future__ import annotations
 
-import os
 import re
-from pathlib import Path
 
 import pytest
 from a11y_helpers import axe_violations, book_pages, open_ready
-from book_helpers import HTML, book_is_stale, build_book, open_browser
 
 pytestmark = [pytest.mark.browser, pytest.mark.book]
-
-
-@pytest.fixture(scope="module")
-def book() -> Path:
-    """The built book, rebuilt with ``make book`` when stale (``TRACTORLIB_BOOK_AS_IS=1``
-    takes it as it is)."""
-    if book_is_stale() and not os.environ.get("TRACTORLIB_BOOK_AS_IS"):
-        result = build_book()
-        assert result.returncode == 0, "\n".join((result.stdout + result.stderr).splitlines()[-60:])
-    return HTML
-
-
-@pytest.fixture(scope="module")
-def browser():
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as playwright:
-        chromium = open_browser(playwright)
-        yield chromium
-        chromium.close()
 
 
 def _report(found: dict) -> str:

@@ -9,13 +9,11 @@ page is opened from ``file://`` in headless Chromium, network cut.
 from __future__ import annotations
 
 import json
-import os
 import re
 from pathlib import Path
 
 import pytest
 from a11y_helpers import open_ready
-from book_helpers import HTML, book_is_stale, build_book, open_browser
 
 pytestmark = [pytest.mark.browser, pytest.mark.book]
 
@@ -54,24 +52,6 @@ def defining_notebooks(number: str) -> list[str]:
         if re.search(r"\\tag\*?\{\s*" + re.escape(number) + r"\s*\}", text):
             found.append(nb.stem)
     return [s for s in found if s.startswith("14-")] or found
-
-
-@pytest.fixture(scope="module")
-def book() -> Path:
-    if book_is_stale() and not os.environ.get("TRACTORLIB_BOOK_AS_IS"):
-        result = build_book()
-        assert result.returncode == 0, "\n".join((result.stdout + result.stderr).splitlines()[-60:])
-    return HTML
-
-
-@pytest.fixture(scope="module")
-def browser():
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as playwright:
-        chromium = open_browser(playwright)
-        yield chromium
-        chromium.close()
 
 
 RESULTS = r"""() => Array.from(document.querySelectorAll('#search-results ul.search > li'))

@@ -90,13 +90,3 @@ def test_book_shows_every_equation(book):
         html = page.read_text()
         missing = [f"14.{n}" for n in numbers if f"\\tag{{14.{n}}}" not in html]
         assert not missing, f"book page {page.name}: equations missing: {missing}"
-
-
-@pytest.fixture(scope="module")
-def book():
-    from book_helpers import HTML, book_is_stale, build_book
-
-    if book_is_stale():
-        done = build_book()
-        assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
-    return HTML

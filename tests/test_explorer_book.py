@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import io
 import json
-import os
 import sys
 from pathlib import Path
 
@@ -25,12 +24,8 @@ import pytest
 from book_helpers import (
     ARTIFACTS,
     BOOK,
-    HTML,
     PAGE_TIMEOUT,
     PHONE_PROBE,
-    book_is_stale,
-    build_book,
-    open_browser,
     open_page,
 )
 
@@ -67,28 +62,6 @@ STATE = """(root) => {
     message: root.querySelector('.tl-explorer-message').textContent,
     axes: m.axes, texts: m.texts, messages: m.messages, frames: m.frames};
 }"""
-
-
-@pytest.fixture(scope="module")
-def book() -> Path:
-    """The built book, (re)built with ``make book`` when stale (as in test_book.py).
-
-    ``TRACTORLIB_BOOK_AS_IS=1`` takes the built book as it is (while the sources change under
-    a long test session, e.g. several people editing at once)."""
-    if book_is_stale() and not os.environ.get("TRACTORLIB_BOOK_AS_IS"):
-        result = build_book()
-        assert result.returncode == 0, "\n".join((result.stdout + result.stderr).splitlines()[-60:])
-    return HTML
-
-
-@pytest.fixture(scope="module")
-def browser():
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as playwright:
-        chromium = open_browser(playwright)
-        yield chromium
-        chromium.close()
 
 
 def _page(book: Path, pattern: str) -> Path:

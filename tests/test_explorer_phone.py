@@ -14,35 +14,14 @@ For every explorer of the book, in headless Chromium (network cut):
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import pytest
 from a11y_helpers import open_ready
-from book_helpers import ARTIFACTS, HTML, book_is_stale, build_book, open_browser
+from book_helpers import ARTIFACTS
 
 pytestmark = [pytest.mark.browser, pytest.mark.book]
 
 #: Smallest height of the figure's text on a phone, CSS px ("at least about 10").
 MIN_TEXT_PX = 9.5
-
-
-@pytest.fixture(scope="module")
-def book() -> Path:
-    if book_is_stale() and not os.environ.get("TRACTORLIB_BOOK_AS_IS"):
-        result = build_book()
-        assert result.returncode == 0, "\n".join((result.stdout + result.stderr).splitlines()[-60:])
-    return HTML
-
-
-@pytest.fixture(scope="module")
-def browser():
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as playwright:
-        chromium = open_browser(playwright)
-        yield chromium
-        chromium.close()
 
 
 def smallest_text_px(app_name):

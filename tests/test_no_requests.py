@@ -20,23 +20,13 @@ from pathlib import Path
 
 import pytest
 from a11y_helpers import book_pages, open_ready
-from book_helpers import HTML, book_is_stale, build_book, open_browser
+from book_helpers import HTML, book_is_stale, build_book
 from lab_helpers import LabServer
 
 pytestmark = pytest.mark.browser
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
-
-
-@pytest.fixture(scope="module")
-def browser():
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as playwright:
-        chromium = open_browser(playwright)
-        yield chromium
-        chromium.close()
 
 
 @pytest.mark.book
