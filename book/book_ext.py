@@ -147,7 +147,7 @@ def explorer_html(app: str, prefix: str = "../") -> str:
         '<button type="button" class="tl-explorer-enlarge">Enlarge the figure</button>\n'
         '<dialog class="tl-explorer-zoom" aria-label="the figure at full size">'
         '<button type="button" class="tl-explorer-close">Close</button>'
-        '<img alt=""></dialog>\n'
+        "</dialog>\n"  # its <img> is made on the first tap (an empty src is no image)
         '<p class="tl-explorer-readout" aria-live="polite"></p>\n'
         f'<p class="tl-explorer-grid">Values snap to a grid (frames rendered when the book '
         f"was built by the app's own code): {grid} For continuous sliders and every "

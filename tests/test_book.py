@@ -207,7 +207,11 @@ def test_api_reference_documents_every_module(book):
         assert f'id="module-{module}"' in page, f"{module}: no automodule on its API page"
         parent = module.rsplit(".", 1)[0]
         parent_page = (book / "api" / f"{parent}.html").read_text(encoding="utf-8")
-        assert f'href="{module}.html"' in parent_page, f"{parent} page does not list {module}"
+        # linked from its parent's page: by the navigation, or by the parent's autosummary
+        # table of modules (a link to the module's anchor on its page)
+        assert f'href="{module}.html"' in parent_page or (
+            f'href="{module}.html#module-{module}"' in parent_page
+        ), f"{parent} page does not list {module}"
     # numpydoc sections rendered by napoleon: parameters are a field list, not raw headings
     # (mobility_number is defined in tractorlib.brixius and re-exported by traction)
     brixius = (book / "api" / "tractorlib.brixius.html").read_text(encoding="utf-8")

@@ -91,9 +91,13 @@
     }
     // a tap on the figure, or the button, shows the whole frame at full size
     var dialog = root.querySelector("dialog.tl-explorer-zoom");
-    var zoomImg = dialog ? dialog.querySelector("img") : null;
+    var zoomImg = null; // made on the first tap: an <img> without a source is no image
     function enlarge() {
       if (!dialog) return;
+      if (!zoomImg) {
+        zoomImg = document.createElement("img");
+        dialog.appendChild(zoomImg);
+      }
       zoomImg.src = img.getAttribute("src");
       zoomImg.alt = img.alt;
       if (dialog.showModal) dialog.showModal();
