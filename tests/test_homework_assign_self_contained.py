@@ -89,7 +89,7 @@ def test_a_late_problem_alone_states_the_earlier_results():
     """Without 14.1-14.3 the weight, CG, inertia and rear wheels are given as data."""
     nb = student_notebook("alice", "seams", "14.8")
     text = _markdown(nb)
-    assert "Given from 14.1, 14.2, 14.3 (not in this set)" in text
+    assert "Given from Probs. 14.1, 14.2, 14.3 (not in this set)" in text
     assert "statement-carried" in [c["id"] for c in nb.cells]
     # with 14.1 in the set the student's own answer is used: nothing carried
     chain = student_notebook("alice", "seams", "14.1-14.4")
