@@ -15,7 +15,7 @@ import contextlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from book_helpers import HTML
+from book_helpers import HTML, open_page
 
 #: The WCAG rules asked for: 2.0 and 2.1, levels A and AA.
 WCAG_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
@@ -68,34 +68,15 @@ class Visit:
 
 @contextlib.contextmanager
 def open_ready(browser, path: Path, html_dir: Path = HTML, viewport=(1280, 900)):
-    """Open a built page, network cut, and wait until it is ready; yields ``(page, visit)``."""
-    root = html_dir.resolve().as_uri()
-    visit = Visit(url=path.resolve().as_uri())
-    context = browser.new_context(
-        viewport={"width": viewport[0], "height": viewport[1]}, service_workers="block"
-    )
-
-    def route(r):
-        url = r.request.url
-        if url.startswith(root + "/") or url.startswith(("data:", "blob:")):
-            r.continue_()
-        else:
-            visit.outside.append(url)
-            r.abort()
-
-    context.route("**/*", route)
-    page = context.new_page()
-    page.set_default_timeout(120_000)
-    page.on("console", lambda m: visit.errors.append(m.text) if m.type == "error" else None)
-    page.on("pageerror", lambda e: visit.errors.append(f"pageerror: {e}"))
-    try:
-        page.goto(visit.url, wait_until="load")
+    """Open a built page, network cut (:func:`book_helpers.open_page`), and wait until it is
+    ready; yields ``(page, visit)``."""
+    with open_page(browser, path, html_dir, viewport) as (page, report):
+        page.set_default_timeout(120_000)
+        visit = Visit(url=report.url, outside=report.blocked, errors=report.console_errors)
         visit.ready = page.evaluate(READY)
         if visit.ready["animations"]:
             page.wait_for_function(ANIMATIONS_SHOWN)
         yield page, visit
-    finally:
-        context.close()
 
 
 def axe_violations(page) -> list[dict]:
