@@ -12,7 +12,8 @@ notes and messages of a figure were most of an app's frame. The canvas made by
 
 The picture is Agg's own to within a sub-pixel shift of the text. :func:`encode_png`
 turns the canvas into the PNG the browser shows (256 colours, the palette kept from frame
-to frame while it fits).
+to frame while it fits); at import, :func:`keep_freed_blocks` lets Pillow reuse the
+image memory one frame frees for the next.
 
 Every matplotlib internal the apps use is here, in this one module, each behind feature
 detection: the apps draw faster with a few things matplotlib does not promise to keep
@@ -45,6 +46,7 @@ import collections
 import contextlib
 import io
 import math
+import os
 import threading
 
 import numpy as np
@@ -155,7 +157,15 @@ def line_starts(text, renderer):
     return [xy for _, _, xy in text._get_layout(renderer)[1]]
 
 
-__all__ = ["new_canvas", "encode_png", "FEATURES", "plain", "root_figure", "line_starts"]
+__all__ = [
+    "new_canvas",
+    "encode_png",
+    "keep_freed_blocks",
+    "FEATURES",
+    "plain",
+    "root_figure",
+    "line_starts",
+]
 
 
 class _TextMasks:
@@ -328,6 +338,45 @@ def new_canvas(figure):
     """
     return _Canvas(figure) if FEATURES["text_masks"] else FigureCanvasAgg(figure)
 
+
+#: freed Pillow image blocks kept for reuse (see :func:`keep_freed_blocks`)
+PIL_BLOCKS_KEPT = 16
+
+
+def keep_freed_blocks(n=PIL_BLOCKS_KEPT):
+    """Let Pillow keep up to ``n`` freed image blocks for reuse; returns the number in force.
+
+    Encoding one frame (:func:`encode_png`) makes and frees about ten images of a few
+    hundred kB. Pillow keeps no freed block by default (``PILLOW_BLOCKS_MAX`` = 0), so each
+    is asked of the C allocator again, and whether that memory is still mapped or must be
+    faulted in page by page depends on the process's past: the same frame then costs up to
+    a third more from one process to the next (docs/DECISIONS.md#pil-block-cache). Pillow's
+    own setting is left alone when the user set ``PILLOW_BLOCKS_MAX`` or a larger number
+    is already in force; without Pillow's setter (not public API) nothing changes.
+
+    Parameters
+    ----------
+    n : int -- blocks to keep (each at most Pillow's block size, 16 MB by default)
+
+    Returns
+    -------
+    int or None -- Pillow's number of kept blocks afterwards; None without the setter
+
+    Examples
+    --------
+    >>> keep_freed_blocks() >= 1
+    True
+    """
+    core = getattr(Image, "core", None)
+    get, put = getattr(core, "get_blocks_max", None), getattr(core, "set_blocks_max", None)
+    if get is None or put is None:  # pragma: no cover - a Pillow without them
+        return None
+    if "PILLOW_BLOCKS_MAX" not in os.environ and get() < n:
+        put(int(n))
+    return get()
+
+
+keep_freed_blocks()
 
 #: a pixel further than this (any channel, 0-255) from its palette colour is "off"
 _PALETTE_TOLERANCE = 40
