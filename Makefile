@@ -7,7 +7,7 @@ STAMP  := $(VENV)/.installed-stamp
 CHROMIUM ?= /usr/bin/chromium
 export TRACTORLIB_CHROMIUM := $(CHROMIUM)
 
-.PHONY: lab test check lint venv bench homework clean
+.PHONY: lab test check lint venv bench bench-compare homework clean
 
 # Create the virtual environment and install the project editable with every extra.
 $(STAMP): pyproject.toml
@@ -65,8 +65,15 @@ homework: $(STAMP)
 ## make bench: benchmark scripts, each prints one JSON object; then the timing targets
 ## (tests marked `benchmark`, never part of `make test` or `make check`). On a quiet machine.
 bench: $(STAMP)
-	@for b in benchmarks/*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
+	@for b in benchmarks/*.py; do [ $$b = benchmarks/compare.py ] && continue; \
+	  echo "== $$b"; $(BIN)/python $$b || exit 1; done
 	$(BIN)/python -m pytest -m benchmark -q $(PYTEST_ARGS) tests
+
+## make bench-compare OLD=<git revision or folder>: solver, widgets and dynamics benchmarks
+## of OLD and of this tree, alternately in one run (ABBA); medians and new/old as JSON.
+bench-compare: $(STAMP)
+	@test -n "$(OLD)" || { echo "make bench-compare OLD=<git revision or folder>"; exit 2; }
+	$(BIN)/python benchmarks/compare.py $(OLD) $(COMPARE_ARGS)
 
 clean:
 	rm -rf $(VENV) $(OLDEST) .pytest_cache .hypothesis book/_build tests/artifacts

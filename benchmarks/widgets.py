@@ -53,7 +53,7 @@ def bench(name):
 
 
 def main():
-    out = {name: round(bench(name), 1) for name in sorted(widgets.APPS)}
+    out = {name: round(bench(name), 2) for name in sorted(widgets.APPS)}
     print(json.dumps(out))
 
 
