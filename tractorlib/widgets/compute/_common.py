@@ -101,7 +101,7 @@ def _checked_settings(slope, drawbar_angle, cone_index):
 
 def _checked_gear_pull(tractor, gear, drawbar_pull, slope, drawbar_angle, cone_index):
     """Tractor, gear, pull and settings of an app's compute, checked with their public
-    names (shared by the operating-point and ballast apps)."""
+    names (shared by the operating-point, ballast, drawbar and lead apps)."""
     t = _tractor(tractor)
     gear = v.integer("gear", gear, 1, len(t.drivetrain.gear_ratios))
     pull = v.in_range("drawbar_pull", drawbar_pull, *PULL_RANGE, "N", scalar=True)

@@ -25,12 +25,10 @@ from ... import statics as _statics
 from ...results import result
 from ._common import (
     DEFAULT_DRAWBAR_ANGLE,
-    PULL_RANGE,
     AppResult,
-    _checked_settings,
+    _checked_gear_pull,
     _hitch_tractor,
     _stability_pull,
-    _tractor,
     kN,
 )
 from ._drawbar_sweep import _drawbar_sweep, _zero_pull
@@ -171,10 +169,9 @@ def _context(status, pull, gear, slope, sw, stability_pull, t):
 def _checked(tractor, drawbar_pull, slope, gear, drawbar_angle, cone_index):
     """The inputs of :func:`compute_drawbar` checked with their public names:
     ``(tractor, pull, slope, drawbar_angle, gear, cone_index)``."""
-    t = _tractor(tractor)
-    pull = v.in_range("drawbar_pull", drawbar_pull, *PULL_RANGE, "N", scalar=True)
-    gear = v.integer("gear", gear, 1, len(t.drivetrain.gear_ratios))
-    slope, alpha, cone_index = _checked_settings(slope, drawbar_angle, cone_index)
+    t, gear, pull, slope, alpha, cone_index = _checked_gear_pull(
+        tractor, gear, drawbar_pull, slope, drawbar_angle, cone_index
+    )
     return t, pull, slope, alpha, gear, cone_index
 
 

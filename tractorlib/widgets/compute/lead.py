@@ -24,10 +24,8 @@ from ... import design as _design
 from ...results import result
 from ._common import (
     DEFAULT_DRAWBAR_ANGLE,
-    PULL_RANGE,
     AppResult,
-    _checked_settings,
-    _tractor,
+    _checked_gear_pull,
     kN,
 )
 
@@ -149,11 +147,10 @@ _PULLS_SET = frozenset(_PULLS.tolist())
 
 def _checked(tractor, lead, drawbar_pull, gear, drawbar_angle, cone_index):
     """The inputs of :func:`compute_lead`, checked with their public names."""
-    t = _tractor(tractor)
+    t, gear, pull, _, alpha, ci = _checked_gear_pull(
+        tractor, gear, drawbar_pull, 0.0, drawbar_angle, cone_index
+    )
     lead = v.in_range("lead", lead, -LEAD_LIMIT, LEAD_LIMIT, scalar=True)
-    pull = v.in_range("drawbar_pull", drawbar_pull, *PULL_RANGE, "N", scalar=True)
-    gear = v.integer("gear", gear, 1, len(t.drivetrain.gear_ratios))
-    _, alpha, ci = _checked_settings(0.0, drawbar_angle, cone_index)
     return t, lead, pull, gear, alpha, ci
 
 
